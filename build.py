@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Lighting Explorer: one entry point for the maintainer and the class.
+
+    python3 build.py serve [--port 8000] [--host 127.0.0.1]   the page, static, nothing installed
+    python3 build.py render SCENE.json --engine reference|app|browser --out OUT.png
+    python3 build.py goldens [--check] [SCENE ...]            regenerate or check tests/scenes/*.png
+    python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
+
+Only the standard library is imported up here, so that `serve` works on a bare machine; the
+other commands re-run themselves inside .venv/, which they create from requirements.txt.
+"""
+import argparse
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+REQUIREMENTS = ROOT / "requirements.txt"
+STAMP = VENV / ".requirements.sha256"
+DEBIAN_PACKAGES = {"chromium": "chromium"}   # command -> Debian package
+
+
+def say(msg):
+    print(f"build.py: {msg}", flush=True)
+
+
+def fail(msg, status=2):
+    print(f"build.py: error: {msg}", file=sys.stderr, flush=True)
+    sys.exit(status)
+
+
+# ---------------------------------------------------------------------------------------------
+# Set-up: the virtual environment and the Debian packages
+
+def venv_python():
+    return VENV / "bin" / "python"
+
+
+def inside_venv():
+    return Path(sys.prefix).resolve() == VENV.resolve()
+
+
+def requirements_hash():
+    return hashlib.sha256(REQUIREMENTS.read_bytes()).hexdigest()
+
+
+def run(cmd, **kw):
+    say("$ " + " ".join(str(c) for c in cmd))
+    return subprocess.run([str(c) for c in cmd], **kw).returncode
+
+
+def is_root():
+    return hasattr(os, "geteuid") and os.geteuid() == 0
+
+
+def apt_install(packages):
+    if not is_root():
+        fail(f"missing Debian packages {', '.join(packages)}: install them (sudo apt-get install "
+             f"{' '.join(packages)}) or run as root so that build.py can", 3)
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    if run(["apt-get", "update", "-qq"], env=env) or \
+            run(["apt-get", "install", "-y", "-qq", "--no-install-recommends", *packages], env=env):
+        fail(f"apt-get could not install {', '.join(packages)}", 3)
+
+
+def ensure_venv():
+    """Create .venv/ and install the pinned packages when missing or when requirements.txt changed."""
+    if venv_python().exists() and STAMP.exists() and STAMP.read_text().strip() == requirements_hash():
+        return
+    if not venv_python().exists():
+        if run([sys.executable, "-m", "venv", VENV]) != 0:
+            if is_root():
+                apt_install(["python3-venv"])
+            if run([sys.executable, "-m", "venv", VENV]) != 0:
+                fail("cannot create the virtual environment .venv/ (python3 -m venv failed)", 3)
+    if run([venv_python(), "-m", "pip", "install", "--disable-pip-version-check", "-q",
+            "-r", REQUIREMENTS]) != 0:
+        fail("pip could not install requirements.txt into .venv/", 3)
+    STAMP.write_text(requirements_hash())
+    say(f"wrote {STAMP}")
+
+
+def ensure_debian():
+    missing = [pkg for cmd, pkg in DEBIAN_PACKAGES.items() if shutil.which(cmd) is None]
+    if missing:
+        apt_install(missing)
+
+
+def reexec_in_venv():
+    """Run this same command again with .venv's Python (a no-op when already there)."""
+    if inside_venv():
+        return
+    ensure_venv()
+    env = dict(os.environ, PYOPENGL_PLATFORM="egl", EGL_PLATFORM="surfaceless")
+    os.execve(str(venv_python()), [str(venv_python()), str(Path(__file__).resolve()), *sys.argv[1:]], env)
+
+
+# ---------------------------------------------------------------------------------------------
+# Commands
+
+def cmd_serve(args):
+    sys.path.insert(0, str(ROOT))
+    from reference.server import make_server
+    try:
+        server = make_server(args.host, args.port)
+    except OSError as e:
+        fail(f"cannot serve on {args.host}:{args.port} ({e.strerror}); allowed: a free port, e.g. --port 8001")
+    host, port = server.server_address[:2]
+    say(f"serving web/ at http://{host}:{port}/  (golden scenes: "
+        f"http://{host}:{port}/index.html?scene=scenes/all-terms.json); Ctrl-C stops")
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        say("stopped")
+
+
+def cmd_render(args):
+    from reference.tasks import render_command
+    if args.engine == "browser":
+        ensure_debian()
+    render_command(args.scene, args.engine, args.out)
+
+
+def cmd_goldens(args):
+    from reference.tasks import goldens_command
+    if not args.check:
+        ensure_debian()     # the report draws every scene in the browser too
+    return goldens_command(args.scenes, args.check)
+
+
+def cmd_test(args):
+    ensure_debian()
+    status = subprocess.run([sys.executable, "-m", "pytest", str(ROOT / "tests"), *args.pytest_args],
+                            cwd=ROOT).returncode
+    return status
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="build.py", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("serve", help="serve web/ statically (nothing to install)")
+    s.add_argument("--port", type=int, default=8000)
+    s.add_argument("--host", default="127.0.0.1")
+    s.set_defaults(func=cmd_serve, needs_venv=False)
+    r = sub.add_parser("render", help="draw one scene with one engine")
+    r.add_argument("scene")
+    r.add_argument("--engine", choices=["reference", "app", "browser"], default="reference")
+    r.add_argument("--out", required=True)
+    r.set_defaults(func=cmd_render, needs_venv=True)
+    g = sub.add_parser("goldens", help="regenerate the golden images of tests/scenes/ (and a report)")
+    g.add_argument("--check", action="store_true", help="write nothing; exit 1 where a golden is stale")
+    g.add_argument("scenes", nargs="*")
+    g.set_defaults(func=cmd_goldens, needs_venv=True)
+    t = sub.add_parser("test", help="set up everything, then run the test suite")
+    t.add_argument("pytest_args", nargs=argparse.REMAINDER)
+    t.set_defaults(func=cmd_test, needs_venv=True)
+    return p
+
+
+def main():
+    args = parser().parse_args()
+    if args.needs_venv:
+        reexec_in_venv()
+    sys.path.insert(0, str(ROOT))
+    if not args.needs_venv:
+        return args.func(args)
+    from reference.scene import SceneError
+    try:
+        return args.func(args)
+    except SceneError as e:
+        fail(str(e))
+    except OSError as e:
+        fail(f"{e.filename or ''}: {e.strerror or e}".lstrip(": "))
+
+
+if __name__ == "__main__":
+    sys.exit(main() or 0)

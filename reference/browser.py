@@ -1,0 +1,62 @@
+"""The page in headless Chromium (Debian's package, SwiftShader's WebGL2), driven by Playwright."""
+import shutil
+from pathlib import Path
+
+import numpy as np
+
+from .server import BackgroundServer
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                 "--no-sandbox", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-quic"]
+
+
+class BrowserError(RuntimeError):
+    pass
+
+
+class Browser:
+    """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors."""
+
+    def __init__(self, scenes_dir):
+        self.scenes_dir = Path(scenes_dir)
+        self.console_errors = []
+
+    def __enter__(self):
+        from playwright.sync_api import sync_playwright
+        exe = shutil.which("chromium") or CHROMIUM
+        self._server = BackgroundServer(self.scenes_dir)
+        self.url = self._server.__enter__()
+        self._pw = sync_playwright().start()
+        self._browser = self._pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
+        self.page = self._browser.new_page()
+        self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.console_errors.append(str(e)))
+        return self
+
+    def __exit__(self, *exc):
+        self._browser.close()
+        self._pw.stop()
+        self._server.__exit__(*exc)
+
+    def open(self, scene_file=None, timeout_ms=60000):
+        """Load index.html?scene=scenes/<scene_file> and wait until it has drawn (or failed)."""
+        query = f"?scene=scenes/{scene_file}" if scene_file else ""
+        self.page.goto(self.url + "index.html" + query)
+        self.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready",
+                                    timeout=timeout_ms)
+        return self.page.evaluate("window.lightingExplorer.error")
+
+    def render(self, scene_file):
+        """(h, w, 4) uint8, row 0 at the top, of the page's canvas for that scene."""
+        error = self.open(scene_file)
+        if error:
+            raise BrowserError(error)
+        px = self.page.evaluate("window.lightingExplorer.readPixels()")
+        return np.array(px["data"], np.uint8).reshape(px["height"], px["width"], 4)
+
+    def renderer_info(self):
+        return self.page.evaluate("""() => { const gl = document.createElement('canvas').getContext('webgl2');
+            const ext = gl.getExtension('WEBGL_debug_renderer_info');
+            return ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER); }""")

@@ -1,0 +1,244 @@
+"""Headless OpenGL through EGL: pyrender's rasterizer for the reference's visibility, and the
+harness that runs the page's own GLSL ES shaders (web/shaders/) in the same context.
+
+Why pyrender's context and not moderngl's: the reference already needs pyrender for visibility,
+so the app's shaders run in that very EGL context (Mesa llvmpipe on a machine without a GPU)
+through PyOpenGL, which pyrender brings: one GL stack and one dependency fewer.
+"""
+import os
+import re
+
+os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+
+import numpy as np
+
+from .paths import SHADERS
+from .transforms import model_matrix, projection_matrix, shader_defines, uniforms, view_matrix
+
+_INCLUDE = re.compile(r'^[ \t]*#include[ \t]+"([^"]+)"[ \t]*$', re.M)
+
+
+def shader_source(name, defines=()):
+    """The text of web/shaders/<name> as the GPU gets it: each `#include "file"` line replaced by
+    that file, and one `#define NAME` per define right after the `#version` line. The page
+    (web/js/shaders.js) assembles the source the same way."""
+    def expand(text):
+        return _INCLUDE.sub(lambda m: expand((SHADERS / m.group(1)).read_text(encoding="utf-8")), text)
+    text = expand((SHADERS / name).read_text(encoding="utf-8"))
+    first, rest = text.split("\n", 1)
+    return "\n".join([first] + [f"#define {d}" for d in defines] + [rest])
+
+
+# ---------------------------------------------------------------------------------------------
+# The context
+
+_renderers = {}
+
+
+def _no_msaa(target, samples, internalformat, width, height):
+    """pyrender allocates 4x multisampled buffers; one sample per pixel is what we compare."""
+    from OpenGL import GL
+    GL.glRenderbufferStorage(target, internalformat, width, height)
+
+
+def offscreen(width, height):
+    """pyrender's OffscreenRenderer of that size with multisampling off (its GL context current)."""
+    import pyrender
+    import pyrender.renderer
+    pyrender.renderer.glRenderbufferStorageMultisample = _no_msaa
+    key = (width, height)
+    if key not in _renderers:
+        _renderers[key] = pyrender.OffscreenRenderer(width, height)
+    r = _renderers[key]
+    r._platform.make_current()
+    return r
+
+
+def renderer_info():
+    """(GL_RENDERER, GL_VERSION) of the current context, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)'."""
+    from OpenGL import GL
+    offscreen(1, 1)
+    return GL.glGetString(GL.GL_RENDERER).decode(), GL.glGetString(GL.GL_VERSION).decode()
+
+
+# ---------------------------------------------------------------------------------------------
+# Visibility: which triangle covers each pixel, from pyrender's rasterizer
+
+def triangle_ids(scene, mesh):
+    """(h, w) int64: the index of the triangle seen through each pixel centre, -1 for none.
+
+    pyrender draws the mesh unlit (RenderFlags.FLAT, one sample per pixel, no culling) as a
+    triangle soup whose vertex colour spells its triangle index + 1 in 24 bits."""
+    import pyrender
+
+    w, h = scene["image"]["width"], scene["image"]["height"]
+    faces = mesh["faces"]
+    if len(faces) >= 2 ** 24 - 1:
+        raise ValueError("more than 2^24 - 2 triangles cannot be told apart in 8-bit RGB")
+    positions = mesh["positions"].astype(np.float32)[faces.ravel()]
+    ids = np.repeat(np.arange(1, len(faces) + 1), 3)
+    colours = np.stack([ids & 255, (ids >> 8) & 255, (ids >> 16) & 255, np.full_like(ids, 255)], 1)
+    material = pyrender.MetallicRoughnessMaterial(doubleSided=True, baseColorFactor=[1.0, 1.0, 1.0, 1.0])  # floats: pyrender reads ints as 0..255
+    prim = pyrender.Primitive(positions=positions, color_0=colours.astype(np.uint8),
+                              mode=pyrender.GLTF.TRIANGLES, material=material)
+    projection = projection_matrix(scene["camera"], w, h)
+
+    class Camera(pyrender.camera.Camera):
+        def get_projection_matrix(self, width=None, height=None):
+            return projection
+
+    pr_scene = pyrender.Scene(bg_color=[0, 0, 0, 0], ambient_light=[0, 0, 0])
+    pr_scene.add(pyrender.Mesh([prim]), pose=model_matrix(scene["transform"]))
+    pr_scene.add(Camera(znear=scene["camera"]["near"], zfar=scene["camera"]["far"]),
+                 pose=np.linalg.inv(view_matrix(scene["camera"])))
+    r = offscreen(w, h)
+    flags = pyrender.RenderFlags.FLAT | pyrender.RenderFlags.SKIP_CULL_FACES
+    colour, _ = r.render(pr_scene, flags=flags)
+    c = colour.astype(np.int64)
+    return (c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16)) - 1
+
+
+# ---------------------------------------------------------------------------------------------
+# The app's shaders, headless
+
+def _compile(kind, source, name):
+    from OpenGL import GL
+    shader = GL.glCreateShader(kind)
+    GL.glShaderSource(shader, source)
+    GL.glCompileShader(shader)
+    if not GL.glGetShaderiv(shader, GL.GL_COMPILE_STATUS):
+        log = GL.glGetShaderInfoLog(shader)
+        raise RuntimeError(f"{name} does not compile:\n{log.decode() if isinstance(log, bytes) else log}")
+    return shader
+
+
+def program(defines=()):
+    """Compile and link shade.vert + shade.frag with these defines; returns the GL program."""
+    from OpenGL import GL
+    vs = _compile(GL.GL_VERTEX_SHADER, shader_source("shade.vert", defines), "shade.vert")
+    fs = _compile(GL.GL_FRAGMENT_SHADER, shader_source("shade.frag", defines), "shade.frag")
+    prog = GL.glCreateProgram()
+    GL.glAttachShader(prog, vs)
+    GL.glAttachShader(prog, fs)
+    GL.glBindAttribLocation(prog, 0, "a_position")
+    GL.glBindAttribLocation(prog, 1, "a_normal")
+    GL.glLinkProgram(prog)
+    if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
+        raise RuntimeError("shade.vert + shade.frag do not link:\n" + str(GL.glGetProgramInfoLog(prog)))
+    return prog
+
+
+def active_uniforms(prog):
+    """{name: (size, GL type)} of a linked program, array names without their [0]."""
+    from OpenGL import GL
+    out = {}
+    for i in range(GL.glGetProgramiv(prog, GL.GL_ACTIVE_UNIFORMS)):
+        name, size, kind = GL.glGetActiveUniform(prog, i)
+        name = name.decode() if isinstance(name, bytes) else name
+        out[name.removesuffix("[0]")] = (int(size), int(kind))
+    return out
+
+
+def set_uniforms(prog, values):
+    """Set every uniform in `values` (as transforms.uniforms gives them) by its GL type.
+    Returns the names the program has but `values` did not supply (must be none)."""
+    from OpenGL import GL
+    active = active_uniforms(prog)
+    GL.glUseProgram(prog)
+    for name, (size, kind) in active.items():
+        if name not in values:
+            continue
+        loc = GL.glGetUniformLocation(prog, name)
+        v = values[name]
+        if kind == GL.GL_FLOAT_MAT4:
+            GL.glUniformMatrix4fv(loc, 1, GL.GL_FALSE, np.asarray(v, np.float32))
+        elif kind == GL.GL_FLOAT_MAT3:
+            GL.glUniformMatrix3fv(loc, 1, GL.GL_FALSE, np.asarray(v, np.float32))
+        elif kind == GL.GL_FLOAT_VEC3:
+            GL.glUniform3fv(loc, size, np.asarray(v, np.float32).ravel())
+        elif kind == GL.GL_FLOAT_VEC4:
+            GL.glUniform4fv(loc, size, np.asarray(v, np.float32).ravel())
+        elif kind == GL.GL_FLOAT:
+            GL.glUniform1fv(loc, size, np.atleast_1d(np.asarray(v, np.float32)))
+        elif kind == GL.GL_INT:
+            GL.glUniform1iv(loc, size, np.atleast_1d(np.asarray(v, np.int32)))
+        else:
+            raise TypeError(f"uniform {name}: GL type {kind:#x} not handled")
+    return sorted(set(active) - set(values))
+
+
+class AppRenderer:
+    """Draws scenes with the page's shaders into an RGBA8 framebuffer, one sample per pixel."""
+
+    def __init__(self):
+        self._programs = {}
+
+    def _program(self, defines):
+        key = tuple(defines)
+        if key not in self._programs:
+            self._programs[key] = program(defines)
+        return self._programs[key]
+
+    def render(self, scene, mesh, frames=1):
+        """(h, w, 4) uint8, row 0 at the top; alpha 255 where a triangle covers the pixel."""
+        from OpenGL import GL
+        w, h = scene["image"]["width"], scene["image"]["height"]
+        offscreen(w, h)
+        prog = self._program(shader_defines(scene))
+        missing = set_uniforms(prog, uniforms(scene))
+        if missing:
+            raise RuntimeError(f"uniforms the shaders declare but the scene does not set: {missing}")
+
+        fbo = GL.glGenFramebuffers(1)
+        colour_rb, depth_rb = GL.glGenRenderbuffers(2)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, colour_rb)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, w, h)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth_rb)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_RENDERBUFFER, colour_rb)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depth_rb)
+
+        vao = GL.glGenVertexArrays(1)
+        GL.glBindVertexArray(vao)
+        buffers = GL.glGenBuffers(3)
+        for loc, data in ((0, mesh["positions"]), (1, mesh["normals"])):
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffers[loc])
+            GL.glBufferData(GL.GL_ARRAY_BUFFER, np.ascontiguousarray(data, np.float32), GL.GL_STATIC_DRAW)
+            GL.glEnableVertexAttribArray(loc)
+            GL.glVertexAttribPointer(loc, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, None)
+        indices = np.ascontiguousarray(mesh["faces"], np.uint32)
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, buffers[2])
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, indices, GL.GL_STATIC_DRAW)
+
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glDisable(GL.GL_MULTISAMPLE)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LESS)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glColorMask(True, True, True, True)
+        bg = scene["image"]["background"]
+        times = []
+        import time
+        for _ in range(frames):
+            t0 = time.perf_counter()
+            GL.glClearColor(bg[0], bg[1], bg[2], 0.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            GL.glDrawElements(GL.GL_TRIANGLES, indices.size, GL.GL_UNSIGNED_INT, None)
+            GL.glFinish()
+            times.append(time.perf_counter() - t0)
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        data = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        image = np.frombuffer(data, np.uint8).reshape(h, w, 4)[::-1].copy()
+
+        GL.glBindVertexArray(0)
+        GL.glDeleteVertexArrays(1, [vao])
+        GL.glDeleteBuffers(3, buffers)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        GL.glDeleteFramebuffers(1, [fbo])
+        GL.glDeleteRenderbuffers(2, [colour_rb, depth_rb])
+        self.last_frame_times = times
+        return image

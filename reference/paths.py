@@ -1,0 +1,12 @@
+"""Where the project's shared data lives. The page (web/) and the reference read the same files."""
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+WEB = ROOT / "web"
+DATA = WEB / "data"
+SHADERS = WEB / "shaders"
+PARAMS_FILE = DATA / "params.json"
+MATERIALS_FILE = DATA / "materials.tsv"
+TEAPOT_FILE = DATA / "utah-teapot.txt"
+SCENES = ROOT / "tests" / "scenes"
+OUTPUT = ROOT / "output"  # ignored: reports, failed-test images, benchmark results

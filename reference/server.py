@@ -1,0 +1,63 @@
+"""The static server of the page (stdlib only, so that `build.py serve` needs nothing installed).
+
+/            -> web/
+/scenes/...  -> a folder of scene files (tests/scenes/ by default), so that
+                index.html?scene=scenes/NAME.json opens any golden scene.
+"""
+import functools
+import http.server
+import threading
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+from .paths import SCENES, WEB
+
+
+class Handler(http.server.SimpleHTTPRequestHandler):
+    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
+                      ".js": "text/javascript", ".glsl": "text/plain; charset=utf-8",
+                      ".json": "application/json", ".tsv": "text/tab-separated-values; charset=utf-8",
+                      ".txt": "text/plain; charset=utf-8"}
+
+    def __init__(self, *args, scenes_dir=SCENES, quiet=False, **kwargs):
+        self.scenes_dir = Path(scenes_dir)
+        self.quiet = quiet
+        super().__init__(*args, directory=str(WEB), **kwargs)
+
+    def translate_path(self, path):
+        p = unquote(urlsplit(path).path)
+        if p.startswith("/scenes/"):
+            rel = Path(p[len("/scenes/"):])
+            if ".." in rel.parts:
+                return str(self.scenes_dir / "__denied__")
+            return str(self.scenes_dir / rel)
+        return super().translate_path(path)
+
+    def end_headers(self):
+        self.send_header("Cache-Control", "no-store")   # a maintainer's shader edit shows at once
+        super().end_headers()
+
+    def log_message(self, fmt, *args):
+        if not self.quiet:
+            super().log_message(fmt, *args)
+
+
+def make_server(host="127.0.0.1", port=8000, scenes_dir=SCENES, quiet=False):
+    handler = functools.partial(Handler, scenes_dir=scenes_dir, quiet=quiet)
+    return http.server.ThreadingHTTPServer((host, port), handler)
+
+
+class BackgroundServer:
+    """A server on a free loopback port in a daemon thread: `with BackgroundServer() as url:`."""
+
+    def __init__(self, scenes_dir=SCENES):
+        self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True)
+
+    def __enter__(self):
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+        host, port = self.server.server_address[:2]
+        return f"http://{host}:{port}/"
+
+    def __exit__(self, *exc):
+        self.server.shutdown()
+        self.server.server_close()

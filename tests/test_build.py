@@ -1,0 +1,126 @@
+"""build.py as a user runs it: bad input gives one clear line and writes nothing."""
+import ast
+import json
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from reference.paths import ROOT, SCENES
+
+BUILD = [sys.executable, str(ROOT / "build.py")]
+
+
+def run(*args, cwd=ROOT):
+    return subprocess.run(BUILD + [str(a) for a in args], cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+BAD = {
+    "unknown-key": ({"lights": [{"colour": [1, 0, 0]}]}, "lights[0].colour: unknown key; allowed: type, position"),
+    "wrong-type": ({"camera": {"fov_y": [45]}}, "camera.fov_y: [45] is not a number"),
+    "negative-attenuation": ({"lights": [{"type": "point", "attenuation": [1, 0, -0.1]}]},
+                             "lights[0].attenuation: [1, 0, -0.1] is out of range"),
+    "cutoff": ({"lights": [{"type": "spot", "cutoff": 120}]},
+               "lights[0].cutoff: 120 is out of range; allowed: a number in [0, 90], or exactly 180"),
+    "zero-direction": ({"lights": [{"type": "spot", "direction": [0, 0, 0]}]},
+                       "lights[0].direction: [0, 0, 0] has zero length"),
+    "missing-mesh": ({"mesh": {"file": "nowhere.obj"}}, "nowhere.obj does not exist"),
+    "unreadable-mesh": ({"mesh": {"file": "garbage.ply"}}, "garbage.ply: cannot read the mesh file"),
+}
+
+
+@pytest.mark.parametrize("case", BAD)
+@pytest.mark.parametrize("engine", ["reference", "app"])
+def test_bad_scene_one_line_no_traceback_nothing_written(tmp_path, case, engine):
+    raw, message = BAD[case]
+    (tmp_path / "garbage.ply").write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 99\nend_header\n\x01")
+    scene = tmp_path / "scene.json"
+    scene.write_text(json.dumps(raw))
+    out = tmp_path / "out.png"
+    r = run("render", scene, "--engine", engine, "--out", out)
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr and "Traceback" not in r.stdout
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert str(scene) in lines[0] or "mesh" in lines[0]
+    assert message in lines[0], lines[0]
+    assert not out.exists()
+
+
+def test_render_writes_the_image(tmp_path):
+    out = tmp_path / "o.png"
+    r = run("render", SCENES / "shininess-10.json", "--engine", "reference", "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert f"wrote {out}" in r.stdout
+    from reference.tasks import read_png
+    assert (read_png(out) == read_png(SCENES / "shininess-10.png")).all()
+
+
+def test_goldens_are_current():
+    """The committed goldens are what the reference draws now (else: build.py goldens)."""
+    r = run("goldens", "--check")
+    print(r.stdout)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "goldens current" in r.stdout
+
+
+def test_goldens_check_finds_a_stale_golden_and_a_failed_run_keeps_the_old_ones(tmp_path):
+    for name in ("shininess-5", "light-point"):
+        for suffix in (".json", ".png", ".mask.png"):
+            shutil.copy(SCENES / f"{name}{suffix}", tmp_path / f"{name}{suffix}")
+    stale = tmp_path / "light-point.png"
+    from reference.tasks import read_png, write_png
+    img = read_png(stale)
+    img[100, 100] = 255 - img[100, 100]
+    write_png(stale, img)
+    before = stale.read_bytes()
+    r = run("goldens", "--check", tmp_path / "shininess-5.json", tmp_path / "light-point.json")
+    assert r.returncode == 1
+    assert "light-point: changed: 1 pixels" in r.stdout and "shininess-5: unchanged" in r.stdout
+    assert stale.read_bytes() == before                      # --check writes nothing
+    # a run that fails on one scene writes none of them
+    (tmp_path / "broken.json").write_text('{"lights": [{"cutoff": 200}]}')
+    r = run("goldens", tmp_path / "light-point.json", tmp_path / "broken.json")
+    assert r.returncode == 2 and "broken.json: lights[0].cutoff: 200 is out of range" in r.stderr
+    assert stale.read_bytes() == before
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_server_module_needs_only_the_standard_library():
+    tree = ast.parse((ROOT / "reference" / "server.py").read_text())
+    imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 0}
+    assert imported <= set(sys.stdlib_module_names), imported - set(sys.stdlib_module_names)
+    paths = ast.parse((ROOT / "reference" / "paths.py").read_text())
+    assert all(a.name in sys.stdlib_module_names for n in ast.walk(paths) if isinstance(n, ast.Import) for a in n.names)
+
+
+def test_serve_serves_the_page_and_the_scenes():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    # the system's Python with no site packages: serve must need nothing installed
+    proc = subprocess.Popen(["python3", "-S", str(ROOT / "build.py"), "serve", "--port", str(port)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        base = f"http://127.0.0.1:{port}/"
+        for _ in range(100):
+            try:
+                urllib.request.urlopen(base, timeout=1)
+                break
+            except OSError:
+                time.sleep(0.1)
+        page = urllib.request.urlopen(base + "index.html").read().decode()
+        assert '<canvas id="view"' in page
+        assert "vec3 shade(" in urllib.request.urlopen(base + "shaders/lighting.glsl").read().decode()
+        assert json.loads(urllib.request.urlopen(base + "scenes/all-terms.json").read())["lights"]
+        with pytest.raises(urllib.error.HTTPError):
+            urllib.request.urlopen(base + "scenes/../../build.py")
+    finally:
+        proc.terminate()
+        proc.wait(10)

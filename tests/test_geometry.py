@@ -1,0 +1,83 @@
+"""The built-in meshes."""
+import numpy as np
+import pytest
+
+from reference import geometry
+from reference.scene import SceneError
+
+
+def check_mesh(m):
+    p, n, f = m["positions"], m["normals"], m["faces"]
+    assert p.dtype == np.float64 and n.shape == p.shape and f.shape[1] == 3
+    assert np.isfinite(p).all() and np.isfinite(n).all()
+    np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-12)
+    assert f.min() == 0 and f.max() == len(p) - 1
+
+
+@pytest.mark.parametrize("detail", [0, 1, 3])
+def test_icosphere(detail):
+    m = geometry.icosphere(detail)
+    check_mesh(m)
+    assert len(m["positions"]) == 10 * 4 ** detail + 2 and len(m["faces"]) == 20 * 4 ** detail
+    np.testing.assert_allclose(np.linalg.norm(m["positions"], axis=1), 1.0, atol=1e-15)
+    np.testing.assert_array_equal(m["normals"], m["positions"])
+
+
+def test_plane_and_cube():
+    p = geometry.plane(2)
+    check_mesh(p)
+    assert len(p["faces"]) == 2 * 16 and (p["positions"][:, 1] == 0).all()
+    assert (p["normals"] == [0, 1, 0]).all() and np.abs(p["positions"]).max() == 1
+    c = geometry.cube(1)
+    check_mesh(c)
+    assert len(c["faces"]) == 6 * 2 * 4
+    # flat faces: every vertex lies on the face its normal names
+    np.testing.assert_array_equal((c["positions"] * c["normals"]).sum(1), 1.0)
+    # counter-clockwise seen from outside: the geometric normal agrees with the vertex normal
+    a, b, cc = (c["positions"][c["faces"][:, i]] for i in range(3))
+    assert (np.einsum("ij,ij->i", np.cross(b - a, cc - a), c["normals"][c["faces"][:, 0]]) > 0).all()
+
+
+def test_torus():
+    m = geometry.torus(2)
+    check_mesh(m)
+    p = m["positions"]
+    ring = np.stack([p[:, 0], np.zeros(len(p)), p[:, 2]], 1)
+    ring /= np.linalg.norm(ring, axis=1)[:, None]
+    np.testing.assert_allclose(np.linalg.norm(p - ring, axis=1), 0.4, atol=1e-12)
+    np.testing.assert_allclose(m["normals"], (p - ring) / 0.4, atol=1e-12)
+
+
+@pytest.mark.parametrize("detail", [1, 4, 16])
+def test_teapot_degenerate_patches_give_unit_normals(detail):
+    m = geometry.teapot(detail)
+    check_mesh(m)
+    assert np.linalg.norm(m["positions"], axis=1).max() <= 1.0
+    top = m["positions"][:, 1].argmax()        # the lid knob's collapsed apex
+    assert m["normals"][top] @ [0, 1, 0] > 0.99
+    bottom = m["positions"][:, 1].argmin()
+    assert m["normals"][bottom] @ [0, -1, 0] > 0.99
+
+
+def test_teapot_normals_point_outwards():
+    m = geometry.teapot(8)
+    body = np.abs(m["positions"][:, 0]) < 0.5   # away from the spout and the handle
+    centre = np.array([0.0, m["positions"][:, 1].mean(), 0.0])
+    outward = np.einsum("ij,ij->i", m["normals"][body], m["positions"][body] - centre)
+    assert (outward > -1e-9).mean() > 0.97
+
+
+def test_unreadable_mesh_file(tmp_path):
+    bad = tmp_path / "bad.stl"
+    bad.write_bytes(b"\x00\x01 not a mesh at all")
+    with pytest.raises(SceneError, match="cannot read the mesh file|holds no triangles"):
+        geometry.load_mesh_file(str(bad))
+    with pytest.raises(SceneError, match="does not exist"):
+        geometry.build_mesh({"file": str(tmp_path / "missing.obj")})
+
+
+def test_mesh_file_normals(tmp_path):
+    (tmp_path / "quad.obj").write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\nf 1 3 4\n")
+    m = geometry.build_mesh({"file": str(tmp_path / "quad.obj")})
+    check_mesh(m)
+    np.testing.assert_allclose(m["normals"], [[0, 0, 1]] * 4, atol=1e-12)

@@ -1,0 +1,44 @@
+"""The page's shaders against the golden images, headless through EGL and in Chromium.
+
+Tolerance (reference/tolerance.py): on the pixels the reference marks as compared, at least
+99.9 % within 1/255 and none beyond 2/255 per channel; covered-pixel sets agree on >= 99 % IoU."""
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES, record
+from reference.scene import load_scene
+from reference.tasks import compare, describe, golden_paths, read_png, write_failure
+from reference.transforms import uniforms
+
+
+def _check(engine, path, actual):
+    golden_png, golden_mask = golden_paths(path)
+    golden, mask = read_png(golden_png), read_png(golden_mask)
+    fig = compare(actual, golden, mask)
+    record(engine, path.stem, fig)
+    print(f"{path.stem} [{engine}]: {describe(fig)}")
+    if not fig["ok"]:
+        base = write_failure(path.stem, engine, actual, golden, mask, fig)
+        pytest.fail(f"{path.stem} [{engine}]: {describe(fig)}; images in {base}.*.png")
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
+def test_app_egl_matches_golden(path, app_renderer):
+    from reference.geometry import build_mesh
+    scene = load_scene(path)
+    _check("app", path, app_renderer.render(scene, build_mesh(scene["mesh"])))
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
+def test_browser_matches_golden(path, browser):
+    browser.console_errors.clear()
+    actual = browser.render(path.name)
+    # The page set exactly the uniforms the Python harness sets (float64 before the GPU).
+    page = browser.page.evaluate("window.lightingExplorer.uniforms")
+    ours = uniforms(load_scene(path))
+    assert sorted(page) == sorted(ours)
+    for name in ours:
+        np.testing.assert_allclose(np.asarray(page[name], float), np.asarray(ours[name], float),
+                                   rtol=0, atol=1e-12, err_msg=name)
+    assert browser.console_errors == []
+    _check("browser", path, actual)

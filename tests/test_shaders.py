@@ -1,0 +1,79 @@
+"""The GLSL files, the uniforms the harness and the page set, and the parameter file agree."""
+import re
+
+import numpy as np
+import pytest
+
+from reference import gl
+from reference.paths import SHADERS
+from reference.scene import load_params, parse_scene
+from reference.transforms import uniforms
+
+
+def declared_uniforms():
+    names = set()
+    for f in SHADERS.glob("*"):
+        names |= set(re.findall(r"^\s*uniform\s+\w+\s+(\w+)", f.read_text(), re.M))
+    return names
+
+
+def params_uniforms():
+    params = load_params()
+    names = set(params["uniforms_from_code"])
+
+    def walk(spec):
+        for f in spec.get("fields", []) + ([spec["item"]] if "item" in spec else []):
+            names.update(v for k, v in f.items() if k in ("uniform", "count_uniform"))
+            walk(f)
+    walk(params["scene"])
+    return names
+
+
+def test_glsl_uniforms_params_and_harness_agree():
+    scene_uniforms = set(uniforms(parse_scene({})))
+    assert declared_uniforms() == params_uniforms() == scene_uniforms
+
+
+@pytest.mark.parametrize("defines", [(), ("SHADING_VERTEX",)], ids=["fragment", "vertex"])
+def test_shaders_compile_and_every_active_uniform_is_set(defines):
+    gl.offscreen(8, 8)
+    prog = gl.program(defines)
+    active = gl.active_uniforms(prog)
+    assert active, "the program has no active uniforms"
+    assert gl.set_uniforms(prog, uniforms(parse_scene({}))) == []
+    # ... and a missing one is reported, as ogl warns on an unsupplied uniform
+    values = uniforms(parse_scene({}))
+    del values["u_shininess"]
+    assert gl.set_uniforms(prog, values) == ["u_shininess"]
+
+
+def test_shader_source_assembly():
+    text = gl.shader_source("shade.frag", ["SHADING_VERTEX"])
+    lines = text.split("\n")
+    assert lines[0] == "#version 300 es" and lines[1] == "#define SHADING_VERTEX"
+    assert "#include" not in text and "vec3 shade(vec3 P, vec3 N, vec3 V)" in text
+    assert "precision highp float;" in text
+
+
+def test_visibility_pass_has_one_sample_per_pixel():
+    """Every covered pixel names a real triangle: with multisampling its ID colours would blend."""
+    from reference.geometry import icosphere
+    scene = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "image": {"width": 96, "height": 96}})
+    mesh = icosphere(2)
+    ids = gl.triangle_ids(scene, mesh)
+    covered = ids >= 0
+    assert 0.2 < covered.mean() < 0.6
+    assert ids.max() < len(mesh["faces"])
+    # back faces count too (no culling): the sphere seen from inside still covers everything
+    inside = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "camera": {"eye": [0, 0, 0.1]},
+                          "image": {"width": 32, "height": 32}})
+    assert (gl.triangle_ids(inside, mesh) >= 0).all()
+
+
+def test_app_renders_alpha_coverage(app_renderer):
+    from reference.geometry import icosphere
+    scene = parse_scene({"image": {"width": 64, "height": 48, "background": [0, 0, 1]}})
+    img = app_renderer.render(scene, icosphere(2))
+    assert img.shape == (48, 64, 4)
+    assert (img[0, 0] == [0, 0, 255, 0]).all()          # background, uncovered
+    assert img[24, 32, 3] == 255 and img[24, 32, 0] > 0  # the sphere's centre, lit

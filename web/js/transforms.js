@@ -1,0 +1,132 @@
+// transforms.js: model, view and projection matrices (float64, row-major 4x4 arrays of rows,
+// OpenGL conventions) and the uniforms the page sets from a scene. reference/transforms.py
+// computes the same ones; tests compare the two.
+
+export const LIGHT_TYPES = { directional: 0, point: 1, spot: 2 };
+export const SPECULAR_MODELS = { "blinn-phong": 0, phong: 1 };
+export const MAX_LIGHTS = 8;
+
+const identity = () => [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+const radians = (d) => d * Math.PI / 180.0;
+
+export function multiply(a, b) {
+  const out = [];
+  for (let i = 0; i < a.length; i++) {
+    out.push([]);
+    for (let j = 0; j < b[0].length; j++) {
+      let s = 0;
+      for (let k = 0; k < b.length; k++) s += a[i][k] * b[k][j];
+      out[i].push(s);
+    }
+  }
+  return out;
+}
+
+function rotation(axis, degrees) {
+  const c = Math.cos(radians(degrees)), s = Math.sin(radians(degrees));
+  const [i, j] = [[1, 2], [2, 0], [0, 1]][axis];
+  const r = identity();
+  r[i][i] = c; r[i][j] = -s; r[j][i] = s; r[j][j] = c;
+  return r;
+}
+
+// object -> world: translate * Rz * Ry * Rx * scale (rotation about x first).
+export function modelMatrix(transform) {
+  const t = identity();
+  for (let c = 0; c < 3; c++) t[c][3] = transform.translate[c];
+  const s = identity();
+  for (let c = 0; c < 3; c++) s[c][c] = transform.scale[c];
+  const [rx, ry, rz] = [0, 1, 2].map((a) => rotation(a, transform.rotate[a]));
+  return multiply(multiply(multiply(multiply(t, rz), ry), rx), s);
+}
+
+// The inverse transpose of the model matrix's 3x3: normals object -> world.
+export function normalMatrix(model) {
+  const m = [0, 1, 2].map((i) => [0, 1, 2].map((j) => model[i][j]));
+  const cof = (r, c) => {
+    const rows = [0, 1, 2].filter((x) => x !== r), cols = [0, 1, 2].filter((x) => x !== c);
+    const d = m[rows[0]][cols[0]] * m[rows[1]][cols[1]] - m[rows[0]][cols[1]] * m[rows[1]][cols[0]];
+    return (r + c) % 2 ? -d : d;
+  };
+  const det = m[0][0] * cof(0, 0) + m[0][1] * cof(0, 1) + m[0][2] * cof(0, 2);
+  // inverse = adjugate / det = cofactor^T / det, so its transpose is cofactor / det
+  return [0, 1, 2].map((i) => [0, 1, 2].map((j) => cof(i, j) / det));
+}
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const crossv = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const dotv = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const unit = (a) => { const l = Math.sqrt(dotv(a, a)); return [a[0] / l, a[1] / l, a[2] / l]; };
+
+// world -> eye space (the camera looks down -z).
+export function viewMatrix(camera) {
+  const f = unit(sub(camera.target, camera.eye));
+  const s = unit(crossv(f, camera.up));
+  const u = crossv(s, f);
+  const rows = [s, u, f.map((x) => -x)];
+  const v = identity();
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) v[i][j] = rows[i][j];
+    v[i][3] = -dotv(rows[i], camera.eye);
+  }
+  return v;
+}
+
+// eye -> clip space: the OpenGL perspective frustum.
+export function projectionMatrix(camera, width, height) {
+  const f = 1.0 / Math.tan(radians(camera.fov_y) / 2.0);
+  const n = camera.near, far = camera.far;
+  const p = [[0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]];
+  p[0][0] = f * height / width;
+  p[1][1] = f;
+  p[2][2] = (far + n) / (n - far);
+  p[2][3] = 2.0 * far * n / (n - far);
+  p[3][2] = -1.0;
+  return p;
+}
+
+const columnMajor = (m) => m[0].map((_, j) => m.map((row) => row[j])).flat();
+
+// cos(cutoff) as the shader receives it; exactly -1 for 180 (no cone).
+export function cosCutoff(light) {
+  if (light.type !== "spot" || light.cutoff === 180) return -1.0;
+  return Math.cos(radians(light.cutoff));
+}
+
+// Every uniform the page sets, by name (the contract of reference/transforms.py: uniforms).
+export function uniforms(scene) {
+  const { width, height } = scene.image;
+  const model = modelMatrix(scene.transform);
+  const viewProjection = multiply(projectionMatrix(scene.camera, width, height), viewMatrix(scene.camera));
+  const lights = scene.lights, mat = scene.material, terms = scene.terms;
+  const perLight = (fn, pad) => lights.map(fn).concat(Array(MAX_LIGHTS - lights.length).fill(pad));
+  return {
+    u_model: columnMajor(model),
+    u_normalMatrix: columnMajor(normalMatrix(model)),
+    u_viewProjection: columnMajor(viewProjection),
+    u_eyeWorldPosition: scene.camera.eye.slice(),
+    u_k_ambient: mat.ambient.slice(),
+    u_k_diffuse: mat.diffuse.slice(),
+    u_k_specular: mat.specular.slice(),
+    u_k_emission: mat.emission.slice(),
+    u_shininess: mat.shininess,
+    u_globalAmbient: scene.global_ambient.slice(),
+    u_terms: ["ambient", "diffuse", "specular", "emission"].map((t) => (terms[t] ? 1.0 : 0.0)),
+    u_specularModel: SPECULAR_MODELS[scene.specular_model],
+    u_lightCount: lights.length,
+    u_lightType: perLight((l) => LIGHT_TYPES[l.type], 0),
+    u_lightWorldPosition: perLight((l) => l.position.slice(), [0, 0, 0]),
+    u_lightWorldDirection: perLight((l) => l.direction.slice(), [0, 0, -1]),
+    u_I_ambient: perLight((l) => l.ambient.slice(), [0, 0, 0]),
+    u_I_diffuse: perLight((l) => l.diffuse.slice(), [0, 0, 0]),
+    u_I_specular: perLight((l) => l.specular.slice(), [0, 0, 0]),
+    u_attenuation: perLight((l) => l.attenuation.slice(), [1, 0, 0]),
+    u_spotCosCutoff: perLight(cosCutoff, -1.0),
+    u_spotExponent: perLight((l) => l.exponent, 0),
+  };
+}
+
+// The #defines the shaders are compiled with for this scene.
+export function shaderDefines(scene) {
+  return scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
+}
