@@ -155,14 +155,17 @@ def parser():
     g.add_argument("--check", action="store_true", help="write nothing; exit 1 where a golden is stale")
     g.add_argument("scenes", nargs="*")
     g.set_defaults(func=cmd_goldens, needs_venv=True)
-    t = sub.add_parser("test", help="set up everything, then run the test suite")
-    t.add_argument("pytest_args", nargs=argparse.REMAINDER)
+    t = sub.add_parser("test", help="set up everything, then run the test suite (more arguments go to pytest)")
     t.set_defaults(func=cmd_test, needs_venv=True)
     return p
 
 
 def main():
-    args = parser().parse_args()
+    p = parser()
+    args, extra = p.parse_known_args()
+    if extra and args.command != "test":
+        p.error(f"unrecognized arguments: {' '.join(extra)}")
+    args.pytest_args = extra
     if args.needs_venv:
         reexec_in_venv()
     sys.path.insert(0, str(ROOT))

@@ -194,7 +194,7 @@ def load_mesh_file(path):
         raise SceneError(f"mesh.file: {path}: the mesh file holds no triangles; "
                          "allowed: a triangle mesh in OBJ, STL, PLY, OFF or GLB")
     pos = np.asarray(mesh.vertices, dtype=np.float64)
-    nrm = np.asarray(mesh.vertex_normals, dtype=np.float64)
+    nrm = np.array(mesh.vertex_normals, dtype=np.float64)   # a copy: trimesh's is read-only
     bad = ~np.isfinite(nrm).all(1) | (np.abs(nrm).sum(1) == 0)
     nrm[bad] = [0.0, 1.0, 0.0]
     return {"positions": pos, "normals": _normalize_rows(nrm), "faces": np.asarray(mesh.faces, np.int64)}

@@ -33,7 +33,7 @@ def shader_source(name, defines=()):
 # ---------------------------------------------------------------------------------------------
 # The context
 
-_renderers = {}
+_renderer = None
 
 
 def _no_msaa(target, samples, internalformat, width, height):
@@ -43,16 +43,17 @@ def _no_msaa(target, samples, internalformat, width, height):
 
 
 def offscreen(width, height):
-    """pyrender's OffscreenRenderer of that size with multisampling off (its GL context current)."""
+    """pyrender's OffscreenRenderer, resized to width x height, multisampling off, its EGL context
+    current. One for the whole process, so that compiled programs stay valid across sizes."""
+    global _renderer
     import pyrender
     import pyrender.renderer
     pyrender.renderer.glRenderbufferStorageMultisample = _no_msaa
-    key = (width, height)
-    if key not in _renderers:
-        _renderers[key] = pyrender.OffscreenRenderer(width, height)
-    r = _renderers[key]
-    r._platform.make_current()
-    return r
+    if _renderer is None:
+        _renderer = pyrender.OffscreenRenderer(width, height)
+    _renderer.viewport_width, _renderer.viewport_height = width, height
+    _renderer._platform.make_current()
+    return _renderer
 
 
 def renderer_info():

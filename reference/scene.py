@@ -3,6 +3,7 @@
 The page (web/js/scene.js) applies the same rules to the same parameter file, so a scene that
 one accepts the other accepts, with the same defaults.
 """
+import decimal
 import json
 import math
 from functools import lru_cache
@@ -23,7 +24,30 @@ def load_params(path=PARAMS_FILE):
 
 
 def _fmt(value):
-    return json.dumps(value, ensure_ascii=False)
+    """A value as the messages show it, written exactly as web/js/scene.js writes it (JavaScript's
+    number format, ", " between items), so that the page and build.py say the same words."""
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            return "null"
+        if value.is_integer() and abs(value) < 1e21:
+            return str(int(value))
+        text = repr(value)
+        if "e" in text:
+            mantissa, exp = text.split("e")
+            exp = int(exp)
+            if -7 < exp < 21:
+                return format(decimal.Decimal(text), "f")
+            return f"{mantissa}e{'+' if exp > 0 else '-'}{abs(exp)}"
+        return text
+    if isinstance(value, list):
+        return "[" + ", ".join(_fmt(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{json.dumps(k, ensure_ascii=False)}: {_fmt(v)}" for k, v in value.items()) + "}"
+    return json.dumps(value)
 
 
 def _is_number(v):

@@ -60,11 +60,25 @@ def test_teapot_degenerate_patches_give_unit_normals(detail):
 
 
 def test_teapot_normals_point_outwards():
-    m = geometry.teapot(8)
-    body = np.abs(m["positions"][:, 0]) < 0.5   # away from the spout and the handle
-    centre = np.array([0.0, m["positions"][:, 1].mean(), 0.0])
-    outward = np.einsum("ij,ij->i", m["normals"][body], m["positions"][body] - centre)
-    assert (outward > -1e-9).mean() > 0.97
+    """The body (patches 4-11), the lid's base (24-27) and the bottom (28-31) are surfaces of
+    revolution about the data's z axis (y here): their normals leave that axis. (The rim, 0-3,
+    rolls over into the pot, so its inner side rightly faces the axis.)"""
+    detail = 8
+    m = geometry.teapot(detail)
+    per_patch = (detail + 1) ** 2
+    patch = np.arange(len(m["positions"])) // per_patch
+    _, points = geometry.read_teapot()
+    p = points[:, [0, 2, 1]] * [1.0, 1.0, -1.0]
+    centre = (p.min(0) + p.max(0)) / 2
+    axis_x = -centre[0] / np.sqrt(((p - centre) ** 2).sum(1)).max()   # where data x = 0 lands
+    x, z = m["positions"][:, 0] - axis_x, m["positions"][:, 2]
+    radius = np.hypot(x, z)
+    revolved = (((4 <= patch) & (patch <= 11)) | (patch >= 24)) & (radius > 0.05)
+    radial = (m["normals"][:, 0] * x + m["normals"][:, 2] * z)[revolved] / radius[revolved]
+    assert revolved.sum() == 16 * per_patch - (radius <= 0.05)[(patch >= 24)].sum()
+    assert (radial > 0).all(), radial.min()
+    lid = m["positions"][:, 1] > 0.45
+    assert (m["normals"][lid, 1] > 0).all()        # the lid and its knob face up
 
 
 def test_unreadable_mesh_file(tmp_path):

@@ -87,7 +87,7 @@ def test_bad_scenes_name_the_key_and_what_is_allowed(raw, message):
 def test_bad_json_and_missing_file(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text('{"image": {"width": 10,}}')
-    with pytest.raises(SceneError, match=r"bad.json: not valid JSON \(line 1, column 25"):
+    with pytest.raises(SceneError, match=r"bad.json: not valid JSON \(line 1, column 24"):
         load_scene(bad)
     with pytest.raises(SceneError, match="cannot read the scene file"):
         load_scene(tmp_path / "nope.json")

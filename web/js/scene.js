@@ -3,7 +3,13 @@
 
 export class SceneError extends Error {}
 
-const fmt = (v) => JSON.stringify(v);
+// A value as the messages show it (reference/scene.py's _fmt writes it the same way).
+function fmt(v) {
+  if (Array.isArray(v)) return `[${v.map(fmt).join(", ")}]`;
+  if (v !== null && typeof v === "object") return `{${Object.entries(v).map(([k, x]) => `${JSON.stringify(k)}: ${fmt(x)}`).join(", ")}}`;
+  if (typeof v === "number") return Number.isFinite(v) ? String(v) : "null";
+  return JSON.stringify(v === undefined ? null : v);
+}
 const isNumber = (v) => typeof v === "number" && Number.isFinite(v);
 const join = (where, key) => (where ? `${where}.${key}` : key);
 
