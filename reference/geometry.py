@@ -46,6 +46,15 @@ def icosphere(detail):
     return {"positions": v, "normals": v.copy(), "faces": f}
 
 
+def _grid_faces(cells):
+    """Triangles of a (cells + 1)^2 vertex grid indexed i * (cells + 1) + j: per cell
+    (v00, v10, v11) and (v00, v11, v01), all first triangles, then all second ones."""
+    idx = np.arange((cells + 1) ** 2).reshape(cells + 1, cells + 1)
+    v00, v10 = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel()
+    v01, v11 = idx[:-1, 1:].ravel(), idx[1:, 1:].ravel()
+    return np.concatenate([np.stack([v00, v10, v11], 1), np.stack([v00, v11, v01], 1)])
+
+
 def _grid(normal, u, v, cells, offset):
     """A square [-1, 1]^2 of cells x cells quads spanned by u and v (u x v = normal), moved by
     offset * normal. Triangles (v00, v10, v11) and (v00, v11, v01) wind counter-clockwise
@@ -54,11 +63,7 @@ def _grid(normal, u, v, cells, offset):
     s = -1.0 + 2.0 * np.arange(cells + 1) / cells            # (cells + 1,)
     si, sj = np.meshgrid(s, s, indexing="ij")                 # i along u, j along v
     pos = offset * n + si.reshape(-1, 1) * u + sj.reshape(-1, 1) * v
-    idx = np.arange((cells + 1) ** 2).reshape(cells + 1, cells + 1)
-    v00, v10 = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel()
-    v01, v11 = idx[:-1, 1:].ravel(), idx[1:, 1:].ravel()
-    faces = np.concatenate([np.stack([v00, v10, v11], 1), np.stack([v00, v11, v01], 1)])
-    return {"positions": pos, "normals": np.tile(n, (len(pos), 1)), "faces": faces}
+    return {"positions": pos, "normals": np.tile(n, (len(pos), 1)), "faces": _grid_faces(cells)}
 
 
 def _merge(parts):
@@ -158,10 +163,7 @@ def teapot(detail):
     steps = max(detail, 1)
     t = np.arange(steps + 1) / steps
     uu, vv = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
-    idx = np.arange((steps + 1) ** 2).reshape(steps + 1, steps + 1)
-    v00, v10 = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel()
-    v01, v11 = idx[:-1, 1:].ravel(), idx[1:, 1:].ravel()
-    quad = np.concatenate([np.stack([v00, v10, v11], 1), np.stack([v00, v11, v01], 1)])
+    quad = _grid_faces(steps)
     parts = []
     for patch in patches:
         cp = (points[patch].reshape(4, 4, 3) - centre) * scale

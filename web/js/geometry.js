@@ -38,6 +38,20 @@ export function icosphere(detail) {
   return { positions, normals: positions.slice(), faces: Uint32Array.from(f.flat()) };
 }
 
+// Triangles of a (cells + 1)^2 vertex grid indexed i * (cells + 1) + j: per cell
+// (v00, v10, v11) and (v00, v11, v01), all first triangles, then all second ones.
+function gridFaces(cells) {
+  const first = [], second = [];
+  for (let i = 0; i < cells; i++) {
+    for (let j = 0; j < cells; j++) {
+      const v00 = i * (cells + 1) + j, v10 = (i + 1) * (cells + 1) + j;
+      first.push(v00, v10, v10 + 1);
+      second.push(v00, v10 + 1, v00 + 1);
+    }
+  }
+  return Uint32Array.from(first.concat(second));
+}
+
 // A square [-1, 1]^2 of cells x cells quads spanned by u and v (u x v = normal), moved by
 // offset * normal; triangles (v00, v10, v11) and (v00, v11, v01).
 function grid(n, u, v, cells, offset) {
@@ -54,15 +68,7 @@ function grid(n, u, v, cells, offset) {
       }
     }
   }
-  const first = [], second = [];
-  for (let i = 0; i < cells; i++) {
-    for (let j = 0; j < cells; j++) {
-      const v00 = i * (cells + 1) + j, v10 = (i + 1) * (cells + 1) + j;
-      first.push(v00, v10, v10 + 1);
-      second.push(v00, v10 + 1, v00 + 1);
-    }
-  }
-  return { positions, normals, faces: Uint32Array.from(first.concat(second)) };
+  return { positions, normals, faces: gridFaces(cells) };
 }
 
 function merge(parts) {
@@ -191,15 +197,7 @@ export function teapot(detail, teapotData) {
         for (let c = 0; c < 3; c++) { positions[k + c] = p[c]; normals[k + c] = -nn[c]; }
       }
     }
-    const first = [], second = [];
-    for (let i = 0; i < steps; i++) {
-      for (let j = 0; j < steps; j++) {
-        const v00 = i * (steps + 1) + j, v10 = (i + 1) * (steps + 1) + j;
-        first.push(v00, v10, v10 + 1);
-        second.push(v00, v10 + 1, v00 + 1);
-      }
-    }
-    parts.push({ positions, normals, faces: Uint32Array.from(first.concat(second)) });
+    parts.push({ positions, normals, faces: gridFaces(steps) });
   }
   return merge(parts);
 }
