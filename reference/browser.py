@@ -1,4 +1,5 @@
 """The page in headless Chromium (Debian's package, SwiftShader's WebGL2), driven by Playwright."""
+import base64
 import shutil
 from pathlib import Path
 
@@ -53,8 +54,13 @@ class Browser:
         error = self.open(scene_file)
         if error:
             raise BrowserError(error)
+        return self.pixels()
+
+    def pixels(self):
+        """(h, w, 4) uint8 of the page's canvas as it is now, row 0 at the top."""
         px = self.page.evaluate("window.lightingExplorer.readPixels()")
-        return np.array(px["data"], np.uint8).reshape(px["height"], px["width"], 4)
+        data = np.frombuffer(base64.b64decode(px["base64"]), np.uint8)
+        return data.reshape(px["height"], px["width"], 4).copy()
 
     def renderer_info(self):
         return self.page.evaluate("""() => { const gl = document.createElement('canvas').getContext('webgl2');

@@ -54,13 +54,13 @@ def test_page_rejects_bad_scenes_as_the_reference_does(browser, tmp_path, raw):
     assert page_message == "bad.json: " + python_message
 
 
-def test_page_shows_a_bad_scene_as_text_and_no_console_error(browser):
+def test_page_shows_a_bad_scene_as_text_and_still_draws(browser):
     browser.console_errors.clear()
     error = browser.open("no-such-scene.json")
     assert "cannot load the scene file (HTTP 404)" in error
-    shown = browser.page.text_content("#status")
-    assert shown == error
-    assert browser.page.locator("#status.error").count() == 1
+    assert browser.page.locator("#messages .msg.error").first.text_content().startswith(error)
+    alpha = browser.pixels()[..., 3]
+    assert (alpha == 255).mean() > 0.1          # the default scene, never a blank canvas
     # a 404 is logged by Chromium itself; nothing else may be
     assert all("404" in m for m in browser.console_errors)
 
@@ -69,8 +69,8 @@ def test_page_never_inserts_scene_text_as_html(browser):
     browser.console_errors.clear()
     error = browser.open("<img src=x onerror=window.hacked=1>.json")
     assert "<img src=x" in error
-    assert browser.page.text_content("#status") == error
-    assert browser.page.locator("#status img").count() == 0
+    assert browser.page.locator("#messages .msg").first.text_content().startswith(error)
+    assert browser.page.locator("img").count() == 0
     assert browser.page.evaluate("window.hacked") is None
 
 

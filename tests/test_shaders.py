@@ -31,18 +31,22 @@ def params_uniforms():
 
 def test_glsl_uniforms_params_and_harness_agree():
     scene_uniforms = set(uniforms(parse_scene({})))
-    assert declared_uniforms() == params_uniforms() == scene_uniforms
+    page_only = set(load_params()["page_only_uniforms"])
+    assert declared_uniforms() == params_uniforms() | page_only
+    assert params_uniforms() == scene_uniforms
+    assert not page_only & scene_uniforms
 
 
-@pytest.mark.parametrize("defines", [(), ("SHADING_VERTEX",)], ids=["fragment", "vertex"])
+@pytest.mark.parametrize("defines", [(), ("SHADING_VERTEX",), ("PROBE",)], ids=["fragment", "vertex", "probe"])
 def test_shaders_compile_and_every_active_uniform_is_set(defines):
     gl.offscreen(8, 8)
     prog = gl.program(defines)
     active = gl.active_uniforms(prog)
     assert active, "the program has no active uniforms"
-    assert gl.set_uniforms(prog, uniforms(parse_scene({}))) == []
+    probe = {"u_probeOutput": 0, "u_probeLight": 0} if "PROBE" in defines else {}
+    assert gl.set_uniforms(prog, {**uniforms(parse_scene({})), **probe}) == []
     # ... and a missing one is reported, as ogl warns on an unsupplied uniform
-    values = uniforms(parse_scene({}))
+    values = {**uniforms(parse_scene({})), **probe}
     del values["u_shininess"]
     assert gl.set_uniforms(prog, values) == ["u_shininess"]
 

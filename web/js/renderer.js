@@ -1,35 +1,45 @@
-// renderer.js: draws a scene with the shaders of web/shaders/ in WebGL2, one sample per pixel.
-import { shaderSource } from "./shaders.js";
+// renderer.js: draws scenes with the shaders of web/shaders/ in WebGL2, one sample per pixel.
+// One canvas may hold several views (split screen, one panel per term): each draw names its
+// rectangle, and the camera's aspect follows that rectangle.
+import { assemble } from "./shaders.js";
 import { shaderDefines, uniforms } from "./transforms.js";
 
 export class WebGLUnavailable extends Error {}
 
+// What a probe pass can write (u_probeOutput in shade.frag).
+export const PROBE_OUTPUTS = { P: 0, N: 1, V: 2, emission: 3, globalAmbient: 4, colour: 5,
+  L: 6, R: 7, H: 8, factors: 9, I_ambient: 10, I_diffuse: 11, I_specular: 12 };
+
 export class Renderer {
-  constructor(canvas) {
+  constructor(canvas, shaderFiles) {
     this.canvas = canvas;
+    this.files = shaderFiles;
     // antialias off: one sample per pixel, as the goldens; preserveDrawingBuffer: readable later.
     const gl = canvas.getContext("webgl2", { antialias: false, preserveDrawingBuffer: true, alpha: true, premultipliedAlpha: false });
     if (!gl) throw new WebGLUnavailable("This browser offers no WebGL2, which the Lighting Explorer needs.");
     this.gl = gl;
     this.programs = new Map();
-    this.mesh = null;
+    this.meshes = new Map();
+    this.timer = gl.getExtension("EXT_disjoint_timer_query_webgl2");
+    this.floatTargets = !!gl.getExtension("EXT_color_buffer_float");
+    const hp = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
+    this.fragmentHighp = !!hp && hp.precision >= 23;
   }
 
-  async program(defines) {
-    const key = defines.join(",");
+  program(vert, frag, defines) {
+    const key = `${vert}|${frag}|${defines.join(",")}`;
     if (!this.programs.has(key)) {
       const gl = this.gl;
-      const compile = (type, source, name) => {
+      const compile = (type, name) => {
         const s = gl.createShader(type);
-        gl.shaderSource(s, source);
+        gl.shaderSource(s, assemble(this.files, name, defines));
         gl.compileShader(s);
         if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(`${name} does not compile: ${gl.getShaderInfoLog(s)}`);
         return s;
       };
-      const [vsText, fsText] = await Promise.all([shaderSource("shade.vert", defines), shaderSource("shade.frag", defines)]);
       const prog = gl.createProgram();
-      gl.attachShader(prog, compile(gl.VERTEX_SHADER, vsText, "shade.vert"));
-      gl.attachShader(prog, compile(gl.FRAGMENT_SHADER, fsText, "shade.frag"));
+      gl.attachShader(prog, compile(gl.VERTEX_SHADER, vert));
+      gl.attachShader(prog, compile(gl.FRAGMENT_SHADER, frag));
       gl.bindAttribLocation(prog, 0, "a_position");
       gl.bindAttribLocation(prog, 1, "a_normal");
       gl.linkProgram(prog);
@@ -39,10 +49,11 @@ export class Renderer {
     return this.programs.get(key);
   }
 
-  // Upload a mesh (float64 arrays become float32, as the GPU takes them).
-  setMesh(mesh) {
+  hasMesh(key) { return this.meshes.has(key); }
+
+  // Upload a mesh under a key (float64 arrays become float32, as the GPU takes them).
+  setMesh(key, mesh) {
     const gl = this.gl;
-    if (this.mesh) { gl.deleteVertexArray(this.mesh.vao); this.mesh.buffers.forEach((b) => gl.deleteBuffer(b)); }
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     const buffers = [gl.createBuffer(), gl.createBuffer(), gl.createBuffer()];
@@ -55,7 +66,7 @@ export class Renderer {
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[2]);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(mesh.faces), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    this.mesh = { vao, buffers, count: mesh.faces.length };
+    this.meshes.set(key, { vao, buffers, count: mesh.faces.length });
   }
 
   // Set every active uniform from `values`; returns the names the program has but values lacks.
@@ -83,29 +94,135 @@ export class Renderer {
     return missing;
   }
 
-  async render(scene) {
-    const gl = this.gl;
-    const { width, height, background } = scene.image;
+  resize(width, height) {
     if (this.canvas.width !== width) this.canvas.width = width;
     if (this.canvas.height !== height) this.canvas.height = height;
-    const prog = await this.program(shaderDefines(scene));
-    const values = uniforms(scene);
+  }
+
+  // Clear the whole canvas to a background colour (alpha 0: "no surface here").
+  clear(background) {
+    const gl = this.gl;
+    gl.disable(gl.SCISSOR_TEST);
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.clearColor(background[0], background[1], background[2], 0.0);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  }
+
+  // The uniforms of `scene` drawn into a w x h rectangle (the camera's aspect is the rectangle's).
+  uniformsFor(scene, w, h) {
+    return uniforms({ ...scene, image: { ...scene.image, width: w, height: h } });
+  }
+
+  // Draw a scene's mesh into rect = [x, y, w, h] (pixels, y from the top), clearing it first.
+  // With `scissor` = [x, y, w, h], only that part of the rectangle is cleared and drawn (split view).
+  draw(scene, meshKey, rect, { defines = shaderDefines(scene), extra = {}, background = scene.image.background, scissor = rect } = {}) {
+    const gl = this.gl;
+    const [x, y, w, h] = rect;
+    const glY = this.canvas.height - y - h;
+    const [cx, cy, cw, ch] = scissor;
+    const prog = this.program("shade.vert", "shade.frag", defines);
+    const values = { ...this.uniformsFor(scene, w, h), ...extra };
     const missing = this.setUniforms(prog, values);
     if (missing.length) throw new Error(`uniforms the shaders declare but the page does not set: ${missing.join(", ")}`);
-    gl.viewport(0, 0, width, height);
+    gl.viewport(x, glY, w, h);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(cx, this.canvas.height - cy - ch, cw, ch);
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LESS);
     gl.clearColor(background[0], background[1], background[2], 0.0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.bindVertexArray(this.mesh.vao);
-    gl.drawElements(gl.TRIANGLES, this.mesh.count, gl.UNSIGNED_INT, 0);
+    const mesh = this.meshes.get(meshKey);
+    gl.bindVertexArray(mesh.vao);
+    gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);
     gl.bindVertexArray(null);
-    this.lastUniforms = values;
+    gl.disable(gl.SCISSOR_TEST);
+    return values;
   }
 
-  // RGBA bytes, row 0 at the top (gl.readPixels gives the bottom row first).
+  // Segments (pairs of world points) in flat colours over what is drawn, e.g. the probe's vectors.
+  drawLines(scene, rect, segments) {
+    const gl = this.gl;
+    const [x, y, w, h] = rect;
+    const prog = this.program("lines.vert", "lines.frag", []);
+    const vp = this.uniformsFor(scene, w, h).u_viewProjection;
+    gl.viewport(x, this.canvas.height - y - h, w, h);
+    gl.disable(gl.DEPTH_TEST);
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    const buf = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, buf);
+    gl.enableVertexAttribArray(0);
+    for (const { from, to, colour } of segments) {
+      this.setUniforms(prog, { u_viewProjection: vp, u_lineColour: colour });
+      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([...from, ...to]), gl.DYNAMIC_DRAW);
+      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+      gl.drawArrays(gl.LINES, 0, 2);
+    }
+    gl.bindVertexArray(null);
+    gl.deleteBuffer(buf);
+    gl.deleteVertexArray(vao);
+  }
+
+  // Ask the shader itself what it computed at pixel (px, py) of a w x h view (y from the top):
+  // one pass per quantity into a 1x1 float target. Returns null where no surface is.
+  probe(scene, meshKey, w, h, px, py) {
+    if (!this.floatTargets) throw new Error("the probe needs float framebuffers (EXT_color_buffer_float)");
+    const gl = this.gl;
+    const fbo = gl.createFramebuffer();
+    const colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA32F, w, h);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    const prog = this.program("shade.vert", "shade.frag", ["PROBE"]);
+    const base = this.uniformsFor(scene, w, h);
+    const mesh = this.meshes.get(meshKey);
+    const glY = h - 1 - py;
+    const read = (output, light = 0) => {
+      this.setUniforms(prog, { ...base, u_probeOutput: output, u_probeLight: light });
+      gl.viewport(0, 0, w, h);
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(px, glY, 1, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.disable(gl.BLEND);
+      gl.clearColor(0, 0, 0, 0);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      gl.bindVertexArray(mesh.vao);
+      gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);
+      const out = new Float32Array(4);
+      gl.readPixels(px, glY, 1, 1, gl.RGBA, gl.FLOAT, out);
+      return Array.from(out);
+    };
+    let result = null;
+    const P = read(PROBE_OUTPUTS.P);
+    if (P[3] === 1) {
+      result = { pixel: [px, py], P: P.slice(0, 3), N: read(PROBE_OUTPUTS.N).slice(0, 3), V: read(PROBE_OUTPUTS.V).slice(0, 3),
+        emission: read(PROBE_OUTPUTS.emission).slice(0, 3), globalAmbient: read(PROBE_OUTPUTS.globalAmbient).slice(0, 3),
+        colour: read(PROBE_OUTPUTS.colour).slice(0, 3), lights: [] };
+      for (let i = 0; i < scene.lights.length; i++) {
+        const L = read(PROBE_OUTPUTS.L, i), R = read(PROBE_OUTPUTS.R, i), H = read(PROBE_OUTPUTS.H, i);
+        const f = read(PROBE_OUTPUTS.factors, i);
+        result.lights.push({ L: L.slice(0, 3), NdotL: L[3], R: R.slice(0, 3), RdotV: R[3], H: H.slice(0, 3), NdotH: H[3],
+          att: f[0], spot: f[1], diffuse: f[2], specular: f[3],
+          I_ambient: read(PROBE_OUTPUTS.I_ambient, i).slice(0, 3), I_diffuse: read(PROBE_OUTPUTS.I_diffuse, i).slice(0, 3),
+          I_specular: read(PROBE_OUTPUTS.I_specular, i).slice(0, 3) });
+      }
+    }
+    gl.disable(gl.SCISSOR_TEST);
+    gl.bindVertexArray(null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.deleteFramebuffer(fbo);
+    gl.deleteRenderbuffer(colour);
+    gl.deleteRenderbuffer(depth);
+    return result;
+  }
+
+  // RGBA bytes of the canvas, row 0 at the top (gl.readPixels gives the bottom row first).
   readPixels() {
     const gl = this.gl;
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;

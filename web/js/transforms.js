@@ -130,3 +130,32 @@ export function uniforms(scene) {
 export function shaderDefines(scene) {
   return scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
 }
+
+// The inverse of a 4x4 matrix (rows), by Gauss-Jordan elimination with partial pivoting.
+export function invert4(m) {
+  const a = m.map((row, i) => [...row, ...[0, 1, 2, 3].map((j) => (i === j ? 1 : 0))]);
+  for (let c = 0; c < 4; c++) {
+    let p = c;
+    for (let r = c + 1; r < 4; r++) if (Math.abs(a[r][c]) > Math.abs(a[p][c])) p = r;
+    [a[c], a[p]] = [a[p], a[c]];
+    const d = a[c][c];
+    for (let j = 0; j < 8; j++) a[c][j] /= d;
+    for (let r = 0; r < 4; r++) {
+      if (r === c) continue;
+      const f = a[r][c];
+      for (let j = 0; j < 8; j++) a[r][j] -= f * a[c][j];
+    }
+  }
+  return a.map((row) => row.slice(4));
+}
+
+// A world point through a 4x4 matrix with the perspective divide: [x, y, z] (NDC for a
+// view-projection), w.
+export function projectPoint(m, p) {
+  const v = [0, 1, 2, 3].map((i) => m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3]);
+  return { ndc: [v[0] / v[3], v[1] / v[3], v[2] / v[3]], w: v[3] };
+}
+
+export function viewProjection(camera, width, height) {
+  return multiply(projectionMatrix(camera, width, height), viewMatrix(camera));
+}

@@ -79,31 +79,62 @@ float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {
     return powSafe(max(dot(N, H), 0.0), u_shininess);
 }
 
+// Everything one light does at P: the vectors, the factors and its three terms.
+struct LightTerms {
+    vec3 L;            // unit, from P towards the light
+    vec3 R;            // L mirrored about N (Phong)
+    vec3 H;            // halfway between L and V (Blinn-Phong)
+    float NdotL;
+    float att;         // distance attenuation
+    float spot;        // spotlight cone
+    float diffuse;     // max(N.L, 0)
+    float specular;    // (R.V)^n or (N.H)^n, gated by N.L > 0
+    vec3 I_ambient;    // att * spot * I_a * k_a
+    vec3 I_diffuse;    // att * spot * I_d * k_d * diffuse
+    vec3 I_specular;   // att * spot * I_s * k_s * specular
+};
+
+LightTerms shadeLight(int i, vec3 P, vec3 N, vec3 V) {
+    LightTerms t;
+    t.att = 1.0;
+    t.spot = 1.0;
+    if (u_lightType[i] == LIGHT_DIRECTIONAL) {
+        t.L = -normalize(u_lightWorldDirection[i]);
+    } else {
+        vec3 toLight = u_lightWorldPosition[i] - P;
+        float d = length(toLight);
+        t.L = d > 0.0 ? toLight / d : N;   // a light at P itself: take it as straight above
+        t.att = attenuation(d, u_attenuation[i]);
+        if (u_lightType[i] == LIGHT_SPOT) {
+            t.spot = spot(t.L, normalize(u_lightWorldDirection[i]), u_spotCosCutoff[i], u_spotExponent[i]);
+        }
+    }
+    t.NdotL = dot(N, t.L);
+    t.R = 2.0 * t.NdotL * N - t.L;
+    vec3 LplusV = t.L + V;
+    t.H = length(LplusV) > 0.0 ? normalize(LplusV) : vec3(0.0);
+    t.diffuse = diffuseFactor(t.NdotL);
+    t.specular = specularFactor(N, t.L, V, t.NdotL);
+    float w = t.att * t.spot;
+    t.I_ambient = w * u_terms.x * u_I_ambient[i] * u_k_ambient;
+    t.I_diffuse = w * u_terms.y * u_I_diffuse[i] * u_k_diffuse * t.diffuse;
+    t.I_specular = w * u_terms.z * u_I_specular[i] * u_k_specular * t.specular;
+    return t;
+}
+
+// The part that needs no light: emission and the global ambient.
+vec3 shadeBase() {
+    return u_terms.w * u_k_emission                    // emission
+         + u_terms.x * u_globalAmbient * u_k_ambient;  // global ambient
+}
+
 // The colour at world point P with unit normal N, seen along V (unit, towards the eye).
 vec3 shade(vec3 P, vec3 N, vec3 V) {
-    vec3 colour = u_terms.w * u_k_emission                  // emission
-                + u_terms.x * u_globalAmbient * u_k_ambient;  // global ambient
+    vec3 colour = shadeBase();
     for (int i = 0; i < MAX_LIGHTS; ++i) {
         if (i >= u_lightCount) break;
-        vec3 L;            // unit vector from P towards the light
-        float att = 1.0;   // distance attenuation
-        float spotF = 1.0; // spotlight cone
-        if (u_lightType[i] == LIGHT_DIRECTIONAL) {
-            L = -normalize(u_lightWorldDirection[i]);
-        } else {
-            vec3 toLight = u_lightWorldPosition[i] - P;
-            float d = length(toLight);
-            L = d > 0.0 ? toLight / d : N;   // a light at P itself: take it as straight above
-            att = attenuation(d, u_attenuation[i]);
-            if (u_lightType[i] == LIGHT_SPOT) {
-                spotF = spot(L, normalize(u_lightWorldDirection[i]), u_spotCosCutoff[i], u_spotExponent[i]);
-            }
-        }
-        float NdotL = dot(N, L);
-        vec3 I_ambient = u_I_ambient[i] * u_k_ambient;
-        vec3 I_diffuse = u_I_diffuse[i] * u_k_diffuse * diffuseFactor(NdotL);
-        vec3 I_specular = u_I_specular[i] * u_k_specular * specularFactor(N, L, V, NdotL);
-        colour += att * spotF * (u_terms.x * I_ambient + u_terms.y * I_diffuse + u_terms.z * I_specular);
+        LightTerms t = shadeLight(i, P, N, V);
+        colour += t.I_ambient + t.I_diffuse + t.I_specular;
     }
     return clamp(colour, 0.0, 1.0);
 }

@@ -1,0 +1,543 @@
+"""The explorer as a person uses it, in headless Chromium: controls, views, probe, URL, faults.
+
+Scenes are set through the real controls (sliders' number boxes, selects, checkboxes, buttons),
+never by injecting the state, and the canvas is held to the golden images."""
+import base64
+import json
+import math
+
+import numpy as np
+import pytest
+
+from conftest import record
+from reference import lighting
+from reference.paths import OUTPUT, SCENES
+from reference.render import COVERED, render
+from reference.scene import load_params, load_scene, parse_scene
+from reference.tasks import compare, describe, golden_paths, read_png, write_failure
+
+# Every light type, both shading modes, both specular models, every shape but the plane.
+CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff-25", "attenuation-capped",
+                  "specular-phong", "specular-blinn-phong", "vertex-coarse-sphere", "several-lights",
+                  "material-ruby", "shape-teapot-vertex", "non-uniform-scale", "shape-torus", "term-specular-only",
+                  "shape-cube"]
+
+
+@pytest.fixture
+def page(browser):
+    """The explorer, fresh, at projector size; no console error may happen in a test."""
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    browser.console_errors.clear()
+    assert browser.open() is None
+    yield browser.page
+    assert browser.console_errors == []
+
+
+def state(page):
+    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
+
+
+def open_all_groups(page):
+    while page.locator("#controls details:not([open]) > summary").count():
+        page.locator("#controls details:not([open]) > summary").first.click()
+
+
+def leaves(value, spec, path):
+    """(path, field spec, value) of every leaf of a validated scene, in params.json order."""
+    if spec["type"] == "object":
+        for f in spec["fields"]:
+            yield from leaves(value[f["key"]], f, path + [f["key"]])
+    elif spec["type"] == "list":
+        for i, item in enumerate(value):
+            yield from leaves(item, spec["item"], path + [i])
+    else:
+        yield path, spec, value
+
+
+def set_number(page, key, value):
+    box = page.locator(f'[data-path="{key}"][data-role="number"]')
+    box.fill(repr(float(value)) if not float(value).is_integer() else str(int(value)))
+    box.blur()
+
+
+def set_through_controls(page, scene):
+    """Drive the page's controls until its state is `scene` (a validated scene)."""
+    page.select_option("#resolution", "scene")
+    lights = len(state(page)["lights"])
+    while lights < len(scene["lights"]):
+        page.click('[data-action="add-light"]')
+        lights += 1
+    while lights > len(scene["lights"]):
+        page.click(f'[data-action="remove-light-{lights - 1}"]')
+        lights -= 1
+    open_all_groups(page)
+    for path, spec, value in leaves(scene, load_params()["scene"], []):
+        if path[-1] in ("file",) or (path[0] == "material" and path[-1] == "preset"):
+            continue
+        current = state(page)
+        for p in path:
+            current = current[p]
+        if current == value:
+            continue
+        key = ".".join(map(str, path))
+        if spec["type"] in ("number", "int"):
+            set_number(page, key, value)
+        elif spec["type"] in ("vec3", "rgb"):
+            for i, (c, v) in enumerate(zip(current, value)):
+                if c != v:
+                    set_number(page, f"{key}.{i}", v)
+        elif spec["type"] == "enum":
+            page.select_option(f'select[data-path="{key}"]', value)
+        elif spec["type"] == "bool":
+            page.locator(f'input[data-path="{key}"]').set_checked(value)
+
+
+def check_pixels(browser, name, engine):
+    actual = browser.pixels()
+    golden_png, golden_mask = golden_paths(SCENES / f"{name}.json")
+    golden, mask = read_png(golden_png), read_png(golden_mask)
+    fig = compare(actual, golden, mask)
+    record(engine, name, fig)
+    print(f"{name} [{engine}]: {describe(fig)}")
+    if not fig["ok"]:
+        base = write_failure(name, engine, actual, golden, mask, fig)
+        pytest.fail(f"{name} [{engine}]: {describe(fig)}; images in {base}.*.png")
+    return actual
+
+
+@pytest.mark.parametrize("name", CONTROL_SCENES)
+def test_controls_reproduce_the_golden(browser, page, name):
+    scene = load_scene(SCENES / f"{name}.json")
+    set_through_controls(page, scene)
+    got = state(page)
+    for path, spec, value in leaves(scene, load_params()["scene"], []):
+        if path[-1] in ("file", "preset"):
+            continue
+        v = got
+        for p in path:
+            v = v[p]
+        assert v == value, (path, v, value)
+    check_pixels(browser, name, "controls")
+
+
+def test_url_round_trips_the_state(browser, page):
+    scene = load_scene(SCENES / "several-lights.json")
+    set_through_controls(page, scene)
+    page.select_option("#view-mode", "split")
+    page.select_option("#language", "en")
+    page.wait_for_timeout(200)
+    url = page.evaluate("location.href")
+    before, pixels = state(page), browser.pixels()
+    page.goto("about:blank")
+    page.goto(url)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    assert state(page) == before
+    assert page.evaluate("document.documentElement.lang") == "en"
+    assert page.locator("#view-mode").input_value() == "split"
+    assert np.array_equal(browser.pixels(), pixels)
+
+
+def click_pixel(page, x, y):
+    box = page.locator("#view").bounding_box()
+    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
+    page.wait_for_function("window.lightingExplorer.probe !== undefined")
+    return page.evaluate("window.lightingExplorer.probe")
+
+
+@pytest.mark.parametrize("name", ["several-lights", "light-spot", "specular-phong", "attenuation-capped"])
+def test_probe_shows_the_reference_values(browser, name):
+    browser.console_errors.clear()
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    browser.open(f"{name}.json")
+    page = browser.page
+    scene = load_scene(SCENES / f"{name}.json")
+    ref = render(scene)
+    ys, xs = np.nonzero(ref["mask"] == COVERED)
+    picks = [len(ys) // 3, len(ys) // 2, (2 * len(ys)) // 3]
+    for k in picks:
+        y, x = int(ys[k]), int(xs[k])
+        probe = click_pixel(page, x, y)
+        assert probe is not None and probe["pixel"] == [x, y]
+        P, N = ref["point"][y, x][None], ref["normal"][y, x][None]
+        V = lighting.normalize(np.asarray(scene["camera"]["eye"]) - P)
+        np.testing.assert_allclose(probe["P"], P[0], atol=1e-3)
+        np.testing.assert_allclose(probe["N"], N[0], atol=1e-3)
+        np.testing.assert_allclose(probe["V"], V[0], atol=1e-3)
+        np.testing.assert_allclose(probe["colour"], ref["colour"][y, x], atol=1e-3)
+        for i, light in enumerate(scene["lights"]):
+            alone = parse_scene({"lights": [{k: v for k, v in light.items()}],
+                                 "material": {k: v for k, v in scene["material"].items() if k != "preset"},
+                                 "specular_model": scene["specular_model"], "terms": scene["terms"]})
+            alone["terms"] = dict(scene["terms"], emission=False)
+            parts = {}
+            lighting.shade(alone, P, N, V, parts)
+            L, d = lighting.light_vector(light, P, N)
+            got = probe["lights"][i]
+            np.testing.assert_allclose(got["L"], L[0], atol=1e-3)
+            assert got["NdotL"] == pytest.approx(lighting.dot(N, L)[0], abs=1e-3)
+            att = 1.0 if light["type"] == "directional" else lighting.attenuation(d, light["attenuation"])[0]
+            assert got["att"] == pytest.approx(att, abs=1e-3)
+            if light["type"] == "spot":
+                s = lighting.spot(L, light["direction"], lighting.cos_cutoff(light), light["exponent"])[0]
+                assert got["spot"] == pytest.approx(s, abs=1e-3)
+            assert got["diffuse"] == pytest.approx(lighting.diffuse(lighting.dot(N, L))[0], abs=1e-3)
+            spec = lighting.specular(N, L, V, lighting.dot(N, L), scene["material"]["shininess"], scene["specular_model"])
+            assert got["specular"] == pytest.approx(spec[0], abs=1e-3)
+            for term in ("ambient", "diffuse", "specular"):
+                np.testing.assert_allclose(got[f"I_{term}"], parts[term][0], atol=1e-3, err_msg=term)
+        # the equation panel shows these numbers, and the final 8-bit colour: the framebuffer's
+        text = page.locator("#probe-values").text_content()
+        assert f"{probe['P'][0]:.4f}".rstrip("0").rstrip(".") in text
+        assert "(" + ", ".join(str(v) for v in probe["pixel8"]) + ")" in text
+        assert np.abs(np.array(probe["pixel8"]) - ref["image"][y, x]).max() <= 1
+    assert browser.console_errors == []
+
+
+def test_probe_draws_the_vectors(browser):
+    browser.console_errors.clear()
+    browser.open("light-point.json")
+    page = browser.page
+    before = browser.pixels()
+    probe = click_pixel(page, 128, 128)
+    assert probe is not None
+    labels = page.locator(".vector-label").all_text_contents()
+    assert sorted(labels) == ["H", "L", "N", "R", "V"]
+    after = browser.pixels()
+    assert (np.abs(after.astype(int) - before.astype(int)).max(-1) > 30).sum() > 20   # the lines
+    page.keyboard.press("Escape")
+    page.wait_for_timeout(100)
+    assert page.locator(".vector-label").count() == 0
+    assert browser.console_errors == []
+
+
+def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
+    set_through_controls(page, load_scene(SCENES / "vertex-coarse-sphere.json"))
+    page.select_option("#view-mode", "split")
+    page.select_option("#compare", "vertex-fragment")
+    px = browser.pixels()
+    for name, cols in (("vertex-coarse-sphere", slice(0, 124)), ("fragment-coarse-sphere", slice(132, 256))):
+        golden, mask = (read_png(p) for p in golden_paths(SCENES / f"{name}.json"))
+        half = mask.copy()
+        keep = np.zeros_like(mask, bool)
+        keep[:, cols] = True
+        half[~keep & (mask == COVERED)] = 128            # compare this half only
+        fig = compare(px, golden, half)
+        assert fig["max_error"] <= 2 and fig["share_within"] >= 0.999, (name, describe(fig))
+    # the divider moves with the mouse
+    page.locator("#view").scroll_into_view_if_needed()
+    box = page.locator("#view").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + 10)
+    divider = page.locator("#divider").bounding_box()
+    page.mouse.move(divider["x"] + divider["width"] / 2, divider["y"] + 20)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
+    page.mouse.up()
+    page.wait_for_timeout(100)
+    assert "div=0.25" in page.evaluate("location.hash")
+
+
+def test_term_panels_and_shininess_row(browser, page):
+    page.select_option("#resolution", "scene")
+    set_through_controls(page, load_scene(SCENES / "all-terms.json"))
+    page.select_option("#view-mode", "terms")
+    labels = page.locator(".panel-label").all_text_contents()
+    assert labels == ["ambiente", "riflessione diffusa", "riflessione speculare", "emissione", "somma"]
+    px = browser.pixels()
+    cw, ch = 256 // 3, 128
+    panels = [px[(i // 3) * ch:(i // 3 + 1) * ch, (i % 3) * cw:(i % 3 + 1) * cw] for i in range(5)]
+    panels[4] = px[ch:2 * ch, cw:2 * cw]
+    means = [p[..., :3][p[..., 3] > 0].astype(float).mean(0) for p in panels]
+    assert all((p[..., 3] > 0).sum() > 500 for p in panels)
+    assert np.all(means[4] + 1 >= np.max(means[:4], 0))   # the sum outshines each term
+    page.select_option("#view-mode", "shininess")
+    assert page.locator(".panel-label").all_text_contents() == ["n = 1", "n = 5", "n = 10", "n = 100"]
+    px = browser.pixels()
+    row = [px[:, i * 64:(i + 1) * 64] for i in range(4)]
+    bright = [(p[..., :3].max(-1) > 200).sum() for p in row]
+    assert bright[0] > bright[1] > bright[2] > bright[3] > 0   # the highlight narrows as n grows
+
+
+def test_every_control_changes_the_picture_live(browser, page):
+    """A sample of controls, each moved as a user would: the canvas changes at once."""
+    page.select_option("#resolution", "scene")
+    open_all_groups(page)
+    page.locator('[data-path="material.specular.0"][data-role="number"]').fill("0.9")
+    page.locator('[data-path="material.specular.0"][data-role="number"]').blur()
+    page.select_option('select[data-path="lights.0.type"]', "point")
+    set_number(page, "lights.0.position.0", 2)
+    moves = [
+        ("slider", "material.shininess", "600"), ("slider", "lights.0.attenuation.1", "0.5"),
+        ("intensity", "lights.0.diffuse", "0.3"), ("intensity", "material.emission", "0.5"),
+        ("slider", "transform.rotate.1", "40"), ("slider", "lights.0.position.1", "1.5"),
+        ("slider", "camera.fov_y", "700"), ("intensity", "global_ambient", "0.8"),
+    ]
+    for role, key, value in moves:
+        before = browser.pixels()
+        page.locator(f'[data-path="{key}"][data-role="{role}"]').fill(value)
+        after = browser.pixels()
+        assert not np.array_equal(before, after), key
+    for key in ("terms.ambient", "terms.diffuse", "terms.specular", "terms.emission"):
+        before = browser.pixels()
+        page.locator(f'input[data-path="{key}"]').uncheck()
+        assert not np.array_equal(before, browser.pixels()), key
+        page.locator(f'input[data-path="{key}"]').check()
+        assert np.array_equal(before, browser.pixels()), key
+    for key, value in (("shading", "vertex"), ("specular_model", "phong"), ("mesh.shape", "teapot"),
+                       ("material.preset", "Emerald")):
+        before = browser.pixels()
+        page.select_option(f'select[data-path="{key}"]', value)
+        assert not np.array_equal(before, browser.pixels()), key
+    # a spot with cutoff 180 is a point light (no cone); a cutoff makes the cone
+    before = browser.pixels()
+    page.select_option('select[data-path="lights.0.type"]', "spot")
+    assert np.array_equal(before, browser.pixels())
+    set_number(page, "lights.0.direction.0", -0.5)
+    set_number(page, "lights.0.cutoff", 15)
+    assert not np.array_equal(before, browser.pixels())
+    # the shininess slider is fine-grained near 0 and reaches 1000; the exact value is editable
+    page.locator('[data-path="material.shininess"][data-role="slider"]').fill("100")
+    assert state(page)["material"]["shininess"] == pytest.approx(1.0)
+    page.locator('[data-path="material.shininess"][data-role="slider"]').fill("1000")
+    assert state(page)["material"]["shininess"] == pytest.approx(1000.0)
+    set_number(page, "material.shininess", 12.5)
+    assert state(page)["material"]["shininess"] == 12.5
+
+
+def test_lights_are_added_removed_and_dragged(browser, page):
+    page.select_option("#resolution", "scene")
+    open_all_groups(page)
+    for _ in range(7):
+        page.click('[data-action="add-light"]')
+    assert len(state(page)["lights"]) == 8
+    assert page.locator('[data-action="add-light"]').is_disabled()
+    for _ in range(7):
+        open_all_groups(page)
+        page.click('[data-action="remove-light-1"]')
+    assert len(state(page)["lights"]) == 1
+    open_all_groups(page)
+    page.select_option('select[data-path="lights.0.type"]', "point")
+    set_number(page, "lights.0.position.0", 0.5)
+    set_number(page, "lights.0.position.2", 2.0)
+    page.locator("#view").scroll_into_view_if_needed()
+    gizmo = page.locator('.gizmo[data-light="0"][data-role="main"]').bounding_box()
+    cx, cy = gizmo["x"] + gizmo["width"] / 2, gizmo["y"] + gizmo["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(cx - 60, cy - 40, steps=5)
+    page.mouse.up()
+    moved = state(page)["lights"][0]["position"]
+    assert moved[0] < 0.5 and moved[1] > 0.0 and moved[2] == pytest.approx(2.0)   # in the view plane
+    assert float(page.locator('[data-path="lights.0.position.0"][data-role="number"]').input_value()) == \
+        pytest.approx(moved[0], abs=1e-4)
+    # a spot's aim handle turns its direction
+    page.select_option('select[data-path="lights.0.type"]', "spot")
+    page.locator("#view").scroll_into_view_if_needed()
+    aim = page.locator('.gizmo[data-light="0"][data-role="aim"]').bounding_box()
+    before = state(page)["lights"][0]["direction"]
+    page.mouse.move(aim["x"] + aim["width"] / 2, aim["y"] + aim["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(aim["x"] + 50, aim["y"] + 30, steps=5)
+    page.mouse.up()
+    assert state(page)["lights"][0]["direction"] != before
+
+
+def test_camera_orbits_zooms_and_resets(browser, page):
+    box = page.locator("#view").bounding_box()
+    eye0 = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + 100, box["y"] + 100)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 200, box["y"] + 140, steps=5)
+    page.mouse.up()
+    eye1 = state(page)["camera"]["eye"]
+    assert eye1 != eye0 and math.dist(eye1, [0, 0, 0]) == pytest.approx(math.dist(eye0, [0, 0, 0]))
+    page.mouse.move(box["x"] + 300, box["y"] + 200)
+    page.mouse.wheel(0, 400)
+    page.wait_for_timeout(100)
+    assert math.dist(state(page)["camera"]["eye"], [0, 0, 0]) > math.dist(eye1, [0, 0, 0])
+    page.click("#reset-camera")
+    assert state(page)["camera"]["eye"] == eye0
+
+
+def test_plots_follow_the_controls(browser, page):
+    open_all_groups(page)
+    page.select_option('select[data-path="lights.0.type"]', "spot")
+    paths = lambda: page.locator("#plots-figures path.series.main").evaluate_all("ps => ps.map(p => p.getAttribute('d'))")
+    before = paths()
+    set_number(page, "lights.0.attenuation.2", 0.5)
+    after = paths()
+    assert after[0] != before[0] and after[1:] == before[1:]
+    set_number(page, "lights.0.cutoff", 30)
+    assert paths()[1] != after[1]
+    set_number(page, "material.shininess", 50)
+    assert paths()[2] != after[2]
+    assert page.locator("#plots-figures path.series.physical").count() == 1     # 1/d^2 beside it
+
+
+@pytest.mark.parametrize("rays, tilt", [(12, 0), (12, 60), (20, 45), (40, 80)])
+def test_tennis_balls_follow_the_cosine_law(browser, page, rays, tilt):
+    page.locator("#tennis-n").fill(str(rays))
+    page.locator("#tennis-tilt").fill(str(tilt))
+    got = page.evaluate("window.lightingExplorer.tennis")
+    x = (np.arange(rays) + 0.5) / rays - 0.5
+    expected_hits = int((np.abs(x) <= 0.5 * math.cos(math.radians(tilt)) + 1e-12).sum())
+    assert got["received"] == expected_hits
+    assert abs(got["received"] - rays * math.cos(math.radians(tilt))) <= 1
+    assert got["expected"] == pytest.approx(rays * math.cos(math.radians(tilt)))
+
+
+def test_export_import_and_save_image(browser, page, tmp_path):
+    set_through_controls(page, load_scene(SCENES / "light-spot.json"))
+    with page.expect_download() as d:
+        page.click("#export-scene")
+    exported = tmp_path / "exported.json"
+    d.value.save_as(exported)
+    again = load_scene(exported)          # the same format as tests/scenes/, valid for build.py
+    original = load_scene(SCENES / "light-spot.json")
+    for key in ("camera", "mesh", "transform", "lights", "shading", "specular_model", "terms", "global_ambient"):
+        assert again[key] == original[key], key
+    with page.expect_download() as d:
+        page.click("#save-image")
+    png = tmp_path / "image.png"
+    d.value.save_as(png)
+    assert read_png(png).shape[:2] == (256, 256)
+    # import a scene file with one mistake: the message names it, the rest is taken
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"material": {"preset": "Gold"}, "lights": [{"type": "spot", "cutoff": 95}]}))
+    page.set_input_files("#import-scene", str(bad))
+    page.wait_for_function("window.lightingExplorer.messages.length > 0")
+    assert "bad.json: lights[0].cutoff: 95 is out of range" in page.locator("#messages").text_content()
+    s = state(page)
+    assert s["material"]["preset"] == "Gold" and s["lights"][0]["type"] == "spot" and s["lights"][0]["cutoff"] == 180
+
+
+BAD_STATES = [
+    ("#s={not json", "URL: the scene is not valid JSON"),
+    ('#s={"lights":[{"cutoff":95,"diffuse":[1,0,0]}]}', "URL: lights[0].cutoff: 95 is out of range"),
+    ('#s={"material":{"shininess":-3}}&view=sideways', "URL: material.shininess: -3 is out of range"),
+    ('#s={"<img src=x onerror=window.hacked=1>":1}', "URL: <img src=x onerror=window.hacked=1>: unknown key"),
+    ("#view=sideways", "URL: view=sideways is not allowed; allowed: single, split, terms, shininess"),
+]
+
+
+@pytest.mark.parametrize("fragment, message", BAD_STATES, ids=[m for _, m in BAD_STATES])
+def test_bad_url_state_says_what_and_keeps_the_rest(browser, fragment, message):
+    browser.console_errors.clear()
+    page = browser.page
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html" + fragment)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    shown = page.locator("#messages .msg.error").all_text_contents()
+    assert any(message in m for m in shown), shown
+    assert page.locator("img").count() == 0 and page.evaluate("window.hacked") is None
+    assert (browser.pixels()[..., 3] == 255).mean() > 0.05          # never a blank canvas
+    if "diffuse" in fragment:
+        assert state(page)["lights"][0]["diffuse"] == [1, 0, 0]    # what was valid is kept
+    assert browser.console_errors == []
+
+
+def test_no_webgl2_gives_a_clear_message(browser):
+    context = browser._browser.new_context()
+    context.add_init_script("""(() => { const get = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (kind, ...a) { return kind === 'webgl2' ? null : get.call(this, kind, ...a); }; })()""")
+    page = context.new_page()
+    page.goto(browser.url + "index.html")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    assert page.locator("#fatal").is_visible()
+    assert "WebGL2" in page.locator("#fatal").text_content()
+    assert not page.locator("main.layout").is_visible()
+    context.close()
+
+
+def test_context_lost_and_restored_keeps_the_state(browser):
+    browser.console_errors.clear()
+    browser.open("several-lights.json")
+    page = browser.page
+    before, scene = browser.pixels(), state(page)
+    page.evaluate("window.__lose = window.lightingExplorer.renderer.gl.getExtension('WEBGL_lose_context'); window.__lose.loseContext()")
+    page.wait_for_timeout(200)
+    page.evaluate("window.__lose.restoreContext()")
+    page.wait_for_function("window.lightingExplorer.restored === 1")
+    page.wait_for_timeout(200)
+    assert state(page) == scene
+    assert np.array_equal(browser.pixels(), before)
+    assert browser.console_errors == []
+
+
+def test_keyboard_shortcuts_and_help(browser, page):
+    page.keyboard.press("s")
+    assert state(page)["terms"]["specular"] is False
+    page.keyboard.press("v")
+    assert state(page)["shading"] == "vertex"
+    page.keyboard.press("b")
+    assert state(page)["specular_model"] == "phong"
+    page.keyboard.press("m")
+    assert state(page)["mesh"]["shape"] == "plane"
+    page.keyboard.press("2")
+    assert page.locator("#view-mode").input_value() == "split"
+    page.keyboard.press("g")
+    assert page.evaluate("document.body.classList.contains('large')")
+    page.keyboard.press("h")
+    assert page.locator("#help").is_visible()
+    assert page.locator("#shortcut-list dt").count() >= 15
+    page.keyboard.press("Escape")
+    assert not page.locator("#help").is_visible()
+    page.keyboard.press("l")
+    assert page.locator("#controls").text_content().count("diffuse reflection") >= 1
+
+
+def test_languages_use_the_lecture_words(browser, page):
+    text = page.locator("body").text_content()
+    for word in ("ambiente", "riflessione diffusa", "riflessione speculare", "emissione"):
+        assert word in text
+    page.select_option("#language", "en")
+    text = page.locator("body").text_content()
+    for word in ("ambient", "diffuse reflection", "specular reflection", "emission", "Lighting Explorer"):
+        assert word in text
+    assert page.evaluate("document.documentElement.lang") == "en"
+
+
+def test_frame_time_and_presenting(browser, page):
+    assert page.locator("#frame-time").text_content().split(":")[1].strip().split(" ")[0].replace(".", "").isdigit()
+    page.click("#large-text")
+    assert page.evaluate("document.body.classList.contains('large')")
+    page.click("#fullscreen")
+    page.wait_for_timeout(200)
+    page.click("#help-button")
+    assert page.locator("#help").is_visible()
+    page.click("#help-close")
+
+
+@pytest.mark.parametrize("width, height", [(1280, 720), (390, 844)])
+def test_layout_from_projector_to_phone(browser, width, height):
+    browser.console_errors.clear()
+    page = browser.page
+    page.set_viewport_size({"width": width, "height": height})
+    browser.open()
+    page.wait_for_timeout(200)
+    assert page.evaluate("document.documentElement.scrollWidth") <= width
+    view = page.locator("#view").bounding_box()
+    assert view["width"] > 0.6 * min(width, 900) and view["x"] >= 0 and view["x"] + view["width"] <= width
+    controls = page.locator("#controls").bounding_box()
+    assert controls["width"] > 250 and controls["x"] + controls["width"] <= width
+    shots = OUTPUT / "screenshots"
+    shots.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(shots / f"explorer-{width}x{height}.png"), full_page=True)
+    assert browser.console_errors == []
+
+
+def test_screenshot_for_a_person(browser):
+    """The whole page, controls and view, with a probed pixel: output/screenshots/explorer.png."""
+    browser.console_errors.clear()
+    page = browser.page
+    page.set_viewport_size({"width": 1440, "height": 1100})
+    page.goto(browser.url + "index.html?scene=scenes/shape-teapot.json#lang=en&res=fit")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.42, box["y"] + box["height"] * 0.5)
+    page.wait_for_timeout(200)
+    shots = OUTPUT / "screenshots"
+    shots.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(shots / "explorer.png"), full_page=True)
+    assert (shots / "explorer.png").stat().st_size > 10000
+    assert browser.console_errors == []

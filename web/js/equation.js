@@ -1,0 +1,57 @@
+// equation.js: the lighting equation in MathML, and the probed pixel's numbers term by term,
+// from the shader's own values (Renderer.probe) up to the 8-bit colour. Built with the DOM:
+// nothing is ever inserted as HTML.
+const MML = "http://www.w3.org/1998/Math/MathML";
+
+function m(tag, ...children) {
+  const e = document.createElementNS(MML, tag);
+  for (const c of children) e.append(typeof c === "string" ? document.createTextNode(c) : c);
+  return e;
+}
+const mi = (s) => m("mi", s), mo = (s) => m("mo", s), mn = (s) => m("mn", s);
+const sub = (a, b) => m("msub", mi(a), mi(b));
+const sup = (a, b) => m("msup", a, b);
+const row = (...c) => m("mrow", ...c);
+const paren = (...c) => row(mo("("), ...c, mo(")"));
+const num = (x) => (Math.abs(x) < 5e-7 ? "0" : x.toFixed(4).replace(/\.?0+$/, "") || "0");
+const vec = (v) => mn(`(${v.map(num).join(", ")})`);
+const math = (...c) => { const e = m("math", row(...c)); e.setAttribute("display", "block"); return e; };
+
+// The general equation, as the scene's specular model writes it.
+export function generalEquation(model) {
+  const spec = model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n"));
+  return math(mi("I"), mo("="), sub("k", "e"), mo("+"), sub("I", "ga"), sub("k", "a"), mo("+"),
+    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"),
+    paren(sub("I", "a"), sub("k", "a"), mo("+"), sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")),
+      mo("+"), sub("I", "s"), sub("k", "s"), spec));
+}
+
+const add = (a, b) => a.map((x, i) => x + b[i]);
+
+// The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there.
+export function probeEquation(probe, scene, t, pixel8) {
+  const box = document.createElement("div");
+  box.className = "probe-lines";
+  const line = (...c) => box.append(math(...c));
+  const note = (text) => { const p = document.createElement("p"); p.className = "note"; p.textContent = text; box.append(p); };
+  line(mi("P"), mo("="), vec(probe.P), mo(","), mi("N"), mo("="), vec(probe.N), mo(","), mi("V"), mo("="), vec(probe.V));
+  line(sub("k", "e"), mo("="), vec(probe.emission), mo(","), sub("I", "ga"), sub("k", "a"), mo("="), vec(probe.globalAmbient));
+  let sum = add(probe.emission, probe.globalAmbient);
+  probe.lights.forEach((l, i) => {
+    const k = String(i + 1);
+    const dotName = scene.specular_model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")];
+    const dotValue = scene.specular_model === "phong" ? l.RdotV : l.NdotH;
+    line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
+      ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
+      mo(","), ...dotName, mo("="), mn(num(dotValue)));
+    line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
+      mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
+      sup(paren(...dotName), mi("n")), mo("="), mn(num(l.specular)));
+    line(mi(t.ambientT), mo("="), vec(l.I_ambient), mo(","), mi(t.diffuseT), mo("="), vec(l.I_diffuse), mo(","), mi(t.specularT), mo("="), vec(l.I_specular));
+    sum = add(sum, add(l.I_ambient, add(l.I_diffuse, l.I_specular)));
+  });
+  line(mi(t.sum), mo("="), vec(sum), mo("→"), mi(t.clamped), mo("="), vec(probe.colour), mo("→"), mi(t.eightBit), mo("="),
+    mn(`(${probe.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1))).join(", ")})`));
+  if (scene.shading === "vertex") note(`${t.vertexNote}: (${pixel8.join(", ")}).`);
+  return { box, sum };
+}
