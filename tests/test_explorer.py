@@ -189,6 +189,8 @@ def test_probe_shows_the_reference_values(browser, name):
         # the equation panel shows these numbers, and the final 8-bit colour: the framebuffer's
         text = page.locator("#probe-values").text_content()
         assert f"{probe['P'][0]:.4f}".rstrip("0").rstrip(".") in text
+        dot = "R·V=" if scene["specular_model"] == "phong" else "N·H="
+        assert text.count(dot) == len(scene["lights"]) and text.count(f"({dot[:3]})n=") == len(scene["lights"])
         assert "(" + ", ".join(str(v) for v in probe["pixel8"]) + ")" in text
         assert np.abs(np.array(probe["pixel8"]) - ref["image"][y, x]).max() <= 1
     assert browser.console_errors == []

@@ -39,14 +39,15 @@ export function probeEquation(probe, scene, t, pixel8) {
   let sum = add(probe.emission, probe.globalAmbient);
   probe.lights.forEach((l, i) => {
     const k = String(i + 1);
-    const dotName = scene.specular_model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")];
+    // a fresh copy at each use: a DOM node stands in one place only
+    const dotName = () => (scene.specular_model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")]);
     const dotValue = scene.specular_model === "phong" ? l.RdotV : l.NdotH;
     line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
       ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
-      mo(","), ...dotName, mo("="), mn(num(dotValue)));
+      mo(","), ...dotName(), mo("="), mn(num(dotValue)));
     line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
-      sup(paren(...dotName), mi("n")), mo("="), mn(num(l.specular)));
+      sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
     line(mi(t.ambientT), mo("="), vec(l.I_ambient), mo(","), mi(t.diffuseT), mo("="), vec(l.I_diffuse), mo(","), mi(t.specularT), mo("="), vec(l.I_specular));
     sum = add(sum, add(l.I_ambient, add(l.I_diffuse, l.I_specular)));
   });
