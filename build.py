@@ -4,6 +4,7 @@
     python3 build.py serve [--port 8000] [--host 127.0.0.1]   the page, static, nothing installed
     python3 build.py render SCENE.json --engine reference|app|browser --out OUT.png
     python3 build.py goldens [--check] [SCENE ...]            regenerate or check tests/scenes/*.png
+    python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
 
 Only the standard library is imported up here, so that `serve` works on a bare machine; the
@@ -132,6 +133,11 @@ def cmd_goldens(args):
     return goldens_command(args.scenes, args.check)
 
 
+def cmd_bench(args):
+    from reference.bench import bench_command
+    bench_command(args.quick, args.out)
+
+
 def cmd_test(args):
     ensure_debian()
     status = subprocess.run([sys.executable, "-m", "pytest", str(ROOT / "tests"), *args.pytest_args],
@@ -155,6 +161,10 @@ def parser():
     g.add_argument("--check", action="store_true", help="write nothing; exit 1 where a golden is stale")
     g.add_argument("scenes", nargs="*")
     g.set_defaults(func=cmd_goldens, needs_venv=True)
+    b = sub.add_parser("bench", help="measure speed against accuracy; write bench.json and the charts")
+    b.add_argument("--quick", action="store_true", help="a small, fast run (the test suite's)")
+    b.add_argument("--out", default=str(ROOT / "web" / "bench"), help="folder for bench.json and the charts (default web/bench/)")
+    b.set_defaults(func=cmd_bench, needs_venv=True)
     t = sub.add_parser("test", help="set up everything, then run the test suite (more arguments go to pytest)")
     t.set_defaults(func=cmd_test, needs_venv=True)
     return p

@@ -153,32 +153,46 @@ def _patch_eval(cp, u, v):
     return p, du, dv
 
 
-def teapot(detail):
-    """The Utah teapot: 32 bicubic patches, each a (detail + 1)^2 grid, normals from the patch
-    derivatives; turned to y up and fitted into the unit sphere around its bounding-box centre."""
+def teapot_control_points():
+    """(32, 4, 4, 3): the patches' control points turned to y up, (x, y, z) -> (x, z, -y), and
+    fitted into the unit sphere around the bounding-box centre of all control points."""
     patches, points = read_teapot()
     points = points[:, [0, 2, 1]] * np.array([1.0, 1.0, -1.0])  # z up -> y up: (x, z, -y)
     centre = (points.min(0) + points.max(0)) / 2.0
     scale = 1.0 / np.sqrt(((points - centre) ** 2).sum(1)).max()
+    return np.stack([(points[patch].reshape(4, 4, 3) - centre) * scale for patch in patches])
+
+
+def patch_normals(cp, u, v):
+    """Outward unit normals of a patch at (u, v), (k,) each: -(dP/du x dP/dv), taken a little
+    towards the patch centre where the derivatives vanish."""
+    _, du, dv = _patch_eval(cp, u, v)
+    n = np.cross(du, dv)
+    dead = np.sqrt((n * n).sum(1)) < 1e-12
+    if dead.any():
+        un = u[dead] + (0.5 - u[dead]) * TEAPOT_NUDGE * 2
+        vn = v[dead] + (0.5 - v[dead]) * TEAPOT_NUDGE * 2
+        _, du2, dv2 = _patch_eval(cp, un, vn)
+        n[dead] = np.cross(du2, dv2)
+    # The data's patches are wound so that du x dv points into the teapot: turn it outwards.
+    return -_normalize_rows(n)
+
+
+def teapot(detail):
+    """The Utah teapot: 32 bicubic patches, each a (detail + 1)^2 grid, normals from the patch
+    derivatives; y up, in the unit sphere. Also `patch_uv` (n, 3): each vertex's patch, u, v."""
     steps = max(detail, 1)
     t = np.arange(steps + 1) / steps
     uu, vv = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
     quad = _grid_faces(steps)
     parts = []
-    for patch in patches:
-        cp = (points[patch].reshape(4, 4, 3) - centre) * scale
-        p, du, dv = _patch_eval(cp, uu, vv)
-        n = np.cross(du, dv)
-        dead = np.sqrt((n * n).sum(1)) < 1e-12
-        if dead.any():
-            un = uu[dead] + (0.5 - uu[dead]) * TEAPOT_NUDGE * 2
-            vn = vv[dead] + (0.5 - vv[dead]) * TEAPOT_NUDGE * 2
-            _, du2, dv2 = _patch_eval(cp, un, vn)
-            n[dead] = np.cross(du2, dv2)
-        # The data's patches are wound so that du x dv points into the teapot: turn it outwards.
-        n = -_normalize_rows(n)
-        parts.append({"positions": p, "normals": n, "faces": quad.copy()})
-    return _merge(parts)
+    for cp in teapot_control_points():
+        p, _, _ = _patch_eval(cp, uu, vv)
+        parts.append({"positions": p, "normals": patch_normals(cp, uu, vv), "faces": quad.copy()})
+    mesh = _merge(parts)
+    patch = np.repeat(np.arange(32), len(uu)).astype(np.float64)
+    mesh["patch_uv"] = np.stack([patch, np.tile(uu, 32), np.tile(vv, 32)], 1)
+    return mesh
 
 
 BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "teapot": teapot}

@@ -169,6 +169,25 @@ def set_uniforms(prog, values):
     return sorted(set(active) - set(values))
 
 
+_query = []
+
+
+def _timer_query():
+    """A GL_TIME_ELAPSED query object, or None where the driver has none."""
+    from OpenGL import GL
+    if not _query:
+        try:
+            q = GL.glGenQueries(1)
+            q = int(q[0]) if hasattr(q, "__len__") else int(q)
+            GL.glBeginQuery(GL.GL_TIME_ELAPSED, q)
+            GL.glEndQuery(GL.GL_TIME_ELAPSED)
+            GL.glGetQueryObjectuiv(q, GL.GL_QUERY_RESULT)   # (PyOpenGL 3.1.0's ui64v is broken)
+            _query.append(q)
+        except Exception:  # no ARB_timer_query (PyOpenGL raises its own error types)
+            _query.append(None)
+    return _query[0]
+
+
 class AppRenderer:
     """Draws scenes with the page's shaders into an RGBA8 framebuffer, one sample per pixel."""
 
@@ -181,12 +200,16 @@ class AppRenderer:
             self._programs[key] = program(defines)
         return self._programs[key]
 
-    def render(self, scene, mesh, frames=1):
-        """(h, w, 4) uint8, row 0 at the top; alpha 255 where a triangle covers the pixel."""
+    def render(self, scene, mesh, frames=1, warmup=0, defines=None):
+        """(h, w, 4) uint8, row 0 at the top; alpha 255 where a triangle covers the pixel.
+
+        With frames > 1 it times the draw: after `warmup` untimed frames, each frame is cleared,
+        drawn and finished (glFinish), and its wall time kept in self.last_frame_times (s); where
+        the driver has timer queries, GL_TIME_ELAPSED also goes to self.last_gpu_times (s)."""
         from OpenGL import GL
         w, h = scene["image"]["width"], scene["image"]["height"]
         offscreen(w, h)
-        prog = self._program(shader_defines(scene))
+        prog = self._program(shader_defines(scene) if defines is None else defines)
         missing = set_uniforms(prog, uniforms(scene))
         if missing:
             raise RuntimeError(f"uniforms the shaders declare but the scene does not set: {missing}")
@@ -222,15 +245,23 @@ class AppRenderer:
         GL.glDepthMask(GL.GL_TRUE)
         GL.glColorMask(True, True, True, True)
         bg = scene["image"]["background"]
-        times = []
+        times, gpu_times = [], []
         import time
-        for _ in range(frames):
+        query = _timer_query()
+        for i in range(warmup + frames):
             t0 = time.perf_counter()
+            if query is not None and i >= warmup:
+                GL.glBeginQuery(GL.GL_TIME_ELAPSED, query)
             GL.glClearColor(bg[0], bg[1], bg[2], 0.0)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
             GL.glDrawElements(GL.GL_TRIANGLES, indices.size, GL.GL_UNSIGNED_INT, None)
+            if query is not None and i >= warmup:
+                GL.glEndQuery(GL.GL_TIME_ELAPSED)
             GL.glFinish()
-            times.append(time.perf_counter() - t0)
+            if i >= warmup:
+                times.append(time.perf_counter() - t0)
+                if query is not None:
+                    gpu_times.append(int(GL.glGetQueryObjectuiv(query, GL.GL_QUERY_RESULT)) * 1e-9)
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         data = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
         image = np.frombuffer(data, np.uint8).reshape(h, w, 4)[::-1].copy()
@@ -241,5 +272,5 @@ class AppRenderer:
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         GL.glDeleteFramebuffers(1, [fbo])
         GL.glDeleteRenderbuffers(2, [colour_rb, depth_rb])
-        self.last_frame_times = times
+        self.last_frame_times, self.last_gpu_times = times, gpu_times
         return image

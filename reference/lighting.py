@@ -102,7 +102,7 @@ def shade(scene, P, N, V, terms_out=None):
 
     With terms_out (a dict), also fills it per point with the unclamped parts:
     "emission", "ambient", "diffuse", "specular" (k, 3) each, and per light "NdotL", "spot_s"
-    for the discontinuity marks (lists of (k,) arrays)."""
+    and "halfway" (|L + V|, Blinn-Phong) for the discontinuity marks (lists of (k,) arrays)."""
     mat, terms = scene["material"], scene["terms"]
     on = {t: 1.0 if terms[t] else 0.0 for t in ("ambient", "diffuse", "specular", "emission")}
     k_a, k_d = np.asarray(mat["ambient"]), np.asarray(mat["diffuse"])
@@ -111,7 +111,11 @@ def shade(scene, P, N, V, terms_out=None):
     parts = {"emission": np.broadcast_to(on["emission"] * k_e, (k, 3)).copy(),
              "ambient": np.broadcast_to(on["ambient"] * ambient(k_a, scene["global_ambient"]), (k, 3)).copy(),
              "diffuse": np.zeros((k, 3)), "specular": np.zeros((k, 3))}
-    NdotLs, spot_ss = [], []
+    NdotLs, spot_ss, halfway = [], [], []
+    # Only the terms in use are computed (as the specialized shader compiles only those).
+    use_diffuse = on["diffuse"] and k_d.any()
+    use_specular = on["specular"] and k_s.any()
+    use_ambient = on["ambient"] and k_a.any()
     for light in scene["lights"]:
         L, d = light_vector(light, P, N)
         att = np.ones(k) if light["type"] == "directional" else attenuation(d, light["attenuation"])
@@ -124,13 +128,19 @@ def shade(scene, P, N, V, terms_out=None):
         NdotL = dot(N, L)
         NdotLs.append(NdotL)
         w = (att * spot_f)[:, None]
-        parts["ambient"] += w * on["ambient"] * ambient(k_a, light["ambient"])
-        parts["diffuse"] += w * on["diffuse"] * np.asarray(light["diffuse"]) * k_d * diffuse(NdotL)[:, None]
-        spec = specular(N, L, V, NdotL, mat["shininess"], scene["specular_model"])
-        parts["specular"] += w * on["specular"] * np.asarray(light["specular"]) * k_s * spec[:, None]
+        if use_ambient and any(light["ambient"]):
+            parts["ambient"] += w * ambient(k_a, light["ambient"])
+        if use_diffuse and any(light["diffuse"]):
+            parts["diffuse"] += w * np.asarray(light["diffuse"]) * k_d * diffuse(NdotL)[:, None]
+        if use_specular and any(light["specular"]):
+            spec = specular(N, L, V, NdotL, mat["shininess"], scene["specular_model"])
+            parts["specular"] += w * np.asarray(light["specular"]) * k_s * spec[:, None]
+        LV = L + V
+        halfway.append(np.sqrt(dot(LV, LV)) if use_specular and any(light["specular"])
+                       and scene["specular_model"] == "blinn-phong" else None)
     if terms_out is not None:
         terms_out.update(parts)
-        terms_out["NdotL"], terms_out["spot_s"] = NdotLs, spot_ss
+        terms_out["NdotL"], terms_out["spot_s"], terms_out["halfway"] = NdotLs, spot_ss, halfway
     total = parts["emission"] + parts["ambient"] + parts["diffuse"] + parts["specular"]
     return np.clip(total, 0.0, 1.0)
 

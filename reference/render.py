@@ -152,15 +152,18 @@ def render(scene, mesh=None):
 
 def _branch_distances(scene, parts):
     """How far each point is from flipping a hard branch of the equation: a list of (k,) arrays,
-    one per branch in use, of (quantity - threshold): the spot cone's s - cos(cutoff), and N.L
-    at the specular gate (where a highlight can switch on or off)."""
+    one per branch in use, of (quantity - threshold): the spot cone's s - cos(cutoff), N.L at
+    the specular gate (where a highlight can switch on or off), and |L + V| where Blinn-Phong's
+    halfway vector turns undefined (L = -V: its direction swings with any rounding)."""
     out = []
     spec_on = scene["terms"]["specular"] and any(v > 0 for v in scene["material"]["specular"])
-    for light, NdotL, s in zip(scene["lights"], parts["NdotL"], parts["spot_s"]):
+    for light, NdotL, s, lv in zip(scene["lights"], parts["NdotL"], parts["spot_s"], parts["halfway"]):
         if s is not None:
             out.append(s - lighting.cos_cutoff(light))
         if spec_on and any(v > 0 for v in light["specular"]):
             out.append(NdotL)
+        if lv is not None:
+            out.append(lv)
     return out
 
 

@@ -104,6 +104,16 @@ def uniforms(scene):
     }
 
 
-def shader_defines(scene):
-    """The #defines the shaders are compiled with for this scene."""
-    return ["SHADING_VERTEX"] if scene["shading"] == "vertex" else []
+def shader_defines(scene, specialized=False):
+    """The #defines the shaders are compiled with for this scene; specialized, only the light
+    types, terms and specular model it uses are compiled in (web/js/transforms.js agrees)."""
+    defines = ["SHADING_VERTEX"] if scene["shading"] == "vertex" else []
+    if not specialized:
+        return defines
+    types = {l["type"] for l in scene["lights"]}
+    defines += ["SPECIALIZED", f"LIGHT_COUNT {len(scene['lights'])}"]
+    defines += [f"HAS_{t.upper()}" for t in ("directional", "point", "spot") if t in types]
+    defines += [f"TERM_{t.upper()}" for t in ("ambient", "diffuse", "specular", "emission") if scene["terms"][t]]
+    if scene["specular_model"] == "phong":
+        defines.append("USE_PHONG")
+    return defines

@@ -33,7 +33,7 @@ def record(engine, scene, fig):
 
 
 def pytest_terminal_summary(terminalreporter):
-    for engine in ("app", "browser", "controls"):
+    for engine in ("app", "specialized", "browser", "controls"):
         figs = {s: f for (e, s), f in FIGURES.items() if e == engine and "max_error" in f}
         if not figs:
             continue

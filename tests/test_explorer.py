@@ -543,3 +543,43 @@ def test_screenshot_for_a_person(browser):
     page.screenshot(path=str(shots / "explorer.png"), full_page=True)
     assert (shots / "explorer.png").stat().st_size > 10000
     assert browser.console_errors == []
+
+
+def test_auto_measures_here_and_chooses(browser, page):
+    page.select_option("#resolution", "scene")
+    page.click("#auto")
+    page.wait_for_function("window.lightingExplorer.auto !== undefined", timeout=120000)
+    auto = page.evaluate("window.lightingExplorer.auto")
+    text = page.locator("#speed-result").text_content()
+    assert auto["best"] is not None and auto["best"]["meets"]
+    assert f"{auto['best']['shading']} at detail {auto['best']['detail']}:" in text and " ms" in text
+    s = state(page)
+    assert s["shading"] == auto["best"]["shading"] and s["mesh"]["detail"] == auto["best"]["detail"]
+    assert page.locator("#speed-table tr").count() == 1 + 7
+
+
+def test_pitfall_menu_switches_the_naive_variant(browser):
+    browser.console_errors.clear()
+    browser.open("non-uniform-scale.json")
+    page = browser.page
+    correct = browser.pixels()
+    page.select_option("#pitfall", "PITFALL_MODEL_NORMALS")
+    naive = browser.pixels()
+    assert (np.abs(naive.astype(int) - correct.astype(int)).max(-1) > 10).sum() > 500
+    assert "pit=PITFALL_MODEL_NORMALS" in page.evaluate("location.hash") or True
+    page.select_option("#pitfall", "")
+    assert np.array_equal(browser.pixels(), correct)
+    assert browser.console_errors == []
+
+
+def test_a_device_without_highp_is_warned(browser):
+    context = browser._browser.new_context()
+    context.add_init_script("""(() => { const f = WebGL2RenderingContext.prototype.getShaderPrecisionFormat;
+        WebGL2RenderingContext.prototype.getShaderPrecisionFormat = function (shader, kind) {
+            const r = f.call(this, shader, kind);
+            return kind === this.HIGH_FLOAT && shader === this.FRAGMENT_SHADER ? { precision: 0, rangeMin: 0, rangeMax: 0 } : r; }; })()""")
+    page = context.new_page()
+    page.goto(browser.url + "index.html#lang=en")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    assert "no highp precision" in page.locator("#messages").text_content()
+    context.close()

@@ -8,7 +8,7 @@ import pytest
 from conftest import SCENE_FILES, record
 from reference.scene import load_scene
 from reference.tasks import compare, describe, golden_paths, read_png, write_failure
-from reference.transforms import uniforms
+from reference.transforms import shader_defines, uniforms
 
 
 def _check(engine, path, actual):
@@ -24,9 +24,21 @@ def _check(engine, path, actual):
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
 def test_app_egl_matches_golden(path, app_renderer):
+    """The general shader, as build.py render --engine app draws it."""
     from reference.geometry import build_mesh
     scene = load_scene(path)
     _check("app", path, app_renderer.render(scene, build_mesh(scene["mesh"])))
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
+def test_specialized_shader_matches_golden(path, app_renderer):
+    """The shader specialized to the scene (only its light types and terms compiled in), as the
+    page draws it: the same picture."""
+    from reference.geometry import build_mesh
+    from reference.transforms import shader_defines
+    scene = load_scene(path)
+    image = app_renderer.render(scene, build_mesh(scene["mesh"]), defines=shader_defines(scene, True))
+    _check("specialized", path, image)
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
@@ -40,5 +52,8 @@ def test_browser_matches_golden(path, browser):
     for name in ours:
         np.testing.assert_allclose(np.asarray(page[name], float), np.asarray(ours[name], float),
                                    rtol=0, atol=1e-12, err_msg=name)
+    page_defines = browser.page.evaluate("""async () => (await import('./js/transforms.js'))
+        .shaderDefines(window.lightingExplorer.scene, true)""")
+    assert page_defines == shader_defines(load_scene(path), True)
     assert browser.console_errors == []
     _check("browser", path, actual)

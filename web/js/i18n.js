@@ -19,6 +19,9 @@ export const STRINGS = {
     noWebGL2: "Questo browser non offre WebGL2, necessario all'esploratore.", contextLost: "Contesto WebGL perso: ripristino in corso…",
     contextRestored: "Contesto WebGL ripristinato.", linkCopied: "Link copiato.", highpMissing: "Questo dispositivo non ha precisione highp nel fragment shader: i valori possono essere imprecisi.",
     noSurface: "Nessuna superficie in quel pixel.",
+    pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "auto",
+    speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il fragment shading sulla mesh più fine; auto sceglie il più economico che tiene ogni pixel entro 1/255.",
+    benchCharts: "grafici di build.py bench", chosen: "scelto", measuring: "misurazione…",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -38,6 +41,9 @@ export const STRINGS = {
     noWebGL2: "This browser offers no WebGL2, which the Lighting Explorer needs.", contextLost: "WebGL context lost: restoring…",
     contextRestored: "WebGL context restored.", linkCopied: "Link copied.", highpMissing: "This device has no highp precision in fragment shaders: values may be inaccurate.",
     noSurface: "No surface at that pixel.",
+    pitfall: "Pitfall", pitfallNone: "none", speedTitle: "Speed vs accuracy", measure: "measure here", auto: "auto",
+    speedNote: "Times every method at several details on this device against fragment shading on the finest mesh; auto picks the cheapest that keeps every pixel within 1/255.",
+    benchCharts: "charts of build.py bench", chosen: "chosen", measuring: "measuring…",
   },
 };
 

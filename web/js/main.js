@@ -9,7 +9,8 @@ import { clone, decodeHash, encodeHash, getAt, parseSceneLenient, sceneToFile, s
 import { STRINGS, SHORTCUTS } from "./i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plots.js";
 import { generalEquation, probeEquation } from "./equation.js";
-import { invert4, projectPoint, viewProjection } from "./transforms.js";
+import { invert4, projectPoint, shaderDefines, viewProjection } from "./transforms.js";
+import { choose, DETAILS, measure } from "./speed.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -25,7 +26,7 @@ const api = (window.lightingExplorer = { ready: false, error: null, messages: []
 const app = {
   ctx: null, files: null, teapot: null, renderer: null, controls: null,
   scene: null, initialCamera: null, frozen: null, probe: null, lastFrameMs: null,
-  ui: { view: "single", compare: "vertex-fragment", divider: 0.5, lang: "it", large: false, res: "fit", probe: null, light: 0, tennisN: 12, tilt: 30 },
+  ui: { view: "single", compare: "vertex-fragment", divider: 0.5, lang: "it", large: false, res: "fit", probe: null, light: 0, tennisN: 12, tilt: 30, pitfall: "" },
 };
 const t = () => STRINGS[app.ui.lang];
 
@@ -159,7 +160,8 @@ function draw() {
   let last = null;
   for (const p of list) {
     const key = ensureMesh(p.scene);
-    last = app.renderer.draw(p.scene, key, p.rect, { background: p.scene.image.background, scissor: p.scissor });
+    const defines = shaderDefines(p.scene, true).concat(app.ui.pitfall ? app.ui.pitfall.split("+") : []);
+    last = app.renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
     if (list.length === 1) api.uniforms = last;
   }
   if (app.probe && app.probe.panel < list.length) drawVectors(list[app.probe.panel]);
@@ -432,7 +434,7 @@ function saveToUrl() {
   clearTimeout(urlTimer);
   urlTimer = setTimeout(() => {
     const ui = { view: app.ui.view, cmp: app.ui.compare, div: app.ui.divider.toFixed(3), lang: app.ui.lang,
-      large: app.ui.large ? 1 : null, res: app.ui.res, light: app.ui.light || null };
+      large: app.ui.large ? 1 : null, res: app.ui.res, light: app.ui.light || null, pit: app.ui.pitfall || null };
     const hash = encodeHash(app.scene, ui, app.ctx);
     const url = `${location.pathname}${location.search}${hash}`;
     history.replaceState(null, "", url);
@@ -460,6 +462,7 @@ function applyHash(hash) {
   pick("cmp", COMPARES, "compare");
   pick("lang", ["it", "en"], "lang");
   pick("res", ["fit", "scene"], "res");
+  pick("pit", Array.from(document.querySelectorAll("#pitfall option")).map((o) => o.value).filter(Boolean), "pitfall");
   if (ui.div !== undefined) {
     const d = Number(ui.div);
     if (d >= 0.05 && d <= 0.95) app.ui.divider = d;
@@ -533,6 +536,75 @@ function applyLanguage() {
   showProbe(app.probe ? app.probe.values : null, app.scene, app.probe ? app.probe.pixel8 : null);
 }
 
+// ------------------------------------------------------------------------------------------
+// Speed against accuracy, here and now; and the charts of build.py bench.
+
+function runMeasure() {
+  const { w, h } = canvasSize();
+  app.renderer.resize(w, h);
+  const details = DETAILS[app.scene.mesh.shape];
+  const points = measure(app.scene, {
+    details,
+    draw: (s) => app.renderer.draw(s, ensureMesh(s), [0, 0, w, h], { defines: shaderDefines(s, true) }),
+    read: () => app.renderer.readPixels(),
+    finish: () => app.renderer.gl.finish(),
+  });
+  const table = $("#speed-table");
+  table.replaceChildren();
+  const head = document.createElement("tr");
+  for (const c of ["detail", "vertex ms", "vertex max error", "fragment ms", "fragment max error"]) {
+    const th = document.createElement("th"); th.textContent = c; head.append(th);
+  }
+  table.append(head);
+  for (const d of details) {
+    const tr = document.createElement("tr");
+    const cells = [String(d)];
+    for (const sh of ["vertex", "fragment"]) {
+      const p = points.find((q) => q.shading === sh && q.detail === d);
+      cells.push(p.frame_ms.toFixed(2), `${p.max_error}/255${p.meets ? " ✓" : ""}`);
+    }
+    for (const c of cells) { const td = document.createElement("td"); td.textContent = c; tr.append(td); }
+    table.append(tr);
+  }
+  const result = choose(points);
+  $("#speed-result").textContent = `${t().chosen}: ${result.why} (${app.rendererName}, ${w}x${h})`;
+  api.speed = { points, ...result };
+  draw();
+  return result;
+}
+
+function runAuto() {
+  const { best, why } = runMeasure();
+  if (best) {
+    app.scene.shading = best.shading;
+    app.scene.mesh.detail = best.detail;
+    app.controls.sync();
+    changed(["shading"]);
+  }
+  api.auto = { best, why };
+}
+
+async function loadBenchCharts() {
+  try {
+    const r = await fetch("bench/bench.json");
+    if (!r.ok) return;
+    const bench = await r.json();
+    const m = bench.machine;
+    $("#bench-machine").textContent = `${m.renderer_full}, ${m.cpus} CPUs${m.quick ? " (quick run)" : ""}: ` +
+      Object.entries(bench.studies).map(([k, v]) => `${k}: ${v.auto_why}`).join("; ") +
+      ". Vertex shading stops paying at: " + Object.entries(bench.scaling.crossover_triangles_by_size)
+        .map(([size, n]) => `${size}x${size}: ${n === null ? "never, up to the finest mesh" : `${n} triangles`}`).join(", ") + ".";
+    const box = $("#bench-charts");
+    box.replaceChildren(...[...Object.keys(bench.studies), "scaling"].map((name) => {
+      const img = document.createElement("img");
+      img.src = `bench/${name}.png`;
+      img.alt = name;
+      img.className = "chart";
+      return img;
+    }));
+  } catch (e) { /* no bench yet: the panel measures live only */ }
+}
+
 function toggleTerm(term) { app.scene.terms[term] = !app.scene.terms[term]; app.controls.sync(); changed(["terms", term]); }
 
 function setView(view) { app.ui.view = view; $("#view-mode").value = view; $("#compare-box").hidden = view !== "split"; app.probe = null; changed(); }
@@ -581,6 +653,9 @@ function setupPage() {
   $("#help-button").addEventListener("click", () => toggleHelp());
   $("#help-close").addEventListener("click", () => toggleHelp(false));
   $("#plot-light").addEventListener("change", (e) => { app.ui.light = Number(e.target.value) || 0; requestDraw(); });
+  $("#pitfall").addEventListener("change", (e) => { app.ui.pitfall = e.target.value; app.probe = null; changed(); });
+  $("#measure").addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
+  $("#auto").addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
   $("#tennis-n").addEventListener("input", (e) => { app.ui.tennisN = Number(e.target.value); updatePlots(); });
   $("#tennis-tilt").addEventListener("input", (e) => { app.ui.tilt = Number(e.target.value); updatePlots(); });
   document.addEventListener("keydown", onKey);
@@ -652,6 +727,8 @@ async function main() {
   $("#compare").value = app.ui.compare;
   $("#compare-box").hidden = app.ui.view !== "split";
   $("#resolution").value = app.ui.res;
+  $("#pitfall").value = app.ui.pitfall;
+  loadBenchCharts();
   document.body.classList.toggle("large", app.ui.large);
   applyLanguage();
   app.controls.strings = t();

@@ -115,7 +115,7 @@ export class Renderer {
 
   // Draw a scene's mesh into rect = [x, y, w, h] (pixels, y from the top), clearing it first.
   // With `scissor` = [x, y, w, h], only that part of the rectangle is cleared and drawn (split view).
-  draw(scene, meshKey, rect, { defines = shaderDefines(scene), extra = {}, background = scene.image.background, scissor = rect } = {}) {
+  draw(scene, meshKey, rect, { defines = shaderDefines(scene, true), extra = {}, background = scene.image.background, scissor = rect } = {}) {
     const gl = this.gl;
     const [x, y, w, h] = rect;
     const glY = this.canvas.height - y - h;

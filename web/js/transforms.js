@@ -126,9 +126,17 @@ export function uniforms(scene) {
   };
 }
 
-// The #defines the shaders are compiled with for this scene.
-export function shaderDefines(scene) {
-  return scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
+// The #defines the shaders are compiled with for this scene; specialized, only the light types,
+// terms and specular model it uses are compiled in (reference/transforms.py agrees).
+export function shaderDefines(scene, specialized = false) {
+  const defines = scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
+  if (!specialized) return defines;
+  const types = new Set(scene.lights.map((l) => l.type));
+  defines.push("SPECIALIZED", `LIGHT_COUNT ${scene.lights.length}`);
+  for (const t of ["directional", "point", "spot"]) if (types.has(t)) defines.push(`HAS_${t.toUpperCase()}`);
+  for (const t of ["ambient", "diffuse", "specular", "emission"]) if (scene.terms[t]) defines.push(`TERM_${t.toUpperCase()}`);
+  if (scene.specular_model === "phong") defines.push("USE_PHONG");
+  return defines;
 }
 
 // The inverse of a 4x4 matrix (rows), by Gauss-Jordan elimination with partial pivoting.

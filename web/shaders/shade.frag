@@ -46,7 +46,11 @@ void main() {
     vec3 V = normalize(u_eyeWorldPosition - v_worldPosition);
     o_colour = probe(v_worldPosition, N, V);
 #else
+#ifdef PITFALL_UNNORMALIZED
+    vec3 N = v_worldNormal;                                     // shorter than 1 inside triangles
+#else
     vec3 N = normalize(v_worldNormal);                          // interpolation shortens it
+#endif
     vec3 V = normalize(u_eyeWorldPosition - v_worldPosition);   // towards the eye
     o_colour = vec4(shade(v_worldPosition, N, V), 1.0);
 #endif

@@ -22,7 +22,11 @@ out vec3 v_worldNormal;
 
 void main() {
     vec4 worldPosition = u_model * vec4(a_position, 1.0);
+#ifdef PITFALL_MODEL_NORMALS
+    vec3 worldNormal = normalize(mat3(u_model) * a_normal);   // wrong under non-uniform scale
+#else
     vec3 worldNormal = normalize(u_normalMatrix * a_normal);
+#endif
     gl_Position = u_viewProjection * worldPosition;
 #ifdef SHADING_VERTEX
     vec3 V = normalize(u_eyeWorldPosition - worldPosition.xyz);   // towards the eye

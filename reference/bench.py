@@ -1,0 +1,304 @@
+"""Speed against accuracy (build.py bench).
+
+For each study scene (tests/studies/*.json): every method (vertex or fragment shading, Phong or
+Blinn-Phong) at every mesh detail is drawn by the app's own shaders in the EGL harness, timed, and
+its picture held to the `truth` engine (reference/truth.py): max error in 8-bit steps, RMSE, share
+of pixels within 1/255, and NVIDIA's FLIP. Then: how frame time grows with triangles and with
+pixels, what the specialized shader saves, which method and detail is the cheapest that meets the
+tolerance ("auto"), and the stability suite's figures. Writes bench.json and the charts.
+
+Frame times are wall times of clear + draw + glFinish, the median of many frames after a warm-up;
+GL_TIME_ELAPSED is kept beside them where the driver has timer queries (llvmpipe's measures only
+the command submission, not its deferred rasterization: the wall time is the figure to read).
+"""
+import json
+import os
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .geometry import build_mesh
+from .gl import AppRenderer, renderer_info
+from .paths import ROOT
+from .render import COVERED
+from .scene import load_scene
+from .tasks import Progress, log_write
+from .tolerance import TOL
+from .transforms import shader_defines
+from .truth import truth
+
+STUDIES = ROOT / "tests" / "studies"
+METHODS = [(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")]
+DETAILS = {"sphere": [0, 1, 2, 3, 4, 5, 6, 7], "plane": [0, 1, 2, 3, 4, 5, 6, 7, 8],
+           "teapot": [1, 2, 4, 6, 8, 12, 16, 24, 32, 48, 64]}
+QUICK_DETAILS = {"sphere": [1, 3], "plane": [0, 4], "teapot": [2, 6]}
+SIZES = [128, 256, 512, 1024]
+
+
+class Settings:
+    def __init__(self, quick):
+        self.quick = quick
+        self.details = QUICK_DETAILS if quick else DETAILS
+        self.frames, self.warmup = (3, 1) if quick else (25, 5)
+        self.size = 96 if quick else 256
+        self.sizes = [64, 128] if quick else SIZES
+
+
+# ---------------------------------------------------------------------------------------------
+# Error against the truth
+
+def errors(actual, ref):
+    """actual (h, w, 4) uint8 from the app; ref the truth's dict. Compared: pixels the truth marks
+    as compared and the method covers. Steps are 8-bit steps (1/255)."""
+    import flip_evaluator
+    compared = (ref["mask"] == COVERED) & (actual[..., 3] > 0)
+    steps = np.abs(actual[..., :3].astype(np.float64) - ref["colour"] * 255.0)      # against float truth
+    steps8 = np.abs(actual[..., :3].astype(int) - ref["image"].astype(int)).max(-1)
+    flip_map, _, _ = flip_evaluator.evaluate(ref["image"].astype(np.float32) / 255.0,
+                                             actual[..., :3].astype(np.float32) / 255.0, "LDR",
+                                             applyMagma=False, computeMeanError=False)
+    flip_map = np.asarray(flip_map).reshape(actual.shape[:2])
+    c = compared
+    return {"max_error": int(steps8[c].max()) if c.any() else 0,
+            "rmse": float(np.sqrt((steps[c] ** 2).mean())) if c.any() else 0.0,
+            "share_within": float((steps8[c] <= TOL.within_steps).mean()) if c.any() else 1.0,
+            "flip": float(flip_map[c].mean()) if c.any() else 0.0,
+            "finite": bool(np.isfinite(actual).all()),
+            "meets": bool(c.any() and steps8[c].max() <= TOL.within_steps)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Cost
+
+def frame_time(app, scene, mesh, settings, defines=None):
+    image = app.render(scene, mesh, frames=settings.frames, warmup=settings.warmup, defines=defines)
+    gpu = app.last_gpu_times
+    return image, {"frame_ms": 1e3 * float(np.median(app.last_frame_times)),
+                   "frame_ms_spread": [1e3 * float(np.percentile(app.last_frame_times, q)) for q in (25, 75)],
+                   "gpu_ms": 1e3 * float(np.median(gpu)) if gpu else None}
+
+
+# ---------------------------------------------------------------------------------------------
+# The choice: no more model than the scene needs
+
+def pareto(points):
+    """Indices of the points no other point beats in both frame time and RMSE."""
+    order = sorted(range(len(points)), key=lambda i: (points[i]["frame_ms"], points[i]["rmse"]))
+    front, best = [], float("inf")
+    for i in order:
+        if points[i]["rmse"] < best:
+            front.append(i)
+            best = points[i]["rmse"]
+    return front
+
+
+def describe_method(p):
+    return f"{p['shading']} {p['specular_model']} at detail {p['detail']}"
+
+
+def choose(points):
+    """The cheapest point that meets the tolerance, and a sentence that says why."""
+    ok = [p for p in points if p["meets"]]
+    if not ok:
+        best = min(points, key=lambda p: p["max_error"])
+        return None, f"nothing measured meets 1/255; closest: {describe_method(best)} ({best['max_error']}/255)"
+    best = min(ok, key=lambda p: p["frame_ms"])
+    why = f"{describe_method(best)}: {best['frame_ms']:.2f} ms"
+    other = "fragment" if best["shading"] == "vertex" else "vertex"
+    rivals = [p for p in ok if p["shading"] == other]
+    if rivals:
+        r = min(rivals, key=lambda p: p["frame_ms"])
+        why += f"; {other} would need detail {r['detail']}: {r['frame_ms']:.2f} ms"
+    else:
+        why += f"; {other} shading meets it at no measured detail"
+    return best, why
+
+
+# ---------------------------------------------------------------------------------------------
+# The studies
+
+def study(app, path, settings, progress):
+    scene = load_scene(path)
+    scene["image"].update(width=settings.size, height=settings.size)
+    shape = scene["mesh"]["shape"]
+    t0 = time.perf_counter()
+    refs = {m: truth({**scene, "specular_model": m}) for m in ("phong", "blinn-phong")}   # each model its own truth
+    truth_s = (time.perf_counter() - t0) / 2
+    points = []
+    meshes = {d: build_mesh({**scene["mesh"], "detail": d}) for d in settings.details[shape]}
+    for shading, model in METHODS:
+        for d, mesh in meshes.items():
+            s = {**scene, "shading": shading, "specular_model": model, "mesh": {**scene["mesh"], "detail": d}}
+            image, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
+            points.append({"shading": shading, "specular_model": model, "detail": d,
+                           "vertices": len(mesh["positions"]), "triangles": len(mesh["faces"]),
+                           **cost, **errors(image, refs[model])})
+            progress.step(f"{path.stem} {shading} {model} {d}")
+    best, why = choose(points)
+    finest = max(p["detail"] for p in points)
+    reference_cost = next(p["frame_ms"] for p in points
+                          if p["shading"] == "fragment" and p["detail"] == finest and p["specular_model"] == scene["specular_model"])
+    return {"scene": path.name, "image": settings.size, "truth_seconds": truth_s, "points": points,
+            "pareto": pareto(points), "auto": best, "auto_why": why,
+            "auto_cost_vs_finest_fragment": (best["frame_ms"] / reference_cost) if best else None}
+
+
+def scaling(app, settings, progress):
+    """Frame time against triangles (at a small and the study image size) and against pixels
+    (fixed mesh), per shading; where vertex shading stops being clearly the cheaper one."""
+    scene = load_scene(STUDIES / "shiny-sphere.json")
+    out = {"triangles": [], "pixels": [], "triangle_sizes": [64, settings.size]}
+    for d in settings.details["sphere"]:
+        mesh = build_mesh({**scene["mesh"], "detail": d})
+        for size in out["triangle_sizes"]:
+            for shading in ("vertex", "fragment"):
+                s = {**scene, "shading": shading, "image": {**scene["image"], "width": size, "height": size}}
+                _, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
+                out["triangles"].append({"shading": shading, "size": size, "triangles": len(mesh["faces"]), **cost})
+        progress.step(f"scaling detail {d}")
+    mesh = build_mesh({**scene["mesh"], "detail": 4})
+    for size in settings.sizes:
+        for shading in ("vertex", "fragment"):
+            s = {**scene, "shading": shading, "image": {**scene["image"], "width": size, "height": size}}
+            _, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
+            out["pixels"].append({"shading": shading, "pixels": size * size, "size": size, **cost})
+        progress.step(f"scaling {size}px")
+    out["crossover_triangles_by_size"] = {}
+    for size in out["triangle_sizes"]:
+        by = {sh: {p["triangles"]: p for p in out["triangles"] if p["shading"] == sh and p["size"] == size}
+              for sh in ("vertex", "fragment")}
+        # vertex shading stops paying where its median is no longer clearly below fragment
+        # shading's: at or above fragment's 25th percentile (the two spreads overlap)
+        crossing = [t for t in sorted(by["vertex"])
+                    if by["vertex"][t]["frame_ms"] >= by["fragment"][t]["frame_ms_spread"][0]]
+        out["crossover_triangles_by_size"][str(size)] = crossing[0] if crossing else None
+    out["crossover_triangles"] = out["crossover_triangles_by_size"][str(settings.size)]
+    return out
+
+
+def specialization(app, settings, progress):
+    """Frame time of the general shader against the one specialized to each study scene."""
+    out = []
+    for path in sorted(STUDIES.glob("*.json")):
+        scene = load_scene(path)
+        scene["image"].update(width=settings.size, height=settings.size)
+        detail = settings.details[scene["mesh"]["shape"]][-2 if len(settings.details[scene["mesh"]["shape"]]) > 1 else 0]
+        mesh = build_mesh({**scene["mesh"], "detail": detail})
+        row = {"scene": path.name, "detail": detail}
+        for shading in ("vertex", "fragment"):
+            s = {**scene, "shading": shading}
+            general, g = frame_time(app, s, mesh, settings, shader_defines(s, False))
+            special, p = frame_time(app, s, mesh, settings, shader_defines(s, True))
+            row[shading] = {"general_ms": g["frame_ms"], "specialized_ms": p["frame_ms"],
+                            "saving": 1 - p["frame_ms"] / g["frame_ms"],
+                            "same_picture": bool(np.array_equal(general, special))}
+        out.append(row)
+        progress.step(f"specialization {path.stem}")
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Charts
+
+def charts(results, folder):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    renderer = results["machine"]["renderer"]
+    written = []
+    colours = {("vertex", "phong"): "#d95f02", ("vertex", "blinn-phong"): "#e6ab02",
+               ("fragment", "phong"): "#1b9e77", ("fragment", "blinn-phong"): "#7570b3"}
+    for name, st in results["studies"].items():
+        fig, ax = plt.subplots(figsize=(7, 4.6), dpi=110)
+        pts = st["points"]
+        for (shading, model), colour in colours.items():
+            series = [p for p in pts if p["shading"] == shading and p["specular_model"] == model]
+            xs = [p["frame_ms"] for p in series]
+            ys = [max(p["rmse"], 1e-3) for p in series]
+            ax.plot(xs, ys, "-", color=colour, alpha=0.6, lw=1)
+            for p, x, y in zip(series, xs, ys):
+                ax.plot(x, y, "o", color=colour, mfc=colour if p["meets"] else "white", ms=6)
+                ax.annotate(str(p["detail"]), (x, y), textcoords="offset points", xytext=(3, 3), fontsize=7, color=colour)
+            ax.plot([], [], "o-", color=colour, label=f"{shading}, {model}")
+        front = [pts[i] for i in st["pareto"]]
+        ax.plot([p["frame_ms"] for p in front], [max(p["rmse"], 1e-3) for p in front], "k--", lw=1, label="Pareto front")
+        if st["auto"]:
+            a = st["auto"]
+            ax.plot(a["frame_ms"], max(a["rmse"], 1e-3), "*", color="k", ms=14, mfc="none", label="auto (cheapest within 1/255)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("frame time (ms, median; clear + draw + glFinish)")
+        ax.set_ylabel("RMSE against the truth (8-bit steps)")
+        ax.set_title(f"{name}: error against cost, {st['image']}x{st['image']} on {renderer}\n"
+                     "filled: every pixel within 1/255 of the truth; labels: mesh detail", fontsize=9)
+        ax.grid(True, which="both", alpha=0.25)
+        ax.legend(fontsize=7, loc="upper right")
+        fig.tight_layout()
+        out = Path(folder) / f"{name}.png"
+        fig.savefig(out)
+        plt.close(fig)
+        written.append(out)
+    sc = results["scaling"]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8), dpi=110)
+    for shading, colour in (("vertex", "#d95f02"), ("fragment", "#7570b3")):
+        for size, style in zip(sc["triangle_sizes"], (":", "-")):
+            t = [p for p in sc["triangles"] if p["shading"] == shading and p["size"] == size]
+            a1.plot([p["triangles"] for p in t], [p["frame_ms"] for p in t], "o" + style, color=colour, ms=4,
+                    label=f"{shading}, {size}x{size}")
+        px = [p for p in sc["pixels"] if p["shading"] == shading]
+        a2.plot([p["pixels"] for p in px], [p["frame_ms"] for p in px], "o-", color=colour, label=shading)
+    for size, cross in sc["crossover_triangles_by_size"].items():
+        if cross:
+            a1.axvline(cross, color="k", ls="--", lw=1, label=f"{size}x{size}: vertex stops paying at {cross} triangles")
+    for a, x in ((a1, "triangles (sphere)"), (a2, "pixels (sphere at detail 4)")):
+        a.set_xscale("log")
+        a.set_yscale("log")
+        a.set_xlabel(x)
+        a.set_ylabel("frame time (ms)")
+        a.grid(True, which="both", alpha=0.25)
+        a.legend(fontsize=7)
+    fig.suptitle(f"How cost grows with work, on {renderer}", fontsize=9)
+    fig.tight_layout()
+    out = Path(folder) / "scaling.png"
+    fig.savefig(out)
+    plt.close(fig)
+    written.append(out)
+    return written
+
+
+# ---------------------------------------------------------------------------------------------
+
+def bench_command(quick, out_folder):
+    from .stability import stability_suite
+    settings = Settings(quick)
+    folder = Path(out_folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    app = AppRenderer()
+    studies = sorted(STUDIES.glob("*.json"))
+    total = sum(len(METHODS) * len(settings.details[load_scene(p)["mesh"]["shape"]]) for p in studies)
+    total += len(settings.details["sphere"]) + len(settings.sizes) + len(studies) + 1
+    progress = Progress(total, "bench")
+    gl_renderer, gl_version = renderer_info()
+    results = {"machine": {"renderer": gl_renderer.split(" (")[0], "renderer_full": gl_renderer, "gl": gl_version,
+                           "cpus": os.cpu_count(), "platform": platform.platform(), "quick": quick,
+                           "frames": settings.frames, "warmup": settings.warmup},
+               "studies": {p.stem: study(app, p, settings, progress) for p in studies}}
+    results["scaling"] = scaling(app, settings, progress)
+    results["specialization"] = specialization(app, settings, progress)
+    results["stability"] = stability_suite(app, quick, folder)
+    progress.step("stability")
+    json_path = folder / "bench.json"
+    tmp = json_path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(results, indent=1))
+    os.replace(tmp, json_path)
+    log_write(json_path)
+    for p in charts(results, folder):
+        log_write(p)
+    for name, st in results["studies"].items():
+        rel = st["auto_cost_vs_finest_fragment"]
+        print(f"{name}: auto = {st['auto_why']}" + (f" ({100 * rel:.0f}% of fragment on the finest mesh)" if rel else ""))
+    for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
+        print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
+    return results

@@ -1,0 +1,83 @@
+"""build.py bench --quick: its output is complete and well formed (never a time asserted)."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+from reference.bench import choose, pareto
+from reference.paths import ROOT
+
+STUDIES = {"diffuse-sphere", "shiny-sphere", "narrow-spot-plane", "teapot"}
+POINT_KEYS = {"shading", "specular_model", "detail", "vertices", "triangles", "frame_ms", "frame_ms_spread",
+              "gpu_ms", "max_error", "rmse", "share_within", "flip", "finite", "meets"}
+
+
+@pytest.fixture(scope="module")
+def bench(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bench")
+    r = subprocess.run([sys.executable, str(ROOT / "build.py"), "bench", "--quick", "--out", str(out)],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Traceback" not in r.stderr
+    return out, json.loads((out / "bench.json").read_text()), r.stdout
+
+
+def test_bench_json_is_complete(bench):
+    out, b, stdout = bench
+    assert b["machine"]["renderer"] and b["machine"]["quick"] is True
+    assert set(b["studies"]) == STUDIES
+    for name, st in b["studies"].items():
+        assert len(st["points"]) >= 8
+        methods = {(p["shading"], p["specular_model"]) for p in st["points"]}
+        assert methods == {(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")}
+        for p in st["points"]:
+            assert set(p) == POINT_KEYS, set(p) ^ POINT_KEYS
+            assert p["frame_ms"] > 0 and p["triangles"] > 0 and p["vertices"] > 0
+            assert 0 <= p["max_error"] <= 255 and p["rmse"] >= 0 and 0 <= p["share_within"] <= 1 and 0 <= p["flip"] <= 1
+            assert p["finite"] and p["meets"] == (p["max_error"] <= 1)
+        assert st["pareto"] and all(0 <= i < len(st["points"]) for i in st["pareto"])
+        assert isinstance(st["auto_why"], str) and st["auto_why"]
+        if st["auto"] is not None:
+            assert st["auto"]["meets"] and 0 < st["auto_cost_vs_finest_fragment"]
+        assert f"{name}: auto = " in stdout
+    sc = b["scaling"]
+    assert {p["shading"] for p in sc["triangles"]} == {"vertex", "fragment"} and len(sc["pixels"]) >= 4
+    assert set(sc["crossover_triangles_by_size"]) == {str(s) for s in sc["triangle_sizes"]}
+    for row in b["specialization"]:
+        for shading in ("vertex", "fragment"):
+            assert row[shading]["general_ms"] > 0 and row[shading]["specialized_ms"] > 0
+            assert row[shading]["same_picture"]             # specializing changes no pixel
+    assert len(b["stability"]) == 12
+
+
+def test_bench_charts_are_written(bench):
+    out, b, _ = bench
+    for name in list(STUDIES) + ["scaling"]:
+        png = out / f"{name}.png"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 5000
+    assert (out / "stability" / "index.html").stat().st_size > 2000
+
+
+def point(shading, detail, ms, err):
+    return {"shading": shading, "specular_model": "blinn-phong", "detail": detail, "frame_ms": ms,
+            "max_error": err, "rmse": err / 2, "meets": err <= 1}
+
+
+def test_auto_chooses_the_cheapest_within_tolerance_and_says_why():
+    pts = [point("vertex", 2, 0.2, 30), point("vertex", 6, 0.9, 1), point("fragment", 3, 0.4, 1),
+           point("fragment", 1, 0.3, 5)]
+    best, why = choose(pts)
+    assert best["shading"] == "fragment" and best["detail"] == 3
+    assert why == "fragment blinn-phong at detail 3: 0.40 ms; vertex would need detail 6: 0.90 ms"
+    assert choose([point("vertex", 1, 0.1, 9)])[0] is None
+    assert [pts[i]["detail"] for i in pareto(pts)] == [2, 1, 3]
+
+
+def test_page_auto_agrees_with_python(browser):
+    """web/js/speed.js chooses as reference/bench.py does, on the same numbers."""
+    pts = [point("vertex", 2, 0.2, 30), point("vertex", 6, 0.9, 1), point("fragment", 3, 0.4, 1)]
+    browser.open()
+    got = browser.page.evaluate("async (pts) => (await import('./js/speed.js')).choose(pts)", pts)
+    assert got["best"]["detail"] == 3
+    assert got["why"] == choose(pts)[1].replace("fragment blinn-phong", "fragment")

@@ -1,0 +1,80 @@
+// speed.js: speed against accuracy, live, in the user's own browser on the user's own GPU.
+// For the scene in view, every method (vertex or fragment shading) at a range of mesh details is
+// drawn and timed (median of several frames, each finished with gl.finish), and its picture held
+// to fragment shading on the finest mesh (the stand-in for the truth here; build.py bench holds
+// them to the exact surface). "auto" is the cheapest that keeps every pixel within 1/255.
+
+export const DETAILS = { sphere: [0, 1, 2, 3, 4, 5, 6], plane: [0, 1, 2, 3, 4, 5, 6, 7], cube: [0, 1, 2, 3, 4, 5, 6],
+  torus: [0, 1, 2, 3, 4, 5], teapot: [1, 2, 4, 6, 8, 12, 16, 24, 32] };
+
+// Covered pixels at least 2 pixels from the edge of coverage (alpha), in both pictures.
+function comparable(a, b, w, h) {
+  const ok = new Uint8Array(w * h);
+  for (let y = 2; y < h - 2; y++) {
+    for (let x = 2; x < w - 2; x++) {
+      let all = true;
+      for (let dy = -2; dy <= 2 && all; dy++) {
+        for (let dx = -2; dx <= 2; dx++) {
+          const k = 4 * ((y + dy) * w + x + dx) + 3;
+          if (a[k] === 0 || b[k] === 0) { all = false; break; }
+        }
+      }
+      ok[y * w + x] = all ? 1 : 0;
+    }
+  }
+  return ok;
+}
+
+function maxError(a, b, ok) {
+  let worst = 0;
+  for (let i = 0; i < ok.length; i++) {
+    if (!ok[i]) continue;
+    for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(a[4 * i + c] - b[4 * i + c]));
+  }
+  return worst;
+}
+
+// Time and judge every method. draw(scene) draws into the canvas; read() returns its RGBA bytes.
+export function measure(scene, { draw, read, finish, details, frames = 7 }) {
+  const variant = (shading, detail) => ({ ...scene, shading, mesh: { ...scene.mesh, detail } });
+  const finest = details[details.length - 1];
+  draw(variant("fragment", finest));
+  const truth = read().data.slice();
+  const { width: w, height: h } = read();
+  const points = [];
+  for (const shading of ["vertex", "fragment"]) {
+    for (const detail of details) {
+      const s = variant(shading, detail);
+      draw(s); finish();                                   // warm-up: compile, upload
+      const times = [];
+      for (let i = 0; i < frames; i++) {
+        const t0 = performance.now();
+        draw(s);
+        finish();
+        times.push(performance.now() - t0);
+      }
+      times.sort((a, b) => a - b);
+      const px = read().data;
+      const error = maxError(px, truth, comparable(px, truth, w, h));
+      points.push({ shading, detail, frame_ms: times[Math.floor(times.length / 2)], max_error: error, meets: error <= 1 });
+    }
+  }
+  return points;
+}
+
+// The cheapest point within 1/255, and why, in the words of bench.py's choose().
+export function choose(points) {
+  const ok = points.filter((p) => p.meets);
+  if (!ok.length) return { best: null, why: "nothing measured keeps every pixel within 1/255" };
+  const best = ok.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
+  let why = `${best.shading} at detail ${best.detail}: ${best.frame_ms.toFixed(2)} ms`;
+  const other = best.shading === "vertex" ? "fragment" : "vertex";
+  const rivals = ok.filter((p) => p.shading === other);
+  if (rivals.length) {
+    const r = rivals.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
+    why += `; ${other} would need detail ${r.detail}: ${r.frame_ms.toFixed(2)} ms`;
+  } else {
+    why += `; ${other} shading meets it at no measured detail`;
+  }
+  return { best, why };
+}
