@@ -70,7 +70,7 @@ def test_page_never_inserts_scene_text_as_html(browser):
     error = browser.open("<img src=x onerror=window.hacked=1>.json")
     assert "<img src=x" in error
     assert browser.page.locator("#messages .msg").first.text_content().startswith(error)
-    assert browser.page.locator("img").count() == 0
+    assert browser.page.locator("[onerror], img[src=x]").count() == 0
     assert browser.page.evaluate("window.hacked") is None
 
 

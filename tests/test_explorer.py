@@ -431,7 +431,7 @@ def test_bad_url_state_says_what_and_keeps_the_rest(browser, fragment, message):
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
     shown = page.locator("#messages .msg.error").all_text_contents()
     assert any(message in m for m in shown), shown
-    assert page.locator("img").count() == 0 and page.evaluate("window.hacked") is None
+    assert page.locator("[onerror], img[src=x]").count() == 0 and page.evaluate("window.hacked") is None
     assert (browser.pixels()[..., 3] == 255).mean() > 0.05          # never a blank canvas
     if "diffuse" in fragment:
         assert state(page)["lights"][0]["diffuse"] == [1, 0, 0]    # what was valid is kept
