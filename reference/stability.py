@@ -113,6 +113,7 @@ def cone_aliasing(app, size, samples=4):
     steps = np.abs(one[..., :3].astype(float) - 255 * box).max(-1)
     ref = render(s, mesh)
     covered = ref["mask"] == COVERED
+    correct = compare(one, ref["image"], ref["mask"])       # against the pixel-centre reference
     # the edge: pixels whose supersamples straddle the cone
     L, _ = lighting.light_vector(s["lights"][0], ref_big["point"].reshape(-1, 3), ref_big["normal"].reshape(-1, 3))
     inside = (lighting.spot_cosine(L, s["lights"][0]["direction"]) >= lighting.cos_cutoff(s["lights"][0]))
@@ -122,6 +123,7 @@ def cone_aliasing(app, size, samples=4):
             "edge_pixels": int(edge.sum()), "edge_max_error": float(steps[edge].max()),
             "edge_mean_error": float(steps[edge].mean()),
             "off_edge_max_error": float(steps[covered & ~edge].max()),
+            "correct": _figures(correct), "correct_finite": bool(np.isfinite(one).all()),
             "images": {"one sample": one[..., :3], "supersampled": lighting.to_8bit(box), "reference": ref["image"]},
             "diff": {"one sample": np.round(steps).astype(int)}}
 

@@ -74,7 +74,8 @@ def test_mediump_thresholds(cases):
 
 def test_cone_edge_aliasing_sits_on_the_edge(cases):
     c = cases["cone-edge"]
-    assert c["edge_pixels"] > 50 and c["edge_max_error"] > 50
+    correct_within_tolerance(c)          # at the pixel centres the project is right ...
+    assert c["edge_pixels"] > 50 and c["edge_max_error"] > 50   # ... and one sample per pixel aliases
     assert c["off_edge_max_error"] <= TOL.within_steps
 
 
