@@ -539,6 +539,8 @@ function applyLanguage() {
 // ------------------------------------------------------------------------------------------
 // Speed against accuracy, here and now; and the charts of build.py bench.
 
+const one = new Uint8Array(4);
+
 function runMeasure() {
   const { w, h } = canvasSize();
   app.renderer.resize(w, h);
@@ -547,7 +549,8 @@ function runMeasure() {
     details,
     draw: (s) => app.renderer.draw(s, ensureMesh(s), [0, 0, w, h], { defines: shaderDefines(s, true) }),
     read: () => app.renderer.readPixels(),
-    finish: () => app.renderer.gl.finish(),
+    // gl.finish() may return before the GPU process is done; reading a pixel back cannot
+    finish: () => { const gl = app.renderer.gl; gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); },
   });
   const table = $("#speed-table");
   table.replaceChildren();
@@ -756,6 +759,7 @@ async function main() {
       return { width: p.width, height: p.height, base64: btoa(bin) };
     },
     draw: () => draw(),
+    measure: () => runMeasure(),
     ready: true,
   });
 }

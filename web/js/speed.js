@@ -1,13 +1,17 @@
 // speed.js: speed against accuracy, live, in the user's own browser on the user's own GPU.
 // For the scene in view, every method (vertex or fragment shading) at a range of mesh details is
-// drawn and timed (median of several frames, each finished with gl.finish), and its picture held
+// drawn and timed (median of batches of frames, each frame waited for), and its picture held
 // to fragment shading on the finest mesh (the stand-in for the truth here; build.py bench holds
 // them to the exact surface). "auto" is the cheapest that keeps every pixel within 1/255.
 
 export const DETAILS = { sphere: [0, 1, 2, 3, 4, 5, 6], plane: [0, 1, 2, 3, 4, 5, 6, 7], cube: [0, 1, 2, 3, 4, 5, 6],
   torus: [0, 1, 2, 3, 4, 5], teapot: [1, 2, 4, 6, 8, 12, 16, 24, 32] };
 
-// Covered pixels at least 2 pixels from the edge of coverage (alpha), in both pictures.
+// Pixels fit for a comparison: covered in both pictures, at least 2 pixels from the edge of
+// coverage, and not beside a jump of the stand-in truth (more than JUMP steps between
+// neighbours: a spot cone's edge, a specular gate, where any rounding may flip the pixel; the
+// float64 reference marks these exactly, the page can only see them).
+const JUMP = 48;
 function comparable(a, b, w, h) {
   const ok = new Uint8Array(w * h);
   for (let y = 2; y < h - 2; y++) {
@@ -15,8 +19,12 @@ function comparable(a, b, w, h) {
       let all = true;
       for (let dy = -2; dy <= 2 && all; dy++) {
         for (let dx = -2; dx <= 2; dx++) {
-          const k = 4 * ((y + dy) * w + x + dx) + 3;
-          if (a[k] === 0 || b[k] === 0) { all = false; break; }
+          const k = 4 * ((y + dy) * w + x + dx);
+          if (a[k + 3] === 0 || b[k + 3] === 0) { all = false; break; }
+          if (Math.abs(dx) <= 1 && Math.abs(dy) <= 1) {
+            const c = 4 * (y * w + x);
+            for (let ch = 0; ch < 3; ch++) if (Math.abs(b[k + ch] - b[c + ch]) > JUMP) { all = false; break; }
+          }
         }
       }
       ok[y * w + x] = all ? 1 : 0;
@@ -35,7 +43,7 @@ function maxError(a, b, ok) {
 }
 
 // Time and judge every method. draw(scene) draws into the canvas; read() returns its RGBA bytes.
-export function measure(scene, { draw, read, finish, details, frames = 7 }) {
+export function measure(scene, { draw, read, finish, details, frames = 3 }) {
   const variant = (shading, detail) => ({ ...scene, shading, mesh: { ...scene.mesh, detail } });
   const finest = details[details.length - 1];
   draw(variant("fragment", finest));
@@ -46,12 +54,15 @@ export function measure(scene, { draw, read, finish, details, frames = 7 }) {
     for (const detail of details) {
       const s = variant(shading, detail);
       draw(s); finish();                                   // warm-up: compile, upload
+      // Browsers round performance.now() (to 0.1 ms or coarser): time batches of finished
+      // frames, each batch at least 15 ms, and keep the median batch's mean.
       const times = [];
       for (let i = 0; i < frames; i++) {
+        let n = 0;
         const t0 = performance.now();
-        draw(s);
-        finish();
-        times.push(performance.now() - t0);
+        let t1 = t0;
+        while (t1 - t0 < 15 && n < 50) { draw(s); finish(); n++; t1 = performance.now(); }
+        times.push((t1 - t0) / n);
       }
       times.sort((a, b) => a - b);
       const px = read().data;
