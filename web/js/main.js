@@ -393,6 +393,17 @@ function showProbe(values, scene, pixel8) {
 // Plots
 
 function updatePlots() {
+  const select = $("#plot-light");
+  if (select.options.length !== app.scene.lights.length) {
+    select.replaceChildren(...app.scene.lights.map((_, i) => {
+      const o = document.createElement("option");
+      o.value = String(i);
+      o.textContent = `${t().light} ${i + 1}`;
+      return o;
+    }));
+    app.ui.light = Math.min(app.ui.light, Math.max(app.scene.lights.length - 1, 0));
+    select.value = String(app.ui.light);
+  }
   const light = app.scene.lights[Math.min(app.ui.light, app.scene.lights.length - 1)];
   const plots = $("#plots-figures");
   plots.replaceChildren();
@@ -418,7 +429,10 @@ function changed(path) {
     app.scene.mesh.detail = spec.defaults_by_shape[app.scene.mesh.shape];
     app.controls.sync();
   }
-  if (path && path[0] !== "camera") app.probe = null, app.ui.probe = null;
+  if (path && path[0] !== "camera") {   // the probed numbers no longer hold
+    app.probe = null;
+    app.ui.probe = null;
+  }
   if (!app.probe) { api.probe = null; showProbe(null); }
   api.scene = app.scene;
   try { draw(); } catch (e) { fail(e); }   // at once: a slider moves the picture as it moves
@@ -533,6 +547,7 @@ function applyLanguage() {
     list.append(dt, dd);
   }
   if (app.controls && app.scene) { app.controls.strings = t(); app.controls.build(app.scene, app.ui.lang); }
+  $("#plot-light").replaceChildren();   // rebuilt in the new language at the next draw
   showProbe(app.probe ? app.probe.values : null, app.scene, app.probe ? app.probe.pixel8 : null);
 }
 
@@ -739,8 +754,6 @@ async function main() {
   if (!app.renderer.fragmentHighp) notify(t().highpMissing, "error");
   for (const p of problems) notify(p, "error");
   api.error = problems[0] || null;
-  const lights = $("#plot-light");
-  lights.replaceChildren(...app.scene.lights.map((_, i) => { const o = document.createElement("option"); o.value = String(i); o.textContent = `${t().light} ${i + 1}`; return o; }));
   draw();
   const probe = decodeHash(location.hash).ui.probe;
   if (probe && /^\d+,\d+$/.test(probe)) { const [x, y] = probe.split(",").map(Number); if (x < canvas.width && y < canvas.height) probeAt(x, y); }
