@@ -22,7 +22,10 @@ ROOT = Path(__file__).resolve().parent
 VENV = ROOT / ".venv"
 REQUIREMENTS = ROOT / "requirements.txt"
 STAMP = VENV / ".requirements.sha256"
-DEBIAN_PACKAGES = {"chromium": "chromium"}   # command -> Debian package
+# Debian packages: Mesa's EGL and llvmpipe for headless GL (every drawing command), and the
+# browser (the tests, the report, --engine browser).
+GL_PACKAGES = ["libegl-mesa0", "libgl1-mesa-dri", "libegl1", "libgles2"]
+BROWSER_PACKAGES = ["chromium"]
 
 
 def say(msg):
@@ -85,8 +88,17 @@ def ensure_venv():
     say(f"wrote {STAMP}")
 
 
-def ensure_debian():
-    missing = [pkg for cmd, pkg in DEBIAN_PACKAGES.items() if shutil.which(cmd) is None]
+def debian_installed(pkg):
+    if shutil.which("dpkg-query") is None:
+        return True          # not a Debian system: nothing to check with, nothing to install with
+    r = subprocess.run(["dpkg-query", "-W", "-f=${Status}", pkg], capture_output=True, text=True)
+    return r.returncode == 0 and "install ok installed" in r.stdout
+
+
+def ensure_debian(browser=True):
+    missing = [pkg for pkg in GL_PACKAGES + (BROWSER_PACKAGES if browser else []) if not debian_installed(pkg)]
+    if "chromium" in missing and shutil.which("chromium"):
+        missing.remove("chromium")   # a chromium from elsewhere will do
     if missing:
         apt_install(missing)
 
@@ -121,20 +133,19 @@ def cmd_serve(args):
 
 def cmd_render(args):
     from reference.tasks import render_command
-    if args.engine == "browser":
-        ensure_debian()
+    ensure_debian(browser=args.engine == "browser")
     render_command(args.scene, args.engine, args.out)
 
 
 def cmd_goldens(args):
     from reference.tasks import goldens_command
-    if not args.check:
-        ensure_debian()     # the report draws every scene in the browser too
+    ensure_debian(browser=not args.check)     # the report draws every scene in the browser too
     return goldens_command(args.scenes, args.check)
 
 
 def cmd_bench(args):
     from reference.bench import bench_command
+    ensure_debian(browser=False)
     bench_command(args.quick, args.out)
 
 
