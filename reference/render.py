@@ -119,8 +119,8 @@ def render(scene, mesh=None):
         vertex_colour = np.zeros((len(world_p), 3))
         vertex_colour[used] = lighting.shade(scene, world_p[used], world_n[used], Vv, parts)
         vertex_unstable = np.zeros(len(world_p), bool)
-        vertex_unstable[used] = np.any([np.abs(q) < TOL.branch for q in _branch_distances(scene, parts)]
-                                       + [np.zeros(len(used), bool)], 0)
+        for q in _branch_distances(scene, parts):   # vertices do not move with the raster
+            vertex_unstable[used] |= np.abs(q) < TOL.branch
         colour = np.einsum("kj,kjc->kc", bary, vertex_colour[f])
         unstable = vertex_unstable[f].any(1)
         N = lighting.normalize(np.einsum("kj,kjc->kc", bary, world_n[f]))

@@ -31,12 +31,13 @@ def scene(name, size=None):
     return s
 
 
-def _naive_vs_correct(app, s, pitfall, mesh=None):
-    """The correct app picture and the naive one against the float64 reference."""
+def _naive_vs_correct(app, s, pitfall=(), mesh=None, naive_mesh=None):
+    """The correct app picture and the naive one (the shader with the PITFALL_* defines, and/or
+    drawing naive_mesh) against the float64 reference."""
     mesh = build_mesh(s["mesh"]) if mesh is None else mesh
     ref = render(s, mesh)
     good = app.render(s, mesh)
-    bad = app.render(s, mesh, defines=shader_defines(s) + list(pitfall))
+    bad = app.render(s, mesh if naive_mesh is None else naive_mesh, defines=shader_defines(s) + list(pitfall))
     fig_good, fig_bad = compare(good, ref["image"], ref["mask"]), compare(bad, ref["image"], ref["mask"])
     return ref, good, bad, fig_good, fig_bad
 
@@ -143,21 +144,18 @@ def blinn_factor(size):
     V = lighting.normalize(np.asarray(base["camera"]["eye"]) - P)
     ks = np.linspace(2.0, 6.0, 81)
     per, grazing = [], []
+    total = np.zeros(len(ks))                     # squared error summed over every setting
     for n in (10, 30, 100):
         for angle in (20, 50, 80):
             a = math.radians(angle)
             L = np.broadcast_to([math.sin(a), 0.0, math.cos(a)], P.shape).copy()
             NdotL = lighting.dot(N, L)
             phong = lighting.specular(N, L, V, NdotL, n, "phong")
-            err = [float(((lighting.specular(N, L, V, NdotL, k * n, "blinn-phong") - phong) ** 2).sum()) for k in ks]
+            err = np.array([((lighting.specular(N, L, V, NdotL, k * n, "blinn-phong") - phong) ** 2).sum() for k in ks])
+            total += err
             per.append({"n": n, "light_angle": angle, "best_k": float(ks[int(np.argmin(err))])})
             same = lighting.specular(N, L, V, NdotL, n, "blinn-phong")
             grazing.append({"n": n, "light_angle": angle, "max_difference_steps": float(255 * np.abs(same - phong).max())})
-    total = [sum(float(((lighting.specular(N, L, V, lighting.dot(N, L), k * n, "blinn-phong")
-                         - lighting.specular(N, L, V, lighting.dot(N, L), n, "phong")) ** 2).sum())
-                 for n in (10, 30, 100)
-                 for L in [np.broadcast_to([math.sin(math.radians(g)), 0.0, math.cos(math.radians(g))], P.shape)
-                           for g in (20, 50, 80)]) for k in ks]
     return {"case": "phong-blinn-fit", "what": "Blinn-Phong's exponent factor that best matches Phong",
             "best_factor": float(ks[int(np.argmin(total))]), "per_setting": per, "same_n_difference": grazing}
 
@@ -270,10 +268,7 @@ def teapot_apex(app, size):
             n = np.cross(du, dv)
             normals.append(-n / np.sqrt((n * n).sum(1))[:, None])
     naive["normals"] = np.concatenate(normals)
-    ref = render(s, mesh)
-    good = app.render(s, mesh)
-    bad = app.render(s, naive)
-    fg, fb = compare(good, ref["image"], ref["mask"]), compare(bad, ref["image"], ref["mask"])
+    ref, good, bad, fg, fb = _naive_vs_correct(app, s, mesh=mesh, naive_mesh=naive)
     return {"case": "teapot-apex", "what": "du x dv vanishes at the lid knob and the bottom centre",
             "naive_nan_normals": int((~np.isfinite(naive["normals"]).all(1)).sum()),
             "project_nan_normals": int((~np.isfinite(mesh["normals"]).all(1)).sum()),

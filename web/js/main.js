@@ -5,7 +5,7 @@ import { buildMesh, parseTeapot } from "./geometry.js";
 import { Renderer, WebGLUnavailable } from "./renderer.js";
 import { loadShaderFiles } from "./shaders.js";
 import { Controls } from "./controls.js";
-import { clone, decodeHash, encodeHash, getAt, parseSceneLenient, sceneToFile, setAt } from "./state.js";
+import { clone, decodeHash, encodeHash, parseSceneLenient, sceneToFile, setAt } from "./state.js";
 import { STRINGS, SHORTCUTS } from "./i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plots.js";
 import { generalEquation, probeEquation } from "./equation.js";
