@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .contract import SHAPES
 from .geometry import build_mesh
 from .gl import AppRenderer, renderer_info
 from .paths import ROOT
@@ -31,9 +32,8 @@ from .truth import truth
 
 STUDIES = ROOT / "tests" / "studies"
 METHODS = [(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")]
-DETAILS = {"sphere": [0, 1, 2, 3, 4, 5, 6, 7], "plane": [0, 1, 2, 3, 4, 5, 6, 7, 8],
-           "teapot": [1, 2, 4, 6, 8, 12, 16, 24, 32, 48, 64]}
-QUICK_DETAILS = {"sphere": [1, 3], "plane": [0, 4], "teapot": [2, 6]}
+DETAILS = {shape: v["study_details"] for shape, v in SHAPES.items()}
+QUICK_DETAILS = {shape: v["quick_details"] for shape, v in SHAPES.items()}
 SIZES = [128, 256, 512, 1024]
 
 

@@ -13,6 +13,7 @@ os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
 import numpy as np
 
+from .contract import glsl_defines
 from .paths import SHADERS
 from .transforms import model_matrix, projection_matrix, shader_defines, uniforms, view_matrix
 
@@ -21,13 +22,14 @@ _INCLUDE = re.compile(r'^[ \t]*#include[ \t]+"([^"]+)"[ \t]*$', re.M)
 
 def shader_source(name, defines=()):
     """The text of web/shaders/<name> as the GPU gets it: each `#include "file"` line replaced by
-    that file, and one `#define NAME` per define right after the `#version` line. The page
+    that file, then right after the `#version` line the contract's generated #defines
+    (web/data/params.json, reference/contract.py) and one `#define NAME` per define. The page
     (web/js/shaders.js) assembles the source the same way."""
     def expand(text):
         return _INCLUDE.sub(lambda m: expand((SHADERS / m.group(1)).read_text(encoding="utf-8")), text)
     text = expand((SHADERS / name).read_text(encoding="utf-8"))
     first, rest = text.split("\n", 1)
-    return "\n".join([first] + [f"#define {d}" for d in defines] + [rest])
+    return "\n".join([first] + [f"#define {d}" for d in [*glsl_defines(), *defines]] + [rest])
 
 
 # ---------------------------------------------------------------------------------------------

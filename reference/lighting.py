@@ -9,8 +9,7 @@ scalars per point (k,) float64.
 """
 import numpy as np
 
-LIGHT_TYPES = {"directional": 0, "point": 1, "spot": 2}
-SPECULAR_MODELS = {"blinn-phong": 0, "phong": 1}
+from .contract import TERMS
 
 
 def dot(a, b):
@@ -104,7 +103,7 @@ def shade(scene, P, N, V, terms_out=None):
     "emission", "ambient", "diffuse", "specular" (k, 3) each, and per light "NdotL", "spot_s"
     and "halfway" (|L + V|, Blinn-Phong) for the discontinuity marks (lists of (k,) arrays)."""
     mat, terms = scene["material"], scene["terms"]
-    on = {t: 1.0 if terms[t] else 0.0 for t in ("ambient", "diffuse", "specular", "emission")}
+    on = {t: 1.0 if terms[t] else 0.0 for t in TERMS}
     k_a, k_d = np.asarray(mat["ambient"]), np.asarray(mat["diffuse"])
     k_s, k_e = np.asarray(mat["specular"]), np.asarray(mat["emission"])
     k = len(P)

@@ -9,18 +9,12 @@ import math
 from functools import lru_cache
 from pathlib import Path
 
+from .contract import CONTRACT, load_params
 from .materials import load_materials
-from .paths import PARAMS_FILE
 
 
 class SceneError(Exception):
     """A user's mistake in a scene file: the message names the file, the key and what is allowed."""
-
-
-@lru_cache(maxsize=None)
-def load_params(path=PARAMS_FILE):
-    with open(path, encoding="utf-8") as f:
-        return json.load(f)
 
 
 def _fmt(value):
@@ -103,7 +97,7 @@ def _check_vec3(value, spec, where, rgb=False):
 def _enum_values(spec):
     if spec.get("values_from") == "materials":
         return list(load_materials())
-    return spec["values"]
+    return list(CONTRACT[spec["values_from"]]) if "values_from" in spec else spec["values"]
 
 
 def _check_value(value, spec, where):
@@ -113,9 +107,9 @@ def _check_value(value, spec, where):
     if t == "list":
         if not isinstance(value, list):
             raise SceneError(f"{where}: {_fmt(value)} is not a list; allowed: a list of up to "
-                             f"{spec['max_items']} objects")
-        if len(value) > spec["max_items"]:
-            raise SceneError(f"{where}: {len(value)} items; allowed: at most {spec['max_items']}")
+                             f"{CONTRACT[spec['max_items_from']]} objects")
+        if len(value) > CONTRACT[spec["max_items_from"]]:
+            raise SceneError(f"{where}: {len(value)} items; allowed: at most {CONTRACT[spec['max_items_from']]}")
         return [_check_value(item, spec["item"], f"{where}[{i}]") for i, item in enumerate(value)]
     if t == "number":
         return _check_number(value, spec, where)
@@ -179,9 +173,9 @@ def _cross_checks(scene, raw):
     if mesh["file"] is not None:
         mesh["shape"] = None
     else:
-        cap = detail_spec["max_by_shape"][mesh["shape"]]
+        cap = CONTRACT["shapes"][mesh["shape"]]["max_detail"]
         if mesh["detail"] is None:
-            mesh["detail"] = detail_spec["defaults_by_shape"][mesh["shape"]]
+            mesh["detail"] = CONTRACT["shapes"][mesh["shape"]]["default_detail"]
         elif mesh["detail"] > cap:
             raise SceneError(f"mesh.detail: {mesh['detail']} is out of range for a {mesh['shape']}; "
                              f"allowed: an integer in [0, {cap}]")

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from . import lighting
+from .contract import PITFALLS
 from .geometry import build_mesh, teapot
 from .paths import ROOT
 from .render import COVERED, render
@@ -47,7 +48,7 @@ def _figures(fig):
 
 
 def _pitfall_case(app, name, pitfall, size, what, mesh=None):
-    """pitfall: a PITFALL_* define, or a tuple of them (a naive shader has none of the guards)."""
+    """pitfall: the defines of a pitfall of the contract (PITFALLS), or one PITFALL_* define (a naive shader has none of the guards)."""
     pitfall = (pitfall,) if isinstance(pitfall, str) else tuple(pitfall)
     s = scene(name, size)
     ref, good, bad, fg, fb = _naive_vs_correct(app, s, pitfall, mesh)
@@ -68,7 +69,7 @@ def halfway_case(app, size):
     """L = -V exactly at the plane's centre vertex (vertex shading, seen from below). IEEE
     arithmetic makes the naive halfway vector normalize(0) = NaN; whether that NaN reaches the
     picture is the driver's business (llvmpipe's max() and clamp() swallow it): both are measured."""
-    case = _pitfall_case(app, "halfway-undefined", ("PITFALL_NO_ZERO_CHECK", "PITFALL_RAW_POW"), size,
+    case = _pitfall_case(app, "halfway-undefined", PITFALLS["no-zero-check"], size,
                          "L = -V exactly: the halfway vector normalize(0)")
     s = scene("halfway-undefined", size)
     V = lighting.normalize(np.asarray([s["camera"]["eye"]], float) - np.zeros((1, 3)))
@@ -278,7 +279,7 @@ def teapot_apex(app, size):
 
 
 def uncapped(app, size):
-    case = _pitfall_case(app, "attenuation-cap", "PITFALL_UNCAPPED", size,
+    case = _pitfall_case(app, "attenuation-cap", PITFALLS["uncapped"], size,
                          "min(1/(c1 + c2 d + c3 d^2), 1) against OpenGL's uncapped 1/(c1 + c2 d + c3 d^2)")
     s = scene("attenuation-cap", size)
     ref = render(s)
@@ -299,17 +300,17 @@ def all_cases(app, quick=False):
     size = 96 if quick else 192
     details = {"sphere": [1, 3] if quick else [0, 1, 2, 3, 4, 5, 6], "plane": [0, 4] if quick else [0, 1, 2, 3, 4, 5, 6, 7, 8]}
     return [
-        _pitfall_case(app, "no-gate", "PITFALL_NO_GATE", size, "specular on the unlit side without the N.L gate"),
-        _pitfall_case(app, "pow-zero", "PITFALL_RAW_POW", size, "pow(0, 0) at shininess 0, and pow of a negative base"),
+        _pitfall_case(app, "no-gate", PITFALLS["no-gate"], size, "specular on the unlit side without the N.L gate"),
+        _pitfall_case(app, "pow-zero", PITFALLS["raw-pow"], size, "pow(0, 0) at shininess 0, and pow of a negative base"),
         halfway_case(app, size),
-        _pitfall_case(app, "light-at-point", ("PITFALL_NO_ZERO_CHECK", "PITFALL_RAW_POW"), size,
+        _pitfall_case(app, "light-at-point", PITFALLS["no-zero-check"], size,
                       "a light exactly at the surface point: d = 0, L = normalize(0)"),
         {"case": "gouraud", "what": "Gouraud missing a highlight and a narrow spot pool: error against detail",
          "studies": gouraud_against_detail(app, size, details)},
         blinn_factor(size),
         mediump(64 if quick else 128, quick),
-        _pitfall_case(app, "model-normals", "PITFALL_MODEL_NORMALS", size, "non-uniform scale: normals through the model matrix"),
-        _pitfall_case(app, "unnormalized", "PITFALL_UNNORMALIZED", size, "interpolated normals left un-normalized"),
+        _pitfall_case(app, "model-normals", PITFALLS["model-normals"], size, "non-uniform scale: normals through the model matrix"),
+        _pitfall_case(app, "unnormalized", PITFALLS["unnormalized"], size, "interpolated normals left un-normalized"),
         cone_aliasing(app, size),
         teapot_apex(app, size),
         uncapped(app, size),

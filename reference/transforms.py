@@ -2,7 +2,8 @@
 uniforms the page sets from a scene (web/js/uniforms.js computes the same ones)."""
 import numpy as np
 
-from .lighting import LIGHT_TYPES, SPECULAR_MODELS, cos_cutoff
+from .contract import LIGHT_TYPES, MAX_LIGHTS, SPECULAR_MODELS, TERMS, glsl_name
+from .lighting import cos_cutoff
 
 
 def rotation(axis, degrees):
@@ -76,7 +77,7 @@ def uniforms(scene):
     mat, terms = scene["material"], scene["terms"]
 
     def per_light(fn, pad):
-        return [fn(l) for l in lights] + [pad] * (8 - len(lights))
+        return [fn(l) for l in lights] + [pad] * (MAX_LIGHTS - len(lights))
 
     return {
         "u_model": model.T.ravel().tolist(),                   # column-major, as GL takes it
@@ -89,7 +90,7 @@ def uniforms(scene):
         "u_k_emission": list(mat["emission"]),
         "u_shininess": mat["shininess"],
         "u_globalAmbient": list(scene["global_ambient"]),
-        "u_terms": [1.0 if terms[t] else 0.0 for t in ("ambient", "diffuse", "specular", "emission")],
+        "u_terms": [1.0 if terms[t] else 0.0 for t in TERMS],
         "u_specularModel": SPECULAR_MODELS[scene["specular_model"]],
         "u_lightCount": len(lights),
         "u_lightType": per_light(lambda l: LIGHT_TYPES[l["type"]], 0),
@@ -112,8 +113,8 @@ def shader_defines(scene, specialized=False):
         return defines
     types = {l["type"] for l in scene["lights"]}
     defines += ["SPECIALIZED", f"LIGHT_COUNT {len(scene['lights'])}"]
-    defines += [f"HAS_{t.upper()}" for t in ("directional", "point", "spot") if t in types]
-    defines += [f"TERM_{t.upper()}" for t in ("ambient", "diffuse", "specular", "emission") if scene["terms"][t]]
+    defines += [glsl_name("HAS", t) for t in LIGHT_TYPES if t in types]
+    defines += [glsl_name("TERM", t) for t in TERMS if scene["terms"][t]]
     if scene["specular_model"] == "phong":
         defines.append("USE_PHONG")
     return defines

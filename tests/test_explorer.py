@@ -11,6 +11,7 @@ import pytest
 
 from conftest import record
 from reference import lighting
+from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
 from reference.scene import load_params, load_scene, parse_scene
@@ -555,7 +556,7 @@ def test_auto_measures_here_and_chooses(browser, page):
     assert f"{auto['best']['shading']} at detail {auto['best']['detail']}:" in text and " ms" in text
     s = state(page)
     assert s["shading"] == auto["best"]["shading"] and s["mesh"]["detail"] == auto["best"]["detail"]
-    assert page.locator("#speed-table tr").count() == 1 + 7
+    assert page.locator("#speed-table tr").count() == 1 + len(SHAPES[s["mesh"]["shape"]]["study_details"])
 
 
 def test_pitfall_menu_switches_the_naive_variant(browser):
@@ -563,10 +564,10 @@ def test_pitfall_menu_switches_the_naive_variant(browser):
     browser.open("non-uniform-scale.json")
     page = browser.page
     correct = browser.pixels()
-    page.select_option("#pitfall", "PITFALL_MODEL_NORMALS")
+    page.select_option("#pitfall", "model-normals")
     naive = browser.pixels()
     assert (np.abs(naive.astype(int) - correct.astype(int)).max(-1) > 10).sum() > 500
-    assert "pit=PITFALL_MODEL_NORMALS" in page.evaluate("location.hash") or True
+    assert "pit=model-normals" in page.evaluate("location.hash")
     page.select_option("#pitfall", "")
     assert np.array_equal(browser.pixels(), correct)
     assert browser.console_errors == []

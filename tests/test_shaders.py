@@ -6,6 +6,7 @@ import pytest
 
 from reference import gl
 from reference.paths import SHADERS
+from reference.contract import glsl_defines
 from reference.scene import load_params, parse_scene
 from reference.transforms import uniforms
 
@@ -54,7 +55,10 @@ def test_shaders_compile_and_every_active_uniform_is_set(defines):
 def test_shader_source_assembly():
     text = gl.shader_source("shade.frag", ["SHADING_VERTEX"])
     lines = text.split("\n")
-    assert lines[0] == "#version 300 es" and lines[1] == "#define SHADING_VERTEX"
+    contract = [f"#define {d}" for d in glsl_defines()]
+    assert lines[0] == "#version 300 es"
+    assert lines[1:1 + len(contract)] == contract and "#define MAX_LIGHTS 8" in contract
+    assert lines[1 + len(contract)] == "#define SHADING_VERTEX"
     assert "#include" not in text and "vec3 shade(vec3 P, vec3 N, vec3 V)" in text
     assert "precision highp float;" in text
 

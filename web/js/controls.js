@@ -2,6 +2,8 @@
 // its type asks for; each element carries data-path (e.g. "lights.0.cutoff") so that a test, a
 // shortcut or a script can find it, and the Python reference validates the same keys.
 import { getAt } from "./state.js";
+import { CONTRACT } from "./contract.js";
+import { enumValues } from "./scene.js";
 
 const el = (tag, attrs = {}, ...children) => {
   const e = document.createElement(tag);
@@ -91,6 +93,8 @@ export class Controls {
 
   // A slider (where there is a range) and a number box for the exact value.
   numberPair(spec, path, index, get, set) {
+    // mesh.detail: its range is the current shape's (data/params.json, contract.shapes)
+    if (spec.max_from === "shapes") spec = { ...spec, max: CONTRACT.shapes[this.scene.mesh.shape].max_detail };
     const id = `c${++uid}`;
     const key = path.join(".") + (index === undefined ? "" : `.${index}`);
     const map = sliderMap(spec);
@@ -114,7 +118,7 @@ export class Controls {
       if (slider) slider.value = String(map.toSlider(v));
       if (document.activeElement !== box) box.value = fmtNum(v);
       if (spec.key === "detail" && slider) {
-        const cap = spec.max_by_shape[this.scene.mesh.shape];
+        const cap = CONTRACT.shapes[this.scene.mesh.shape].max_detail;
         slider.max = box.max = cap;
       }
     });
@@ -183,7 +187,7 @@ export class Controls {
 
   select(spec, path) {
     const id = `c${++uid}`;
-    const values = spec.values_from === "materials" ? Object.keys(this.ctx.materials) : spec.values;
+    const values = enumValues(spec, this.ctx);
     const s = el("select", { id, "data-path": path.join(".") });
     if (spec.default === null) s.append(el("option", { value: "", text: this.strings.none }));
     for (const v of values) {
@@ -218,7 +222,7 @@ export class Controls {
         for (const f of spec.item.fields) { const c = this.field(f, [...path, i, f.key]); if (c) panel.append(c); }
         box.append(panel);
       });
-      const add = el("button", { type: "button", "data-action": "add-light", text: this.strings.addLight, disabled: lights.length >= spec.max_items });
+      const add = el("button", { type: "button", "data-action": "add-light", text: this.strings.addLight, disabled: lights.length >= CONTRACT.max_lights });
       add.addEventListener("click", () => {
         const fresh = {};
         for (const f of spec.item.fields) fresh[f.key] = Array.isArray(f.default) ? f.default.slice() : f.default;

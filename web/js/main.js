@@ -11,13 +11,14 @@ import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plots.js";
 import { generalEquation, probeEquation } from "./equation.js";
 import { invert4, projectPoint, shaderDefines, viewProjection } from "./transforms.js";
 import { choose, DETAILS, measure } from "./speed.js";
+import { CONTRACT, pitfallDefines } from "./contract.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
-const SHAPES = ["sphere", "plane", "cube", "torus", "teapot"];
-const VIEWS = ["single", "split", "terms", "shininess"];
-const COMPARES = ["vertex-fragment", "phong-blinn", "frozen"];
-const SHININESS_ROW = [1, 5, 10, 100];
+const SHAPES = Object.keys(CONTRACT.shapes);
+const VIEWS = CONTRACT.views;
+const COMPARES = CONTRACT.compares;
+const SHININESS_ROW = CONTRACT.shininess_row;
 const VECTOR_COLOURS = { N: [1, 1, 1], L: [1, 0.85, 0.2], V: [0.3, 0.8, 1], R: [1, 0.3, 0.3], H: [0.4, 1, 0.4] };
 
 // What the tests (and a curious student in the console) can reach.
@@ -97,7 +98,7 @@ function panels(w, h) {
         { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: app.ui.compare === "frozen" ? "" : labelOf(right) }];
     }
     case "terms": {
-      const names = ["ambient", "diffuse", "specular", "emission"];
+      const names = CONTRACT.terms;
       const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
       const list = names.map((n, i) => ({
         scene: variant(s, (v) => { for (const m of names) v.terms[m] = m === n && s.terms[m]; }),
@@ -160,7 +161,7 @@ function draw() {
   let last = null;
   for (const p of list) {
     const key = ensureMesh(p.scene);
-    const defines = shaderDefines(p.scene, true).concat(app.ui.pitfall ? app.ui.pitfall.split("+") : []);
+    const defines = shaderDefines(p.scene, true).concat(pitfallDefines(app.ui.pitfall));
     last = app.renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
     if (list.length === 1) api.uniforms = last;
   }
@@ -425,8 +426,7 @@ function changed(path) {
     app.controls.sync();
   }
   if (path && path[0] === "mesh" && path[1] === "shape") {
-    const spec = app.ctx.params.scene.fields.find((f) => f.key === "mesh").fields.find((f) => f.key === "detail");
-    app.scene.mesh.detail = spec.defaults_by_shape[app.scene.mesh.shape];
+    app.scene.mesh.detail = CONTRACT.shapes[app.scene.mesh.shape].default_detail;
     app.controls.sync();
   }
   if (path && path[0] !== "camera") {   // the probed numbers no longer hold
@@ -476,7 +476,7 @@ function applyHash(hash) {
   pick("cmp", COMPARES, "compare");
   pick("lang", ["it", "en"], "lang");
   pick("res", ["fit", "scene"], "res");
-  pick("pit", Array.from(document.querySelectorAll("#pitfall option")).map((o) => o.value).filter(Boolean), "pitfall");
+  pick("pit", CONTRACT.pitfalls.map((p) => p.key), "pitfall");
   if (ui.div !== undefined) {
     const d = Number(ui.div);
     if (d >= 0.05 && d <= 0.95) app.ui.divider = d;
@@ -536,6 +536,14 @@ function applyLanguage() {
   const cmpNames = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen" };
   for (const o of document.querySelectorAll("#compare option")) o.textContent = t()[cmpNames[o.value]];
   for (const o of document.querySelectorAll("#resolution option")) o.textContent = t()[o.value === "fit" ? "fit" : "sceneSize"];
+  const pitfall = $("#pitfall");   // the pitfalls of the contract, in the page's language
+  pitfall.replaceChildren(pitfall.options[0], ...CONTRACT.pitfalls.map((p) => {
+    const o = document.createElement("option");
+    o.value = p.key;
+    o.textContent = p.label[app.ui.lang];
+    return o;
+  }));
+  pitfall.value = app.ui.pitfall;
   const list = $("#shortcut-list");
   list.replaceChildren();
   for (const [key, words] of SHORTCUTS) {

@@ -6,9 +6,10 @@ import { shaderDefines, uniforms } from "./transforms.js";
 
 export class WebGLUnavailable extends Error {}
 
-// What a probe pass can write (u_probeOutput in shade.frag).
-export const PROBE_OUTPUTS = { P: 0, N: 1, V: 2, emission: 3, globalAmbient: 4, colour: 5,
-  L: 6, R: 7, H: 8, factors: 9, I_ambient: 10, I_diffuse: 11, I_specular: 12 };
+import { CONTRACT, indexOf } from "./contract.js";
+
+// What a probe pass can write (u_probeOutput in shade.frag): name -> number.
+const PROBE_OUTPUTS = indexOf(CONTRACT.probe_outputs);
 
 export class Renderer {
   constructor(canvas, shaderFiles) {
@@ -202,7 +203,7 @@ export class Renderer {
     const P = read(PROBE_OUTPUTS.P);
     if (P[3] === 1) {
       result = { pixel: [px, py], P: P.slice(0, 3), N: read(PROBE_OUTPUTS.N).slice(0, 3), V: read(PROBE_OUTPUTS.V).slice(0, 3),
-        emission: read(PROBE_OUTPUTS.emission).slice(0, 3), globalAmbient: read(PROBE_OUTPUTS.globalAmbient).slice(0, 3),
+        emission: read(PROBE_OUTPUTS.emission).slice(0, 3), globalAmbient: read(PROBE_OUTPUTS.global_ambient).slice(0, 3),
         colour: read(PROBE_OUTPUTS.colour).slice(0, 3), lights: [] };
       for (let i = 0; i < scene.lights.length; i++) {
         const L = read(PROBE_OUTPUTS.L, i), R = read(PROBE_OUTPUTS.R, i), H = read(PROBE_OUTPUTS.H, i);

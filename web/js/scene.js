@@ -3,6 +3,16 @@
 
 export class SceneError extends Error {}
 
+// The names an enum field allows: the material table's, a list of the contract, or its own.
+export function enumValues(spec, ctx) {
+  if (spec.values_from === "materials") return Object.keys(ctx.materials);
+  if (spec.values_from) {
+    const v = ctx.params.contract[spec.values_from];
+    return Array.isArray(v) ? v.slice() : Object.keys(v);
+  }
+  return spec.values;
+}
+
 // A value as the messages show it (reference/scene.py's _fmt writes it the same way).
 function fmt(v) {
   if (Array.isArray(v)) return `[${v.map(fmt).join(", ")}]`;
@@ -62,10 +72,10 @@ function checkValue(value, spec, where, ctx) {
     case "object": return checkObject(value, spec, where, ctx);
     case "list": {
       if (!Array.isArray(value)) {
-        throw new SceneError(`${where}: ${fmt(value)} is not a list; allowed: a list of up to ${spec.max_items} objects`);
+        throw new SceneError(`${where}: ${fmt(value)} is not a list; allowed: a list of up to ${ctx.params.contract[spec.max_items_from]} objects`);
       }
-      if (value.length > spec.max_items) {
-        throw new SceneError(`${where}: ${value.length} items; allowed: at most ${spec.max_items}`);
+      if (value.length > ctx.params.contract[spec.max_items_from]) {
+        throw new SceneError(`${where}: ${value.length} items; allowed: at most ${ctx.params.contract[spec.max_items_from]}`);
       }
       return value.map((item, i) => checkValue(item, spec.item, `${where}[${i}]`, ctx));
     }
@@ -80,7 +90,7 @@ function checkValue(value, spec, where, ctx) {
       if (typeof value !== "string" || !value) throw new SceneError(`${where}: ${fmt(value)} is not a non-empty string`);
       return value;
     case "enum": {
-      const values = spec.values_from === "materials" ? Object.keys(ctx.materials) : spec.values;
+      const values = enumValues(spec, ctx);
       if (!values.includes(value)) {
         throw new SceneError(`${where}: ${fmt(value)} is not allowed; allowed: ${values.map(fmt).join(", ")}`);
       }
@@ -128,8 +138,9 @@ function crossChecks(scene, raw, ctx) {
   if (mesh.file !== null) {
     mesh.shape = null;
   } else {
-    const cap = detailSpec.max_by_shape[mesh.shape];
-    if (mesh.detail === null) mesh.detail = detailSpec.defaults_by_shape[mesh.shape];
+    const shape = ctx.params.contract.shapes[mesh.shape];
+    const cap = shape.max_detail;
+    if (mesh.detail === null) mesh.detail = shape.default_detail;
     else if (mesh.detail > cap) {
       throw new SceneError(`mesh.detail: ${mesh.detail} is out of range for a ${mesh.shape}; allowed: an integer in [0, ${cap}]`);
     }

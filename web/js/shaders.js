@@ -1,6 +1,7 @@
 // shaders.js: fetch web/shaders/*.glsl once, then assemble them as reference/gl.py
-// (shader_source) does: each `#include "file"` line replaced by that file, the defines
-// right after the `#version` line.
+// (shader_source) does: each `#include "file"` line replaced by that file, then right after the
+// `#version` line the contract's generated #defines (data/params.json) and the scene's own.
+import { glslDefines } from "./contract.js";
 
 export const SHADER_FILES = ["lighting.glsl", "shade.vert", "shade.frag", "lines.vert", "lines.frag"];
 const INCLUDE = /^[ \t]*#include[ \t]+"([^"]+)"[ \t]*$/m;
@@ -24,5 +25,5 @@ export function assemble(files, name, defines = []) {
   };
   const text = expand(files[name]);
   const cut = text.indexOf("\n");
-  return [text.slice(0, cut), ...defines.map((d) => `#define ${d}`), text.slice(cut + 1)].join("\n");
+  return [text.slice(0, cut), ...[...glslDefines(), ...defines].map((d) => `#define ${d}`), text.slice(cut + 1)].join("\n");
 }

@@ -4,8 +4,10 @@
 // to fragment shading on the finest mesh (the stand-in for the truth here; build.py bench holds
 // them to the exact surface). "auto" is the cheapest that keeps every pixel within 1/255.
 
-export const DETAILS = { sphere: [0, 1, 2, 3, 4, 5, 6], plane: [0, 1, 2, 3, 4, 5, 6, 7], cube: [0, 1, 2, 3, 4, 5, 6],
-  torus: [0, 1, 2, 3, 4, 5], teapot: [1, 2, 4, 6, 8, 12, 16, 24, 32] };
+import { CONTRACT } from "./contract.js";
+
+// The details a study draws, per shape (data/params.json, as build.py bench).
+export const DETAILS = Object.fromEntries(Object.entries(CONTRACT.shapes).map(([k, v]) => [k, v.study_details]));
 
 // Pixels fit for a comparison: covered in both pictures, at least 2 pixels from the edge of
 // coverage, and not beside a jump of the stand-in truth (more than JUMP steps between

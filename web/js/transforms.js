@@ -2,9 +2,10 @@
 // OpenGL conventions) and the uniforms the page sets from a scene. reference/transforms.py
 // computes the same ones; tests compare the two.
 
-export const LIGHT_TYPES = { directional: 0, point: 1, spot: 2 };
-export const SPECULAR_MODELS = { "blinn-phong": 0, phong: 1 };
-export const MAX_LIGHTS = 8;
+import { CONTRACT, glslName, indexOf } from "./contract.js";
+
+const LIGHT_TYPES = indexOf(CONTRACT.light_types);
+const SPECULAR_MODELS = indexOf(CONTRACT.specular_models);
 
 const identity = () => [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
 const radians = (d) => d * Math.PI / 180.0;
@@ -99,7 +100,7 @@ export function uniforms(scene) {
   const model = modelMatrix(scene.transform);
   const viewProjection = multiply(projectionMatrix(scene.camera, width, height), viewMatrix(scene.camera));
   const lights = scene.lights, mat = scene.material, terms = scene.terms;
-  const perLight = (fn, pad) => lights.map(fn).concat(Array(MAX_LIGHTS - lights.length).fill(pad));
+  const perLight = (fn, pad) => lights.map(fn).concat(Array(CONTRACT.max_lights - lights.length).fill(pad));
   return {
     u_model: columnMajor(model),
     u_normalMatrix: columnMajor(normalMatrix(model)),
@@ -111,7 +112,7 @@ export function uniforms(scene) {
     u_k_emission: mat.emission.slice(),
     u_shininess: mat.shininess,
     u_globalAmbient: scene.global_ambient.slice(),
-    u_terms: ["ambient", "diffuse", "specular", "emission"].map((t) => (terms[t] ? 1.0 : 0.0)),
+    u_terms: CONTRACT.terms.map((t) => (terms[t] ? 1.0 : 0.0)),
     u_specularModel: SPECULAR_MODELS[scene.specular_model],
     u_lightCount: lights.length,
     u_lightType: perLight((l) => LIGHT_TYPES[l.type], 0),
@@ -133,8 +134,8 @@ export function shaderDefines(scene, specialized = false) {
   if (!specialized) return defines;
   const types = new Set(scene.lights.map((l) => l.type));
   defines.push("SPECIALIZED", `LIGHT_COUNT ${scene.lights.length}`);
-  for (const t of ["directional", "point", "spot"]) if (types.has(t)) defines.push(`HAS_${t.toUpperCase()}`);
-  for (const t of ["ambient", "diffuse", "specular", "emission"]) if (scene.terms[t]) defines.push(`TERM_${t.toUpperCase()}`);
+  for (const t of CONTRACT.light_types) if (types.has(t)) defines.push(glslName("HAS", t));
+  for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));
   if (scene.specular_model === "phong") defines.push("USE_PHONG");
   return defines;
 }

@@ -5,7 +5,8 @@
 //          + sum_i att_i * spot_i * (I_a,i * k_a + I_d,i * k_d * max(N.L, 0) + I_s,i * k_s * spec^n)
 //   clamped to [0, 1].
 
-#define MAX_LIGHTS 8
+// MAX_LIGHTS, LIGHT_*, SPECULAR_*, TERM_SLOT_* and PROBE_OUTPUT_* come from the contract
+// (web/data/params.json), generated as #defines before this file by the page and the harness.
 
 // Specialization: compiled with SPECIALIZED, the shader keeps only what the scene uses (the
 // page and build.py define HAS_DIRECTIONAL / HAS_POINT / HAS_SPOT, TERM_AMBIENT / TERM_DIFFUSE /
@@ -20,11 +21,6 @@
 #define TERM_SPECULAR
 #define TERM_EMISSION
 #endif
-#define LIGHT_DIRECTIONAL 0
-#define LIGHT_POINT 1
-#define LIGHT_SPOT 2
-#define SPECULAR_BLINN_PHONG 0
-#define SPECULAR_PHONG 1
 
 // Material: k_a, k_d, k_s, k_e and the shininess exponent n.
 uniform vec3 u_k_ambient;

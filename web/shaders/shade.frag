@@ -17,24 +17,24 @@ out vec4 o_colour;
 #ifdef PROBE
 // The probe: the page clicks a pixel and asks, one quantity per pass, what this very routine
 // computed there; the answer goes to a float framebuffer, so the numbers are the shader's own.
-uniform int u_probeOutput;   // which quantity (see web/js/probe.js)
+uniform int u_probeOutput;   // which quantity: PROBE_OUTPUT_* (contract.probe_outputs)
 uniform int u_probeLight;    // of which light
 
 vec4 probe(vec3 P, vec3 N, vec3 V) {
-    if (u_probeOutput == 0) return vec4(P, 1.0);
-    if (u_probeOutput == 1) return vec4(N, 1.0);
-    if (u_probeOutput == 2) return vec4(V, 1.0);
-    if (u_probeOutput == 3) return vec4(u_terms.w * u_k_emission, 1.0);
-    if (u_probeOutput == 4) return vec4(u_terms.x * u_globalAmbient * u_k_ambient, 1.0);
-    if (u_probeOutput == 5) return vec4(shade(P, N, V), 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_P) return vec4(P, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_N) return vec4(N, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_V) return vec4(V, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_EMISSION) return vec4(u_terms.w * u_k_emission, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_terms.x * u_globalAmbient * u_k_ambient, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_COLOUR) return vec4(shade(P, N, V), 1.0);
     LightTerms t = shadeLight(u_probeLight, P, N, V);
-    if (u_probeOutput == 6) return vec4(t.L, t.NdotL);
-    if (u_probeOutput == 7) return vec4(t.R, dot(t.R, V));
-    if (u_probeOutput == 8) return vec4(t.H, dot(N, t.H));
-    if (u_probeOutput == 9) return vec4(t.att, t.spot, t.diffuse, t.specular);
-    if (u_probeOutput == 10) return vec4(t.I_ambient, 1.0);
-    if (u_probeOutput == 11) return vec4(t.I_diffuse, 1.0);
-    return vec4(t.I_specular, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_L) return vec4(t.L, t.NdotL);
+    if (u_probeOutput == PROBE_OUTPUT_R) return vec4(t.R, dot(t.R, V));
+    if (u_probeOutput == PROBE_OUTPUT_H) return vec4(t.H, dot(N, t.H));
+    if (u_probeOutput == PROBE_OUTPUT_FACTORS) return vec4(t.att, t.spot, t.diffuse, t.specular);
+    if (u_probeOutput == PROBE_OUTPUT_I_AMBIENT) return vec4(t.I_ambient, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_I_DIFFUSE) return vec4(t.I_diffuse, 1.0);
+    return vec4(t.I_specular, 1.0);           // PROBE_OUTPUT_I_SPECULAR
 }
 #endif
 
