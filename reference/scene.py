@@ -1,214 +1,411 @@
 """Scene files: read, validate against web/data/params.json, fill in the defaults.
 
-The page (web/js/scene.js) applies the same rules to the same parameter file, so a scene that
-one accepts the other accepts, with the same defaults.
+Validation is data, not text: `validate(raw)` walks the whole scene once, puts the default where a
+value is wrong and returns every mistake as an error dict
+
+    {"path": ["lights", 0, "cutoff"], "code": "out_of_range", "value": 120,
+     "allowed": {"kind": "number", "min": 0, "max": 90, "also": [180]}}
+
+from which `format_error(error, lang)` makes the one-line message in English or Italian (the words
+are in params.json's "messages"). web/js/scene.js walks the same file the same way and returns the
+same errors; a test compares the two. Before anything else, `check_limits` refuses a value nested
+too deep or too large (contract.input_limits), without recursion.
 """
-import decimal
 import json
 import math
-from functools import lru_cache
 from pathlib import Path
 
 from .contract import CONTRACT, load_params
 from .materials import load_materials
 
+INPUT_LIMITS = CONTRACT["input_limits"]
+GEOMETRY_LIMITS = CONTRACT["geometry_limits"]
+
 
 class SceneError(Exception):
-    """A user's mistake in a scene file: the message names the file, the key and what is allowed."""
+    """A user's mistake in a scene: `errors` (the structured errors), `name` (the file); the message
+    is the first error's, in English, prefixed by the name."""
+
+    def __init__(self, errors, name="scene"):
+        self.errors, self.name = errors, name
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        super().__init__(f"{name}: {format_error(errors[0])}{more}")
 
 
-def _fmt(value):
-    """A value as the messages show it, written exactly as web/js/scene.js writes it (JavaScript's
-    number format, ", " between items), so that the page and build.py say the same words."""
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            return "null"
-        if value.is_integer() and abs(value) < 1e21:
-            return str(int(value))
-        text = repr(value)
-        if "e" in text:
-            mantissa, exp = text.split("e")
-            exp = int(exp)
-            if -7 < exp < 21:
-                return format(decimal.Decimal(text), "f")
-            return f"{mantissa}e{'+' if exp > 0 else '-'}{abs(exp)}"
+# ---------------------------------------------------------------------------------------------
+# Messages
+
+def where_text(path):
+    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'."""
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "scene"
+
+
+def value_text(value, limit=60):
+    """A value as a message shows it: JSON-like, NaN and Infinity by name, cut to `limit`
+    characters. Iterative, so that no value can exhaust the stack."""
+    out, stack = [], [value]
+    while stack and sum(map(len, out)) <= limit:
+        v = stack.pop()
+        if isinstance(v, _Token):
+            out.append(v.text)
+        elif isinstance(v, bool) or v is None:
+            out.append(json.dumps(v))
+        elif isinstance(v, (int, float)):
+            out.append(number_text(v))
+        elif isinstance(v, str):
+            out.append(json.dumps(v, ensure_ascii=False))
+        elif isinstance(v, list):
+            parts = [_Token("[")] + [x for item in v for x in (_Token(", "), item)][1:] + [_Token("]")]
+            stack.extend(reversed(parts))
+        elif isinstance(v, dict):
+            items = [x for k, item in v.items() for x in (_Token(", "), _Token(json.dumps(k) + ": "), item)][1:]
+            stack.extend(reversed([_Token("{")] + items + [_Token("}")]))
+        else:
+            out.append(str(v))
+    text = "".join(out)
+    return text if len(text) <= limit and not stack else text[:limit] + "…"
+
+
+class _Token:
+    def __init__(self, text):
+        self.text = text
+
+
+def number_text(v):
+    """A number in a message, as web/js/scene.js writes it: integers as such, the shortest digits
+    that read back the same, an exponent below 1e-4 and from 1e16 ('1e-6', '1.5e+20')."""
+    if isinstance(v, int):
+        if abs(v) < 10 ** 16:
+            return str(v)
+        v = float(v)
+    if math.isnan(v):
+        return "NaN"
+    if math.isinf(v):
+        return "Infinity" if v > 0 else "-Infinity"
+    if v.is_integer() and abs(v) < 1e16:
+        return str(int(v))
+    if v != 0 and not 1e-4 <= abs(v) < 1e16:
+        mantissa, exp = repr(v).split("e")
+        return f"{mantissa}e{'+' if int(exp) >= 0 else '-'}{abs(int(exp))}"
+    return repr(v)
+
+
+def _words(group, key, lang):
+    return load_params()["messages"][group][key][lang]
+
+
+def allowed_text(allowed, lang="en"):
+    """What is allowed, in words: {"kind": "number", "min": 0, "max": 90, "also": [180]} ->
+    'a number in [0, 90], or exactly 180'."""
+    kind, w = allowed["kind"], (lambda key: _words("allowed", key, lang))
+    if kind in ("number", "integer", "vector"):
+        lo, hi = allowed.get("min"), allowed.get("max")
+        text = w(kind)
+        if lo is not None and hi is not None:
+            text += " " + w("range").format(min=number_text(lo), max=number_text(hi))
+        elif lo is not None:
+            text += " " + w("at_least").format(min=number_text(lo))
+        if allowed.get("min_abs") is not None:
+            text += " " + w("min_abs").format(min_abs=number_text(allowed["min_abs"]))
+        for extra in allowed.get("also", []):
+            text += w("or_exactly").format(also=number_text(extra))
         return text
-    if isinstance(value, list):
-        return "[" + ", ".join(_fmt(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{json.dumps(k, ensure_ascii=False)}: {_fmt(v)}" for k, v in value.items()) + "}"
-    return json.dumps(value)
+    if kind in ("keys", "one_of"):
+        values = allowed["values"]
+        shown = ", ".join(v if kind == "keys" else json.dumps(v, ensure_ascii=False) for v in values)
+        return w(kind).format(values=shown)
+    if kind == "list":
+        return w("list").format(max_items=allowed["max_items"])
+    if kind == "string":
+        return w("string").format(max_length=allowed["max_length"])
+    return w(kind)
+
+
+def format_error(error, lang="en"):
+    """The one-line message of a structured error, in English or Italian."""
+    allowed = error.get("allowed") or {}
+    fields = {k: (number_text(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v)
+              for k, v in allowed.items() if k != "kind"}
+    text = _words("errors", error["code"], lang)
+    if "{allowed}" in text:
+        fields["allowed"] = allowed_text(allowed, lang)
+    if "shape" in allowed:
+        fields["shape"] = CONTRACT["shapes"][allowed["shape"]]["label"][lang]
+    value = error.get("value")
+    return text.format(where=where_text(error["path"]), value=value if error.get("raw") else value_text(value), **fields)
+
+
+# ---------------------------------------------------------------------------------------------
+# Limits of any input, checked first and without recursion
+
+def check_limits(raw):
+    """[] or [one error]: the first place where `raw` is nested deeper than max_depth, holds more
+    than max_values values, or a string longer than max_string_length."""
+    stack, count = [(raw, [], 0)], 0
+    while stack:
+        value, path, depth = stack.pop()
+        count += 1
+        if count > INPUT_LIMITS["max_values"]:
+            return [{"path": [], "code": "too_many_values", "value": None,
+                     "allowed": {"kind": "size", "max_values": INPUT_LIMITS["max_values"]}}]
+        if isinstance(value, (list, dict)):
+            if depth >= INPUT_LIMITS["max_depth"]:
+                return [{"path": path, "code": "too_deep", "value": None,
+                         "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
+            items = value.items() if isinstance(value, dict) else enumerate(value)
+            stack.extend((v, path + [k], depth + 1) for k, v in items)
+        elif isinstance(value, str) and len(value) > INPUT_LIMITS["max_string_length"]:
+            return [{"path": path, "code": "too_long", "value": len(value),
+                     "allowed": {"kind": "string", "max_length": INPUT_LIMITS["max_string_length"]}}]
+    return []
+
+
+def parse_text(text):
+    """(raw, errors) of a scene's JSON text: its size and nesting are checked before json.loads."""
+    size = len(text.encode("utf-8"))
+    if size > INPUT_LIMITS["max_bytes"]:
+        return None, [{"path": [], "code": "too_large", "value": size,
+                       "allowed": {"kind": "size", "max_bytes": INPUT_LIMITS["max_bytes"]}}]
+    depth, deepest, in_string, escaped = 0, 0, False, False
+    for ch in text:   # the nesting of the text itself, so that json.loads never recurses too far
+        if in_string:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth -= 1
+    if deepest > INPUT_LIMITS["max_depth"]:
+        return None, [{"path": [], "code": "too_deep", "value": None,
+                       "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
+    try:
+        return json.loads(text), []
+    except json.JSONDecodeError as e:
+        return None, [{"path": [], "code": "not_json", "raw": True,
+                       "value": f"line {e.lineno}, column {e.colno}: {e.msg}", "allowed": {"kind": "json"}}]
+
+
+# ---------------------------------------------------------------------------------------------
+# Validation: one walk over params.json's fields
+
+class _Invalid(Exception):
+    def __init__(self, code, allowed, value=None):
+        self.code, self.allowed, self.value = code, allowed, value
 
 
 def _is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _range_text(spec):
-    lo, hi = spec.get("min"), spec.get("max")
-    if lo is not None and hi is not None:
-        text = f"in [{_fmt(lo)}, {_fmt(hi)}]"
-    elif lo is not None:
-        text = f">= {_fmt(lo)}"
-    elif hi is not None:
-        text = f"<= {_fmt(hi)}"
-    else:
-        text = ""
-    for extra in spec.get("also", []):
-        text += f", or exactly {_fmt(extra)}"
-    return text
-
-
-def _check_number(value, spec, where, integer=False):
-    kind = "an integer" if integer else "a number"
-    ok = _is_number(value) and (not integer or float(value).is_integer())
-    allowed = f"{kind} {_range_text(spec)}".strip()
-    if not ok:
-        raise SceneError(f"{where}: {_fmt(value)} is not {kind}; allowed: {allowed}")
-    if value in spec.get("also", []):
-        return int(value) if integer else float(value)
-    lo, hi = spec.get("min"), spec.get("max")
-    if (lo is not None and value < lo) or (hi is not None and value > hi):
-        raise SceneError(f"{where}: {_fmt(value)} is out of range; allowed: {allowed}")
-    return int(value) if integer else float(value)
-
-
-def _check_vec3(value, spec, where, rgb=False):
-    what = "an RGB triple [r, g, b] of numbers in [0, 1]" if rgb else "a list of 3 numbers [x, y, z]"
-    if spec.get("min") is not None and not rgb:
-        what = f"a list of 3 numbers, each >= {_fmt(spec['min'])}"
-    if not (isinstance(value, list) and len(value) == 3 and all(_is_number(v) for v in value)):
-        raise SceneError(f"{where}: {_fmt(value)} is not {what}")
-    lo, hi = (0.0, 1.0) if rgb else (spec.get("min"), spec.get("max"))
-    for v in value:
-        if (lo is not None and v < lo) or (hi is not None and v > hi):
-            raise SceneError(f"{where}: {_fmt(value)} is out of range; allowed: {what}")
-    if spec.get("nonzero") and all(v == 0 for v in value):
-        raise SceneError(f"{where}: {_fmt(value)} has zero length; allowed: any non-zero vector")
-    if spec.get("nonzero_components") and any(v == 0 for v in value):
-        raise SceneError(f"{where}: {_fmt(value)} has a zero component; allowed: non-zero numbers")
-    return [float(v) for v in value]
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _enum_values(spec):
     if spec.get("values_from") == "materials":
         return list(load_materials())
-    return list(CONTRACT[spec["values_from"]]) if "values_from" in spec else spec["values"]
+    if "values_from" in spec:
+        return list(CONTRACT[spec["values_from"]])
+    return list(spec["values"])
 
 
-def _check_value(value, spec, where):
+def _number_allowed(spec, integer):
+    allowed = {"kind": "integer" if integer else "number"}
+    for k in ("min", "max", "also"):
+        if k in spec:
+            allowed[k] = spec[k]
+    return allowed
+
+
+def _check_number(value, spec, integer=False):
+    allowed = _number_allowed(spec, integer)
+    if not _is_number(value):
+        raise _Invalid("not_number", allowed)
+    if not math.isfinite(value):
+        raise _Invalid("not_finite", allowed)
+    if integer and not float(value).is_integer():
+        raise _Invalid("not_integer", allowed)
+    if value in spec.get("also", []):
+        return int(value) if integer else float(value)
+    if ("min" in spec and value < spec["min"]) or ("max" in spec and value > spec["max"]):
+        raise _Invalid("out_of_range", allowed)
+    return int(value) if integer else float(value)
+
+
+def _check_vec3(value, spec, rgb=False):
+    allowed = {"kind": "rgb"} if rgb else {"kind": "vector", **{k: spec[k] for k in ("min", "max", "min_abs") if k in spec}}
+    if not (isinstance(value, list) and len(value) == 3 and all(_is_number(v) for v in value)):
+        raise _Invalid("not_vector", allowed)
+    if not all(math.isfinite(v) for v in value):
+        raise _Invalid("not_finite", allowed)
+    lo, hi = (0.0, 1.0) if rgb else (spec.get("min"), spec.get("max"))
+    if any((lo is not None and v < lo) or (hi is not None and v > hi) for v in value):
+        raise _Invalid("out_of_range", allowed)
+    if spec.get("nonzero") and math.sqrt(sum(v * v for v in value)) < GEOMETRY_LIMITS["min_length"]:
+        raise _Invalid("zero_length", {"kind": "vector", "min_length": GEOMETRY_LIMITS["min_length"]})
+    if "min_abs" in spec and any(abs(v) < spec["min_abs"] for v in value):
+        raise _Invalid("too_small", allowed)
+    return [float(v) for v in value]
+
+
+def _check_value(value, spec, path, errors):
     t = spec["type"]
     if t == "object":
-        return _check_object(value, spec, where)
+        return _check_object(value, spec, path, errors)
     if t == "list":
-        if not isinstance(value, list):
-            raise SceneError(f"{where}: {_fmt(value)} is not a list; allowed: a list of up to "
-                             f"{CONTRACT[spec['max_items_from']]} objects")
-        if len(value) > CONTRACT[spec["max_items_from"]]:
-            raise SceneError(f"{where}: {len(value)} items; allowed: at most {CONTRACT[spec['max_items_from']]}")
-        return [_check_value(item, spec["item"], f"{where}[{i}]") for i, item in enumerate(value)]
-    if t == "number":
-        return _check_number(value, spec, where)
-    if t == "int":
-        return _check_number(value, spec, where, integer=True)
+        return _check_list(value, spec, path, errors)
+    if t in ("number", "int"):
+        return _check_number(value, spec, integer=(t == "int"))
     if t in ("vec3", "rgb"):
-        return _check_vec3(value, spec, where, rgb=(t == "rgb"))
+        return _check_vec3(value, spec, rgb=(t == "rgb"))
     if t == "bool":
         if not isinstance(value, bool):
-            raise SceneError(f"{where}: {_fmt(value)} is not a boolean; allowed: true or false")
+            raise _Invalid("not_boolean", {"kind": "boolean"})
         return value
     if t == "string":
-        if not isinstance(value, str) or not value:
-            raise SceneError(f"{where}: {_fmt(value)} is not a non-empty string")
+        limit = CONTRACT["input_limits"]["max_string_length"]
+        if not isinstance(value, str) or not value or len(value) > limit:
+            raise _Invalid("not_string", {"kind": "string", "max_length": limit})
         return value
     if t == "enum":
         values = _enum_values(spec)
-        if value not in values:
-            raise SceneError(f"{where}: {_fmt(value)} is not allowed; allowed: "
-                             + ", ".join(_fmt(v) for v in values))
+        if not isinstance(value, str) or value not in values:
+            raise _Invalid("not_allowed", {"kind": "one_of", "values": values})
         return value
     raise AssertionError(f"params.json: unknown type {t!r}")
 
 
-def _default(spec):
-    if spec["type"] == "object":
-        return _check_object({}, spec, "")
-    if spec["type"] == "list":
-        return [_check_value(item, spec["item"], "") for item in spec.get("default_items", [])]
-    return spec.get("default")
-
-
-def _check_object(value, spec, where):
-    if not isinstance(value, dict):
-        raise SceneError(f"{where or 'scene'}: {_fmt(value)} is not an object")
-    fields = {f["key"]: f for f in spec["fields"]}
-    for key in value:
-        if key not in fields:
-            raise SceneError(f"{_join(where, key)}: unknown key; allowed: " + ", ".join(fields))
-    out = {}
-    for key, field in fields.items():
-        if key in value and not (value[key] is None and field.get("default", 0) is None):
-            out[key] = _check_value(value[key], field, _join(where, key))
-        else:
-            out[key] = _default(field)
+def _check_list(value, spec, path, errors):
+    max_items = CONTRACT[spec["max_items_from"]]
+    if not isinstance(value, list):
+        raise _Invalid("not_list", {"kind": "list", "max_items": max_items})
+    if len(value) > max_items:
+        errors.append({"path": path, "code": "too_many_items", "value": len(value),
+                       "allowed": {"kind": "list", "max_items": max_items}})
+        value = value[:max_items]
+    out = []
+    for i, item in enumerate(value):
+        try:
+            out.append(_check_value(item, spec["item"], path + [i], errors))
+        except _Invalid as e:      # an item that is not an object is left out
+            errors.append({"path": path + [i], "code": e.code, "value": item, "allowed": e.allowed})
     return out
 
 
-def _join(where, key):
-    return f"{where}.{key}" if where else key
+def _default(spec):
+    if spec["type"] == "object":
+        return _check_object({}, spec, [], [])
+    if spec["type"] == "list":
+        return [_check_value(item, spec["item"], [], []) for item in spec.get("default_items", [])]
+    d = spec.get("default")
+    return list(d) if isinstance(d, list) else d
 
 
-def _cross_checks(scene, raw):
-    """The rules that span several keys (the rest are in params.json)."""
-    params = load_params()
-    mesh_spec = next(f for f in params["scene"]["fields"] if f["key"] == "mesh")
-    detail_spec = next(f for f in mesh_spec["fields"] if f["key"] == "detail")
-    mesh, raw_mesh = scene["mesh"], raw.get("mesh", {})
+def _check_object(value, spec, path, errors):
+    if not isinstance(value, dict):
+        raise _Invalid("not_object", {"kind": "object"})
+    fields = {f["key"]: f for f in spec["fields"]}
+    for key in value:
+        if key not in fields:
+            errors.append({"path": path + [key], "code": "unknown_key", "value": key,
+                           "allowed": {"kind": "keys", "values": list(fields)}})
+    out = {}
+    for key, field in fields.items():
+        out[key] = _default(field)
+        if key in value and not (value[key] is None and field.get("default", 0) is None):
+            try:
+                out[key] = _check_value(value[key], field, path + [key], errors)
+            except _Invalid as e:
+                errors.append({"path": path + [key], "code": e.code, "value": value[key], "allowed": e.allowed})
+    return out
+
+
+def _cross_checks(scene, raw, errors):
+    """The rules that span several keys (the rest are in params.json); each puts defaults back."""
+    defaults = _default(load_params()["scene"])
+    mesh, raw_mesh = scene["mesh"], raw.get("mesh") if isinstance(raw.get("mesh"), dict) else {}
     if "file" in raw_mesh and "shape" in raw_mesh:
-        raise SceneError("mesh: both 'shape' and 'file' given; allowed: one of them")
+        errors.append({"path": ["mesh"], "code": "shape_and_file", "value": None, "allowed": {"kind": "shape_or_file"}})
+        mesh["file"] = None
     if mesh["file"] is not None:
         mesh["shape"] = None
     else:
-        cap = CONTRACT["shapes"][mesh["shape"]]["max_detail"]
+        shape = CONTRACT["shapes"][mesh["shape"]]
+        if mesh["detail"] is not None and mesh["detail"] > shape["max_detail"]:
+            errors.append({"path": ["mesh", "detail"], "code": "detail_out_of_range", "value": mesh["detail"],
+                           "allowed": {"kind": "integer", "min": 0, "max": shape["max_detail"], "shape": mesh["shape"]}})
+            mesh["detail"] = None
         if mesh["detail"] is None:
-            mesh["detail"] = CONTRACT["shapes"][mesh["shape"]]["default_detail"]
-        elif mesh["detail"] > cap:
-            raise SceneError(f"mesh.detail: {mesh['detail']} is out of range for a {mesh['shape']}; "
-                             f"allowed: an integer in [0, {cap}]")
+            mesh["detail"] = shape["default_detail"]
     cam = scene["camera"]
     view = [t - e for t, e in zip(cam["target"], cam["eye"])]
-    if all(v == 0 for v in view):
-        raise SceneError("camera: eye and target are the same point; allowed: distinct points")
-    cross = [view[1] * cam["up"][2] - view[2] * cam["up"][1],
-             view[2] * cam["up"][0] - view[0] * cam["up"][2],
-             view[0] * cam["up"][1] - view[1] * cam["up"][0]]
-    if all(abs(c) < 1e-12 for c in cross):
-        raise SceneError("camera.up: parallel to the view direction; allowed: any other direction")
+    if math.sqrt(sum(v * v for v in view)) < GEOMETRY_LIMITS["min_length"]:
+        errors.append({"path": ["camera"], "code": "eye_is_target", "value": None,
+                       "allowed": {"kind": "distinct_points", "min_length": GEOMETRY_LIMITS["min_length"]}})
+        cam["eye"], cam["target"] = defaults["camera"]["eye"], defaults["camera"]["target"]
+        view = [t - e for t, e in zip(cam["target"], cam["eye"])]
+    if _sine(view, cam["up"]) < GEOMETRY_LIMITS["min_sine"]:
+        errors.append({"path": ["camera", "up"], "code": "up_parallel", "value": cam["up"], "allowed": {"kind": "not_parallel"}})
+        cam["up"] = defaults["camera"]["up"]
+        if _sine(view, cam["up"]) < GEOMETRY_LIMITS["min_sine"]:
+            scene["camera"] = cam = defaults["camera"]
     if not cam["near"] < cam["far"]:
-        raise SceneError(f"camera: near {_fmt(cam['near'])} is not less than far {_fmt(cam['far'])}")
+        errors.append({"path": ["camera"], "code": "near_not_less_than_far", "value": None,
+                       "allowed": {"kind": "near_far", "near": cam["near"], "far": cam["far"]}})
+        cam["near"], cam["far"] = defaults["camera"]["near"], defaults["camera"]["far"]
     # Material: the preset first, then the explicit keys override it.
-    raw_mat = raw.get("material", {})
+    raw_mat = raw.get("material") if isinstance(raw.get("material"), dict) else {}
     mat = scene["material"]
     if mat["preset"] is not None:
         preset = load_materials()[mat["preset"]]
         for key in ("ambient", "diffuse", "specular", "shininess"):
-            if key not in raw_mat:
+            if key not in raw_mat or any(e["path"] == ["material", key] for e in errors):
                 mat[key] = list(preset[key]) if isinstance(preset[key], list) else preset[key]
 
 
-def parse_scene(raw, name="scene"):
-    """Validate a decoded scene (a dict) and return it complete, defaults filled in.
-    Raises SceneError with a message that starts with `name`."""
-    params = load_params()
+def _sine(a, b):
+    """|a x b| / (|a| |b|): 0 for parallel vectors."""
+    cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    la, lb = math.sqrt(sum(v * v for v in a)), math.sqrt(sum(v * v for v in b))
+    return math.sqrt(sum(c * c for c in cross)) / (la * lb) if la > 0 and lb > 0 else 0.0
+
+
+def validate(raw):
+    """(scene, errors): the scene always complete and valid (the default wherever raw was wrong),
+    errors the structured list of what was wrong, in the order of params.json."""
+    errors, found = [], check_limits(raw)
+    while found:                       # leave out each top-level key that is too large
+        errors += found
+        raw = _without(raw, found[0]["path"])
+        found = check_limits(raw)
     try:
-        scene = _check_object(raw, params["scene"], "")
-        _cross_checks(scene, raw)
-    except SceneError as e:
-        raise SceneError(f"{name}: {e}") from None
+        scene = _check_object(raw, load_params()["scene"], [], errors)
+    except _Invalid as e:
+        errors.append({"path": [], "code": e.code, "value": raw, "allowed": e.allowed})
+        scene, raw = _default(load_params()["scene"]), {}
+    _cross_checks(scene, raw, errors)
+    return scene, errors
+
+
+def _without(raw, path):
+    """raw with the top-level key that holds `path` left out ({} when the path is the root or
+    raw is no object)."""
+    if not path or not isinstance(raw, dict):
+        return {}
+    return {k: v for k, v in raw.items() if k != path[0]}
+
+
+def parse_scene(raw, name="scene"):
+    """Validate a decoded scene and return it complete; any mistake raises SceneError."""
+    scene, errors = validate(raw)
+    if errors:
+        raise SceneError(errors, name)
     return scene
 
 
@@ -218,17 +415,17 @@ def load_scene(path):
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
-        raise SceneError(f"{path}: cannot read the scene file ({e.__class__.__name__}: {e})") from None
-    try:
-        raw = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SceneError(f"{path}: not valid JSON (line {e.lineno}, column {e.colno}: {e.msg})") from None
+        raise SceneError([{"path": [], "code": "cannot_read", "raw": True,
+                           "value": f"{e.__class__.__name__}: {e}", "allowed": {"kind": "file"}}], str(path)) from None
+    raw, errors = parse_text(text)
+    if errors:
+        raise SceneError(errors, str(path))
     scene = parse_scene(raw, str(path))
     if scene["mesh"]["file"] is not None:
         mesh_file = (path.parent / scene["mesh"]["file"]).resolve()
         if not mesh_file.is_file():
-            raise SceneError(f"{path}: mesh.file: {mesh_file} does not exist; allowed: a path "
-                             "relative to the scene file's folder, to an OBJ, STL, PLY, OFF or GLB file")
+            raise SceneError([{"path": ["mesh", "file"], "code": "no_mesh_file", "raw": True,
+                               "value": str(mesh_file), "allowed": {"kind": "mesh_file"}}], str(path))
         scene["mesh"]["file"] = str(mesh_file)
     scene["name"] = path.stem
     return scene

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from reference import geometry
-from reference.scene import SceneError, load_scene
+from reference.scene import format_error, validate
 from reference.tolerance import TOL
 
 SHAPES = [("sphere", 0), ("sphere", 3), ("plane", 2), ("cube", 1), ("torus", 2), ("teapot", 3), ("teapot", 10)]
@@ -36,22 +36,35 @@ BAD = [
     {"mesh": {"shape": "sphere", "detail": 12}},
     {"lights": [{"direction": [0, 0, 0]}]},
     {"terms": {"ambient": 1}},
+    # several mistakes at once: every one is reported, the rest kept
+    {"lights": [{"type": "laser", "diffuse": [1, 0, 0]}, 7, {"cutoff": 95}], "image": {"width": 0}, "colour": 1},
+    {"camera": {"eye": [1e308, 0, 0]}, "transform": {"scale": [1, 1e-9, 1]}},
+    {"camera": {"eye": [0, 5, 0], "up": [0, 1, 0], "near": 5, "far": 1}},
+    {"camera": {"eye": [1, 1, 1], "target": [1, 1, 1]}, "mesh": {"shape": "cube", "file": "a.obj"}},
+    {"material": {"ambient": [[[[[[[[[[0]]]]]]]]]]}, "lights": [{}] * 9},
+    {"mesh": {"file": "x" * 2000}},
+    [1, 2],
 ]
 
 
 @pytest.mark.parametrize("raw", BAD, ids=[json.dumps(r)[:40] for r in BAD])
 def test_page_rejects_bad_scenes_as_the_reference_does(browser, tmp_path, raw):
-    path = tmp_path / "bad.json"
-    path.write_text(json.dumps(raw))
-    with pytest.raises(SceneError) as e:
-        load_scene(path)
-    python_message = str(e.value).split(": ", 1)[1]
-    page_message = browser.page.evaluate("""async (raw) => {
+    """Both validators give the same structured errors (path, code, value, allowed) and keep the
+    same valid rest; the page words each error in Italian and English as the reference does."""
+    scene, errors = validate(raw)
+    assert errors
+    browser.open()
+    page = browser.page.evaluate("""async (raw) => {
         const s = await import('./js/scene.js');
         const ctx = await s.loadContext();
-        try { s.parseScene(raw, ctx, 'bad.json'); return null; } catch (e) { return e.message; }
+        const { scene, errors } = s.validate(raw, ctx);
+        return { scene, errors, it: errors.map((e) => s.formatError(e, 'it')), en: errors.map((e) => s.formatError(e, 'en')) };
     }""", raw)
-    assert page_message == "bad.json: " + python_message
+    assert page["errors"] == errors
+    assert page["scene"] == scene
+    for lang in ("it", "en"):
+        assert page[lang] == [format_error(e, lang) for e in errors]
+    assert page["it"] != page["en"]
 
 
 def test_page_shows_a_bad_scene_as_text_and_still_draws(browser):

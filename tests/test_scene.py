@@ -67,7 +67,7 @@ BAD = [
     ({"mesh": {"shape": "sphere", "detail": 12}}, "mesh.detail: 12 is out of range for a sphere"),
     ({"mesh": {"shape": "cone"}}, 'mesh.shape: "cone" is not allowed'),
     ({"mesh": {"shape": "sphere", "file": "a.obj"}}, "mesh: both 'shape' and 'file' given"),
-    ({"transform": {"scale": [1, 0, 1]}}, "transform.scale: [1, 0, 1] has a zero component"),
+    ({"transform": {"scale": [1, 0, 1]}}, "transform.scale: [1, 0, 1] has a component too close to zero"),
     ({"terms": {"specular": "no"}}, 'terms.specular: "no" is not a boolean'),
     ({"camera": {"eye": [1, 1, 1], "target": [1, 1, 1]}}, "camera: eye and target are the same point"),
     ({"camera": {"up": [0, 0, 5]}}, "camera.up: parallel to the view direction"),

@@ -5,7 +5,7 @@ import { buildMesh, parseTeapot } from "./geometry.js";
 import { Renderer, WebGLUnavailable } from "./renderer.js";
 import { loadShaderFiles } from "./shaders.js";
 import { Controls } from "./controls.js";
-import { clone, decodeHash, encodeHash, parseSceneLenient, sceneToFile, setAt } from "./state.js";
+import { clone, decodeHash, encodeHash, parseSceneLenient, readSceneText, sceneToFile, setAt } from "./state.js";
 import { STRINGS, SHORTCUTS } from "./i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plots.js";
 import { generalEquation, probeEquation } from "./equation.js";
@@ -460,10 +460,9 @@ function saveToUrl() {
 function applyHash(hash) {
   const { sceneText, ui } = decodeHash(hash);
   const problems = [];
+  if (ui.lang === "it" || ui.lang === "en") app.ui.lang = ui.lang;   // first: the messages are in it
   if (sceneText !== null) {
-    let raw = {};
-    try { raw = JSON.parse(sceneText); } catch (e) { problems.push(`URL: the scene is not valid JSON (${e.message}); the defaults are shown`); }
-    const r = parseSceneLenient(raw, app.ctx, "URL");
+    const r = readSceneText(sceneText, app.ctx, "URL", app.ui.lang);
     app.scene = r.scene;
     problems.push(...r.problems);
   }
@@ -508,10 +507,9 @@ function exportScene() {
 }
 
 async function importScene(file) {
-  let raw;
-  try { raw = JSON.parse(await file.text()); } catch (e) { notify(`${file.name}: not valid JSON (${e.message}); nothing imported`, "error"); return; }
-  const r = parseSceneLenient(raw, app.ctx, file.name);
+  const r = readSceneText(await file.text(), app.ctx, file.name, app.ui.lang);
   for (const p of r.problems) notify(p, "error");
+  if (r.unreadable) return;   // nothing imported: the state stays as it was
   loadScene(r.scene);
 }
 
@@ -724,9 +722,9 @@ async function main() {
     const response = await fetch(sceneUrl);
     if (!response.ok) problems.push(`${sceneUrl}: cannot load the scene file (HTTP ${response.status})`);
     else {
-      let raw = null;
-      try { raw = JSON.parse(await response.text()); } catch (e) { problems.push(`${sceneUrl}: not valid JSON (${e.message})`); }
-      if (raw !== null) { const r = parseSceneLenient(raw, ctx, sceneUrl); app.scene = r.scene; problems.push(...r.problems); }
+      const r = readSceneText(await response.text(), ctx, sceneUrl, app.ui.lang);
+      app.scene = r.scene;
+      problems.push(...r.problems);
     }
   }
   if (location.hash) problems.push(...applyHash(location.hash));

@@ -1,6 +1,7 @@
 // state.js: the explorer's state in a URL and in scene files. A link reproduces the view exactly;
-// a malformed one keeps what was valid and says what was not.
-import { parseScene, SceneError } from "./scene.js";
+// a malformed one keeps what was valid and says what was not (scene.js's structured errors: the
+// validator has already put the default wherever a value was wrong).
+import { formatError, parseText, validate } from "./scene.js";
 
 export const clone = (x) => JSON.parse(JSON.stringify(x));
 
@@ -10,42 +11,24 @@ export function setAt(obj, path, value) {
   parent[path[path.length - 1]] = value;
 }
 
-// "lights[0].cutoff" -> ["lights", 0, "cutoff"] (the path an error message starts with).
-export function parsePath(where) {
-  const out = [];
-  for (const part of where.split(".")) {
-    const m = part.match(/^([^[]+)((?:\[\d+\])*)$/);
-    if (!m) return out;
-    out.push(m[1]);
-    for (const i of m[2].matchAll(/\[(\d+)\]/g)) out.push(Number(i[1]));
-  }
-  return out;
+// The lines a user reads for these errors: "<name>: <message>", in the page's language.
+export const problemLines = (errors, name, lang) => errors.map((e) => `${name}: ${formatError(e, lang)}`);
+
+// Validate raw, keeping what is valid. Returns {scene, errors, problems}: the scene is always
+// valid, errors the structured errors, problems their lines in `lang`.
+export function parseSceneLenient(raw, ctx, name, lang = "en") {
+  const { scene, errors } = validate(raw, ctx);
+  return { scene, errors, problems: problemLines(errors, name, lang) };
 }
 
-// Validate raw; where a key is wrong, drop it (its default takes over) and go on. Returns
-// {scene, problems}: the scene is always valid, problems are the messages of what was dropped.
-export function parseSceneLenient(raw, ctx, name) {
-  const problems = [];
-  let work = raw !== null && typeof raw === "object" && !Array.isArray(raw) ? clone(raw) : null;
-  if (work === null) {
-    problems.push(`${name}: ${JSON.stringify(raw)} is not an object; allowed: a scene object`);
-    work = {};
+// The same from a JSON text (a URL's, an imported file's): size and nesting checked first.
+export function readSceneText(text, ctx, name, lang = "en") {
+  const { raw, errors } = parseText(text);
+  if (errors.length) {
+    const { scene } = validate({}, ctx);
+    return { scene, errors, problems: problemLines(errors, name, lang), unreadable: true };
   }
-  for (let tries = 0; tries < 100; tries++) {
-    try {
-      return { scene: parseScene(work, ctx, name), problems };
-    } catch (e) {
-      if (!(e instanceof SceneError)) throw e;
-      problems.push(e.message);
-      const rest = e.message.slice(name.length + 2);
-      const path = parsePath(rest.split(": ")[0]);
-      if (!path.length || getAt(work, path) === undefined) { work = {}; continue; }
-      const parent = getAt(work, path.slice(0, -1));
-      if (Array.isArray(parent)) parent.splice(path[path.length - 1], 1);
-      else delete parent[path[path.length - 1]];
-    }
-  }
-  return { scene: parseScene({}, ctx, name), problems };
+  return { ...parseSceneLenient(raw, ctx, name, lang), unreadable: false };
 }
 
 // The scene without what equals its default: what a scene file or a link needs to say.
