@@ -158,12 +158,14 @@ def amplified(steps, factor=32):
 
 
 def write_failure(name, engine, actual, golden, mask, fig, folder=OUTPUT / "failures"):
-    """The images of a failed comparison, for a person to look at (as mitsuba's render tests)."""
+    """The images of a failed comparison, for a person to look at (as mitsuba's render tests);
+    the difference only where the sizes agree (a size mismatch has no per-pixel steps)."""
     base = Path(folder) / f"{name}.{engine}"
     write_png(f"{base}.actual.png", actual[..., :3])
     write_png(f"{base}.expected.png", golden)
     write_png(f"{base}.mask.png", mask)
-    write_png(f"{base}.difference.png", amplified(fig["steps"]))
+    if "steps" in fig:
+        write_png(f"{base}.difference.png", amplified(fig["steps"]))
     return base
 
 
