@@ -117,7 +117,7 @@ def reexec_in_venv():
 
 def cmd_serve(args):
     sys.path.insert(0, str(ROOT))
-    from reference.server import make_server
+    from reference.tools.server import make_server
     try:
         server = make_server(args.host, args.port)
     except OSError as e:
@@ -132,19 +132,19 @@ def cmd_serve(args):
 
 
 def cmd_render(args):
-    from reference.tasks import render_command
+    from reference.tools.commands import render_command
     ensure_debian(browser=args.engine == "browser")
     render_command(args.scene, args.engine, args.out)
 
 
 def cmd_goldens(args):
-    from reference.tasks import goldens_command
+    from reference.tools.commands import goldens_command
     ensure_debian(browser=not args.check)     # the report draws every scene in the browser too
     return goldens_command(args.scenes, args.check)
 
 
 def cmd_bench(args):
-    from reference.bench import bench_command
+    from reference.tools.bench import bench_command
     ensure_debian(browser=False)
     bench_command(args.quick, args.out)
 

@@ -1,2 +1,2 @@
-"""Python reference of the Lighting Explorer: scene files, meshes, the float64 lighting
-equation and the headless EGL harness that runs the page's own GLSL shaders."""
+"""Python reference of the Lighting Explorer: scene files, meshes, the float64 lighting equation,
+the reference renderer and the truth engine. The harnesses and tools are in reference/tools/."""

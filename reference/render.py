@@ -17,7 +17,7 @@ import numpy as np
 
 from . import lighting
 from .geometry import build_mesh
-from .gl import triangle_ids
+from .visibility import triangle_ids
 from .tolerance import TOL
 from .transforms import camera_rays, model_matrix, normal_matrix
 

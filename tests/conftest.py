@@ -17,13 +17,13 @@ FIGURES = {}   # (engine, scene) -> figures, for the summary at the end
 
 @pytest.fixture(scope="session")
 def app_renderer():
-    from reference.gl import AppRenderer
+    from reference.tools.egl_app import AppRenderer
     return AppRenderer()
 
 
 @pytest.fixture(scope="session")
 def browser():
-    from reference.browser import Browser
+    from reference.tools.browser import Browser
     with Browser(SCENES) as b:
         yield b
 

@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from reference.bench import choose, pareto
+from reference.tools.bench import choose, pareto
 from reference.paths import ROOT
 
 STUDIES = {"diffuse-sphere", "shiny-sphere", "narrow-spot-plane", "teapot"}

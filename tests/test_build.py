@@ -57,7 +57,7 @@ def test_render_writes_the_image(tmp_path):
     r = run("render", SCENES / "shininess-10.json", "--engine", "reference", "--out", out)
     assert r.returncode == 0, r.stderr
     assert f"wrote {out}" in r.stdout
-    from reference.tasks import read_png
+    from reference.tools.commands import read_png
     assert (read_png(out) == read_png(SCENES / "shininess-10.png")).all()
 
 
@@ -74,7 +74,7 @@ def test_goldens_check_finds_a_stale_golden_and_a_failed_run_keeps_the_old_ones(
         for suffix in (".json", ".png", ".mask.png"):
             shutil.copy(SCENES / f"{name}{suffix}", tmp_path / f"{name}{suffix}")
     stale = tmp_path / "light-point.png"
-    from reference.tasks import read_png, write_png
+    from reference.tools.commands import read_png, write_png
     img = read_png(stale)
     img[100, 100] = 255 - img[100, 100]
     write_png(stale, img)
@@ -92,7 +92,7 @@ def test_goldens_check_finds_a_stale_golden_and_a_failed_run_keeps_the_old_ones(
 
 
 def test_server_module_needs_only_the_standard_library():
-    tree = ast.parse((ROOT / "reference" / "server.py").read_text())
+    tree = ast.parse((ROOT / "reference" / "tools" / "server.py").read_text())
     imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
     imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 0}
     assert imported <= set(sys.stdlib_module_names), imported - set(sys.stdlib_module_names)

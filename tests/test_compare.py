@@ -1,7 +1,7 @@
 """The golden comparison itself: its figures, and the images a failure leaves for a person."""
 import numpy as np
 
-from reference.tasks import compare, describe, read_png, write_failure
+from reference.tools.commands import compare, describe, read_png, write_failure
 
 
 def test_a_size_mismatch_fails_with_its_own_message_and_still_writes_the_images(tmp_path):

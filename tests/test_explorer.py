@@ -15,7 +15,7 @@ from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
 from reference.scene import load_params, load_scene, parse_scene
-from reference.tasks import compare, describe, golden_paths, read_png, write_failure
+from reference.tools.commands import compare, describe, golden_paths, read_png, write_failure
 
 # Every light type, both shading modes, both specular models, every shape but the plane.
 CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff-25", "attenuation-capped",

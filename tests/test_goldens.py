@@ -7,7 +7,7 @@ import pytest
 
 from conftest import SCENE_FILES, record
 from reference.scene import load_scene
-from reference.tasks import compare, describe, golden_paths, read_png, write_failure
+from reference.tools.commands import compare, describe, golden_paths, read_png, write_failure
 from reference.transforms import shader_defines, uniforms
 
 

@@ -4,7 +4,8 @@ import re
 import numpy as np
 import pytest
 
-from reference import gl
+from reference import visibility
+from reference.tools import egl_app as gl
 from reference.paths import SHADERS
 from reference.contract import glsl_defines
 from reference.scene import load_params, parse_scene
@@ -40,7 +41,7 @@ def test_glsl_uniforms_params_and_harness_agree():
 
 @pytest.mark.parametrize("defines", [(), ("SHADING_VERTEX",), ("PROBE",)], ids=["fragment", "vertex", "probe"])
 def test_shaders_compile_and_every_active_uniform_is_set(defines):
-    gl.offscreen(8, 8)
+    visibility.offscreen(8, 8)
     prog = gl.program(defines)
     active = gl.active_uniforms(prog)
     assert active, "the program has no active uniforms"
@@ -68,14 +69,14 @@ def test_visibility_pass_has_one_sample_per_pixel():
     from reference.geometry import icosphere
     scene = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "image": {"width": 96, "height": 96}})
     mesh = icosphere(2)
-    ids = gl.triangle_ids(scene, mesh)
+    ids = visibility.triangle_ids(scene, mesh)
     covered = ids >= 0
     assert 0.2 < covered.mean() < 0.6
     assert ids.max() < len(mesh["faces"])
     # back faces count too (no culling): the sphere seen from inside still covers everything
     inside = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "camera": {"eye": [0, 0, 0.1]},
                           "image": {"width": 32, "height": 32}})
-    assert (gl.triangle_ids(inside, mesh) >= 0).all()
+    assert (visibility.triangle_ids(inside, mesh) >= 0).all()
 
 
 def test_app_renders_alpha_coverage(app_renderer):

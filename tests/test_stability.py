@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from reference import stability
+from reference.tools import stability
 from reference.tolerance import TOL
 
 
@@ -92,6 +92,6 @@ def test_capped_and_uncapped_differ_only_where_the_denominator_is_below_one(case
 
 
 def test_shaders_ask_for_highp():
-    from reference.gl import shader_source
+    from reference.tools.egl_app import shader_source
     for name in ("shade.vert", "shade.frag"):
         assert "precision highp float;" in shader_source(name)

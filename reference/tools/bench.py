@@ -19,16 +19,17 @@ from pathlib import Path
 
 import numpy as np
 
-from .contract import SHAPES
-from .geometry import build_mesh
-from .gl import AppRenderer, renderer_info
-from .paths import ROOT
-from .render import COVERED
-from .scene import load_scene
-from .tasks import Progress, log_write
-from .tolerance import TOL
-from .transforms import shader_defines
-from .truth import truth
+from ..contract import SHAPES
+from ..geometry import build_mesh
+from ..visibility import renderer_info
+from .egl_app import AppRenderer
+from ..paths import ROOT
+from ..render import COVERED
+from ..scene import load_scene
+from .commands import Progress, log_write
+from ..tolerance import TOL
+from ..transforms import shader_defines
+from ..truth import truth
 
 STUDIES = ROOT / "tests" / "studies"
 METHODS = [(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")]

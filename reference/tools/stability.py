@@ -13,14 +13,14 @@ from pathlib import Path
 
 import numpy as np
 
-from . import lighting
-from .contract import PITFALLS
-from .geometry import build_mesh, teapot
-from .paths import ROOT
-from .render import COVERED, render
-from .scene import load_scene
-from .tasks import amplified, compare, log_write, write_png
-from .transforms import shader_defines
+from .. import lighting
+from ..contract import PITFALLS
+from ..geometry import build_mesh, teapot
+from ..paths import ROOT
+from ..render import COVERED, render
+from ..scene import load_scene
+from .commands import amplified, compare, log_write, write_png
+from ..transforms import shader_defines
 
 CASES = ROOT / "tests" / "stability"
 
@@ -85,7 +85,7 @@ def gouraud_against_detail(app, size, details):
     """Vertex shading misses a highlight and a narrow spot pool inside large triangles: its error
     against the truth falls with detail, fragment shading's does not need the detail."""
     from .bench import errors
-    from .truth import truth
+    from ..truth import truth
     out = {}
     for name in ("shiny-sphere", "narrow-spot-plane"):
         s = load_scene(ROOT / "tests" / "studies" / f"{name}.json")
@@ -258,7 +258,7 @@ def teapot_apex(app, size):
     s = scene("teapot-apex", size)
     mesh = teapot(s["mesh"]["detail"])
     naive = dict(mesh)
-    from .geometry import _patch_eval, teapot_control_points
+    from ..geometry import _patch_eval, teapot_control_points
     steps = max(s["mesh"]["detail"], 1)
     t = np.arange(steps + 1) / steps
     uu, vv = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))

@@ -10,7 +10,7 @@ import threading
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-from .paths import SCENES, WEB
+from ..paths import SCENES, WEB
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):

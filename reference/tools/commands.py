@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .paths import OUTPUT, SCENES
-from .scene import SceneError, load_scene
-from .tolerance import TOL
+from ..paths import OUTPUT, SCENES
+from ..scene import SceneError, load_scene
+from ..tolerance import TOL
 
 ENGINES = ("reference", "app", "browser")
 
@@ -96,12 +96,12 @@ class Engines:
         self._browser = None
 
     def reference(self, scene, mesh=None):
-        from .render import render
+        from ..render import render
         return render(scene, mesh)
 
     def app(self, scene, mesh=None):
-        from .geometry import build_mesh
-        from .gl import AppRenderer
+        from ..geometry import build_mesh
+        from .egl_app import AppRenderer
         if self._app is None:
             self._app = AppRenderer()
         return self._app.render(scene, build_mesh(scene["mesh"]) if mesh is None else mesh)
@@ -126,7 +126,7 @@ class Engines:
 def compare(actual, golden, mask):
     """actual (h, w, 4) uint8 (alpha 255 where covered), golden (h, w, 3) uint8, mask (h, w)
     uint8 from the reference. Returns the figures and whether they meet TOL."""
-    from .render import BACKGROUND, COVERED
+    from ..render import BACKGROUND, COVERED
     if actual.shape[:2] != golden.shape[:2]:
         return {"ok": False, "why": f"size {actual.shape[1]}x{actual.shape[0]} against "
                                      f"{golden.shape[1]}x{golden.shape[0]}"}
@@ -179,7 +179,7 @@ def render_command(scene_path, engine, out):
         raise SceneError(f"{scene_path}: mesh.file: the page draws the built-in shapes only; "
                          "allowed with --engine browser: mesh.shape")
     try:
-        from .geometry import build_mesh
+        from ..geometry import build_mesh
         mesh = build_mesh(scene["mesh"])   # a bad mesh file is the user's mistake: say so first
     except SceneError as e:
         raise SceneError(f"{scene_path}: {e}") from None
