@@ -162,3 +162,34 @@ def test_terms_switched_off_remove_the_global_ambient_too():
 def test_clamp_and_8_bit_rounding():
     assert lighting.to_8bit(np.array([0.0, 0.5, 1.0, 1.7, -0.2, 0.5 / 255, 1.49 / 255])).tolist() == \
         [0, 128, 255, 255, 0, 1, 1]
+
+
+def test_float16_evaluates_the_same_routine_rounded_at_every_step():
+    """shade(..., dtype=np.float16) is the float64 equation in half precision (the stability
+    suite's mediump case): close to float64 where float16 has the range, and its d^2 overflows
+    (65504 is float16's largest) where a GPU's mediump would."""
+    scene = parse_scene({"material": {"ambient": [0.1, 0.1, 0.1], "diffuse": [0.6, 0.5, 0.4],
+                                      "specular": [0.8, 0.8, 0.8], "shininess": 5},
+                         "lights": [{"type": "point", "position": [2, 2, 3], "ambient": [0.1, 0.1, 0.1]}]})
+    P = np.array([[0.0, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, 0.6, 0.8]])
+    N = P.copy()
+    V = lighting.normalize(np.array([0.0, 0.0, 4.0]) - P)
+    exact = lighting.shade(scene, P, N, V)
+    half = lighting.shade(scene, P.astype(np.float16), N.astype(np.float16), V.astype(np.float16), dtype=np.float16)
+    assert half.dtype == np.float16 and exact.dtype == np.float64
+    assert np.abs(half.astype(float) - exact).max() < 4e-3      # a few float16 ulps near 1
+    assert not np.array_equal(half.astype(float), exact)        # ... and rounded, not float64
+    far = np.full((1, 3), 200.0, np.float16)                    # |to_light|^2 = 3 * 198^2 > 65504
+    with np.errstate(over="ignore"):
+        L, d = lighting.light_vector(scene["lights"][0], -far, far, np.float16)
+    assert L.dtype == np.float16 and np.isinf(d[0])
+    L64, d64 = lighting.light_vector(scene["lights"][0], -far.astype(float), far.astype(float))
+    assert np.isfinite(d64[0])
+
+
+def test_dot_in_float16_rounds_each_product_and_sum():
+    a = np.array([[1.0, 2.0 ** -11, 2.0 ** -11]], np.float16)
+    b = np.ones((1, 3), np.float16)
+    # 1 + 2^-11 rounds back to 1 in float16 (ties to even), twice: a sum carried in single precision would not
+    assert lighting.dot(a, b)[0] == 1.0
+    assert lighting.dot(a.astype(float), b.astype(float))[0] == 1.0 + 2.0 ** -10
