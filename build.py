@@ -144,7 +144,7 @@ def cmd_goldens(args):
 
 
 def cmd_bench(args):
-    from reference.tools.bench import bench_command
+    from reference.tools.commands import bench_command
     ensure_debian(browser=False)
     bench_command(args.quick, args.out)
 
@@ -174,7 +174,8 @@ def parser():
     g.set_defaults(func=cmd_goldens, needs_venv=True)
     b = sub.add_parser("bench", help="measure speed against accuracy; write bench.json and the charts")
     b.add_argument("--quick", action="store_true", help="a small, fast run (the test suite's)")
-    b.add_argument("--out", default=str(ROOT / "web" / "bench"), help="folder for bench.json and the charts (default web/bench/)")
+    b.add_argument("--out", help="folder for bench.json and the charts (default web/bench/, the committed "
+                                 "results; with --quick output/bench/, so that a quick run never replaces them)")
     b.set_defaults(func=cmd_bench, needs_venv=True)
     t = sub.add_parser("test", help="set up everything, then run the test suite (more arguments go to pytest)")
     t.set_defaults(func=cmd_test, needs_venv=True)

@@ -143,7 +143,7 @@ def _bernstein(t):
 TEAPOT_NUDGE = 1e-3
 
 
-def _patch_eval(cp, u, v):
+def patch_eval(cp, u, v):
     """cp (4, 4, 3); u, v (k,) -> P, dP/du, dP/dv, each (k, 3). Row index i goes with u."""
     bu, dbu = _bernstein(u)
     bv, dbv = _bernstein(v)
@@ -166,13 +166,13 @@ def teapot_control_points():
 def patch_normals(cp, u, v):
     """Outward unit normals of a patch at (u, v), (k,) each: -(dP/du x dP/dv), taken a little
     towards the patch centre where the derivatives vanish."""
-    _, du, dv = _patch_eval(cp, u, v)
+    _, du, dv = patch_eval(cp, u, v)
     n = np.cross(du, dv)
     dead = np.sqrt((n * n).sum(1)) < 1e-12
     if dead.any():
         un = u[dead] + (0.5 - u[dead]) * TEAPOT_NUDGE * 2
         vn = v[dead] + (0.5 - v[dead]) * TEAPOT_NUDGE * 2
-        _, du2, dv2 = _patch_eval(cp, un, vn)
+        _, du2, dv2 = patch_eval(cp, un, vn)
         n[dead] = np.cross(du2, dv2)
     # The data's patches are wound so that du x dv points into the teapot: turn it outwards.
     return -_normalize_rows(n)
@@ -187,7 +187,7 @@ def teapot(detail):
     quad = _grid_faces(steps)
     parts = []
     for cp in teapot_control_points():
-        p, _, _ = _patch_eval(cp, uu, vv)
+        p, _, _ = patch_eval(cp, uu, vv)
         parts.append({"positions": p, "normals": patch_normals(cp, uu, vv), "faces": quad.copy()})
     mesh = _merge(parts)
     patch = np.repeat(np.arange(32), len(uu)).astype(np.float64)

@@ -111,7 +111,7 @@ def render(scene, mesh=None):
         N = lighting.normalize(np.einsum("kj,kjc->kc", bary, world_n[f]))
         parts = {}
         colour = lighting.shade(scene, P, N, V, parts)
-        unstable = _unstable_pixels(_branch_distances(scene, parts), covered)
+        unstable = unstable_pixels(branch_distances(scene, parts), covered)
     else:
         used = np.unique(f)                                   # the vertices seen at all
         Vv = lighting.normalize(eye - world_p[used])
@@ -119,7 +119,7 @@ def render(scene, mesh=None):
         vertex_colour = np.zeros((len(world_p), 3))
         vertex_colour[used] = lighting.shade(scene, world_p[used], world_n[used], Vv, parts)
         vertex_unstable = np.zeros(len(world_p), bool)
-        for q in _branch_distances(scene, parts):   # vertices do not move with the raster
+        for q in branch_distances(scene, parts):   # vertices do not move with the raster
             vertex_unstable[used] |= np.abs(q) < TOL.branch
         colour = np.einsum("kj,kjc->kc", bary, vertex_colour[f])
         unstable = vertex_unstable[f].any(1)
@@ -150,7 +150,7 @@ def render(scene, mesh=None):
             "triangle": tri, "point": hit, "normal": normal}
 
 
-def _branch_distances(scene, parts):
+def branch_distances(scene, parts):
     """How far each point is from flipping a hard branch of the equation: a list of (k,) arrays,
     one per branch in use, of (quantity - threshold): the spot cone's s - cos(cutoff), N.L at
     the specular gate (where a highlight can switch on or off), and |L + V| where Blinn-Phong's
@@ -167,7 +167,7 @@ def _branch_distances(scene, parts):
     return out
 
 
-def _unstable_pixels(distances, covered):
+def unstable_pixels(distances, covered):
     """(k,) bool over the covered pixels: a branch is within reach of a tiny change of the
     inputs. Beside float32 rounding (TOL.branch), a rasterizer may snap vertices to a 1/16-pixel
     grid (GL ES 3.0 asks for at least 4 sub-pixel bits), which moves every sample by up to

@@ -14,8 +14,8 @@ detail 96 to 128 still 112 pixels flip by one 8-bit step; `teapot_convergence` m
 import numpy as np
 
 from . import lighting
-from .geometry import TORUS_MAJOR, TORUS_MINOR, _patch_eval, build_mesh, patch_normals, teapot_control_points
-from .render import COVERED, UNSTABLE, _branch_distances, _unstable_pixels, render
+from .geometry import TORUS_MAJOR, TORUS_MINOR, build_mesh, patch_eval, patch_normals, teapot_control_points
+from .render import COVERED, UNSTABLE, branch_distances, render, unstable_pixels
 from .transforms import camera_rays, model_matrix, normal_matrix
 
 FINE_DETAIL = {"sphere": 6, "plane": 0, "cube": 0, "torus": 6, "teapot": 32}
@@ -87,7 +87,7 @@ def _teapot(o, d, t0, base, covered, mesh):
         p, du, dv = np.zeros_like(o), np.zeros_like(o), np.zeros_like(o)
         for k in np.unique(patch):
             sel = patch == k
-            p[sel], du[sel], dv[sel] = _patch_eval(cps[k], u[sel], v[sel])
+            p[sel], du[sel], dv[sel] = patch_eval(cps[k], u[sel], v[sel])
         F = p - o - t[:, None] * d
         J = np.stack([du, dv, -d], -1)                        # (k, 3, 3)
         ok = np.abs(np.linalg.det(J)) > 1e-14
@@ -138,7 +138,7 @@ def truth(scene):
     image_colour = base["colour"].copy()
     image_colour[covered] = colour
     mask = base["mask"].copy()
-    unstable = _unstable_pixels(_branch_distances(fine, parts), covered)
+    unstable = unstable_pixels(branch_distances(fine, parts), covered)
     m = mask[covered]
     m[(m == COVERED) & unstable] = UNSTABLE
     mask[covered] = m

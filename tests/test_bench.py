@@ -1,28 +1,49 @@
 """build.py bench --quick: its output is complete and well formed (never a time asserted)."""
+import hashlib
 import json
 import subprocess
 import sys
+import time
 
 import pytest
 
+from reference.paths import OUTPUT, ROOT, WEB
 from reference.tools.bench import choose, pareto
-from reference.paths import ROOT
+from reference.tools.commands import bench_folder
 
 STUDIES = {"diffuse-sphere", "shiny-sphere", "narrow-spot-plane", "teapot"}
 POINT_KEYS = {"shading", "specular_model", "detail", "vertices", "triangles", "frame_ms", "frame_ms_spread",
               "gpu_ms", "max_error", "rmse", "share_within", "flip", "finite", "meets"}
+PUBLISHED = WEB / "bench"
+
+
+def published():
+    """{path: sha256} of the committed results in web/bench/."""
+    return {p: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(PUBLISHED.rglob("*")) if p.is_file()}
 
 
 @pytest.fixture(scope="module")
-def bench(tmp_path_factory):
-    out = tmp_path_factory.mktemp("bench")
-    r = subprocess.run([sys.executable, str(ROOT / "build.py"), "bench", "--quick", "--out", str(out)],
+def bench():
+    """build.py bench --quick as the test suite runs it: no --out."""
+    before, started = published(), time.time()
+    r = subprocess.run([sys.executable, str(ROOT / "build.py"), "bench", "--quick"],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "Traceback" not in r.stderr
+    assert published() == before and before, "bench --quick changed the committed web/bench/"
+    out = OUTPUT / "bench"
+    assert (out / "bench.json").stat().st_mtime >= started - 1
+    assert f"wrote {out / 'bench.json'}" in r.stdout
     return out, json.loads((out / "bench.json").read_text()), r.stdout
 
 
+def test_bench_writes_where_it_is_told():
+    assert bench_folder(quick=True) == OUTPUT / "bench"           # the test suite's: never web/bench/
+    assert bench_folder(quick=False) == WEB / "bench"             # a full run publishes
+    assert bench_folder(quick=True, out="elsewhere") == bench_folder(quick=False, out="elsewhere")
+
+
+@pytest.mark.gl
 def test_bench_json_is_complete(bench):
     out, b, stdout = bench
     assert b["machine"]["renderer"] and b["machine"]["quick"] is True
@@ -51,6 +72,7 @@ def test_bench_json_is_complete(bench):
     assert len(b["stability"]) == 12
 
 
+@pytest.mark.gl
 def test_bench_charts_are_written(bench):
     out, b, _ = bench
     for name in list(STUDIES) + ["scaling"]:

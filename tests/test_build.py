@@ -52,15 +52,17 @@ def test_bad_scene_one_line_no_traceback_nothing_written(tmp_path, case, engine)
     assert not out.exists()
 
 
+@pytest.mark.gl
 def test_render_writes_the_image(tmp_path):
     out = tmp_path / "o.png"
     r = run("render", SCENES / "shininess-10.json", "--engine", "reference", "--out", out)
     assert r.returncode == 0, r.stderr
     assert f"wrote {out}" in r.stdout
-    from reference.tools.commands import read_png
+    from reference.tools.images import read_png
     assert (read_png(out) == read_png(SCENES / "shininess-10.png")).all()
 
 
+@pytest.mark.gl
 def test_goldens_are_current():
     """The committed goldens are what the reference draws now (else: build.py goldens)."""
     r = run("goldens", "--check")
@@ -69,12 +71,13 @@ def test_goldens_are_current():
     assert "goldens current" in r.stdout
 
 
+@pytest.mark.gl
 def test_goldens_check_finds_a_stale_golden_and_a_failed_run_keeps_the_old_ones(tmp_path):
     for name in ("shininess-5", "light-point"):
         for suffix in (".json", ".png", ".mask.png"):
             shutil.copy(SCENES / f"{name}{suffix}", tmp_path / f"{name}{suffix}")
     stale = tmp_path / "light-point.png"
-    from reference.tools.commands import read_png, write_png
+    from reference.tools.images import read_png, write_png
     img = read_png(stale)
     img[100, 100] = 255 - img[100, 100]
     write_png(stale, img)
@@ -92,10 +95,12 @@ def test_goldens_check_finds_a_stale_golden_and_a_failed_run_keeps_the_old_ones(
 
 
 def test_server_module_needs_only_the_standard_library():
-    tree = ast.parse((ROOT / "reference" / "tools" / "server.py").read_text())
-    imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-    imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 0}
-    assert imported <= set(sys.stdlib_module_names), imported - set(sys.stdlib_module_names)
+    # `serve` imports reference.tools.server, and with it both packages' __init__
+    for module in ("reference/tools/server.py", "reference/tools/__init__.py", "reference/__init__.py"):
+        tree = ast.parse((ROOT / module).read_text())
+        imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 0}
+        assert imported <= set(sys.stdlib_module_names), (module, imported - set(sys.stdlib_module_names))
     paths = ast.parse((ROOT / "reference" / "paths.py").read_text())
     assert all(a.name in sys.stdlib_module_names for n in ast.walk(paths) if isinstance(n, ast.Import) for a in n.names)
 

@@ -1,7 +1,8 @@
 """The golden comparison itself: its figures, and the images a failure leaves for a person."""
 import numpy as np
 
-from reference.tools.commands import compare, describe, read_png, write_failure
+from reference.tools.compare import compare, describe, write_failure
+from reference.tools.images import read_png
 
 
 def test_a_size_mismatch_fails_with_its_own_message_and_still_writes_the_images(tmp_path):

@@ -9,29 +9,20 @@ import math
 import numpy as np
 import pytest
 
-from conftest import record
+from conftest import assert_matches_golden
 from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
 from reference.scene import load_params, load_scene, parse_scene
-from reference.tools.commands import compare, describe, golden_paths, read_png, write_failure
+from reference.tools.compare import compare, describe, golden_paths
+from reference.tools.images import read_png
 
 # Every light type, both shading modes, both specular models, every shape but the plane.
 CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff-25", "attenuation-capped",
                   "specular-phong", "specular-blinn-phong", "vertex-coarse-sphere", "several-lights",
                   "material-ruby", "shape-teapot-vertex", "non-uniform-scale", "shape-torus", "term-specular-only",
                   "shape-cube"]
-
-
-@pytest.fixture
-def page(browser):
-    """The explorer, fresh, at projector size; no console error may happen in a test."""
-    browser.page.set_viewport_size({"width": 1280, "height": 720})
-    browser.console_errors.clear()
-    assert browser.open() is None
-    yield browser.page
-    assert browser.console_errors == []
 
 
 def state(page):
@@ -95,14 +86,7 @@ def set_through_controls(page, scene):
 
 def check_pixels(browser, name, engine):
     actual = browser.pixels()
-    golden_png, golden_mask = golden_paths(SCENES / f"{name}.json")
-    golden, mask = read_png(golden_png), read_png(golden_mask)
-    fig = compare(actual, golden, mask)
-    record(engine, name, fig)
-    print(f"{name} [{engine}]: {describe(fig)}")
-    if not fig["ok"]:
-        base = write_failure(name, engine, actual, golden, mask, fig)
-        pytest.fail(f"{name} [{engine}]: {describe(fig)}; images in {base}.*.png")
+    assert_matches_golden(actual, SCENES / f"{name}.json", engine)
     return actual
 
 
@@ -440,7 +424,7 @@ def test_bad_url_state_says_what_and_keeps_the_rest(browser, fragment, message):
 
 
 def test_no_webgl2_gives_a_clear_message(browser):
-    context = browser._browser.new_context()
+    context = browser.new_context()
     context.add_init_script("""(() => { const get = HTMLCanvasElement.prototype.getContext;
         HTMLCanvasElement.prototype.getContext = function (kind, ...a) { return kind === 'webgl2' ? null : get.call(this, kind, ...a); }; })()""")
     page = context.new_page()
@@ -574,7 +558,7 @@ def test_pitfall_menu_switches_the_naive_variant(browser):
 
 
 def test_a_device_without_highp_is_warned(browser):
-    context = browser._browser.new_context()
+    context = browser.new_context()
     context.add_init_script("""(() => { const f = WebGL2RenderingContext.prototype.getShaderPrecisionFormat;
         WebGL2RenderingContext.prototype.getShaderPrecisionFormat = function (shader, kind) {
             const r = f.call(this, shader, kind);

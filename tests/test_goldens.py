@@ -5,21 +5,9 @@ Tolerance (reference/tolerance.py): on the pixels the reference marks as compare
 import numpy as np
 import pytest
 
-from conftest import SCENE_FILES, record
+from conftest import SCENE_FILES, assert_matches_golden
 from reference.scene import load_scene
-from reference.tools.commands import compare, describe, golden_paths, read_png, write_failure
 from reference.transforms import shader_defines, uniforms
-
-
-def _check(engine, path, actual):
-    golden_png, golden_mask = golden_paths(path)
-    golden, mask = read_png(golden_png), read_png(golden_mask)
-    fig = compare(actual, golden, mask)
-    record(engine, path.stem, fig)
-    print(f"{path.stem} [{engine}]: {describe(fig)}")
-    if not fig["ok"]:
-        base = write_failure(path.stem, engine, actual, golden, mask, fig)
-        pytest.fail(f"{path.stem} [{engine}]: {describe(fig)}; images in {base}.*.png")
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
@@ -27,7 +15,7 @@ def test_app_egl_matches_golden(path, app_renderer):
     """The general shader, as build.py render --engine app draws it."""
     from reference.geometry import build_mesh
     scene = load_scene(path)
-    _check("app", path, app_renderer.render(scene, build_mesh(scene["mesh"])))
+    assert_matches_golden(app_renderer.render(scene, build_mesh(scene["mesh"])), path, "app")
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
@@ -35,10 +23,9 @@ def test_specialized_shader_matches_golden(path, app_renderer):
     """The shader specialized to the scene (only its light types and terms compiled in), as the
     page draws it: the same picture."""
     from reference.geometry import build_mesh
-    from reference.transforms import shader_defines
     scene = load_scene(path)
     image = app_renderer.render(scene, build_mesh(scene["mesh"]), defines=shader_defines(scene, True))
-    _check("specialized", path, image)
+    assert_matches_golden(image, path, "specialized")
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
@@ -56,4 +43,4 @@ def test_browser_matches_golden(path, browser):
         .shaderDefines(window.lightingExplorer.scene, true)""")
     assert page_defines == shader_defines(load_scene(path), True)
     assert browser.console_errors == []
-    _check("browser", path, actual)
+    assert_matches_golden(actual, path, "browser")

@@ -4,7 +4,6 @@ import re
 import numpy as np
 import pytest
 
-from reference import visibility
 from reference.tools import egl_app as gl
 from reference.paths import SHADERS
 from reference.contract import glsl_defines
@@ -40,8 +39,8 @@ def test_glsl_uniforms_params_and_harness_agree():
 
 
 @pytest.mark.parametrize("defines", [(), ("SHADING_VERTEX",), ("PROBE",)], ids=["fragment", "vertex", "probe"])
-def test_shaders_compile_and_every_active_uniform_is_set(defines):
-    visibility.offscreen(8, 8)
+def test_shaders_compile_and_every_active_uniform_is_set(egl, defines):
+    egl.offscreen(8, 8)
     prog = gl.program(defines)
     active = gl.active_uniforms(prog)
     assert active, "the program has no active uniforms"
@@ -64,19 +63,19 @@ def test_shader_source_assembly():
     assert "precision highp float;" in text
 
 
-def test_visibility_pass_has_one_sample_per_pixel():
+def test_visibility_pass_has_one_sample_per_pixel(egl):
     """Every covered pixel names a real triangle: with multisampling its ID colours would blend."""
     from reference.geometry import icosphere
     scene = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "image": {"width": 96, "height": 96}})
     mesh = icosphere(2)
-    ids = visibility.triangle_ids(scene, mesh)
+    ids = egl.triangle_ids(scene, mesh)
     covered = ids >= 0
     assert 0.2 < covered.mean() < 0.6
     assert ids.max() < len(mesh["faces"])
     # back faces count too (no culling): the sphere seen from inside still covers everything
     inside = parse_scene({"mesh": {"shape": "sphere", "detail": 2}, "camera": {"eye": [0, 0, 0.1]},
                           "image": {"width": 32, "height": 32}})
-    assert (visibility.triangle_ids(inside, mesh) >= 0).all()
+    assert (egl.triangle_ids(inside, mesh) >= 0).all()
 
 
 def test_app_renders_alpha_coverage(app_renderer):

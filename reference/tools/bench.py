@@ -5,31 +5,28 @@ Blinn-Phong) at every mesh detail is drawn by the app's own shaders in the EGL h
 its picture held to the `truth` engine (reference/truth.py): max error in 8-bit steps, RMSE, share
 of pixels within 1/255, and NVIDIA's FLIP. Then: how frame time grows with triangles and with
 pixels, what the specialized shader saves, which method and detail is the cheapest that meets the
-tolerance ("auto"), and the stability suite's figures. Writes bench.json and the charts.
+tolerance ("auto"). reference/tools/commands.py (bench_command) adds the stability suite's
+figures and writes bench.json and the charts (reference/tools/charts.py).
 
 Frame times are wall times of clear + draw + glFinish, the median of many frames after a warm-up;
 GL_TIME_ELAPSED is kept beside them where the driver has timer queries (llvmpipe's measures only
 the command submission, not its deferred rasterization: the wall time is the figure to read).
 """
-import json
 import os
 import platform
 import time
-from pathlib import Path
 
 import numpy as np
 
 from ..contract import SHAPES
 from ..geometry import build_mesh
-from ..visibility import renderer_info
-from .egl_app import AppRenderer
 from ..paths import ROOT
-from ..render import COVERED
 from ..scene import load_scene
-from .commands import Progress, log_write
-from ..tolerance import TOL
 from ..transforms import shader_defines
 from ..truth import truth
+from ..visibility import renderer_info
+from .compare import errors
+from .progress import Progress
 
 STUDIES = ROOT / "tests" / "studies"
 METHODS = [(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")]
@@ -45,29 +42,6 @@ class Settings:
         self.frames, self.warmup = (3, 1) if quick else (25, 5)
         self.size = 96 if quick else 256
         self.sizes = [64, 128] if quick else SIZES
-
-
-# ---------------------------------------------------------------------------------------------
-# Error against the truth
-
-def errors(actual, ref):
-    """actual (h, w, 4) uint8 from the app; ref the truth's dict. Compared: pixels the truth marks
-    as compared and the method covers. Steps are 8-bit steps (1/255)."""
-    import flip_evaluator
-    compared = (ref["mask"] == COVERED) & (actual[..., 3] > 0)
-    steps = np.abs(actual[..., :3].astype(np.float64) - ref["colour"] * 255.0)      # against float truth
-    steps8 = np.abs(actual[..., :3].astype(int) - ref["image"].astype(int)).max(-1)
-    flip_map, _, _ = flip_evaluator.evaluate(ref["image"].astype(np.float32) / 255.0,
-                                             actual[..., :3].astype(np.float32) / 255.0, "LDR",
-                                             applyMagma=False, computeMeanError=False)
-    flip_map = np.asarray(flip_map).reshape(actual.shape[:2])
-    c = compared
-    return {"max_error": int(steps8[c].max()) if c.any() else 0,
-            "rmse": float(np.sqrt((steps[c] ** 2).mean())) if c.any() else 0.0,
-            "share_within": float((steps8[c] <= TOL.within_steps).mean()) if c.any() else 1.0,
-            "flip": float(flip_map[c].mean()) if c.any() else 0.0,
-            "finite": bool(np.isfinite(actual).all()),
-            "meets": bool(c.any() and steps8[c].max() <= TOL.within_steps)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -201,105 +175,20 @@ def specialization(app, settings, progress):
 
 
 # ---------------------------------------------------------------------------------------------
-# Charts
 
-def charts(results, folder):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    renderer = results["machine"]["renderer"]
-    written = []
-    colours = {("vertex", "phong"): "#d95f02", ("vertex", "blinn-phong"): "#e6ab02",
-               ("fragment", "phong"): "#1b9e77", ("fragment", "blinn-phong"): "#7570b3"}
-    for name, st in results["studies"].items():
-        fig, ax = plt.subplots(figsize=(7, 4.6), dpi=110)
-        pts = st["points"]
-        for (shading, model), colour in colours.items():
-            series = [p for p in pts if p["shading"] == shading and p["specular_model"] == model]
-            xs = [p["frame_ms"] for p in series]
-            ys = [max(p["rmse"], 1e-3) for p in series]
-            ax.plot(xs, ys, "-", color=colour, alpha=0.6, lw=1)
-            for p, x, y in zip(series, xs, ys):
-                ax.plot(x, y, "o", color=colour, mfc=colour if p["meets"] else "white", ms=6)
-                ax.annotate(str(p["detail"]), (x, y), textcoords="offset points", xytext=(3, 3), fontsize=7, color=colour)
-            ax.plot([], [], "o-", color=colour, label=f"{shading}, {model}")
-        front = [pts[i] for i in st["pareto"]]
-        ax.plot([p["frame_ms"] for p in front], [max(p["rmse"], 1e-3) for p in front], "k--", lw=1, label="Pareto front")
-        if st["auto"]:
-            a = st["auto"]
-            ax.plot(a["frame_ms"], max(a["rmse"], 1e-3), "*", color="k", ms=14, mfc="none", label="auto (cheapest within 1/255)")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("frame time (ms, median; clear + draw + glFinish)")
-        ax.set_ylabel("RMSE against the truth (8-bit steps)")
-        ax.set_title(f"{name}: error against cost, {st['image']}x{st['image']} on {renderer}\n"
-                     "filled: every pixel within 1/255 of the truth; labels: mesh detail", fontsize=9)
-        ax.grid(True, which="both", alpha=0.25)
-        ax.legend(fontsize=7, loc="upper right")
-        fig.tight_layout()
-        out = Path(folder) / f"{name}.png"
-        fig.savefig(out)
-        plt.close(fig)
-        written.append(out)
-    sc = results["scaling"]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8), dpi=110)
-    for shading, colour in (("vertex", "#d95f02"), ("fragment", "#7570b3")):
-        for size, style in zip(sc["triangle_sizes"], (":", "-")):
-            t = [p for p in sc["triangles"] if p["shading"] == shading and p["size"] == size]
-            a1.plot([p["triangles"] for p in t], [p["frame_ms"] for p in t], "o" + style, color=colour, ms=4,
-                    label=f"{shading}, {size}x{size}")
-        px = [p for p in sc["pixels"] if p["shading"] == shading]
-        a2.plot([p["pixels"] for p in px], [p["frame_ms"] for p in px], "o-", color=colour, label=shading)
-    for size, cross in sc["crossover_triangles_by_size"].items():
-        if cross:
-            a1.axvline(cross, color="k", ls="--", lw=1, label=f"{size}x{size}: vertex stops paying at {cross} triangles")
-    for a, x in ((a1, "triangles (sphere)"), (a2, "pixels (sphere at detail 4)")):
-        a.set_xscale("log")
-        a.set_yscale("log")
-        a.set_xlabel(x)
-        a.set_ylabel("frame time (ms)")
-        a.grid(True, which="both", alpha=0.25)
-        a.legend(fontsize=7)
-    fig.suptitle(f"How cost grows with work, on {renderer}", fontsize=9)
-    fig.tight_layout()
-    out = Path(folder) / "scaling.png"
-    fig.savefig(out)
-    plt.close(fig)
-    written.append(out)
-    return written
-
-
-# ---------------------------------------------------------------------------------------------
-
-def bench_command(quick, out_folder):
-    from .stability import stability_suite
-    settings = Settings(quick)
-    folder = Path(out_folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    app = AppRenderer()
+def measure(app, settings, extra_steps=0):
+    """Every study, the scaling and the specialization, drawn by `app` (an AppRenderer): the
+    results dict that bench.json holds (without "stability"), and the progress bar, which has
+    extra_steps left for the caller."""
     studies = sorted(STUDIES.glob("*.json"))
     total = sum(len(METHODS) * len(settings.details[load_scene(p)["mesh"]["shape"]]) for p in studies)
-    total += len(settings.details["sphere"]) + len(settings.sizes) + len(studies) + 1
+    total += len(settings.details["sphere"]) + len(settings.sizes) + len(studies) + extra_steps
     progress = Progress(total, "bench")
     gl_renderer, gl_version = renderer_info()
     results = {"machine": {"renderer": gl_renderer.split(" (")[0], "renderer_full": gl_renderer, "gl": gl_version,
-                           "cpus": os.cpu_count(), "platform": platform.platform(), "quick": quick,
+                           "cpus": os.cpu_count(), "platform": platform.platform(), "quick": settings.quick,
                            "frames": settings.frames, "warmup": settings.warmup},
                "studies": {p.stem: study(app, p, settings, progress) for p in studies}}
     results["scaling"] = scaling(app, settings, progress)
     results["specialization"] = specialization(app, settings, progress)
-    results["stability"] = stability_suite(app, quick, folder)
-    progress.step("stability")
-    json_path = folder / "bench.json"
-    tmp = json_path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(results, indent=1))
-    os.replace(tmp, json_path)
-    log_write(json_path)
-    for p in charts(results, folder):
-        log_write(p)
-    for name, st in results["studies"].items():
-        rel = st["auto_cost_vs_finest_fragment"]
-        print(f"{name}: auto = {st['auto_why']}" + (f" ({100 * rel:.0f}% of fragment on the finest mesh)" if rel else ""))
-    for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
-        print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
-    return results
+    return results, progress

@@ -41,6 +41,11 @@ class Browser:
         self._pw.stop()
         self._server.__exit__(*exc)
 
+    def new_context(self, **options):
+        """A fresh browser context (its own pages, storage and init scripts) in the same Chromium:
+        for a test that must change what the page finds before it starts. The caller closes it."""
+        return self._browser.new_context(**options)
+
     def open(self, scene_file=None, timeout_ms=60000):
         """Load index.html?scene=scenes/<scene_file> and wait until it has drawn (or failed)."""
         query = f"?scene=scenes/{scene_file}" if scene_file else ""

@@ -1,53 +1,22 @@
-"""What build.py's commands do once the environment is there: render, goldens, compare, report."""
-import html
-import json
-import os
-import sys
-import tempfile
+"""What build.py's commands do once the environment is there: render, goldens (and their
+report), bench."""
 from pathlib import Path
 
 import numpy as np
 
-from ..paths import OUTPUT, SCENES
+from ..paths import OUTPUT, SCENES, WEB
 from ..scene import SceneError, load_scene
-from ..tolerance import TOL
+from .compare import amplified, compare, golden_paths
+from .files import log_write
+from .images import read_png, write_png
+from .progress import Progress
+from .report import golden_page
 
 ENGINES = ("reference", "app", "browser")
 
 
 # ---------------------------------------------------------------------------------------------
-# Files
-
-def log_write(path):
-    print(f"wrote {path}")
-
-
-def write_png(path, array):
-    """Write (h, w, 3|4) or (h, w) uint8 as PNG atomically: a temporary file beside it, then a
-    rename, so that a reader never sees half a file and a failure leaves the old one."""
-    from PIL import Image
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            Image.fromarray(np.ascontiguousarray(array)).save(f, format="PNG")
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
-def read_png(path):
-    from PIL import Image
-    with Image.open(path) as im:
-        return np.asarray(im).copy()
-
-
-def golden_paths(scene_path):
-    p = Path(scene_path)
-    return p.with_suffix(".png"), p.with_suffix(".mask.png")
-
+# Scene files
 
 def scene_files(names=()):
     """The scene files named (paths or names in tests/scenes/), or all of tests/scenes/*.json."""
@@ -64,24 +33,6 @@ def scene_files(names=()):
             raise SceneError(f"{n}: no such scene file; allowed: a path, or a name in {SCENES}")
         out.append(p)
     return out
-
-
-class Progress:
-    """A one-line progress bar on stderr (plain lines when stderr is not a terminal)."""
-
-    def __init__(self, total, label):
-        self.total, self.label, self.done = total, label, 0
-        self.tty = sys.stderr.isatty()
-
-    def step(self, what):
-        self.done += 1
-        if self.tty:
-            filled = int(30 * self.done / max(self.total, 1))
-            sys.stderr.write(f"\r{self.label} [{'#' * filled}{'.' * (30 - filled)}] "
-                             f"{self.done}/{self.total} {what[:30]:30s}")
-            if self.done == self.total:
-                sys.stderr.write("\n")
-            sys.stderr.flush()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -118,55 +69,6 @@ class Engines:
         if self._browser is not None:
             self._browser.__exit__(None, None, None)
             self._browser = None
-
-
-# ---------------------------------------------------------------------------------------------
-# Comparison: the contract of the golden tests
-
-def compare(actual, golden, mask):
-    """actual (h, w, 4) uint8 (alpha 255 where covered), golden (h, w, 3) uint8, mask (h, w)
-    uint8 from the reference. Returns the figures and whether they meet TOL."""
-    from ..render import BACKGROUND, COVERED
-    if actual.shape[:2] != golden.shape[:2]:
-        return {"ok": False, "why": f"size {actual.shape[1]}x{actual.shape[0]} against "
-                                     f"{golden.shape[1]}x{golden.shape[0]}"}
-    compared = mask == COVERED
-    steps = np.abs(actual[..., :3].astype(np.int16) - golden.astype(np.int16)).max(-1)
-    within = float((steps[compared] <= TOL.within_steps).mean()) if compared.any() else 1.0
-    worst = int(steps[compared].max()) if compared.any() else 0
-    cov_a, cov_g = actual[..., 3] > 0, mask != BACKGROUND
-    union = (cov_a | cov_g).sum()
-    iou = float((cov_a & cov_g).sum() / union) if union else 1.0
-    ok = within >= TOL.min_share_within and worst <= TOL.max_steps and iou >= TOL.min_iou
-    return {"ok": bool(ok), "max_error": worst, "share_within": within, "iou": iou,
-            "compared": int(compared.sum()), "steps": steps}
-
-
-def describe(fig):
-    if "why" in fig:
-        return fig["why"]
-    return (f"max error {fig['max_error']}/255, {100 * fig['share_within']:.3f}% within 1/255, "
-            f"IoU {100 * fig['iou']:.3f}% over {fig['compared']} compared pixels")
-
-
-def amplified(steps, factor=32):
-    """A difference map made visible: (h, w) steps -> (h, w, 3) uint8, red where over 2/255."""
-    v = np.clip(steps.astype(np.int32) * factor, 0, 255).astype(np.uint8)
-    out = np.repeat(v[..., None], 3, -1)
-    out[steps > TOL.max_steps] = [255, 40, 40]
-    return out
-
-
-def write_failure(name, engine, actual, golden, mask, fig, folder=OUTPUT / "failures"):
-    """The images of a failed comparison, for a person to look at (as mitsuba's render tests);
-    the difference only where the sizes agree (a size mismatch has no per-pixel steps)."""
-    base = Path(folder) / f"{name}.{engine}"
-    write_png(f"{base}.actual.png", actual[..., :3])
-    write_png(f"{base}.expected.png", golden)
-    write_png(f"{base}.mask.png", mask)
-    if "steps" in fig:
-        write_png(f"{base}.difference.png", amplified(fig["steps"]))
-    return base
 
 
 # ---------------------------------------------------------------------------------------------
@@ -240,6 +142,11 @@ def goldens_command(names, check):
     return 0
 
 
+def difference(fig, ref):
+    """The amplified difference image of a comparison; black where the sizes did not agree."""
+    return amplified(fig["steps"]) if "steps" in fig else np.zeros_like(ref["image"])
+
+
 def report_command(results, folder=OUTPUT / "report"):
     """reference | app | browser | amplified differences, one row per scene, as an HTML page."""
     folder = Path(folder)
@@ -253,7 +160,7 @@ def report_command(results, folder=OUTPUT / "report"):
             browser = engines.browser(path)
             fa, fb = compare(app, ref["image"], ref["mask"]), compare(browser, ref["image"], ref["mask"])
             cells = {"reference": ref["image"], "app": app[..., :3], "browser": browser[..., :3],
-                     "app-diff": amplified(fa["steps"]), "browser-diff": amplified(fb["steps"]),
+                     "app-diff": difference(fa, ref), "browser-diff": difference(fb, ref),
                      "mask": ref["mask"]}
             for k, img in cells.items():
                 write_png(folder / f"{name}.{k}.png", img)
@@ -261,26 +168,43 @@ def report_command(results, folder=OUTPUT / "report"):
             progress.step(name)
     finally:
         engines.close()
-    out = folder / "index.html"
-    head = "".join(f"<th>{h}</th>" for h in ("scene", "reference", "app (EGL)", "browser",
-                                               "app − ref ×32", "browser − ref ×32", "mask"))
-    body = []
-    for name, fa, fb in rows:
-        imgs = "".join(f'<td><img src="{html.escape(name)}.{k}.png"></td>' for k in
-                       ("reference", "app", "browser", "app-diff", "browser-diff", "mask"))
-        body.append(f"<tr><th>{html.escape(name)}<br><small>app: {html.escape(describe(fa))}<br>"
-                    f"browser: {html.escape(describe(fb))}</small></th>{imgs}</tr>")
-    page = ("<!doctype html><meta charset=utf-8><title>Golden report</title><style>body{font:13px sans-serif}"
-            "img{image-rendering:pixelated;width:160px}th{text-align:left;vertical-align:top;max-width:220px}"
-            "</style><h1>Golden report</h1><p>mask: white compared, grey near a silhouette or crease, "
-            "dark grey at a branch of the equation, black background; red in a difference: over 2/255."
-            f"</p><table><tr>{head}</tr>{''.join(body)}</table>")
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(page, encoding="utf-8")
-    os.replace(tmp, out)
-    log_write(out)
-    (folder / "figures.json").write_text(json.dumps(
-        {n: {"app": {k: fa[k] for k in ("max_error", "share_within", "iou")},
-             "browser": {k: fb[k] for k in ("max_error", "share_within", "iou")}} for n, fa, fb in rows},
-        indent=1))
-    log_write(folder / "figures.json")
+    golden_page(folder, rows)
+
+
+# ---------------------------------------------------------------------------------------------
+# Speed against accuracy
+
+BENCH_PUBLISHED = WEB / "bench"      # the committed charts and bench.json, which the page shows
+BENCH_QUICK = OUTPUT / "bench"       # bench --quick's (the test suite's): never the committed ones
+
+
+def bench_folder(quick, out=None):
+    """Where bench writes: --out when given; else output/bench/ for --quick, web/bench/ for a full run."""
+    if out is not None:
+        return Path(out)
+    return BENCH_QUICK if quick else BENCH_PUBLISHED
+
+
+def bench_command(quick, out=None):
+    """Measure (bench.measure), run the stability suite, write bench.json, the charts and the
+    stability page into bench_folder(quick, out); print the auto choices. Returns the results."""
+    from . import bench, charts, stability
+    from .egl_app import AppRenderer
+    from .files import write_json
+    from .report import figures_only, stability_page
+    folder = bench_folder(quick, out)
+    app = AppRenderer()
+    results, progress = bench.measure(app, bench.Settings(quick), extra_steps=1)
+    cases = stability.all_cases(app, quick)
+    stability_page(folder / "stability", cases)
+    results["stability"] = [figures_only(c) for c in cases]
+    progress.step("stability")
+    log_write(write_json(folder / "bench.json", results))
+    for p in charts.charts(results, folder):
+        log_write(p)
+    for name, st in results["studies"].items():
+        rel = st["auto_cost_vs_finest_fragment"]
+        print(f"{name}: auto = {st['auto_why']}" + (f" ({100 * rel:.0f}% of fragment on the finest mesh)" if rel else ""))
+    for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
+        print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
+    return results

@@ -1,26 +1,25 @@
 """Where methods fail: the stability suite.
 
 Each case is a scene (tests/stability/*.json), a measurement here, a test (tests/test_stability.py)
-and a row of the report (stability.html): the naive variant beside the project's output and the
-truth (or the float64 reference), with the errors measured, never assumed. The naive variants are
-the shaders' PITFALL_* defines (web/shaders/lighting.glsl), which the page's "pitfall" menu
-switches on for a class.
+and a section of the report (reference/tools/report.py, stability_page): the naive variant beside
+the project's output and the truth (or the float64 reference), with the errors measured, never
+assumed. The naive variants are the shaders' PITFALL_* defines (web/shaders/lighting.glsl), which
+the page's "pitfall" menu switches on for a class. The mediump case evaluates the reference's own
+equation (reference/lighting.py) in float16.
 """
-import html
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 
 from .. import lighting
 from ..contract import PITFALLS
-from ..geometry import build_mesh, teapot
+from ..geometry import build_mesh, patch_eval, teapot, teapot_control_points
 from ..paths import ROOT
 from ..render import COVERED, render
 from ..scene import load_scene
-from .commands import amplified, compare, log_write, write_png
 from ..transforms import shader_defines
+from ..truth import truth
+from .compare import compare, errors
 
 CASES = ROOT / "tests" / "stability"
 
@@ -84,8 +83,6 @@ def halfway_case(app, size):
 def gouraud_against_detail(app, size, details):
     """Vertex shading misses a highlight and a narrow spot pool inside large triangles: its error
     against the truth falls with detail, fragment shading's does not need the detail."""
-    from .bench import errors
-    from ..truth import truth
     out = {}
     for name in ("shiny-sphere", "narrow-spot-plane"):
         s = load_scene(ROOT / "tests" / "studies" / f"{name}.json")
@@ -164,52 +161,17 @@ def blinn_factor(size):
 # ---------------------------------------------------------------------------------------------
 # 6. mediump: the equation with every intermediate rounded to IEEE half precision
 
-H = np.float16
-
-
-def _h(x):
-    return np.asarray(x, dtype=H)
-
-
-def _dot16(a, b):
-    with np.errstate(over="ignore", invalid="ignore"):
-        return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
-
-
-def _norm16(v):
-    return v / np.sqrt(_dot16(v, v))[:, None]
-
-
-def shade_half(s, P, N, eye):
-    """One point light, Blinn-Phong, every operation in float16 (numpy rounds each result): the
-    colour (k, 3) as float64, from inputs as the GPU would hold them at mediump."""
-    light, mat = s["lights"][0], s["material"]
-    P, N, eye = _h(P), _h(N), _h(eye)
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        V = _norm16(eye - P)
-        to_light = _h(light["position"]) - P
-        d = np.sqrt(_dot16(to_light, to_light))
-        L = to_light / d[:, None]
-    c = _h(light["attenuation"])
-    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        den = c[0] + c[1] * d + c[2] * d * d
-        att = np.where(den <= H(1), H(1), H(1) / den)
-        NdotL = _dot16(N, L)
-        Hv = _norm16(L + V)
-        NdotH = np.maximum(_dot16(N, Hv), H(0))
-        spec = np.where(NdotL > 0, np.power(NdotH, H(mat["shininess"])) if mat["shininess"] else H(1), H(0))
-    with np.errstate(over="ignore", invalid="ignore"):
-        col = att[:, None] * (_h(light["diffuse"]) * _h(mat["diffuse"]) * np.maximum(NdotL, H(0))[:, None]
-                              + _h(light["specular"]) * _h(mat["specular"]) * spec[:, None])
-        col = col + _h(mat["ambient"]) * _h(light["ambient"])
-    return np.clip(np.nan_to_num(col.astype(np.float64), nan=0.0), 0, 1)
-
-
 def _half_error(s):
-    """Max 8-bit error of the float16 evaluation against float64, on the compared pixels."""
+    """Max 8-bit error, on the compared pixels, of reference/lighting.py's shade() evaluated in
+    float16 (every operation rounded, from inputs as a mediump GPU would hold them) against the
+    float64 reference. A NaN (0 * inf, inf - inf once d^2 overflows) shows as black."""
     ref = render(s)
     c = ref["mask"] == COVERED
-    half = shade_half(s, ref["point"][c], ref["normal"][c], np.asarray(s["camera"]["eye"]))
+    P, N = ref["point"][c].astype(np.float16), ref["normal"][c].astype(np.float16)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        V = lighting.normalize(np.asarray(s["camera"]["eye"], np.float16) - P)
+        half = lighting.shade(s, P, N, V, dtype=np.float16)
+    half = np.nan_to_num(half.astype(np.float64), nan=0.0)
     return int(np.abs(lighting.to_8bit(half).astype(int) - ref["image"][c].astype(int)).max())
 
 
@@ -258,14 +220,13 @@ def teapot_apex(app, size):
     s = scene("teapot-apex", size)
     mesh = teapot(s["mesh"]["detail"])
     naive = dict(mesh)
-    from ..geometry import _patch_eval, teapot_control_points
     steps = max(s["mesh"]["detail"], 1)
     t = np.arange(steps + 1) / steps
     uu, vv = (a.ravel() for a in np.meshgrid(t, t, indexing="ij"))
     with np.errstate(invalid="ignore"):
         normals = []
         for cp in teapot_control_points():
-            _, du, dv = _patch_eval(cp, uu, vv)
+            _, du, dv = patch_eval(cp, uu, vv)
             n = np.cross(du, dv)
             normals.append(-n / np.sqrt((n * n).sum(1))[:, None])
     naive["normals"] = np.concatenate(normals)
@@ -315,38 +276,3 @@ def all_cases(app, quick=False):
         teapot_apex(app, size),
         uncapped(app, size),
     ]
-
-
-def stability_suite(app, quick, folder):
-    """Run every case; write the report page and its images; return the figures (no images)."""
-    folder = Path(folder) / "stability"
-    folder.mkdir(parents=True, exist_ok=True)
-    cases = all_cases(app, quick)
-    rows = []
-    for c in cases:
-        cells = []
-        for label, img in c.get("images", {}).items():
-            f = f"{c['case']}.{label.replace(' ', '-')}.png"
-            write_png(folder / f, img[..., :3])
-            cells.append(f'<figure><img src="{f}"><figcaption>{html.escape(label)}</figcaption></figure>')
-        for label, steps in c.get("diff", {}).items():
-            f = f"{c['case']}.{label.replace(' ', '-')}-diff.png"
-            write_png(folder / f, amplified(np.asarray(steps)))
-            cells.append(f'<figure><img src="{f}"><figcaption>{html.escape(label)} − reference ×32</figcaption></figure>')
-        figures = {k: v for k, v in c.items() if k not in ("images", "diff")}
-        rows.append(f"<section><h2>{html.escape(c['case'])}: {html.escape(c['what'])}</h2>{''.join(cells)}"
-                    f"<pre>{html.escape(_pretty(figures))}</pre></section>")
-    page = ("<!doctype html><meta charset=utf-8><title>Stability suite</title><style>body{font:13px sans-serif}"
-            "figure{display:inline-block;margin:4px}img{width:192px;image-rendering:pixelated}pre{background:#eee;padding:6px}"
-            "</style><h1>Where methods fail</h1>" + "".join(rows))
-    out = folder / "index.html"
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(page, encoding="utf-8")
-    os.replace(tmp, out)
-    log_write(out)
-    return [{k: v for k, v in c.items() if k not in ("images", "diff")} for c in cases]
-
-
-def _pretty(d):
-    import json
-    return json.dumps(d, indent=1, default=float)

@@ -1,0 +1,80 @@
+"""How reference/ is built: the float64 reference at the top, the harnesses and tools in
+reference/tools/; no import cycle, no private name taken from another module, one atomic-write
+helper, one HTML page builder."""
+import ast
+import re
+
+import pytest
+
+from reference.paths import ROOT
+
+PACKAGE = ROOT / "reference"
+MODULES = sorted(PACKAGE.rglob("*.py"))
+
+
+def module_name(path):
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def imports(path):
+    """(imported module, [names]) of every import of reference's own modules in the file."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    package = module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            if target.split(".")[0] != "reference":
+                continue
+            names = [a.name for a in node.names]
+            if node.module is None:       # from . import lighting: each name is a module
+                out += [(f"{target}.{n}", []) for n in names]
+            else:
+                out.append((target, names))
+        elif isinstance(node, ast.Import):
+            out += [(a.name, []) for a in node.names if a.name.split(".")[0] == "reference"]
+    return out
+
+
+GRAPH = {module_name(p): imports(p) for p in MODULES}
+
+
+def test_there_is_no_import_cycle():
+    known = set(GRAPH)
+    edges = {m: {t for t, _ in deps if t in known and t != m} for m, deps in GRAPH.items()}
+    state = {}
+
+    def visit(m, trail):
+        if state.get(m) == "done":
+            return
+        assert state.get(m) != "open", "import cycle: " + " -> ".join(trail + [m])
+        state[m] = "open"
+        for t in sorted(edges[m]):
+            visit(t, trail + [m])
+        state[m] = "done"
+    for m in sorted(edges):
+        visit(m, [])
+
+
+def test_no_private_name_crosses_a_module():
+    crossing = [(m, t, n) for m, deps in GRAPH.items() for t, names in deps for n in names
+                if n.startswith("_") and t != m]
+    assert crossing == []
+
+
+def test_the_reference_does_not_import_its_tools():
+    top = {m: deps for m, deps in GRAPH.items() if not m.startswith("reference.tools")}
+    assert top and all(not t.startswith("reference.tools") for deps in top.values() for t, _ in deps)
+
+
+@pytest.mark.parametrize("pattern, owner", [(r"os\.replace\(|\.rename\(|mkstemp\(", "reference/tools/files.py"),
+                                            (r"<!doctype html", "reference/tools/report.py")])
+def test_one_helper_for_atomic_writes_and_one_html_builder(pattern, owner):
+    where = [str(p.relative_to(ROOT)) for p in MODULES if re.search(pattern, p.read_text(encoding="utf-8"), re.I)]
+    assert where == [owner]
