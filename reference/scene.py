@@ -24,9 +24,14 @@ GEOMETRY_LIMITS = CONTRACT["geometry_limits"]
 
 class SceneError(Exception):
     """A user's mistake in a scene: `errors` (the structured errors), `name` (the file); the message
-    is the first error's, in English, prefixed by the name."""
+    is the first error's, in English, prefixed by the name. Outside validation (a mesh file, a
+    command's argument) it may be a message alone, with no structured errors."""
 
     def __init__(self, errors, name="scene"):
+        if isinstance(errors, str):
+            self.errors, self.name = [], None
+            super().__init__(errors)
+            return
         self.errors, self.name = errors, name
         more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
         super().__init__(f"{name}: {format_error(errors[0])}{more}")
