@@ -106,15 +106,17 @@ def uniforms(scene):
 
 
 def shader_defines(scene, specialized=False):
-    """The #defines the shaders are compiled with for this scene; specialized, only the light
-    types, terms and specular model it uses are compiled in (web/js/transforms.js agrees)."""
+    """The #defines the shaders are compiled with for this scene (web/js/transforms.js agrees).
+    Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
+    shadeLight per light with its index and type as constants (the loop unrolled, no branch on
+    the type, no uniform array indexed by a variable)."""
     defines = ["SHADING_VERTEX"] if scene["shading"] == "vertex" else []
     if not specialized:
         return defines
-    types = {l["type"] for l in scene["lights"]}
-    defines += ["SPECIALIZED", f"LIGHT_COUNT {len(scene['lights'])}"]
-    defines += [glsl_name("HAS", t) for t in LIGHT_TYPES if t in types]
+    defines.append("SPECIALIZED")
     defines += [glsl_name("TERM", t) for t in TERMS if scene["terms"][t]]
-    if scene["specular_model"] == "phong":
-        defines.append("USE_PHONG")
+    defines.append(f"SPECULAR_MODEL {glsl_name('SPECULAR', scene['specular_model'])}")
+    calls = "".join(f" colour += lightSum(shadeLight({i}, {glsl_name('LIGHT', l['type'])}, P, N, V));"
+                    for i, l in enumerate(scene["lights"]))
+    defines.append(f"ADD_EACH_LIGHT(colour, P, N, V){calls}")
     return defines

@@ -15,10 +15,11 @@ import numpy as np
 
 from . import lighting
 from .geometry import TORUS_MAJOR, TORUS_MINOR, build_mesh, patch_eval, patch_normals, teapot_control_points
+from .contract import SHAPES
 from .render import COVERED, UNSTABLE, branch_distances, render, unstable_pixels
 from .transforms import camera_rays, model_matrix, normal_matrix
 
-FINE_DETAIL = {"sphere": 6, "plane": 0, "cube": 0, "torus": 6, "teapot": 32}
+FINE_DETAIL = {shape: v["truth_detail"] for shape, v in SHAPES.items()}   # Newton's starting mesh
 NEWTON_STEPS = 12
 
 

@@ -8,7 +8,7 @@ from reference.tools import egl_app as gl
 from reference.paths import SHADERS
 from reference.contract import glsl_defines
 from reference.scene import load_params, parse_scene
-from reference.transforms import uniforms
+from reference.transforms import shader_defines, uniforms
 
 
 def declared_uniforms():
@@ -61,6 +61,41 @@ def test_shader_source_assembly():
     assert lines[1 + len(contract)] == "#define SHADING_VERTEX"
     assert "#include" not in text and "vec3 shade(vec3 P, vec3 N, vec3 V)" in text
     assert "precision highp float;" in text
+
+
+def test_a_compile_error_shows_the_assembled_source_with_line_numbers(app_renderer):
+    with pytest.raises(RuntimeError) as e:
+        gl.program(["SPECULAR_MODEL no_such_thing"])
+    text = str(e.value)
+    assert "shade.frag does not compile" in text or "shade.vert does not compile" in text
+    assert "as assembled:" in text and "  1: #version 300 es" in text
+    assert re.search(r"\n *\d+: vec3 shade\(vec3 P, vec3 N, vec3 V\) \{", text)
+
+
+def test_specialized_defines_unroll_the_lights_with_constant_types():
+    scene = parse_scene({"lights": [{"type": "point"}, {"type": "spot"}], "specular_model": "phong",
+                         "terms": {"emission": False}})
+    defines = shader_defines(scene, specialized=True)
+    assert "SPECULAR_MODEL SPECULAR_PHONG" in defines and "TERM_EMISSION" not in defines
+    assert "TERM_AMBIENT" in defines and "TERM_DIFFUSE" in defines and "TERM_SPECULAR" in defines
+    add = next(d for d in defines if d.startswith("ADD_EACH_LIGHT("))
+    assert add == ("ADD_EACH_LIGHT(colour, P, N, V) colour += lightSum(shadeLight(0, LIGHT_POINT, P, N, V));"
+                   " colour += lightSum(shadeLight(1, LIGHT_SPOT, P, N, V));")
+    assert shader_defines(parse_scene({"shading": "vertex"})) == ["SHADING_VERTEX"]
+
+
+def test_the_shader_reads_in_the_lectures_order():
+    """What arrives from the light, then what the surface does, then what needs no light; no
+    `if (true)` tricks; the model's unused vector is not computed in the routine itself."""
+    text = (SHADERS / "lighting.glsl").read_text()
+    order = [text.index(s) for s in ("// 1. What arrives at P from light i", "// 2. What the surface does with it",
+                                     "// 3. What needs no light", "vec3 shade(vec3 P, vec3 N, vec3 V)")]
+    assert order == sorted(order)
+    assert "if (true)" not in text and "if (false)" not in text
+    body = text[text.index("LightTerms shadeLight("):text.index("vec3 lightSum(")]
+    assert "reflected(" not in body and "halfway(" not in body   # only specularFactor asks for R or H
+    for name in re.findall(r"[\w/.-]+\.(?:js|py|glsl|vert|frag|json)\b", text):
+        assert (SHADERS.parent.parent / name).exists() or (SHADERS / name).exists(), name
 
 
 def test_visibility_pass_has_one_sample_per_pixel(egl):

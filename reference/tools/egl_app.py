@@ -29,6 +29,13 @@ def shader_source(name, defines=()):
 # ---------------------------------------------------------------------------------------------
 # The app's shaders, headless
 
+def numbered(source):
+    """The assembled source with line numbers, as a compile error shows it (the page does the same)."""
+    lines = source.split("\n")
+    width = len(str(len(lines)))
+    return "\n".join(f"{i:>{width}}: {line}" for i, line in enumerate(lines, 1))
+
+
 def _compile(kind, source, name):
     from OpenGL import GL
     shader = GL.glCreateShader(kind)
@@ -36,7 +43,8 @@ def _compile(kind, source, name):
     GL.glCompileShader(shader)
     if not GL.glGetShaderiv(shader, GL.GL_COMPILE_STATUS):
         log = GL.glGetShaderInfoLog(shader)
-        raise RuntimeError(f"{name} does not compile:\n{log.decode() if isinstance(log, bytes) else log}")
+        log = log.decode() if isinstance(log, bytes) else log
+        raise RuntimeError(f"{name} does not compile:\n{log}\n{name} as assembled:\n{numbered(source)}")
     return shader
 
 

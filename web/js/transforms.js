@@ -127,16 +127,18 @@ export function uniforms(scene) {
   };
 }
 
-// The #defines the shaders are compiled with for this scene; specialized, only the light types,
-// terms and specular model it uses are compiled in (reference/transforms.py agrees).
+// The #defines the shaders are compiled with for this scene (reference/transforms.py agrees).
+// Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
+// shadeLight per light with its index and type as constants (the loop unrolled, no branch on the
+// type, no uniform array indexed by a variable).
 export function shaderDefines(scene, specialized = false) {
   const defines = scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
   if (!specialized) return defines;
-  const types = new Set(scene.lights.map((l) => l.type));
-  defines.push("SPECIALIZED", `LIGHT_COUNT ${scene.lights.length}`);
-  for (const t of CONTRACT.light_types) if (types.has(t)) defines.push(glslName("HAS", t));
+  defines.push("SPECIALIZED");
   for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));
-  if (scene.specular_model === "phong") defines.push("USE_PHONG");
+  defines.push(`SPECULAR_MODEL ${glslName("SPECULAR", scene.specular_model)}`);
+  const calls = scene.lights.map((l, i) => ` colour += lightSum(shadeLight(${i}, ${glslName("LIGHT", l.type)}, P, N, V));`).join("");
+  defines.push(`ADD_EACH_LIGHT(colour, P, N, V)${calls}`);
   return defines;
 }
 

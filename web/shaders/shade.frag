@@ -24,17 +24,19 @@ vec4 probe(vec3 P, vec3 N, vec3 V) {
     if (u_probeOutput == PROBE_OUTPUT_P) return vec4(P, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_N) return vec4(N, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_V) return vec4(V, 1.0);
-    if (u_probeOutput == PROBE_OUTPUT_EMISSION) return vec4(u_terms.w * u_k_emission, 1.0);
-    if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_terms.x * u_globalAmbient * u_k_ambient, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_EMISSION) return vec4(u_terms[TERM_SLOT_EMISSION] * u_k_emission, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_terms[TERM_SLOT_AMBIENT] * u_globalAmbient * u_k_ambient, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_COLOUR) return vec4(shade(P, N, V), 1.0);
-    LightTerms t = shadeLight(u_probeLight, P, N, V);
-    if (u_probeOutput == PROBE_OUTPUT_L) return vec4(t.L, t.NdotL);
-    if (u_probeOutput == PROBE_OUTPUT_R) return vec4(t.R, dot(t.R, V));
-    if (u_probeOutput == PROBE_OUTPUT_H) return vec4(t.H, dot(N, t.H));
-    if (u_probeOutput == PROBE_OUTPUT_FACTORS) return vec4(t.att, t.spot, t.diffuse, t.specular);
+    LightTerms t = shadeLight(u_probeLight, u_lightType[u_probeLight], P, N, V);
+    vec3 L = t.incident.L;
+    if (u_probeOutput == PROBE_OUTPUT_L) return vec4(L, t.NdotL);
+    vec3 R = reflected(N, L, t.NdotL), H = halfway(L, V);   // both, whichever the model uses
+    if (u_probeOutput == PROBE_OUTPUT_R) return vec4(R, dot(R, V));
+    if (u_probeOutput == PROBE_OUTPUT_H) return vec4(H, dot(N, H));
+    if (u_probeOutput == PROBE_OUTPUT_FACTORS) return vec4(t.incident.att, t.incident.spot, t.diffuse, t.specular);
     if (u_probeOutput == PROBE_OUTPUT_I_AMBIENT) return vec4(t.I_ambient, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_I_DIFFUSE) return vec4(t.I_diffuse, 1.0);
-    return vec4(t.I_specular, 1.0);           // PROBE_OUTPUT_I_SPECULAR
+    return vec4(t.I_specular, 1.0);                          // PROBE_OUTPUT_I_SPECULAR
 }
 #endif
 
