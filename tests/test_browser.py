@@ -56,7 +56,7 @@ def test_page_rejects_bad_scenes_as_the_reference_does(browser, tmp_path, raw):
 
 def test_page_shows_a_bad_scene_as_text_and_still_draws(browser):
     browser.console_errors.clear()
-    error = browser.open("no-such-scene.json")
+    error = browser.open("no-such-scene.json#lang=en")      # the message in the page's language
     assert "cannot load the scene file (HTTP 404)" in error
     assert browser.page.locator("#messages .msg.error").first.text_content().startswith(error)
     alpha = browser.pixels()[..., 3]

@@ -414,12 +414,14 @@ def test_export_import_and_save_image(browser, page, tmp_path):
     assert s["material"]["preset"] == "Gold" and s["lights"][0]["type"] == "spot" and s["lights"][0]["cutoff"] == 180
 
 
-BAD_STATES = [
-    ("#s={not json", "URL: the scene is not valid JSON"),
+BAD_STATES = [   # the messages are in the page's language (Italian unless the link says lang=en)
+    ("#s={not json&lang=en", "URL: the scene is not valid JSON"),
+    ("#s={not json", "URL: la scena non è JSON valido"),
     ('#s={"lights":[{"cutoff":95,"diffuse":[1,0,0]}]}', "URL: lights[0].cutoff: 95 is out of range"),
     ('#s={"material":{"shininess":-3}}&view=sideways', "URL: material.shininess: -3 is out of range"),
     ('#s={"<img src=x onerror=window.hacked=1>":1}', "URL: <img src=x onerror=window.hacked=1>: unknown key"),
-    ("#view=sideways", "URL: view=sideways is not allowed; allowed: single, split, terms, shininess"),
+    ("#view=sideways&lang=en", "URL: view=sideways is not allowed; allowed: single, split, terms, shininess"),
+    ("#view=sideways", "URL: view=sideways non è ammesso; ammessi: single, split, terms, shininess"),
 ]
 
 

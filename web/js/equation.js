@@ -28,6 +28,13 @@ export function generalEquation(model) {
 
 const add = (a, b) => a.map((x, i) => x + b[i]);
 
+// The probe's sum before the clamp: k_e + I_ga k_a + the sum over the lights of their three terms.
+export function probeSum(probe) {
+  let sum = add(probe.emission, probe.globalAmbient);
+  for (const l of probe.lights) sum = add(sum, add(l.I_ambient, add(l.I_diffuse, l.I_specular)));
+  return sum;
+}
+
 // The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there.
 export function probeEquation(probe, scene, t, pixel8) {
   const box = document.createElement("div");
@@ -36,7 +43,7 @@ export function probeEquation(probe, scene, t, pixel8) {
   const note = (text) => { const p = document.createElement("p"); p.className = "note"; p.textContent = text; box.append(p); };
   line(mi("P"), mo("="), vec(probe.P), mo(","), mi("N"), mo("="), vec(probe.N), mo(","), mi("V"), mo("="), vec(probe.V));
   line(sub("k", "e"), mo("="), vec(probe.emission), mo(","), sub("I", "ga"), sub("k", "a"), mo("="), vec(probe.globalAmbient));
-  let sum = add(probe.emission, probe.globalAmbient);
+  const sum = probeSum(probe);
   probe.lights.forEach((l, i) => {
     const k = String(i + 1);
     // a fresh copy at each use: a DOM node stands in one place only
@@ -49,7 +56,6 @@ export function probeEquation(probe, scene, t, pixel8) {
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
       sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
     line(mi(t.ambientT), mo("="), vec(l.I_ambient), mo(","), mi(t.diffuseT), mo("="), vec(l.I_diffuse), mo(","), mi(t.specularT), mo("="), vec(l.I_specular));
-    sum = add(sum, add(l.I_ambient, add(l.I_diffuse, l.I_specular)));
   });
   line(mi(t.sum), mo("="), vec(sum), mo("→"), mi(t.clamped), mo("="), vec(probe.colour), mo("→"), mi(t.eightBit), mo("="),
     mn(`(${probe.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1))).join(", ")})`));

@@ -1,5 +1,6 @@
 // i18n.js: the page's own words in Italian and English (the parameters' labels are in
 // data/params.json). The lecture's terms: ambiente, riflessione diffusa, riflessione speculare, emissione.
+// A word with {names} in it is a template: say(lang, key, {name: value}) fills it in.
 export const STRINGS = {
   it: {
     title: "Esploratore dell'illuminazione", subtitle: "modello di illuminazione locale",
@@ -22,6 +23,15 @@ export const STRINGS = {
     pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "auto",
     speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il fragment shading sulla mesh più fine; auto sceglie il più economico che tiene ogni pixel entro 1/255.",
     benchCharts: "grafici di build.py bench", chosen: "scelto", measuring: "misurazione…",
+    error: "Errore: {message}", urlNotJson: "URL: la scena non è JSON valido ({detail}); si vedono i valori predefiniti",
+    urlNotAllowed: "URL: {key}={value} non è ammesso; ammessi: {allowed}",
+    urlOutOfRange: "URL: {key}={value} è fuori intervallo; ammesso: un numero in [{lo}, {hi}]",
+    urlNoSuchLight: "URL: {key}={value} non è una luce della scena",
+    sceneHttp: "{name}: impossibile caricare il file della scena (HTTP {status})", sceneNotJson: "{name}: non è JSON valido ({detail})",
+    importNotJson: "{name}: non è JSON valido ({detail}); nulla importato",
+    speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore max {method}",
+    benchMachine: "{renderer}, {cpus} CPU{quick}: {studies}. L'ombreggiatura per vertice smette di convenire a: {crossovers}.",
+    benchQuick: " (esecuzione rapida)", benchNever: "mai, fino alla mesh più fine", benchTriangles: "{n} triangoli",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -44,6 +54,15 @@ export const STRINGS = {
     pitfall: "Pitfall", pitfallNone: "none", speedTitle: "Speed vs accuracy", measure: "measure here", auto: "auto",
     speedNote: "Times every method at several details on this device against fragment shading on the finest mesh; auto picks the cheapest that keeps every pixel within 1/255.",
     benchCharts: "charts of build.py bench", chosen: "chosen", measuring: "measuring…",
+    error: "Error: {message}", urlNotJson: "URL: the scene is not valid JSON ({detail}); the defaults are shown",
+    urlNotAllowed: "URL: {key}={value} is not allowed; allowed: {allowed}",
+    urlOutOfRange: "URL: {key}={value} is out of range; allowed: a number in [{lo}, {hi}]",
+    urlNoSuchLight: "URL: {key}={value} is not a light of the scene",
+    sceneHttp: "{name}: cannot load the scene file (HTTP {status})", sceneNotJson: "{name}: not valid JSON ({detail})",
+    importNotJson: "{name}: not valid JSON ({detail}); nothing imported",
+    speedDetail: "detail", speedMs: "{method} ms", speedError: "{method} max error",
+    benchMachine: "{renderer}, {cpus} CPUs{quick}: {studies}. Vertex shading stops paying at: {crossovers}.",
+    benchQuick: " (quick run)", benchNever: "never, up to the finest mesh", benchTriangles: "{n} triangles",
   },
 };
 
@@ -66,3 +85,11 @@ export const SHORTCUTS = [
   ["h", { it: "questo aiuto", en: "this help" }],
   ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
 ];
+
+export const LANGUAGES = Object.keys(STRINGS);
+
+// The page's words for `key` in `lang`, with each {name} replaced by args[name].
+export function say(lang, key, args = {}) {
+  const text = (STRINGS[lang] || STRINGS.en)[key] ?? STRINGS.en[key] ?? key;
+  return text.replace(/\{(\w+)\}/g, (whole, name) => (name in args ? String(args[name]) : whole));
+}

@@ -1,12 +1,11 @@
 // renderer.js: draws scenes with the shaders of web/shaders/ in WebGL2, one sample per pixel.
 // One canvas may hold several views (split screen, one panel per term): each draw names its
 // rectangle, and the camera's aspect follows that rectangle.
-import { assemble } from "./shaders.js";
+import { buildProgram, setUniforms } from "./program.js";
 import { shaderDefines, uniforms } from "./transforms.js";
+import { CONTRACT, indexOf } from "./contract.js";
 
 export class WebGLUnavailable extends Error {}
-
-import { CONTRACT, indexOf } from "./contract.js";
 
 // What a probe pass can write (u_probeOutput in shade.frag): name -> number.
 const PROBE_OUTPUTS = indexOf(CONTRACT.probe_outputs);
@@ -27,26 +26,10 @@ export class Renderer {
     this.fragmentHighp = !!hp && hp.precision >= 23;
   }
 
+  // The program of vert + frag with `defines`, built once (program.js).
   program(vert, frag, defines) {
     const key = `${vert}|${frag}|${defines.join(",")}`;
-    if (!this.programs.has(key)) {
-      const gl = this.gl;
-      const compile = (type, name) => {
-        const s = gl.createShader(type);
-        gl.shaderSource(s, assemble(this.files, name, defines));
-        gl.compileShader(s);
-        if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(`${name} does not compile: ${gl.getShaderInfoLog(s)}`);
-        return s;
-      };
-      const prog = gl.createProgram();
-      gl.attachShader(prog, compile(gl.VERTEX_SHADER, vert));
-      gl.attachShader(prog, compile(gl.FRAGMENT_SHADER, frag));
-      gl.bindAttribLocation(prog, 0, "a_position");
-      gl.bindAttribLocation(prog, 1, "a_normal");
-      gl.linkProgram(prog);
-      if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) throw new Error(`shaders do not link: ${gl.getProgramInfoLog(prog)}`);
-      this.programs.set(key, prog);
-    }
+    if (!this.programs.has(key)) this.programs.set(key, buildProgram(this.gl, this.files, vert, frag, defines));
     return this.programs.get(key);
   }
 
@@ -70,30 +53,8 @@ export class Renderer {
     this.meshes.set(key, { vao, buffers, count: mesh.faces.length });
   }
 
-  // Set every active uniform from `values`; returns the names the program has but values lacks.
-  setUniforms(prog, values) {
-    const gl = this.gl;
-    gl.useProgram(prog);
-    const missing = [];
-    const n = gl.getProgramParameter(prog, gl.ACTIVE_UNIFORMS);
-    for (let i = 0; i < n; i++) {
-      const info = gl.getActiveUniform(prog, i);
-      const name = info.name.replace(/\[0\]$/, "");
-      if (!(name in values)) { missing.push(name); continue; }
-      const loc = gl.getUniformLocation(prog, info.name);
-      const v = [values[name]].flat(2);
-      switch (info.type) {
-        case gl.FLOAT_MAT4: gl.uniformMatrix4fv(loc, false, v); break;
-        case gl.FLOAT_MAT3: gl.uniformMatrix3fv(loc, false, v); break;
-        case gl.FLOAT_VEC3: gl.uniform3fv(loc, v); break;
-        case gl.FLOAT_VEC4: gl.uniform4fv(loc, v); break;
-        case gl.FLOAT: gl.uniform1fv(loc, v); break;
-        case gl.INT: gl.uniform1iv(loc, v); break;
-        default: throw new Error(`uniform ${name}: type ${info.type} not handled`);
-      }
-    }
-    return missing;
-  }
+  // Use `prog` and set its uniforms from `values`; returns the names the program has but values lacks.
+  setUniforms(prog, values) { return setUniforms(this.gl, prog, values); }
 
   resize(width, height) {
     if (this.canvas.width !== width) this.canvas.width = width;

@@ -3,6 +3,7 @@
 // computes the same ones; tests compare the two.
 
 import { CONTRACT, glslName, indexOf } from "./contract.js";
+import { cross, dot, normalize, sub } from "./vecmath.js";
 
 const LIGHT_TYPES = indexOf(CONTRACT.light_types);
 const SPECULAR_MODELS = indexOf(CONTRACT.specular_models);
@@ -54,21 +55,16 @@ export function normalMatrix(model) {
   return [0, 1, 2].map((i) => [0, 1, 2].map((j) => cof(i, j) / det));
 }
 
-const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const crossv = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const dotv = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const unit = (a) => { const l = Math.sqrt(dotv(a, a)); return [a[0] / l, a[1] / l, a[2] / l]; };
-
 // world -> eye space (the camera looks down -z).
 export function viewMatrix(camera) {
-  const f = unit(sub(camera.target, camera.eye));
-  const s = unit(crossv(f, camera.up));
-  const u = crossv(s, f);
+  const f = normalize(sub(camera.target, camera.eye));
+  const s = normalize(cross(f, camera.up));
+  const u = cross(s, f);
   const rows = [s, u, f.map((x) => -x)];
   const v = identity();
   for (let i = 0; i < 3; i++) {
     for (let j = 0; j < 3; j++) v[i][j] = rows[i][j];
-    v[i][3] = -dotv(rows[i], camera.eye);
+    v[i][3] = -dot(rows[i], camera.eye);
   }
   return v;
 }

@@ -1,0 +1,98 @@
+// frame.js: the picture. It holds the renderer (made anew after a lost WebGL context; the state
+// is the store's, so nothing else is lost) and draws the frame: the view's panels (views.js) and
+// the probe's vectors, at most once per animation frame however many changes came. A frame draws
+// and does nothing else: plots, overlays, the URL and the panels follow the store themselves.
+import { Renderer } from "./renderer.js";
+import { shaderDefines } from "./transforms.js";
+import { pitfallDefines } from "./contract.js";
+import { STRINGS } from "./i18n.js";
+import { canvasLayout, panels, probeSegments } from "./views.js";
+
+// The store's topics that change the picture.
+const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large"];
+
+// The GPU's name as WebGL tells it, shortened ("SwiftShader Device (Subzero)").
+function rendererName(gl) {
+  const dbg = gl.getExtension("WEBGL_debug_renderer_info");
+  if (!dbg) return "WebGL2";
+  return gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL).replace(/^ANGLE \((.*)\)$/, "$1").split(",").slice(0, 2).join(",");
+}
+
+// onError(e) for a frame that failed; onLost(), onRestored() for the WebGL context. Throws
+// WebGLUnavailable where the browser has no WebGL2.
+export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored }) {
+  let renderer = new Renderer(canvas, files);
+  let lost = false, pending = false, restored = 0;
+  const drawnListeners = [];
+  const last = { panels: [], uniforms: undefined };
+  const name = rendererName(renderer.gl);
+
+  // The canvas sized for the store's view (a drawing buffer that changes size is cleared).
+  function applyLayout() {
+    const room = canvas.closest(".stage").getBoundingClientRect().width;
+    const layout = canvasLayout(store.ui, store.scene, room, window.innerHeight, window.devicePixelRatio);
+    renderer.resize(layout.w, layout.h);
+    canvas.style.width = `${layout.css}px`;
+    canvas.parentElement.style.width = `${layout.css}px`;
+    return layout;
+  }
+
+  function drawNow() {
+    pending = false;
+    if (lost) return;
+    const { w, h } = applyLayout();
+    const t0 = performance.now();
+    renderer.clear(store.scene.image.background);
+    const list = panels(store, w, h, STRINGS[store.ui.lang]);
+    for (const p of list) {
+      const key = meshes.ensure(renderer, p.scene);
+      const defines = shaderDefines(p.scene, true).concat(pitfallDefines(store.ui.pitfall));
+      const values = renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
+      if (list.length === 1) last.uniforms = values;
+    }
+    const probe = store.probe;
+    if (probe && probe.panel < list.length) {
+      const panel = list[probe.panel];
+      renderer.drawLines(panel.scene, panel.rect, probeSegments(probe.values, store.ui.light));
+    }
+    renderer.gl.finish();
+    last.panels = list;
+    const stats = { ms: performance.now() - t0, panels: list.length };
+    for (const fn of drawnListeners) fn(stats);
+  }
+
+  function request() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      if (!pending) return;             // drawn already, on demand
+      try { drawNow(); } catch (e) { onError(e); }
+    });
+  }
+
+  // Draw now if a change waits for its frame: the canvas as the store is now.
+  function flush() {
+    store.flush();
+    if (pending) drawNow();
+  }
+
+  store.subscribe(DRAWN, request);
+  window.addEventListener("resize", request);
+  canvas.addEventListener("webglcontextlost", (e) => { e.preventDefault(); lost = true; onLost(); });
+  canvas.addEventListener("webglcontextrestored", () => {
+    lost = false;
+    renderer = new Renderer(canvas, files);    // programs and buffers anew; the state is kept
+    restored += 1;
+    onRestored();
+    request();
+  });
+
+  return {
+    request, drawNow, flush, applyLayout, rendererName: name,
+    afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, panels}) after each frame
+    get renderer() { return renderer; },
+    get panels() { return last.panels; },     // the panels of the last frame, as drawn
+    get uniforms() { return last.uniforms; }, // the uniforms of the last single-panel frame
+    get restored() { return restored; },      // how many times the context came back
+  };
+}

@@ -1,0 +1,135 @@
+// io.js: the state in and out of the page. The URL holds the whole state in its hash (a link
+// reproduces the view); ?scene=FILE opens a scene file at its own size; scene files are imported
+// and exported in the format of tests/scenes/; the picture is saved as PNG. What comes in is
+// validated (state.js, scene.js): the valid rest is kept, and what was wrong is said.
+import { decodeHash, encodeHash, parseSceneLenient, sceneToFile } from "./state.js";
+import { CONTRACT } from "./contract.js";
+import { LANGUAGES } from "./i18n.js";
+import { DIVIDER_RANGE } from "./store.js";
+import { RESOLUTIONS } from "./views.js";
+import { notify } from "./messages.js";
+
+// The one call to the validator: always a valid scene, and the messages of what was dropped.
+const validated = (raw, ctx, name) => parseSceneLenient(raw, ctx, name);
+
+// The hash's settings with a list of allowed values: name in the URL -> [ui key, allowed].
+const CHOICES = {
+  view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
+  res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
+};
+const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall"];
+
+// A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
+export function readHash(hash, ctx, scene) {
+  const { sceneText, ui: given } = decodeHash(hash);
+  const problems = [], ui = {};
+  let found = null;
+  if (sceneText !== null) {
+    let raw = {};
+    try { raw = JSON.parse(sceneText); } catch (e) { problems.push({ key: "urlNotJson", args: { detail: e.message } }); }
+    const r = validated(raw, ctx, "URL");
+    found = r.scene;
+    problems.push(...r.problems);
+  }
+  for (const [name, [key, allowed]] of Object.entries(CHOICES)) {
+    if (given[name] === undefined) continue;
+    if (allowed.includes(given[name])) ui[key] = given[name];
+    else problems.push({ key: "urlNotAllowed", args: { key: name, value: given[name], allowed: allowed.join(", ") } });
+  }
+  if (given.div !== undefined) {
+    const d = Number(given.div), [lo, hi] = DIVIDER_RANGE;
+    if (d >= lo && d <= hi) ui.divider = d;
+    else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
+  }
+  if (given.large !== undefined) ui.large = given.large === "1";
+  if (given.light !== undefined) {
+    const l = Number(given.light), n = (found || scene).lights.length;
+    if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
+    else problems.push({ key: "urlNoSuchLight", args: { key: "light", value: given.light } });
+  }
+  return { scene: found, ui, probe: given.probe, problems };
+}
+
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}.
+export async function readStart(ctx) {
+  const problems = [], ui = {};
+  let scene = validated({}, ctx, "default").scene;
+  const file = new URLSearchParams(location.search).get("scene");
+  if (file) {
+    ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
+    const response = await fetch(file);
+    let raw = null;
+    if (response.ok) {
+      try { raw = JSON.parse(await response.text()); } catch (e) { problems.push({ key: "sceneNotJson", args: { name: file, detail: e.message } }); }
+    } else {
+      problems.push({ key: "sceneHttp", args: { name: file, status: response.status } });
+    }
+    if (raw !== null) { const r = validated(raw, ctx, file); scene = r.scene; problems.push(...r.problems); }
+  }
+  if (!location.hash) return { scene, ui, problems };
+  const hash = readHash(location.hash, ctx, scene);
+  return { scene: hash.scene || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems: [...problems, ...hash.problems] };
+}
+
+function download(name, blob) {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+export function createIo({ store, frame, canvas }) {
+  let written = null, exported, timer = null;
+
+  function writeUrl() {
+    clearTimeout(timer);
+    const ui = store.ui;
+    const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
+      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null };
+    history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
+    written = location.href;
+  }
+  const writeUrlSoon = () => { clearTimeout(timer); timer = setTimeout(writeUrl, 50); };
+
+  // A hash typed or pasted into the address bar (not the one this page wrote).
+  window.addEventListener("hashchange", () => {
+    if (decodeHash(location.hash).sceneText === null || location.href === written) return;
+    const read = readHash(location.hash, store.ctx, store.scene);
+    store.loadScene(read.scene);
+    store.set(read.ui);
+    for (const p of read.problems) notify(p, "error");
+  });
+  store.subscribe(URL_SETTINGS, writeUrlSoon);
+  writeUrlSoon();
+
+  return {
+    get url() { return written; },            // the URL last written
+    get exported() { return exported; },      // the text of the scene file last exported
+    copyLink() {
+      writeUrl();
+      const copied = navigator.clipboard ? navigator.clipboard.writeText(location.href) : Promise.reject();
+      copied.then(() => notify({ key: "linkCopied" }), () => notify(location.href));
+    },
+    exportScene() {
+      exported = JSON.stringify(sceneToFile(store.scene, store.ctx), null, 2) + "\n";
+      download("scene.json", new Blob([exported], { type: "application/json" }));
+    },
+    async importScene(file) {
+      let raw;
+      try { raw = JSON.parse(await file.text()); } catch (e) {
+        notify({ key: "importNotJson", args: { name: file.name, detail: e.message } }, "error");
+        return;
+      }
+      const r = validated(raw, store.ctx, file.name);
+      for (const p of r.problems) notify(p, "error");
+      store.loadScene(r.scene);
+    },
+    saveImage() {
+      frame.drawNow();
+      canvas.toBlob((b) => download("lighting-explorer.png", b), "image/png");
+    },
+  };
+}

@@ -1,0 +1,110 @@
+// overlays.js: what sits over the canvas as page elements: the panels' labels, the split view's
+// divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
+// the camera) and the names of the probe's vectors. Placed anew whenever what they show changes.
+import { STRINGS } from "./i18n.js";
+import { DIVIDER_RANGE } from "./store.js";
+import { panels, probeSegments } from "./views.js";
+import { invert4, projectPoint, viewProjection } from "./transforms.js";
+import { add, length, normalize, rayPlane, scale, sub } from "./vecmath.js";
+import { followPointer, placeIn } from "./drag.js";
+
+// The store's topics the overlays show.
+const SHOWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "lang", "large", "frozen"];
+const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
+const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
+
+// Where a light's handles sit: {main, aim?} in world space.
+function handlePoints(light, camera) {
+  if (light.type === "directional") return { main: sub(camera.target, scale(light.direction, HANDLE_DISTANCE / length(light.direction))) };
+  const out = { main: light.position };
+  if (light.type === "spot") out.aim = add(light.position, scale(light.direction, AIM_LENGTH / length(light.direction)));
+  return out;
+}
+
+function element(className, text, x, y) {
+  const d = document.createElement("div");
+  d.className = className;
+  d.textContent = text;
+  d.style.left = `${x}px`;
+  d.style.top = `${y}px`;
+  return d;
+}
+
+export function createOverlays({ store, frame, canvas, overlay, divider }) {
+  // A world point in the canvas's w x h pixels, through a panel's [x, y, w, h]; null behind the eye.
+  const onScreen = (vp, rect, p) => {
+    const { ndc, w: depth } = projectPoint(vp, p);
+    return depth <= 0 ? null : [rect[0] + ((ndc[0] + 1) / 2) * rect[2], rect[1] + ((1 - ndc[1]) / 2) * rect[3]];
+  };
+
+  function place() {
+    const { w, h } = frame.applyLayout();
+    const box = canvas.getBoundingClientRect();
+    const sx = box.width / w, sy = box.height / h;
+    const words = STRINGS[store.ui.lang];
+    const list = panels(store, w, h, words);
+    overlay.replaceChildren();
+    for (const p of list) if (p.label) overlay.append(element("panel-label", p.label, (p.scissor[0] + 4) * sx, (p.scissor[1] + 4) * sy));
+    divider.hidden = store.ui.view !== "split";
+    divider.style.left = `${store.ui.divider * 100}%`;
+    if (store.ui.view === "single" || store.ui.view === "split") {
+      const camera = store.scene.camera;
+      const vp = viewProjection(camera, w, h);
+      store.scene.lights.forEach((light, i) => {
+        for (const [role, point] of Object.entries(handlePoints(light, camera))) {
+          const at = onScreen(vp, [0, 0, w, h], point);
+          if (!at) continue;
+          const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
+          g.dataset.light = String(i);
+          g.dataset.role = role;
+          g.title = `${words.light} ${i + 1} (${light.type})`;
+          g.addEventListener("pointerdown", (e) => dragHandle(e, i, role, point));
+          overlay.append(g);
+        }
+      });
+    }
+    const probe = store.probe;
+    if (probe && probe.panel < list.length) {
+      const panel = list[probe.panel];
+      const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
+      for (const s of probeSegments(probe.values, store.ui.light)) {
+        const at = onScreen(vp, panel.rect, s.to);
+        if (!at) continue;
+        const d = element("vector-label", s.name, at[0] * sx, at[1] * sy);
+        d.style.color = `rgb(${s.colour.map((c) => Math.round(255 * c)).join(",")})`;
+        overlay.append(d);
+      }
+    }
+  }
+
+  // Drag handle `role` of light i, which starts at world point `start`.
+  function dragHandle(e, i, role, start) {
+    e.preventDefault();
+    e.stopPropagation();
+    const camera = store.scene.camera;
+    const inv = invert4(viewProjection(camera, canvas.width, canvas.height));
+    const forward = normalize(sub(camera.target, camera.eye));
+    followPointer((ev) => {
+      const [u, v] = placeIn(canvas, ev);
+      const nx = u * 2 - 1, ny = 1 - v * 2;
+      const near = projectPoint(inv, [nx, ny, -1]).ndc, far = projectPoint(inv, [nx, ny, 1]).ndc;
+      const p = rayPlane(near, sub(far, near), start, forward);
+      if (!p) return;
+      const light = store.scene.lights[i];
+      const aim = (d) => { if (length(d) > 1e-6) store.editScene(["lights", i, "direction"], d); };
+      if (light.type === "directional") aim(sub(camera.target, p));
+      else if (role === "main") store.editScene(["lights", i, "position"], p);
+      else aim(sub(p, light.position));
+    });
+  }
+
+  divider.addEventListener("pointerdown", (e) => {
+    e.preventDefault();
+    const [lo, hi] = DIVIDER_RANGE;
+    followPointer((ev) => store.set({ divider: Math.min(hi, Math.max(lo, placeIn(canvas, ev)[0])) }));
+  });
+  store.subscribe(SHOWN, place);
+  window.addEventListener("resize", place);
+  place();
+  return { place };
+}

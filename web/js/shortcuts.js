@@ -1,0 +1,53 @@
+// shortcuts.js: the keyboard shortcuts, the help that lists them (SHORTCUTS in i18n.js), and
+// full screen. A key is a change of the store, as the control it stands for.
+import { LANGUAGES, SHORTCUTS } from "./i18n.js";
+import { CONTRACT } from "./contract.js";
+import { resetCamera } from "./orbit.js";
+
+export function toggleHelp(show) {
+  const help = document.querySelector("#help");
+  help.hidden = show === undefined ? !help.hidden : !show;
+}
+
+export function toggleFullscreen() {
+  if (document.fullscreenElement) document.exitFullscreen();
+  else if (document.documentElement.requestFullscreen) document.documentElement.requestFullscreen().catch(() => {});
+}
+
+const next = (list, value) => list[(list.indexOf(value) + 1) % list.length];
+
+function showHelp(list, lang) {
+  list.replaceChildren();
+  for (const [key, words] of SHORTCUTS) {
+    const dt = document.createElement("dt"), dd = document.createElement("dd"), kbd = document.createElement("kbd");
+    kbd.textContent = key;
+    dt.append(kbd);
+    dd.textContent = words[lang];
+    list.append(dt, dd);
+  }
+}
+
+export function setupShortcuts(store) {
+  const scene = () => store.scene;
+  const toggleTerm = (term) => store.editScene(["terms", term], !scene().terms[term]);
+  const actions = {
+    a: () => toggleTerm("ambient"), d: () => toggleTerm("diffuse"), s: () => toggleTerm("specular"), e: () => toggleTerm("emission"),
+    v: () => store.editScene(["shading"], scene().shading === "vertex" ? "fragment" : "vertex"),
+    b: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
+    m: () => store.editScene(["mesh", "shape"], next(Object.keys(CONTRACT.shapes), scene().mesh.shape)),
+    ...Object.fromEntries(CONTRACT.views.map((view, i) => [String(i + 1), () => store.set({ view })])),
+    r: () => resetCamera(store), f: toggleFullscreen, g: () => store.set({ large: !store.ui.large }),
+    l: () => store.set({ lang: next(LANGUAGES, store.ui.lang) }),
+    h: () => toggleHelp(), "?": () => toggleHelp(),
+    escape: () => { toggleHelp(false); store.clearProbe(); },
+  };
+  document.addEventListener("keydown", (e) => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.target.closest && e.target.closest("input, select, textarea")) return;
+    const action = actions[e.key.toLowerCase()];
+    if (action) { e.preventDefault(); action(); }
+  });
+  const list = document.querySelector("#shortcut-list");
+  store.subscribe(["lang"], () => showHelp(list, store.ui.lang));
+  showHelp(list, store.ui.lang);
+}

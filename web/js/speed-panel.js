@@ -1,0 +1,110 @@
+// speed-panel.js: speed against accuracy, here and now (speed.js). "Measure here" times every
+// method at the study's details of the mesh in view on this device and holds each picture to
+// fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
+// charts of build.py bench (web/bench/), and the frame time in the view's bar.
+import { say } from "./i18n.js";
+import { choose, DETAILS, measure } from "./speed.js";
+import { shaderDefines } from "./transforms.js";
+import { fail } from "./messages.js";
+
+const METHODS = ["vertex", "fragment"];
+
+export function createSpeedPanel({ store, frame, meshes, boxes }) {
+  const { table, result, machine, charts, frameTime, measureButton, autoButton } = boxes;
+  const words = (key, args) => say(store.ui.lang, key, args);
+  const one = new Uint8Array(4);
+  let speed, auto, measured = null, bench = null, lastFrame = null;
+
+  function runMeasure() {
+    const { w, h } = frame.applyLayout();
+    const renderer = frame.renderer;
+    const details = DETAILS[store.scene.mesh.shape];
+    const points = measure(store.scene, {
+      details,
+      draw: (s) => renderer.draw(s, meshes.ensure(renderer, s), [0, 0, w, h], { defines: shaderDefines(s, true) }),
+      read: () => renderer.readPixels(),
+      // gl.finish() may return before the GPU process is done; reading a pixel back cannot
+      finish: () => { const gl = renderer.gl; gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); },
+    });
+    const chosen = choose(points);
+    speed = { points, ...chosen };
+    measured = { details, points, why: chosen.why, size: `${w}x${h}` };
+    showMeasured();
+    frame.drawNow();
+    return chosen;
+  }
+
+  function runAuto() {
+    const { best, why } = runMeasure();
+    if (best) {
+      store.editScene(["shading"], best.shading);
+      store.editScene(["mesh", "detail"], best.detail);
+    }
+    auto = { best, why };
+  }
+
+  function cells(tag, texts) {
+    const tr = document.createElement("tr");
+    for (const text of texts) { const c = document.createElement(tag); c.textContent = text; tr.append(c); }
+    return tr;
+  }
+
+  function showMeasured() {
+    if (!measured) return;
+    const head = [words("speedDetail")];
+    for (const method of METHODS) head.push(words("speedMs", { method }), words("speedError", { method }));
+    table.replaceChildren(cells("th", head), ...measured.details.map((d) => {
+      const row = [String(d)];
+      for (const method of METHODS) {
+        const p = measured.points.find((q) => q.shading === method && q.detail === d);
+        row.push(p.frame_ms.toFixed(2), `${p.max_error}/255${p.meets ? " ✓" : ""}`);
+      }
+      return cells("td", row);
+    }));
+    result.textContent = `${words("chosen")}: ${measured.why} (${frame.rendererName}, ${measured.size})`;
+  }
+
+  async function loadBench() {
+    try {
+      const r = await fetch("bench/bench.json");
+      if (!r.ok) return;
+      bench = await r.json();
+    } catch (e) { return; }   // no bench yet: the panel measures live only
+    charts.replaceChildren(...[...Object.keys(bench.studies), "scaling"].map((name) => {
+      const img = document.createElement("img");
+      img.src = `bench/${name}.png`;
+      img.alt = name;
+      img.className = "chart";
+      return img;
+    }));
+    showBench();
+  }
+
+  function showBench() {
+    if (!bench) return;
+    const m = bench.machine;
+    const crossovers = Object.entries(bench.scaling.crossover_triangles_by_size)
+      .map(([size, n]) => `${size}x${size}: ${n === null ? words("benchNever") : words("benchTriangles", { n })}`).join(", ");
+    machine.textContent = words("benchMachine", {
+      renderer: m.renderer_full, cpus: m.cpus, quick: m.quick ? words("benchQuick") : "",
+      studies: Object.entries(bench.studies).map(([k, v]) => `${k}: ${v.auto_why}`).join("; "), crossovers,
+    });
+  }
+
+  // After each frame: how long it took, how many panels, on what.
+  function showFrameTime(stats) {
+    lastFrame = stats || lastFrame;
+    if (lastFrame) frameTime.textContent = `${words("frame")}: ${lastFrame.ms.toFixed(1)} ms (${lastFrame.panels}×, ${frame.rendererName})`;
+  }
+
+  measureButton.addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
+  autoButton.addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
+  store.subscribe(["lang"], () => { showMeasured(); showBench(); showFrameTime(); });
+  loadBench();
+
+  return {
+    runMeasure, showFrameTime,
+    get speed() { return speed; },
+    get auto() { return auto; },
+  };
+}

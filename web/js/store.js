@@ -1,0 +1,124 @@
+// store.js: the one state of the page: the scene (the scene-file format of tests/scenes/), the
+// page's settings (ui), and what the view derives from them (the frozen scene of a before | after
+// split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
+// with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
+// scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen".
+import { clone, setAt } from "./state.js";
+import { CONTRACT } from "./contract.js";
+
+// The settings a page starts with (a URL's hash may say otherwise: io.js).
+export const DEFAULT_UI = {
+  view: "single",            // one of CONTRACT.views
+  compare: "vertex-fragment", // one of CONTRACT.compares, for the split view
+  divider: 0.5,              // where the split view divides, as a share of the width
+  lang: "it", large: false,  // the page's language; large text for a projector
+  res: "fit",                // "fit": the canvas fills its room; "scene": the scene's image size
+  probe: null,               // "x,y": the pixel last clicked, null for none
+  light: 0,                  // the light the plots and the probe's vectors show
+  tennis: 12, tilt: 30,      // the tennis balls: rays, and the patch's tilt in degrees
+  pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
+};
+export const DIVIDER_RANGE = [0.05, 0.95];
+
+// Settings whose change makes the probed numbers stale.
+const DROPS_PROBE = new Set(["view", "res", "pitfall"]);
+
+export function createStore(ctx, scene, ui = {}) {
+  const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), frozen: null, probe: null };
+  const subscribers = [];
+  let changed = new Set();
+  let queued = false;
+
+  function note(...topics) {
+    for (const t of topics) changed.add(t);
+    if (!queued) { queued = true; queueMicrotask(flush); }
+  }
+
+  // Tell every subscriber whose topics changed (again, if a subscriber changed something).
+  function flush() {
+    queued = false;
+    for (let round = 0; changed.size && round < 10; round++) {
+      const now = changed;
+      changed = new Set();
+      for (const s of subscribers) if (s.topics.some((t) => now.has(t))) s.fn(now);
+    }
+  }
+
+  function clearProbe() {
+    if (state.probe === null && state.ui.probe === null) return;
+    state.probe = null;
+    state.ui.probe = null;
+    note("probe");
+  }
+
+  // The light the plots show stays a light of the scene.
+  function keepLight() {
+    const last = Math.max(state.scene.lights.length - 1, 0);
+    if (state.ui.light > last) { state.ui.light = last; note("light"); }
+  }
+
+  const store = {
+    ctx,
+    get scene() { return state.scene; },
+    get ui() { return state.ui; },
+    get frozen() { return state.frozen; },
+    get probe() { return state.probe; },
+    get initialCamera() { return state.initialCamera; },
+
+    // One value of the scene, at a path of its keys (["lights", 0, "cutoff"]).
+    editScene(path, value) {
+      setAt(state.scene, path, value);
+      const s = state.scene;
+      if (path[0] === "material" && path[1] === "preset" && s.material.preset) {
+        const preset = ctx.materials[s.material.preset];   // a preset brings its values
+        for (const k of ["ambient", "diffuse", "specular", "shininess"]) s.material[k] = clone(preset[k]);
+      }
+      if (path[0] === "mesh" && path[1] === "shape") s.mesh.detail = CONTRACT.shapes[s.mesh.shape].default_detail;
+      if (path[0] !== "camera") clearProbe();              // the probed numbers no longer hold
+      keepLight();
+      note("scene", `scene.${path[0]}`);
+    },
+
+    // A new scene (a file imported, a link followed): its camera is the one "reset" goes back to.
+    loadScene(scene) {
+      state.scene = scene;
+      state.initialCamera = clone(scene.camera);
+      state.frozen = null;
+      state.ui.light = 0;
+      clearProbe();
+      note("scene", "scene:new", "frozen", "light", ...Object.keys(scene).map((k) => `scene.${k}`));
+    },
+
+    // Page settings: {view: "split", ...}.
+    set(changes) {
+      for (const [key, value] of Object.entries(changes)) {
+        if (!(key in DEFAULT_UI)) throw new Error(`no such setting: ${key}`);
+        if (state.ui[key] === value) continue;
+        state.ui[key] = value;
+        if (DROPS_PROBE.has(key)) clearProbe();
+        note(key);
+      }
+      if ("light" in changes) keepLight();
+    },
+
+    // The right side of a before | after split keeps the scene as it is now.
+    freeze() {
+      state.frozen = clone(state.scene);
+      note("frozen");
+      store.set({ compare: "frozen" });
+    },
+
+    // The probe at pixel [x, y]: result {panel, scene, values, pixel8}, or null where no surface is.
+    setProbe(pixel, result) {
+      state.ui.probe = `${pixel[0]},${pixel[1]}`;
+      state.probe = result;
+      note("probe");
+    },
+    clearProbe,
+
+    // fn(topics) after each task that changed any of `topics`.
+    subscribe(topics, fn) { subscribers.push({ topics, fn }); },
+    flush,
+  };
+  return store;
+}

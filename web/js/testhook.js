@@ -1,0 +1,43 @@
+// testhook.js: window.lightingExplorer, what the tests (and a curious student in the console) can
+// reach. This is the one module that writes it, and it holds nothing of its own: every entry
+// reads the page's rooms (the store, the frame, the panels, io) at the moment it is asked.
+import { log } from "./messages.js";
+
+// RGBA of the canvas as the store is now, row 0 at the top, as base64 (a quarter-million
+// numbers cross to a test harness much faster as one string).
+function readPixels(frame) {
+  frame.drawNow();
+  const p = frame.renderer.readPixels();
+  let bin = "";
+  for (let i = 0; i < p.data.length; i += 0x8000) bin += String.fromCharCode.apply(null, p.data.subarray(i, i + 0x8000));
+  return { width: p.width, height: p.height, base64: btoa(bin) };
+}
+
+// rooms: {store, frame, meshes, probe, plots, speed, io} once the page is built, else null;
+// ready: the page has drawn (or given up).
+export function exposeHook(rooms = null, ready = false) {
+  const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts };
+  if (rooms) {
+    const { store, frame, meshes, probe, plots, speed, io } = rooms;
+    Object.assign(entries, {
+      scene: () => store.scene,
+      uniforms: () => frame.uniforms,
+      renderer: () => frame.renderer,
+      restored: () => frame.restored,
+      probe: () => probe.found,
+      tennis: () => plots.tennis,
+      speed: () => speed.speed,
+      auto: () => speed.auto,
+      exported: () => io.exported,
+      url: () => io.url,
+      mesh: () => meshes.get(meshes.keyOf(store.scene)),
+      meshes: () => () => meshes.all(),
+      readPixels: () => () => readPixels(frame),
+      draw: () => () => frame.drawNow(),
+      measure: () => () => speed.runMeasure(),
+    });
+  }
+  const hook = {};
+  for (const [name, get] of Object.entries(entries)) Object.defineProperty(hook, name, { get, enumerable: true });
+  window.lightingExplorer = hook;
+}

@@ -1,0 +1,88 @@
+// views.js: what the canvas shows, as data. The canvas's size; the views (single, split, one
+// panel per term, the shininess row), each a list of panels: a scene drawn into a rectangle of
+// the canvas; and the probe's vectors. Pure functions of the store's state: the frame draws
+// them (frame.js), the overlays name them (overlays.js), the probe finds its panel in them.
+import { clone } from "./state.js";
+import { CONTRACT } from "./contract.js";
+
+export const RESOLUTIONS = ["fit", "scene"];
+export const VECTOR_COLOURS = { N: [1, 1, 1], L: [1, 0.85, 0.2], V: [0.3, 0.8, 1], R: [1, 0.3, 0.3], H: [0.4, 1, 0.4] };
+const VECTOR_LENGTH = 0.5;
+
+// The drawing buffer's size w x h, and the canvas's width on the page, css (its aspect kept, no
+// letterbox: a pixel on the page is a pixel of the image, for the probe and the handles).
+// room: the width the page gives the view; tall: the window's height.
+export function canvasLayout(ui, scene, room, tall, dpr) {
+  tall = Math.max(200, tall * 0.75);
+  if (ui.res === "scene") {
+    const { width, height } = scene.image;
+    return { w: width, h: height, css: Math.min(room, (tall * width) / height) };
+  }
+  dpr = Math.min(dpr || 1, 2);
+  const cssW = room, cssH = Math.min(room * 0.75, tall);
+  const clamp = (n) => Math.max(64, Math.min(2048, Math.round(n * dpr)));
+  return { w: clamp(cssW), h: clamp(cssH), css: cssW };
+}
+
+function variant(scene, change) { const s = clone(scene); change(s); return s; }
+
+// The panels of the view in a w x h canvas: [{scene, rect, scissor, label}], rect and scissor
+// [x, y, w, h] in pixels from the top left; `words` the page's words (i18n.js).
+export function panels(state, w, h, words) {
+  const { scene: s, ui } = state;
+  switch (ui.view) {
+    case "split": return splitPanels(s, ui, state.frozen, w, h);
+    case "terms": {
+      const names = CONTRACT.terms;
+      const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
+      const list = names.map((n, i) => ({
+        scene: variant(s, (v) => { for (const m of names) v.terms[m] = m === n && s.terms[m]; }),
+        label: words[`${n}T`],
+        rect: [(i % 3) * cw, Math.floor(i / 3) * ch, cw, ch],
+      }));
+      list.push({ scene: s, label: words.sum, rect: [cw, ch, cw, ch] });
+      return list.map((p) => ({ ...p, scissor: p.rect }));
+    }
+    case "shininess": {
+      const row = CONTRACT.shininess_row;
+      const cw = Math.floor(w / row.length);
+      return row.map((n, i) => {
+        const rect = [i * cw, Math.floor((h - cw) / 2), cw, Math.min(cw, h)];
+        return { scene: variant(s, (v) => { v.material.shininess = n; }), label: `n = ${n}`, rect, scissor: rect };
+      });
+    }
+    default:
+      return [{ scene: s, rect: [0, 0, w, h], scissor: [0, 0, w, h], label: "" }];
+  }
+}
+
+// Two scenes over the whole canvas, each drawn on its side of the divider.
+function splitPanels(s, ui, frozen, w, h) {
+  const x = Math.round(w * ui.divider);
+  let left = s, right = frozen || s, label = () => "";
+  if (ui.compare === "vertex-fragment") {
+    left = variant(s, (v) => { v.shading = "vertex"; });
+    right = variant(s, (v) => { v.shading = "fragment"; });
+    label = (scene) => scene.shading;
+  } else if (ui.compare === "phong-blinn") {
+    left = variant(s, (v) => { v.specular_model = "phong"; });
+    right = variant(s, (v) => { v.specular_model = "blinn-phong"; });
+    label = (scene) => scene.specular_model;
+  }
+  return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left) },
+    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right) }];
+}
+
+// The index of the panel whose scissor holds pixel (px, py), -1 for none.
+export function panelAt(list, px, py) {
+  return list.findIndex(({ scissor: [x, y, w, h] }) => px >= x && px < x + w && py >= y && py < y + h);
+}
+
+// The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`.
+export function probeSegments(values, light) {
+  const seg = (name, dir) => ({ from: values.P, to: values.P.map((x, i) => x + VECTOR_LENGTH * dir[i]), colour: VECTOR_COLOURS[name], name });
+  const l = values.lights[Math.min(light, values.lights.length - 1)];
+  const segments = [seg("N", values.N), seg("V", values.V)];
+  if (l) segments.push(seg("L", l.L), seg("R", l.R), seg("H", l.H));
+  return segments;
+}
