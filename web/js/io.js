@@ -9,7 +9,8 @@ import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
 import { notify } from "./messages.js";
 
-// The one call to the validator: always a valid scene, and the messages of what was dropped.
+// The one call to the validator: always a valid scene, and the messages of what was dropped (each
+// a text, an i18n {key, args} or a function lang -> text: messages.js writes any of them).
 const validated = (raw, ctx, name) => parseSceneLenient(raw, ctx, name);
 
 // The hash's settings with a list of allowed values: name in the URL -> [ui key, allowed].

@@ -45,7 +45,7 @@ async function start() {
   const [ctx, files, teapotText] = await Promise.all([loadContext(), loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text())]);
   const opening = await readStart(ctx);
-  const store = createStore(ctx, opening.scene, opening.ui);
+  const store = createStore(ctx, opening.scene, opening.ui, fail);
   const meshes = createMeshes(parseTeapot(teapotText));
   let frame;
   try {

@@ -1,6 +1,6 @@
 // messages.js: visible, non-blocking notices (text only, never HTML), the status line, and what
-// went wrong. A message is a text, or {key, args} of i18n.js: then it is written in the page's
-// language, and rewritten when the language changes.
+// went wrong. A message is a text; or {key, args} of i18n.js, or a function lang -> text: then it
+// is written in the page's language, and rewritten when the language changes.
 import { say } from "./i18n.js";
 import { SceneError } from "./scene.js";
 import { WebGLUnavailable } from "./renderer.js";
@@ -11,8 +11,11 @@ let lang = "it";
 
 export const log = { texts: [], error: null };   // every notice's text; the first error
 
-export const textOf = (message, language = lang) =>
-  (typeof message === "string" ? message : say(language, message.key, message.args));
+export function textOf(message, language = lang) {
+  if (typeof message === "string") return message;
+  if (typeof message === "function") return message(language);
+  return say(language, message.key, message.args);
+}
 
 export function notify(message, kind = "info") {
   const text = textOf(message);

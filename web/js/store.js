@@ -23,7 +23,8 @@ export const DIVIDER_RANGE = [0.05, 0.95];
 // Settings whose change makes the probed numbers stale.
 const DROPS_PROBE = new Set(["view", "res", "pitfall"]);
 
-export function createStore(ctx, scene, ui = {}) {
+// ctx: {params, materials} (scene.js loadContext); onError(e): a subscriber failed.
+export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
   const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), frozen: null, probe: null };
   const subscribers = [];
   let changed = new Set();
@@ -40,7 +41,10 @@ export function createStore(ctx, scene, ui = {}) {
     for (let round = 0; changed.size && round < 10; round++) {
       const now = changed;
       changed = new Set();
-      for (const s of subscribers) if (s.topics.some((t) => now.has(t))) s.fn(now);
+      for (const s of subscribers) {
+        if (!s.topics.some((t) => now.has(t))) continue;
+        try { s.fn(now); } catch (e) { onError(e); }   // the others still hear of it
+      }
     }
   }
 
