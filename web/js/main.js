@@ -59,7 +59,7 @@ async function start() {
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
   const io = createIo({ store, frame, canvas });
-  setupToolbar({ store, io });      // first: the page's words and text size, before anything is placed
+  setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
   createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider") });
   const probe = createProbePanel({ store, frame, meshes, valuesBox: $("#probe-values"), equationBox: $("#equation") });

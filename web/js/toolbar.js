@@ -34,7 +34,7 @@ export function setupToolbar({ store, io }) {
     $("#pitfall").value = ui.pitfall;
     document.body.classList.toggle("large", ui.large);
   };
-  // First of the store's subscribers: the page's words and size settle before anything is placed.
+  // Set up before the overlays: the page's words and text size settle before anything is placed.
   store.subscribe(["lang"], () => showPageText(store.ui.lang));
   store.subscribe(["lang", "view", "compare", "res", "pitfall", "large"], show);
   showPageText(store.ui.lang);
