@@ -1,7 +1,5 @@
-// state.js: the explorer's state in a URL and in scene files. A link reproduces the view exactly;
-// a malformed one keeps what was valid and says what was not (scene.js's structured errors: the
-// validator has already put the default wherever a value was wrong).
-import { formatError, parseText, validate } from "./scene.js";
+// state.js: the explorer's state in a URL and in scene files: a link reproduces the view exactly
+// (io.js reads and writes it; scene.js validates what comes in).
 
 export const clone = (x) => JSON.parse(JSON.stringify(x));
 
@@ -9,26 +7,6 @@ export function getAt(obj, path) { return path.reduce((o, k) => (o == null ? und
 export function setAt(obj, path, value) {
   const parent = getAt(obj, path.slice(0, -1));
   parent[path[path.length - 1]] = value;
-}
-
-// The lines a user reads for these errors: "<name>: <message>", in the page's language.
-export const problemLines = (errors, name, lang) => errors.map((e) => `${name}: ${formatError(e, lang)}`);
-
-// Validate raw, keeping what is valid. Returns {scene, errors, problems}: the scene is always
-// valid, errors the structured errors, problems their lines in `lang`.
-export function parseSceneLenient(raw, ctx, name, lang = "en") {
-  const { scene, errors } = validate(raw, ctx);
-  return { scene, errors, problems: problemLines(errors, name, lang) };
-}
-
-// The same from a JSON text (a URL's, an imported file's): size and nesting checked first.
-export function readSceneText(text, ctx, name, lang = "en") {
-  const { raw, errors } = parseText(text);
-  if (errors.length) {
-    const { scene } = validate({}, ctx);
-    return { scene, errors, problems: problemLines(errors, name, lang), unreadable: true };
-  }
-  return { ...parseSceneLenient(raw, ctx, name, lang), unreadable: false };
 }
 
 // The scene without what equals its default: what a scene file or a link needs to say.
