@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from . import meshfile
 from .paths import TEAPOT_FILE
 from .scene import SceneError
 
@@ -199,21 +200,8 @@ BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "
 
 
 def load_mesh_file(path):
-    """A mesh file that trimesh reads; normals from the file, or computed by trimesh."""
-    import trimesh
-    try:
-        mesh = trimesh.load(path, force="mesh", process=False)
-    except Exception as e:  # trimesh raises many kinds for a bad file
-        raise SceneError(f"mesh.file: {path}: cannot read the mesh file ({e.__class__.__name__}: {e}); "
-                         "allowed: a triangle mesh in OBJ, STL, PLY, OFF or GLB") from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise SceneError(f"mesh.file: {path}: the mesh file holds no triangles; "
-                         "allowed: a triangle mesh in OBJ, STL, PLY, OFF or GLB")
-    pos = np.asarray(mesh.vertices, dtype=np.float64)
-    nrm = np.array(mesh.vertex_normals, dtype=np.float64)   # a copy: trimesh's is read-only
-    bad = ~np.isfinite(nrm).all(1) | (np.abs(nrm).sum(1) == 0)
-    nrm[bad] = [0.0, 1.0, 0.0]
-    return {"positions": pos, "normals": _normalize_rows(nrm), "faces": np.asarray(mesh.faces, np.int64)}
+    """A mesh file (OBJ, STL, PLY, OFF), by the rules the page applies too (reference/meshfile.py)."""
+    return meshfile.load_mesh_file(path)
 
 
 def build_mesh(mesh_spec):

@@ -21,8 +21,23 @@ def _load(loader, data, fmt, bad="malformed"):
         raise MeshFileError(bad, {"format": fmt}) from None
 
 
+def _fan(polygons):
+    """(m, k) polygons, or a list of them of any sizes -> (t, 3) fans (v0, vi, vi+1)."""
+    if len(polygons) == 0:
+        return np.zeros((0, 3), np.int64)
+    if isinstance(polygons, np.ndarray) and polygons.dtype != object:
+        p = polygons.reshape(len(polygons), -1).astype(np.int64)
+        if p.shape[1] < 3:
+            return np.zeros((0, 3), np.int64)
+        return np.stack([np.stack([p[:, 0], p[:, i], p[:, i + 1]], 1) for i in range(1, p.shape[1] - 1)],
+                        1).reshape(-1, 3)
+    fans = [_fan(np.asarray(p, np.int64).reshape(1, -1)) for p in polygons]
+    return np.concatenate(fans) if fans else np.zeros((0, 3), np.int64)
+
+
 def _faces(kw, count):
-    faces = np.asarray(kw.get("faces", np.zeros((0, 3))), np.int64).reshape(-1, 3)
+    """The loader's polygons as fans, checked against the vertex count."""
+    faces = _fan(kw.get("faces", np.zeros((0, 3), np.int64)))
     if len(faces) and (faces.min() < 0 or faces.max() >= count):
         raise MeshFileError("index_out_of_range", {"kind": "vertex", "count": count})
     return faces
