@@ -200,7 +200,7 @@ def test_page_and_python_make_the_same_mesh(page, name):
         np.testing.assert_allclose(py["normals"], [[0, 0, 1]] * 4, atol=TOL.closed_form)
 
 
-def test_the_normal_rules():
+def test_the_normal_rules(meshes):
     """STL corners merge by position and get smooth area-weighted normals (the icosphere's lie
     within a few degrees of the radial direction); an OBJ's own normals are kept, so the cube's
     flat faces keep their axis normals and each corner position is three vertices."""

@@ -56,7 +56,8 @@ function canonicalRows(data, w, rows) {
     const r = rows[i];
     let h = 0x9e3779b9;
     for (let k = 2 * w * r; k < 2 * w * (r + 1); k++) h = Math.imul(h ^ words[k], 0x85ebca6b) ^ (h >>> 13);
-    let slot = (h >>> 0) & (size - 1);
+    h ^= h >>> 16; h = Math.imul(h, 0xc2b2ae35); h ^= h >>> 16;       // mix the high bits into the slot
+    let slot = h & (size - 1);
     for (;;) {
       const e = table[slot];
       if (e < 0) { table[slot] = reps.length; id[i] = reps.length; reps.push(r); break; }
@@ -67,16 +68,22 @@ function canonicalRows(data, w, rows) {
       slot = (slot + 1) & (size - 1);
     }
   }
-  const order = Uint32Array.from(reps.keys()).sort((a, b) => {
+  const k = reps.length, R = new Float64Array(w * k), order = new Uint32Array(k);
+  for (let e = 0; e < k; e++) {
+    order[e] = e;
+    for (let c = 0; c < w; c++) R[w * e + c] = data[w * reps[e] + c];
+  }
+  order.sort((a, b) => {
     for (let c = 0; c < w; c++) {
-      const x = data[w * reps[a] + c], y = data[w * reps[b] + c];
+      const x = R[w * a + c], y = R[w * b + c];
       if (x !== y) return x < y ? -1 : 1;
     }
     return 0;
   });
-  const rankOf = new Uint32Array(reps.length);
-  order.forEach((e, i) => { rankOf[e] = i; });
-  return [id.map((e) => rankOf[e]), Uint32Array.from(order, (e) => reps[e])];
+  const rankOf = new Uint32Array(k), sortedRows = new Uint32Array(k);
+  for (let i = 0; i < k; i++) { rankOf[order[i]] = i; sortedRows[i] = reps[order[i]]; }
+  for (let i = 0; i < id.length; i++) id[i] = rankOf[id[i]];
+  return [id, sortedRows];
 }
 
 // Triangles (Uint32Array 3t, distinct indices < k): each rotated to start at its lowest index,
@@ -89,7 +96,7 @@ function canonicalFaces(faces, k) {
     rot[f] = r;
     for (let j = 0; j < 3; j++) rotated[3 * f + j] = faces[3 * f + (r + j) % 3];
   }
-  let order = Uint32Array.from({ length: t }, (_, i) => i), next = new Uint32Array(t);
+  let order = iota(t), next = new Uint32Array(t);
   const count = new Uint32Array(k + 1);
   for (let col = 2; col >= 0; col--) {            // LSD radix: stable counting sorts
     count.fill(0);
@@ -99,14 +106,29 @@ function canonicalFaces(faces, k) {
     [order, next] = [next, order];
   }
   const sorted = new Uint32Array(3 * t), rotation = new Uint8Array(t);
-  order.forEach((f, i) => { sorted.set(rotated.subarray(3 * f, 3 * f + 3), 3 * i); rotation[i] = rot[f]; });
+  for (let i = 0; i < t; i++) {
+    const f = order[i];
+    sorted[3 * i] = rotated[3 * f]; sorted[3 * i + 1] = rotated[3 * f + 1]; sorted[3 * i + 2] = rotated[3 * f + 2];
+    rotation[i] = rot[f];
+  }
   return [sorted, order, rotation];
 }
 
-function cross(p, a, b, c) {
-  const e1x = p[3 * b] - p[3 * a], e1y = p[3 * b + 1] - p[3 * a + 1], e1z = p[3 * b + 2] - p[3 * a + 2];
-  const e2x = p[3 * c] - p[3 * a], e2y = p[3 * c + 1] - p[3 * a + 1], e2z = p[3 * c + 2] - p[3 * a + 2];
-  return [e1y * e2z - e1z * e2y, e1z * e2x - e1x * e2z, e1x * e2y - e1y * e2x];
+function iota(n) {
+  const a = new Uint32Array(n);
+  for (let i = 0; i < n; i++) a[i] = i;
+  return a;
+}
+
+// (b - a) x (c - a) of the triangles `faces` (indices into positions p) -> out (Float64Array 3t).
+function crossAll(p, faces, out = new Float64Array(faces.length)) {
+  for (let f = 0; f < faces.length; f += 3) {
+    const a = 3 * faces[f], b = 3 * faces[f + 1], c = 3 * faces[f + 2];
+    const e1x = p[b] - p[a], e1y = p[b + 1] - p[a + 1], e1z = p[b + 2] - p[a + 2];
+    const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
+    out[f] = e1y * e2z - e1z * e2y; out[f + 1] = e1z * e2x - e1x * e2z; out[f + 2] = e1x * e2y - e1y * e2x;
+  }
+  return out;
 }
 
 // The rules above, on meshparse.js's raw form.
@@ -131,26 +153,22 @@ export function buildMesh(raw, limits, progress = () => {}) {
   posRows.forEach((r, i) => upos.set(vertices.subarray(3 * r, 3 * r + 3), 3 * i));
   progress(0.4);
   // 1. drop zero-area triangles
-  const keep = [];
-  for (let f = 0; f < m; f++) {
-    const n = cross(upos, cornerPos[3 * f], cornerPos[3 * f + 1], cornerPos[3 * f + 2]);
-    if (n[0] !== 0 || n[1] !== 0 || n[2] !== 0) keep.push(f);
-  }
-  if (keep.length === 0) throw new MeshFileError("degenerate", { triangles: m });
-  const kept = new Uint32Array(3 * keep.length);
-  keep.forEach((f, i) => kept.set(cornerPos.subarray(3 * f, 3 * f + 3), 3 * i));
+  const area = crossAll(upos, cornerPos);
+  let t = 0;
+  const keep = new Uint32Array(m);
+  for (let f = 0; f < m; f++) if (area[3 * f] !== 0 || area[3 * f + 1] !== 0 || area[3 * f + 2] !== 0) keep[t++] = f;
+  if (t === 0) throw new MeshFileError("degenerate", { triangles: m });
+  const kept = new Uint32Array(3 * t);
+  for (let i = 0; i < t; i++) for (let j = 0; j < 3; j++) kept[3 * i + j] = cornerPos[3 * keep[i] + j];
   let [faces, order, rotation] = canonicalFaces(kept, k);
-  const t = keep.length;
   progress(0.6);
   // 3. computed normals, summed in canonical triangle order
-  const acc = new Float64Array(3 * k), first = new Int32Array(k).fill(-1), faceN = new Float64Array(3 * t);
+  const acc = new Float64Array(3 * k), first = new Int32Array(k).fill(-1), faceN = crossAll(upos, faces);
   for (let f = 0; f < t; f++) {
-    const n = cross(upos, faces[3 * f], faces[3 * f + 1], faces[3 * f + 2]);
-    faceN.set(n, 3 * f);
     for (let j = 0; j < 3; j++) {
       const v = faces[3 * f + j];
       if (first[v] < 0) first[v] = f;
-      for (let c = 0; c < 3; c++) acc[3 * v + c] += n[c];
+      for (let c = 0; c < 3; c++) acc[3 * v + c] += faceN[3 * f + c];
     }
   }
   const computed = new Float64Array(3 * k);
@@ -174,7 +192,7 @@ export function buildMesh(raw, limits, progress = () => {}) {
       positions.set(upos.subarray(3 * v, 3 * v + 3), 3 * newIndex[v]);
       normals.set(computed.subarray(3 * v, 3 * v + 3), 3 * newIndex[v]);
     }
-    faces = faces.map((v) => newIndex[v]);
+    for (let i = 0; i < faces.length; i++) faces[i] = newIndex[faces[i]];
   } else {
     // per corner (position rank, unit file normal): the distinct pairs become the vertices
     const rows = new Float64Array(4 * 3 * t);
@@ -188,7 +206,7 @@ export function buildMesh(raw, limits, progress = () => {}) {
         rows.set([pos, x + 0, y + 0, z + 0], 4 * (3 * i + j));
       }
     }
-    const [cornerVertex, vertexRows] = canonicalRows(rows, 4, Uint32Array.from({ length: 3 * t }, (_, i) => i));
+    const [cornerVertex, vertexRows] = canonicalRows(rows, 4, iota(3 * t));
     positions = new Float64Array(3 * vertexRows.length); normals = new Float64Array(3 * vertexRows.length);
     vertexRows.forEach((r, i) => {
       positions.set(upos.subarray(3 * rows[4 * r], 3 * rows[4 * r] + 3), 3 * i);
