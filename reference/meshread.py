@@ -98,11 +98,12 @@ def read_stl(data, limits):
     binary = n >= 0 and len(data) == 84 + 50 * n
     if binary and n > limits["max_triangles"]:
         raise MeshFileError("too_many_triangles", {"triangles": n, "max_triangles": limits["max_triangles"]})
-    if not binary and data[:5].lower() != b"solid":
+    ascii = not binary and data[:5].lower() == b"solid" and (b"facet" in data or b"endsolid" in data)
+    if not binary and not ascii:   # (binary headers often begin with "solid" too)
         raise MeshFileError("truncated" if n < 0 or len(data) < 84 + 50 * n else "malformed", {"format": "STL"})
-    if not binary and data.count(b"vertex") % 3:
+    if ascii and data.count(b"vertex") % 3:
         raise MeshFileError("malformed", {"format": "STL"})
-    if binary and n == 0:
+    if (binary and n == 0) or (ascii and b"vertex" not in data):
         return np.zeros((0, 3)), np.zeros((0, 3), np.int64), None
     kw = _load(load_stl, data, "STL")
     v = np.asarray(kw["vertices"], np.float64)

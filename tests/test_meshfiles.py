@@ -17,7 +17,6 @@ import pytest
 import trimesh
 
 from reference import geometry, meshfile
-from reference.browser import Browser
 from reference.mesherrors import LIMITS, MESSAGES, MeshFileError, format_mesh_error
 from reference.paths import OUTPUT, ROOT
 from reference.tolerance import TOL
@@ -87,6 +86,8 @@ BAD = {   # file name: (bytes, code, data)
     "sphere.xyz": (b"v 0 0 0\n", "unknown_format", {"ext": ".xyz"}),
     "truncated.stl": (_sphere_stl[:-70], "truncated", {"format": "STL"}),
     "truncated-header.stl": (b"\x00" * 60, "truncated", {"format": "STL"}),
+    "truncated-solid.stl": (b"solid" + _sphere_stl[5:-70], "truncated", {"format": "STL"}),
+    "no-triangles-ascii.stl": (b"solid nothing\nendsolid nothing\n", "empty", {}),
     "truncated.ply": (_sphere_ply[:-20], "truncated", {"format": "PLY"}),
     "big-endian.ply": (PLY_HEAD.format("binary_big_endian").encode() + b"\x00" * 40, "unknown_format",
                        {"ext": "PLY binary_big_endian"}),
@@ -140,18 +141,19 @@ def meshes():
 
 
 @pytest.fixture(scope="module")
-def page(meshes):
-    with Browser(meshes) as b:
-        b.open()
-        yield b
+def page(meshes, browser):
+    browser.open()
+    return browser
 
 
 def page_load(page, name, limits=LIMITS):
-    """The page's worker on /scenes/NAME: {mesh: {p, n, f}} or {error: {code, data, it, en}}."""
-    out = page.page.evaluate("""async ([name, limits]) => {
+    """The page's worker on the file's bytes: {mesh: {p, n, f}} or {error: {code, data, it, en}}."""
+    data = base64.b64encode((MESHES / name).read_bytes()).decode()
+    errors_before = len(page.console_errors)
+    out = page.page.evaluate("""async ([name, limits, data]) => {
         const { loadMeshFile } = await import('./js/meshfile.js');
         const { formatMeshError } = await import('./js/mesherrors.js');
-        const bytes = await (await fetch('scenes/' + name)).arrayBuffer();
+        const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0)).buffer;
         const phases = new Set();
         try {
             const m = await loadMeshFile(bytes, name, limits, (phase) => phases.add(phase));
@@ -160,8 +162,8 @@ def page_load(page, name, limits=LIMITS):
         } catch (e) {
             return {error: {code: e.code, data: e.data, it: formatMeshError(e, 'it'), en: formatMeshError(e, 'en')}};
         }
-    }""", [name, limits])
-    assert not page.console_errors, page.console_errors
+    }""", [name, limits, data])
+    assert page.console_errors[errors_before:] == []
     return out
 
 

@@ -80,7 +80,8 @@ export function parseObj(text, progress) {
 }
 
 // Binary when the size is exactly 84 + 50 n (n from the header); else ASCII if it begins with
-// "solid"; else a binary file shorter than its header says (or not an STL at all).
+// "solid" and holds "facet" or "endsolid" (binary headers often begin with "solid" too); else a
+// binary file shorter than its header says (truncated) or longer (malformed).
 export function parseStl(bytes, progress, maxTriangles) {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const n = bytes.length >= 84 ? view.getUint32(80, true) : -1;
@@ -95,11 +96,11 @@ export function parseStl(bytes, progress, maxTriangles) {
     }
     return { format: "STL", vertices, corners: identity(3 * n), normals: null, cornerNormals: null };
   }
-  if (head.toLowerCase() !== "solid") {
+  const text = head.toLowerCase() === "solid" ? new TextDecoder().decode(bytes) : "";
+  if (!text.includes("facet") && !text.includes("endsolid")) {   // not ASCII: a binary of the wrong size
     if (n < 0 || bytes.length < 84 + 50 * n) throw new MeshFileError("truncated", { format: "STL" });
     throw new MeshFileError("malformed", { format: "STL" });
   }
-  const text = new TextDecoder().decode(bytes);
   const v = new Grow(Float64Array);
   for (const line of lines(text, progress)) {
     if (!line.startsWith("vertex")) continue;
