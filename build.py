@@ -5,6 +5,7 @@
     python3 build.py render SCENE.json --engine reference|app|browser --out OUT.png
     python3 build.py goldens [--check] [SCENE ...]            regenerate or check tests/scenes/*.png
     python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
+    python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
 
 Only the standard library is imported up here, so that `serve` works on a bare machine; the
@@ -26,6 +27,10 @@ STAMP = VENV / ".requirements.sha256"
 # browser (the tests, the report, --engine browser).
 GL_PACKAGES = ["libegl-mesa0", "libgl1-mesa-dri", "libegl1", "libgles2"]
 BROWSER_PACKAGES = ["chromium"]
+# three.js, for the peer benchmark alone (bench --peer): pinned, installed by npm into a folder
+# git ignores, served only by the benchmark's own server; never part of the page.
+THREE_PIN = "three@0.187.0"
+PEER_CACHE = ROOT / ".cache" / "peer"
 
 
 def say(msg):
@@ -103,6 +108,25 @@ def ensure_debian(browser=True):
         apt_install(missing)
 
 
+def three_build():
+    """Install the pinned three.js into .cache/peer/ unless it is there; returns its build/ folder."""
+    name, version = THREE_PIN.split("@")
+    package = PEER_CACHE / "node_modules" / name
+    manifest = package / "package.json"
+    if not (manifest.exists() and f'"version": "{version}"' in manifest.read_text()):
+        if shutil.which("npm") is None:
+            if is_root():
+                apt_install(["npm"])
+            else:
+                fail("the peer benchmark needs npm to install three.js: sudo apt-get install npm", 3)
+        PEER_CACHE.mkdir(parents=True, exist_ok=True)
+        if run(["npm", "install", "--prefix", PEER_CACHE, "--no-save", "--no-audit", "--no-fund",
+                "--loglevel=error", THREE_PIN]) != 0 or not manifest.exists():
+            fail(f"npm could not install {THREE_PIN} into {PEER_CACHE}", 3)
+        say(f"wrote {package}")
+    return package / "build", version
+
+
 def reexec_in_venv():
     """Run this same command again with .venv's Python (a no-op when already there)."""
     if inside_venv():
@@ -144,9 +168,20 @@ def cmd_goldens(args):
 
 
 def cmd_bench(args):
+    if args.peer:
+        return cmd_bench_peer(args)
     from reference.bench import bench_command
     ensure_debian(browser=False)
-    bench_command(args.quick, args.out)
+    bench_command(args.quick, args.out or str(ROOT / "web" / "bench"))
+
+
+def cmd_bench_peer(args):
+    from reference.tools.peer.run import peer_command
+    ensure_debian(browser=True)
+    build, version = three_build()
+    # --quick (the test suite's) never overwrites the committed chart: output/ unless --out says
+    out = args.out or str(ROOT / ("output/peer-quick" if args.quick else "web/bench"))
+    peer_command(args.quick, out, build, f"three.js {version}")
 
 
 def cmd_test(args):
@@ -174,7 +209,10 @@ def parser():
     g.set_defaults(func=cmd_goldens, needs_venv=True)
     b = sub.add_parser("bench", help="measure speed against accuracy; write bench.json and the charts")
     b.add_argument("--quick", action="store_true", help="a small, fast run (the test suite's)")
-    b.add_argument("--out", default=str(ROOT / "web" / "bench"), help="folder for bench.json and the charts (default web/bench/)")
+    b.add_argument("--peer", action="store_true", help="this page's renderer against three.js in headless Chromium: "
+                   "peer.json and peer.png (installs the pinned three.js into .cache/peer/)")
+    b.add_argument("--out", default=None, help="folder for the JSON and the charts (default web/bench/; "
+                   "bench --peer --quick: output/peer-quick/)")
     b.set_defaults(func=cmd_bench, needs_venv=True)
     t = sub.add_parser("test", help="set up everything, then run the test suite (more arguments go to pytest)")
     t.set_defaults(func=cmd_test, needs_venv=True)

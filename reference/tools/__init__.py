@@ -1,0 +1,1 @@
+"""Tools for the maintainer that the page never serves (benchmarks, diagnosis)."""

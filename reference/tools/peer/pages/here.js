@@ -1,0 +1,26 @@
+// here.js: this page's side of the peer benchmark, drawn by the page's own modules
+// (web/js/renderer.js, shaders.js, transforms.js): the code a user runs, no copy.
+import { Renderer } from "/js/renderer.js";
+import { loadShaderFiles } from "/js/shaders.js";
+import { shaderDefines } from "/js/transforms.js";
+import { applyVariants } from "./variants.js";
+
+// The one place that knows the renderer's API: update it here when renderer.js changes.
+// Returns frame(), which draws the scene's mesh over the whole canvas as the page's redraw does.
+function adapter(canvas, files, scene, mesh) {
+  const renderer = new Renderer(canvas, files);
+  renderer.setMesh("peer", mesh);
+  const rect = [0, 0, canvas.width, canvas.height];
+  const defines = shaderDefines(scene, true);
+  return { gl: renderer.gl, renderer, frame: () => renderer.draw(scene, "peer", rect, { defines }) };
+}
+
+export async function makeSide(canvas, scene, mesh, variants) {
+  const files = await loadShaderFiles("/shaders/");
+  // Diagnosis only (python -m reference.tools.peer --variant ...): patch the renderer's GL calls
+  // on this copy before it is built; with no variants nothing is touched.
+  const restore = applyVariants(canvas, variants, scene);
+  const side = adapter(canvas, files, scene, mesh);
+  restore();
+  return { gl: side.gl, frame: side.frame, triangles: mesh.faces.length / 3, version: "this page" };
+}

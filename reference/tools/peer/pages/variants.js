@@ -1,0 +1,136 @@
+// variants.js: diagnosis only. Each variant patches the WebGL2 context the page's renderer gets,
+// on this benchmark's copy, to measure one lever of issue 9 before anyone changes web/:
+//   cull      back faces culled (closed meshes seen from outside: no visible pixel can change)
+//   prepass   a depth-only pre-pass (same vertex shader, empty fragment shader), then the
+//             shading pass with depthFunc LEQUAL: every visible pixel shaded once
+//   ulocs     uniform locations and active-uniform lists looked up once per program
+//   unroll    the light loop unrolled in the assembled shader, each light's type a constant
+// The benchmark compares every variant's picture with the unpatched one (same_pixels).
+const KNOWN = ["cull", "prepass", "ulocs", "unroll"];
+
+function patchCull(gl) {
+  const disable = gl.disable.bind(gl);
+  gl.disable = (cap) => {
+    if (cap === gl.CULL_FACE) { gl.enable(gl.CULL_FACE); gl.cullFace(gl.BACK); gl.frontFace(gl.CCW); return; }
+    disable(cap);
+  };
+}
+
+function patchUniformLookups(gl) {
+  const locations = new Map(), actives = new Map(), counts = new Map();
+  const getUniformLocation = gl.getUniformLocation.bind(gl);
+  const getActiveUniform = gl.getActiveUniform.bind(gl);
+  const getProgramParameter = gl.getProgramParameter.bind(gl);
+  const per = (map, prog) => { if (!map.has(prog)) map.set(prog, new Map()); return map.get(prog); };
+  gl.getUniformLocation = (prog, name) => {
+    const m = per(locations, prog);
+    if (!m.has(name)) m.set(name, getUniformLocation(prog, name));
+    return m.get(name);
+  };
+  gl.getActiveUniform = (prog, i) => {
+    const m = per(actives, prog);
+    if (!m.has(i)) m.set(i, getActiveUniform(prog, i));
+    return m.get(i);
+  };
+  gl.getProgramParameter = (prog, p) => {
+    if (p !== gl.ACTIVE_UNIFORMS) return getProgramParameter(prog, p);
+    if (!counts.has(prog)) counts.set(prog, getProgramParameter(prog, p));
+    return counts.get(prog);
+  };
+}
+
+// Depth pre-pass: before each triangle draw of a shading program, the same draw with the same
+// vertex shader and an empty fragment shader into depth only.
+function patchPrepass(gl) {
+  const names = new WeakMap();            // location -> uniform name
+  const values = new Map();               // name -> last matrix set
+  const vertexSource = new WeakMap();     // program -> its vertex shader's source
+  const sources = new WeakMap();
+  const depthPrograms = new Map();
+  let current = null;
+  const shaderSource = gl.shaderSource.bind(gl), attachShader = gl.attachShader.bind(gl);
+  gl.shaderSource = (s, src) => { sources.set(s, src); shaderSource(s, src); };
+  gl.attachShader = (p, s) => {
+    if (gl.getShaderParameter(s, gl.SHADER_TYPE) === gl.VERTEX_SHADER) vertexSource.set(p, sources.get(s));
+    attachShader(p, s);
+  };
+  const getUniformLocation = gl.getUniformLocation.bind(gl);
+  gl.getUniformLocation = (p, name) => { const loc = getUniformLocation(p, name); if (loc) names.set(loc, name); return loc; };
+  const uniformMatrix4fv = gl.uniformMatrix4fv.bind(gl);
+  gl.uniformMatrix4fv = (loc, t, v) => { if (loc && names.has(loc)) values.set(names.get(loc), Array.from(v)); uniformMatrix4fv(loc, t, v); };
+  const useProgram = gl.useProgram.bind(gl);
+  gl.useProgram = (p) => { current = p; useProgram(p); };
+  const depthProgram = (vsrc) => {
+    if (!depthPrograms.has(vsrc)) {
+      const compile = (type, src) => { const s = gl.createShader(type); shaderSource(s, src); gl.compileShader(s); return s; };
+      const p = gl.createProgram();
+      attachShader(p, compile(gl.VERTEX_SHADER, vsrc));
+      attachShader(p, compile(gl.FRAGMENT_SHADER, "#version 300 es\nprecision highp float;\nout vec4 o_colour;\nvoid main() { o_colour = vec4(0.0); }\n"));
+      gl.bindAttribLocation(p, 0, "a_position");
+      gl.bindAttribLocation(p, 1, "a_normal");
+      gl.linkProgram(p);
+      if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new Error(`prepass: ${gl.getProgramInfoLog(p)}`);
+      depthPrograms.set(vsrc, { p, model: getUniformLocation(p, "u_model"), vp: getUniformLocation(p, "u_viewProjection"), nm: getUniformLocation(p, "u_normalMatrix") });
+    }
+    return depthPrograms.get(vsrc);
+  };
+  const drawElements = gl.drawElements.bind(gl);
+  gl.drawElements = (mode, count, type, offset) => {
+    const vsrc = current && vertexSource.get(current);
+    if (mode !== gl.TRIANGLES || !vsrc || !vsrc.includes("u_model") || vsrc.includes("SHADING_VERTEX\n")) {
+      drawElements(mode, count, type, offset);
+      return;
+    }
+    const shading = current, d = depthProgram(vsrc);
+    useProgram(d.p);
+    uniformMatrix4fv(d.model, false, values.get("u_model"));
+    uniformMatrix4fv(d.vp, false, values.get("u_viewProjection"));
+    if (d.nm) gl.uniformMatrix3fv(d.nm, false, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    gl.colorMask(false, false, false, false);
+    drawElements(mode, count, type, offset);
+    gl.colorMask(true, true, true, true);
+    gl.depthFunc(gl.LEQUAL);
+    gl.depthMask(false);
+    useProgram(shading);
+    drawElements(mode, count, type, offset);
+    gl.depthMask(true);
+    gl.depthFunc(gl.LESS);
+  };
+}
+
+// The light loop of lighting.glsl unrolled: shadeLight copied once per light as shadeLight_k,
+// with [i] -> [k] and u_lightType[k] -> that light's LIGHT_* constant.
+function patchUnroll(gl, scene) {
+  const types = scene.lights.map((l) => `LIGHT_${l.type.toUpperCase()}`);
+  const shaderSource = gl.shaderSource.bind(gl);
+  gl.shaderSource = (s, src) => {
+    if (!/#define LIGHT_COUNT /.test(src)) { shaderSource(s, src); return; }
+    const head = "LightTerms shadeLight(int i, vec3 P, vec3 N, vec3 V) {";
+    const start = src.indexOf(head), end = src.indexOf("\n    return t;\n}\n", start);
+    const loop = /#ifdef LIGHT_COUNT\n\s*for \(int i = 0; i < LIGHT_COUNT; \+\+i\) \{[^\n]*\n#else\n[^\n]*\n[^\n]*\n#endif\n\s*LightTerms t = shadeLight\(i, P, N, V\);\n\s*colour \+= t\.I_ambient \+ t\.I_diffuse \+ t\.I_specular;\n\s*\}/;
+    if (start < 0 || end < 0 || !loop.test(src)) throw new Error("unroll: lighting.glsl no longer has the loop this variant rewrites");
+    const body = src.slice(start + head.length, end + "\n    return t;\n}\n".length);
+    const copies = types.map((type, k) => `LightTerms shadeLight_${k}(vec3 P, vec3 N, vec3 V) {` +
+      body.replaceAll("u_lightType[i]", `${type}`).replaceAll("[i]", `[${k}]`)).join("\n");
+    const calls = types.map((_, k) => `    { LightTerms t = shadeLight_${k}(P, N, V); colour += t.I_ambient + t.I_diffuse + t.I_specular; }`).join("\n");
+    const cut = end + "\n    return t;\n}\n".length;
+    shaderSource(s, (src.slice(0, cut) + copies + src.slice(cut)).replace(loop, calls));
+  };
+}
+
+// Patch the next webgl2 context the canvas hands out; returns the function that stops patching.
+export function applyVariants(canvas, variants, scene) {
+  for (const v of variants) if (!KNOWN.includes(v)) throw new Error(`unknown variant ${v}; allowed: ${KNOWN.join(", ")}`);
+  if (!variants.length) return () => {};
+  const getContext = canvas.getContext;
+  canvas.getContext = function (type, attrs) {
+    const gl = getContext.call(this, type, attrs);
+    if (type !== "webgl2" || !gl) return gl;
+    if (variants.includes("cull")) patchCull(gl);
+    if (variants.includes("unroll")) patchUnroll(gl, scene);
+    if (variants.includes("prepass")) patchPrepass(gl);
+    if (variants.includes("ulocs")) patchUniformLookups(gl);
+    return gl;
+  };
+  return () => { delete canvas.getContext; };
+}

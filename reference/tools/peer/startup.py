@@ -1,0 +1,109 @@
+"""What a user waits for on the default page (web/index.html): navigation to the first drawn
+frame, and a control change (a term's checkbox) to its pixels in the canvas."""
+import shutil
+import statistics
+
+from ...browser import CHROMIUM, CHROMIUM_ARGS
+from .server import PeerServer
+
+# Before the page's own scripts: keep the page's WebGL2 context, and when main.js sets
+# lightingExplorer.ready (after its first draw()), read one pixel back (the frame is then really
+# drawn) and note performance.now(), milliseconds since navigation began.
+WATCH = """(() => {
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (type, attrs) {
+    const c = getContext.call(this, type, attrs);
+    if (type === "webgl2" && c && !window.__peerGL) window.__peerGL = c;
+    return c;
+  };
+  const marks = (window.__peerMarks = {});
+  let api;
+  Object.defineProperty(window, "lightingExplorer", { configurable: true, get() { return api; }, set(v) {
+    api = v;
+    let ready = v.ready;
+    Object.defineProperty(v, "ready", { configurable: true, enumerable: true, get() { return ready; }, set(x) {
+      if (x && marks.first_frame_ms === undefined) {
+        const gl = window.__peerGL;
+        if (gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        marks.first_frame_ms = performance.now();
+      }
+      ready = x;
+    } });
+  } });
+})();"""
+
+# Toggle the diffuse term's checkbox; poll, once per animation frame after the page's own draw,
+# the pixel at the canvas's centre until it changes; milliseconds from the click.
+TOGGLE = """async (n) => {
+  const gl = window.__peerGL;
+  const box = document.querySelector('input[data-path="terms.diffuse"]');
+  if (!gl || !box) throw new Error("no WebGL2 context or no diffuse checkbox on the page");
+  const x = Math.floor(gl.drawingBufferWidth / 2), y = Math.floor(gl.drawingBufferHeight / 2);
+  const px = () => { const p = new Uint8Array(4); gl.readPixels(x, y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, p); return p.join(","); };
+  const frame = () => new Promise((r) => requestAnimationFrame(r));
+  const times = [];
+  for (let i = 0; i < n; i++) {
+    await frame(); await frame();
+    const before = px();
+    const t0 = performance.now();
+    box.click();
+    const t1 = await new Promise((resolve, reject) => {
+      const check = () => {
+        if (px() !== before) resolve(performance.now());
+        else if (performance.now() - t0 > 10000) reject(new Error("the canvas did not change within 10 s"));
+        else requestAnimationFrame(check);
+      };
+      requestAnimationFrame(check);
+    });
+    times.push(t1 - t0);
+  }
+  return times;
+}"""
+
+
+def _launch(pw):
+    return pw.chromium.launch(executable_path=shutil.which("chromium") or CHROMIUM, args=CHROMIUM_ARGS)
+
+
+def _open_default(browser, url):
+    page = browser.new_page(viewport={"width": 1280, "height": 720})
+    page.add_init_script(WATCH)
+    page.goto(url + "index.html")
+    page.wait_for_function("window.__peerMarks && window.__peerMarks.first_frame_ms !== undefined", timeout=60000)
+    error = page.evaluate("window.lightingExplorer.error")
+    if error:
+        raise RuntimeError(f"the default page reports an error: {error}")
+    return page
+
+
+def first_frame(three_build, runs):
+    """Each run a fresh browser (no compiled shader kept from before); ms from navigation start."""
+    from playwright.sync_api import sync_playwright
+    times, dcl = [], []
+    with PeerServer(three_build) as url, sync_playwright() as pw:
+        for _ in range(runs):
+            browser = _launch(pw)
+            try:
+                page = _open_default(browser, url)
+                times.append(page.evaluate("window.__peerMarks.first_frame_ms"))
+                dcl.append(page.evaluate("performance.getEntriesByType('navigation')[0].domContentLoadedEventEnd"))
+            finally:
+                browser.close()
+    return {"median_ms": statistics.median(times), "runs_ms": times, "dom_content_loaded_ms": dcl,
+            "what": "navigation start to main.js's first draw() of web/index.html, synchronised by a pixel read; "
+                    "a fresh browser each run, viewport 1280x720"}
+
+
+def control_to_pixels(three_build, toggles):
+    from playwright.sync_api import sync_playwright
+    with PeerServer(three_build) as url, sync_playwright() as pw:
+        browser = _launch(pw)
+        try:
+            page = _open_default(browser, url)
+            times = page.evaluate(TOGGLE, toggles)
+            size = page.evaluate("[window.__peerGL.drawingBufferWidth, window.__peerGL.drawingBufferHeight]")
+        finally:
+            browser.close()
+    return {"median_ms": statistics.median(times), "runs_ms": times, "canvas": size,
+            "what": "click on the diffuse term's checkbox of the default page until the canvas's centre pixel "
+                    "changes (polled once per animation frame, after the page's own draw)"}
