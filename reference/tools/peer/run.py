@@ -10,7 +10,6 @@ import json
 import os
 import platform
 import shutil
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -82,6 +81,7 @@ def measure_point(session, point, timing, index, variants=(), image=True):
     """Both sides of one point; returns the JSON row and the two pictures."""
     order = SIDES if index % 2 == 0 else SIDES[::-1]
     got, pictures = {}, {}
+    load = os.getloadavg()[0]
     for name in order:
         spec = {"scene": point["scene"], "timing": timing, "image": image,
                 "variants": list(variants) if name == "here" else []}
@@ -92,7 +92,9 @@ def measure_point(session, point, timing, index, variants=(), image=True):
     here, three = got["here"], got["three"]
     row = {"shape": point["shape"], "detail": point["detail"], "lighting": point["lighting"],
            "lights": len(point["scene"]["lights"]), "size": point["size"], "order": list(order),
+           "load_average_1min": [load, os.getloadavg()[0]],
            "triangles": {"here": here["triangles"], "three": three["triangles"]},
+           "mesh": {"here": here["mesh"], "three": three["mesh"]},
            "here_ms": here["median_ms"], "three_ms": three["median_ms"],
            "ratio": here["median_ms"] / three["median_ms"],
            "batches_ms": {"here": here["batch_ms"], "three": three["batch_ms"]},
@@ -112,8 +114,33 @@ def print_row(r):
           flush=True)
 
 
+def markdown(results):
+    """The ratio table for the README, the machine and browser named."""
+    m = results["machine"]
+    lines = [f"Measured on {m['cpus']} CPUs ({m['platform']}), Chromium {m['chromium']} headless, "
+             f"{m['webgl_renderer']}; {m['three']} MeshPhongMaterial against this page's renderer; "
+             f"median of {results['timing']['batches']} batches of up to {results['timing']['frames']} pixel-synchronised frames."]
+    loads = [x for r in results["points"] for x in r.get("load_average_1min", [])]
+    if loads:
+        lines[0] += (f" Load average (1 min) on this shared machine during the points: {min(loads):.1f} to {max(loads):.1f}"
+                     f" for {m['cpus']} CPUs (other work slows both sides; the sides alternate).")
+    lines.append("")
+    for size in sorted({r["size"] for r in results["points"]}):
+        lines += [f"**{size}x{size}**", "", "| shape | triangles (three.js / here) | lights | three.js ms | this page ms | ratio |",
+                  "|---|---|---|---|---|---|"]
+        for r in (r for r in results["points"] if r["size"] == size):
+            lines.append(f"| {r['shape']} | {r['triangles']['three']:,} / {r['triangles']['here']:,} | {r['lighting']} | "
+                         f"{r['three_ms']:.2f} | {r['here_ms']:.2f} | {r['ratio']:.2f} |")
+        lines.append("")
+    for what, label in (("first_frame", "time to first frame"), ("control_to_pixels", "control to pixels")):
+        if what in results:
+            lines.append(f"- {label}: median {results[what]['median_ms']:.0f} ms "
+                         f"(runs: {', '.join(f'{t:.0f}' for t in results[what]['runs_ms'])}); {results[what]['what']}")
+    return "\n".join(lines) + "\n"
+
+
 def machine(session, sample):
-    return {"cpus": os.cpu_count(), "platform": platform.platform(), "python": sys.version.split()[0],
+    return {"cpus": os.cpu_count(), "load_average": os.getloadavg(), "platform": platform.platform(), "python": sys.version.split()[0],
             "chromium": session.browser.version, "chromium_args": CHROMIUM_ARGS,
             "webgl_renderer": sample["renderer"], "user_agent": sample["userAgent"],
             "three": sample.get("three_version")}
@@ -155,6 +182,9 @@ def peer_command(quick, out_folder, three_build, three_version, variants=(), sta
     out = folder / "peer.json"
     out.write_text(json.dumps(results, indent=1))
     log_write(out)
+    md = folder / "peer.md"
+    md.write_text(markdown(results))
+    log_write(md)
     png = chart(results, folder / "peer.png")
     log_write(png)
     return results

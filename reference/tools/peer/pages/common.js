@@ -68,7 +68,7 @@ async function run(spec) {
   const drawer = await module.makeSide(canvas, scene, mesh, spec.variants || []);
   const timing = timeFrames(drawer.frame, drawer.gl, spec.timing);
   drawer.frame();
-  return { side, triangles: drawer.triangles, ...timing, renderer: rendererString(drawer.gl), version: drawer.version,
+  return { side, triangles: drawer.triangles, ...timing, renderer: rendererString(drawer.gl), version: drawer.version, mesh: drawer.mesh,
     image: spec.image ? readBack(drawer.gl) : null, userAgent: navigator.userAgent };
 }
 

@@ -22,5 +22,5 @@ export async function makeSide(canvas, scene, mesh, variants) {
   const restore = applyVariants(canvas, variants, scene);
   const side = adapter(canvas, files, scene, mesh);
   restore();
-  return { gl: side.gl, frame: side.frame, triangles: mesh.faces.length / 3, version: "this page" };
+  return { gl: side.gl, frame: side.frame, triangles: mesh.faces.length / 3, version: "this page", mesh: "this project's mesh, indexed" };
 }

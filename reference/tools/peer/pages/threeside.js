@@ -11,12 +11,37 @@ export function icosahedronDetail(triangles) {
   return Math.max(0, Math.round(Math.sqrt(triangles / 20)) - 1);
 }
 
+// The same triangles wound counter-clockwise about their normals, as three.js's default
+// FrontSide (back-face culling) expects: where most triangles' winding disagrees with their
+// vertex normals (this project's teapot: the page draws both sides, so its winding never
+// mattered), every triangle's winding is reversed; vertices and normals stay as they are.
+export function frontFaces(mesh) {
+  const p = mesh.positions, n = mesh.normals, f = mesh.faces;
+  let agree = 0;
+  for (let t = 0; t < f.length; t += 3) {
+    const a = 3 * f[t], b = 3 * f[t + 1], c = 3 * f[t + 2];
+    const u = [p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]], v = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
+    const g = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let d = 0;
+    for (const k of [a, b, c]) d += g[0] * n[k] + g[1] * n[k + 1] + g[2] * n[k + 2];
+    agree += d >= 0 ? 1 : -1;
+  }
+  const out = Uint32Array.from(f);
+  if (agree < 0) for (let t = 0; t < out.length; t += 3) [out[t + 1], out[t + 2]] = [out[t + 2], out[t + 1]];
+  return { faces: out, reversed: agree < 0 };
+}
+
+let note = null;
+
 function geometry(scene, mesh) {
+  note = "three.js IcosahedronGeometry, non-indexed";
   if (scene.mesh.shape === "sphere") return new THREE.IcosahedronGeometry(1, icosahedronDetail(mesh.faces.length / 3));
   const g = new THREE.BufferGeometry();
   g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(mesh.positions), 3));
   g.setAttribute("normal", new THREE.BufferAttribute(new Float32Array(mesh.normals), 3));
-  g.setIndex(new THREE.BufferAttribute(new Uint32Array(mesh.faces), 1));
+  const wound = frontFaces(mesh);
+  note = wound.reversed ? "this project's mesh, every triangle's winding reversed to face its normals" : "this project's mesh";
+  g.setIndex(new THREE.BufferAttribute(wound.faces, 1));
   return g;
 }
 
@@ -72,5 +97,5 @@ export async function makeSide(canvas, scene, mesh) {
   camera.up.set(...c.up);
   camera.lookAt(...c.target);
   const triangles = object.geometry.index ? object.geometry.index.count / 3 : object.geometry.attributes.position.count / 3;
-  return { gl: renderer.getContext(), frame: () => renderer.render(world, camera), triangles, version: `three.js r${THREE.REVISION}` };
+  return { gl: renderer.getContext(), frame: () => renderer.render(world, camera), triangles, version: `three.js r${THREE.REVISION}`, mesh: note };
 }
