@@ -33,9 +33,9 @@ def chart(results, path):
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].legend(fontsize=7, ncol=2)
     m = results["machine"]
-    fig.suptitle(f"this page vs {m.get('three') or 'three.js'} MeshPhongMaterial, Blinn-Phong per fragment; "
+    fig.suptitle(f"this page vs {m.get('three') or 'three.js'} MeshPhongMaterial, Blinn-Phong per fragment\n"
                  f"Chromium {m['chromium']}, {m['webgl_renderer']}, {m['cpus']} CPUs", fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
     path = Path(path)
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -1,7 +1,8 @@
 """Diagnosis for the people who will speed the renderer up (not part of build.py): each lever of
 issue 9 measured on the benchmark's patched copy of the page's renderer (pages/variants.js),
-against the unpatched renderer and three.js in the same run, with its picture held to the
-unpatched one.
+against the unpatched renderer and three.js in the same page, each on its own canvas, their
+batches taken in turn (the machine is shared: load changes fall on all alike), with its picture
+held to the unpatched one.
 
     .venv/bin/python -m reference.tools.peer.levers [--quick] [--out DIR] [--variant cull+ulocs ...]
 """
@@ -40,17 +41,17 @@ def main(argv=None):
     with Session(three_cache()) as session:
         for shape, detail, lighting in POINTS[:1] if args.quick else POINTS:
             sc = scene(shape, detail, lighting, 96 if args.quick else args.size)
-            spec = lambda v: {"scene": sc, "timing": timing, "image": True, "variants": v}
-            base = session.side("here", spec([]))
+            canvases = [{"side": "here", "variants": []}, {"side": "three"}] + \
+                       [{"side": "here", "variants": v.split("+")} for v in variants]
+            got = session.in_turn({"scene": sc, "timing": timing, "canvases": canvases})
+            base, three = got[0], got[1]
             base_px, _ = image_stats(base["image"])
-            three = session.side("three", spec([]))
             row = {"shape": shape, "detail": detail, "lighting": lighting, "size": sc["image"]["width"],
                    "triangles": base["triangles"], "here_ms": base["median_ms"], "three_ms": three["median_ms"],
-                   "variants": {}}
+                   "batch_ms": {"here": base["batch_ms"], "three": three["batch_ms"]}, "variants": {}}
             print(f"{shape} {detail} {lighting} {row['size']}px: here {base['median_ms']:.2f} ms, three.js {three['median_ms']:.2f} ms",
                   flush=True)
-            for v in variants:
-                r = session.side("here", spec(v.split("+")))
+            for v, r in zip(variants, got[2:]):
                 px, _ = image_stats(r["image"])
                 diff = np.abs(px.astype(int) - base_px.astype(int))
                 row["variants"][v] = {"ms": r["median_ms"], "batch_ms": r["batch_ms"], "vs_base": r["median_ms"] / base["median_ms"],

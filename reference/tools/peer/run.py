@@ -62,7 +62,7 @@ class Session:
         self._pw.stop()
         self._server.__exit__(*exc)
 
-    def side(self, name, spec):
+    def side(self, name, spec, call="run"):
         page = self.context.new_page()
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
@@ -70,11 +70,15 @@ class Session:
         try:
             page.goto(f"{self.url}peer/bench.html?side={name}")
             page.wait_for_function("window.peer && window.peer.ready", timeout=60000)
-            return page.evaluate("spec => window.peer.run(spec)", spec)
+            return page.evaluate(f"spec => window.peer.{call}(spec)", spec)
         except Exception as e:   # a page's error, told with the page's own messages
             raise PeerError(f"{name} side of {spec['scene']['mesh']}: {e}; page errors: {errors}") from None
         finally:
             page.close()
+
+    def in_turn(self, spec):
+        """Several renderers on one page, batches in turn (levers.py)."""
+        return self.side("levers", spec, call="runInTurn")
 
 
 def measure_point(session, point, timing, index, variants=(), image=True):

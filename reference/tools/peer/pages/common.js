@@ -54,12 +54,15 @@ function rendererString(gl) {
 let ctx = null, teapot = null;
 
 // spec: {scene (raw scene file), timing: {...}, variants: [names], image: bool}.
+async function loadOnce() {
+  if (ctx) return;
+  const [c, text] = await Promise.all([loadContext("/"), fetch("/data/utah-teapot.txt").then((r) => r.text())]);
+  ctx = c;
+  teapot = parseTeapot(text);
+}
+
 async function run(spec) {
-  if (!ctx) {
-    const [c, text] = await Promise.all([loadContext("/"), fetch("/data/utah-teapot.txt").then((r) => r.text())]);
-    ctx = c;
-    teapot = parseTeapot(text);
-  }
+  await loadOnce();
   const scene = parseScene(spec.scene, ctx, "peer scene");
   const mesh = buildMesh(scene.mesh, teapot);
   canvas.width = scene.image.width;
@@ -72,4 +75,43 @@ async function run(spec) {
     image: spec.image ? readBack(drawer.gl) : null, userAgent: navigator.userAgent };
 }
 
-window.peer = { ready: true, side, run };
+// Diagnosis (levers.py): several renderers in one page, each on its own canvas (the page's
+// renderer unpatched, each variant, three.js), their batches taken in turn so that a change in
+// the machine's load falls on all of them alike. Returns per canvas what run() returns.
+async function runInTurn(spec) {
+  await loadOnce();
+  const scene = parseScene(spec.scene, ctx, "peer scene");
+  const mesh = buildMesh(scene.mesh, teapot);
+  const here = await import("./here.js"), three = await import("./threeside.js");
+  const drawers = [];
+  for (const c of spec.canvases) {
+    const cv = document.createElement("canvas");
+    cv.width = scene.image.width;
+    cv.height = scene.image.height;
+    cv.style.width = "64px";
+    document.body.append(cv);
+    drawers.push(await (c.side === "three" ? three : here).makeSide(cv, scene, mesh, c.variants || []));
+  }
+  const t = spec.timing, out = drawers.map(() => ({ batch_ms: [] }));
+  const sync = drawers.map((d) => syncer(d.gl));
+  const n = drawers.map((d, i) => {
+    const warm = [];
+    for (let k = 0; k < t.warmup; k++) { const t0 = performance.now(); d.frame(); sync[i](); warm.push(performance.now() - t0); }
+    return Math.max(t.minFrames, Math.min(t.frames, Math.floor(t.budgetMs / Math.max(warm[warm.length - 1], 0.05))));
+  });
+  for (let b = 0; b < t.batches; b++) {
+    drawers.forEach((d, i) => {
+      const t0 = performance.now();
+      for (let k = 0; k < n[i]; k++) { d.frame(); sync[i](); }
+      out[i].batch_ms.push((performance.now() - t0) / n[i]);
+    });
+  }
+  return drawers.map((d, i) => {
+    const sorted = out[i].batch_ms.slice().sort((a, b) => a - b);
+    d.frame();
+    return { ...spec.canvases[i], median_ms: sorted[Math.floor(sorted.length / 2)], batch_ms: out[i].batch_ms,
+      frames_per_batch: n[i], triangles: d.triangles, renderer: rendererString(d.gl), image: readBack(d.gl) };
+  });
+}
+
+window.peer = { ready: true, side, run, runInTurn };
