@@ -5,8 +5,9 @@
 //             shading pass with depthFunc LEQUAL: every visible pixel shaded once
 //   ulocs     uniform locations and active-uniform lists looked up once per program
 //   unroll    the light loop unrolled in the assembled shader, each light's type a constant
+//   none      nothing patched: a second unpatched canvas, the control (A/A) of the method
 // The benchmark compares every variant's picture with the unpatched one (same_pixels).
-const KNOWN = ["cull", "prepass", "ulocs", "unroll"];
+const KNOWN = ["cull", "prepass", "ulocs", "unroll", "none"];
 
 function patchCull(gl) {
   const disable = gl.disable.bind(gl);
