@@ -199,6 +199,38 @@ def teapot(detail):
 BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "teapot": teapot}
 
 
+def face_normals(mesh):
+    """(m, 3) unit geometric normals of the triangles, in object space: the cross product
+    (b - a) x (c - a) of each triangle's edges divided by its length, and turned round where it
+    points against the sum of its three vertex normals (a winding that disagrees with the
+    normals: the teapot's patches), so that it faces outwards as they do. A zero-area triangle
+    gets its vertex normals' direction (it covers no pixel)."""
+    p, f, n = mesh["positions"], mesh["faces"], mesh["normals"]
+    a, b, c = p[f[:, 0]], p[f[:, 1]], p[f[:, 2]]
+    e1, e2 = b - a, c - a
+    cross = np.stack([e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1],
+                      e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2],
+                      e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]], 1)
+    around = n[f[:, 0]] + n[f[:, 1]] + n[f[:, 2]]
+    agree = cross[:, 0] * around[:, 0] + cross[:, 1] * around[:, 1] + cross[:, 2] * around[:, 2]
+    cross = np.where((agree < 0)[:, None], -cross, cross)
+    zero = (cross == 0).all(1)
+    cross[zero] = around[zero]
+    return _normalize_rows(cross)
+
+
+def flat_mesh(mesh):
+    """The mesh as flat shading draws it (web/js/geometry.js flatMesh agrees): every triangle its
+    own three vertices (no vertex shared), each carrying the triangle's geometric normal
+    (face_normals) as its normal and the triangle's centroid (a + b + c) / 3 as `centroids`
+    (3m, 3): the shader evaluates the equation there, the same at all three corners."""
+    p, f = mesh["positions"], mesh["faces"]
+    a, b, c = p[f[:, 0]], p[f[:, 1]], p[f[:, 2]]
+    corner = np.arange(3 * len(f), dtype=np.int64)
+    return {"positions": p[f.ravel()], "normals": np.repeat(face_normals(mesh), 3, axis=0),
+            "centroids": np.repeat((a + b + c) / 3.0, 3, axis=0), "faces": corner.reshape(-1, 3)}
+
+
 def load_mesh_file(path):
     """A mesh file (OBJ, STL, PLY, OFF), by the rules the page applies too (reference/meshfile.py)."""
     return meshfile.load_mesh_file(path)

@@ -1,18 +1,11 @@
 """The one error a bad mesh file gets: a code, the data its message needs, and that message in
 Italian and English, word for word as web/js/mesherrors.js says it (codes listed there).
-Also the limits, proposed for the contract."""
+The limits are the contract's ("mesh_file")."""
 from .contract import CONTRACT
 from .scene import SceneError
 
-# Proposed for the contract (web/data/params.json "mesh_file"); used until it is there.
-# 2^21 triangles: at most 84 bytes each on the GPU (float32 position and normal per vertex, at
-# worst three vertices a triangle, and three uint32 indices), 176 MB at worst, about 50 MB for a
-# closed mesh, beside a transient of about 150 bytes a triangle in the page's parser.
-# 256 MiB: the page decodes a text file whole (V8's longest string is 2^29 characters), and a
-# 2^21-triangle binary STL is 100 MiB, a 1M-triangle ASCII STL about 250 MB.
-PROPOSED_LIMITS = {"formats": ["obj", "stl", "ply", "off"], "max_bytes": 256 * 2 ** 20,
-                   "max_triangles": 2 ** 21}
-LIMITS = CONTRACT.get("mesh_file", PROPOSED_LIMITS)
+# The formats and limits (web/data/params.json "mesh_file", where their reasons are written).
+LIMITS = CONTRACT["mesh_file"]
 
 _ALLOWED = {"it": "ammessi: OBJ, STL (ASCII o binario), PLY (ASCII o binario little-endian) o OFF",
             "en": "allowed: OBJ, STL (ASCII or binary), PLY (ASCII or binary little-endian) or OFF"}

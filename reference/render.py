@@ -3,25 +3,66 @@
 pyrender decides which triangle each pixel centre sees (visibility only, never a shaded value);
 then, for every covered pixel at once, the camera ray through the pixel centre is intersected
 with that triangle in float64 and the lighting equation (reference/lighting.py) is evaluated:
-per pixel on the interpolated, renormalized normal (fragment shading), or per vertex, clamped,
-and interpolated with the hit point's barycentric (perspective-correct) weights (vertex shading).
+per pixel on the interpolated, renormalized normal (fragment shading), per vertex, clamped,
+and interpolated with the hit point's barycentric (perspective-correct) weights (vertex shading),
+or once per triangle (flat shading): at its centroid, on its geometric normal, with V from the
+centroid to the eye, one colour over the triangle. The flat inputs are those the GPU receives
+(geometry.flat_mesh: the centroid and the object-space face normal, float32), transformed as
+shade.vert does (model matrix; inverse transpose, renormalized): mathematically the world
+centroid and the unit cross product of the world edges, oriented like the vertex normals.
 
 The reference also marks the pixels that are not fit for a comparison (`mask`):
   COVERED   compared;
   EDGE      within 2 pixels of a silhouette, a self-occlusion or a crease (a jump in geometry);
   UNSTABLE  a hard branch of the equation sits right at the pixel (the spot cone's edge, the
             N.L = 0 gate of the specular term): float32 rounding, or the sub-pixel snap of the
-            vertices that GL ES allows a rasterizer, may take the other side.
+            vertices that GL ES allows a rasterizer, may take the other side; with flat shading
+            also a pixel centre within TOL.subpixel of its triangle's edge, where the colour
+            jumps and that snap decides which triangle the pixel shows.
 """
 import numpy as np
 
 from . import lighting
-from .geometry import build_mesh
+from .geometry import build_mesh, flat_mesh
 from .visibility import triangle_ids
 from .tolerance import TOL
-from .transforms import camera_rays, model_matrix, normal_matrix
+from .transforms import camera_rays, model_matrix, normal_matrix, projection_matrix, view_matrix
 
 BACKGROUND, COVERED, EDGE, UNSTABLE = 0, 255, 128, 64
+
+
+def world_flat(scene, mesh):
+    """World-space float64 centroids and unit geometric normals of the triangles as the GPU
+    receives them (geometry.flat_mesh, float32 in object space): (m, 3), (m, 3)."""
+    flat = flat_mesh(mesh)
+    model = model_matrix(scene["transform"])
+    c = flat["centroids"][::3].astype(np.float32).astype(np.float64)
+    n = flat["normals"][::3].astype(np.float32).astype(np.float64)
+    return c @ model[:3, :3].T + model[:3, 3], lighting.normalize(n @ normal_matrix(model).T)
+
+
+def edge_distances(scene, covered, a, b, c):
+    """(k,) distance in pixels from each covered pixel's centre (covered (h, w), row-major order)
+    to the nearest edge of its triangle (world corners a, b, c (k, 3)) projected on the image,
+    on whichever side of the edge the centre lies."""
+    w, h = scene["image"]["width"], scene["image"]["height"]
+    vp = projection_matrix(scene["camera"], w, h) @ view_matrix(scene["camera"])
+
+    def pixel(p):
+        clip = p @ vp[:, :3].T + vp[:, 3]
+        return np.stack([(clip[:, 0] / clip[:, 3] + 1.0) * 0.5 * w, (1.0 - clip[:, 1] / clip[:, 3]) * 0.5 * h], 1)
+
+    rows, cols = np.nonzero(covered)
+    q = np.stack([cols + 0.5, rows + 0.5], 1)
+    corners = [pixel(a), pixel(b), pixel(c)]
+    out = np.full(len(q), np.inf)
+    for i in range(3):
+        p0, p1 = corners[i], corners[(i + 1) % 3]
+        e = p1 - p0
+        length = np.sqrt((e * e).sum(1))
+        d = np.abs(e[:, 0] * (q[:, 1] - p0[:, 1]) - e[:, 1] * (q[:, 0] - p0[:, 0])) / np.where(length > 0, length, 1.0)
+        out = np.minimum(out, np.where(length > 0, d, 0.0))
+    return out
 
 
 def world_mesh(scene, mesh):
@@ -90,7 +131,8 @@ def render(scene, mesh=None):
     """Render a validated scene. Returns a dict:
     image (h, w, 3) uint8, colour (h, w, 3) float64 in [0, 1], mask (h, w) uint8 (BACKGROUND,
     COVERED, EDGE, UNSTABLE), triangle (h, w) int64 (-1: none), point (h, w, 3) world hit
-    points, normal (h, w, 3) world unit normals used for shading (fragment shading)."""
+    points, normal (h, w, 3) world unit normals used for shading (fragment shading; flat: the
+    triangle's geometric normal)."""
     mesh = build_mesh(scene["mesh"]) if mesh is None else mesh
     w, h = scene["image"]["width"], scene["image"]["height"]
     tri = triangle_ids(scene, mesh)
@@ -112,6 +154,19 @@ def render(scene, mesh=None):
         parts = {}
         colour = lighting.shade(scene, P, N, V, parts)
         unstable = unstable_pixels(branch_distances(scene, parts), covered)
+    elif scene["shading"] == "flat":
+        centroid, face_n = world_flat(scene, mesh)
+        seen = np.unique(idx)                                 # the triangles seen at all
+        parts = {}
+        face_colour = np.zeros((len(faces), 3))
+        face_colour[seen] = lighting.shade(scene, centroid[seen], face_n[seen],
+                                           lighting.normalize(eye - centroid[seen]), parts)
+        face_unstable = np.zeros(len(faces), bool)
+        for q in branch_distances(scene, parts):   # one value per triangle: no raster in it
+            face_unstable[seen] |= np.abs(q) < TOL.branch
+        colour = face_colour[idx]
+        unstable = face_unstable[idx] | (edge_distances(scene, covered, a, b, c) < TOL.subpixel)
+        N = face_n[idx]
     else:
         used = np.unique(f)                                   # the vertices seen at all
         Vv = lighting.normalize(eye - world_p[used])

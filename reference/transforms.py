@@ -110,7 +110,7 @@ def shader_defines(scene, specialized=False):
     Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
     shadeLight per light with its index and type as constants (the loop unrolled, no branch on
     the type, no uniform array indexed by a variable)."""
-    defines = ["SHADING_VERTEX"] if scene["shading"] == "vertex" else []
+    defines = [] if scene["shading"] == "fragment" else [glsl_name("SHADING", scene["shading"])]
     if not specialized:
         return defines
     defines.append("SPECIALIZED")

@@ -244,8 +244,8 @@ def test_every_code_has_words_in_both_languages():
 
 
 def test_page_formats_and_limits_are_the_contracts(page):
-    formats = page.page.evaluate("import('./js/meshfile.js').then((m) => m.FORMATS)")
-    assert formats == LIMITS["formats"]
+    page_limits = page.page.evaluate("import('./js/contract.js').then((m) => m.CONTRACT.mesh_file)")
+    assert page_limits == LIMITS and set(LIMITS) >= {"formats", "max_bytes", "max_triangles"}
 
 
 def test_bad_mesh_in_a_scene_is_one_line(tmp_path):

@@ -7,6 +7,7 @@ import re
 import numpy as np
 
 from ..contract import glsl_defines
+from ..geometry import flat_mesh
 from ..paths import SHADERS
 from ..transforms import shader_defines, uniforms
 from ..visibility import offscreen
@@ -58,6 +59,7 @@ def program(defines=()):
     GL.glAttachShader(prog, fs)
     GL.glBindAttribLocation(prog, 0, "a_position")
     GL.glBindAttribLocation(prog, 1, "a_normal")
+    GL.glBindAttribLocation(prog, 2, "a_centroid")   # flat shading only
     GL.glLinkProgram(prog)
     if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
         raise RuntimeError("shade.vert + shade.frag do not link:\n" + str(GL.glGetProgramInfoLog(prog)))
@@ -160,14 +162,19 @@ class AppRenderer:
 
         vao = GL.glGenVertexArrays(1)
         GL.glBindVertexArray(vao)
-        buffers = GL.glGenBuffers(3)
-        for loc, data in ((0, mesh["positions"]), (1, mesh["normals"])):
+        if scene["shading"] == "flat":        # every triangle its own corners, centroid, normal
+            mesh = flat_mesh(mesh)
+        buffers = GL.glGenBuffers(4)
+        attributes = [(0, mesh["positions"]), (1, mesh["normals"])]
+        if "centroids" in mesh:
+            attributes.append((2, mesh["centroids"]))
+        for loc, data in attributes:
             GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffers[loc])
             GL.glBufferData(GL.GL_ARRAY_BUFFER, np.ascontiguousarray(data, np.float32), GL.GL_STATIC_DRAW)
             GL.glEnableVertexAttribArray(loc)
             GL.glVertexAttribPointer(loc, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, None)
         indices = np.ascontiguousarray(mesh["faces"], np.uint32)
-        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, buffers[2])
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, buffers[3])
         GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, indices, GL.GL_STATIC_DRAW)
 
         GL.glViewport(0, 0, w, h)
@@ -202,7 +209,7 @@ class AppRenderer:
 
         GL.glBindVertexArray(0)
         GL.glDeleteVertexArrays(1, [vao])
-        GL.glDeleteBuffers(3, buffers)
+        GL.glDeleteBuffers(4, buffers)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
         GL.glDeleteFramebuffers(1, [fbo])
         GL.glDeleteRenderbuffers(2, [colour_rb, depth_rb])

@@ -60,5 +60,6 @@ export function probeEquation(probe, scene, t, pixel8) {
   line(mi(t.sum), mo("="), vec(sum), mo("→"), mi(t.clamped), mo("="), vec(probe.colour), mo("→"), mi(t.eightBit), mo("="),
     mn(`(${probe.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1))).join(", ")})`));
   if (scene.shading === "vertex") note(`${t.vertexNote}: (${pixel8.join(", ")}).`);
+  if (scene.shading === "flat") note(`${t.flatNote}: (${pixel8.join(", ")}).`);
   return { box, sum };
 }

@@ -213,3 +213,35 @@ export function buildMesh(meshSpec, teapotData) {
     default: throw new Error("mesh files are drawn by build.py (render --engine reference|app); the page draws the built-in shapes");
   }
 }
+
+// The mesh as flat shading draws it (reference/geometry.py flat_mesh agrees): every triangle its
+// own three vertices, each with the triangle's geometric normal, the cross product
+// (b - a) x (c - a) divided by its length and turned round where it points against the sum of
+// the three vertex normals (so that it faces outwards as they do; a zero-area triangle takes that
+// sum's direction), and the triangle's centroid (a + b + c) / 3 in `centroids`.
+export function flatMesh(mesh) {
+  const { positions: p, normals: n, faces: f } = mesh;
+  const m = f.length / 3;
+  const positions = new Float64Array(9 * m), normals = new Float64Array(9 * m), centroids = new Float64Array(9 * m);
+  const faces = new Uint32Array(3 * m);
+  for (let t = 0; t < m; t++) {
+    const ia = 3 * f[3 * t], ib = 3 * f[3 * t + 1], ic = 3 * f[3 * t + 2];
+    const e1 = [p[ib] - p[ia], p[ib + 1] - p[ia + 1], p[ib + 2] - p[ia + 2]];
+    const e2 = [p[ic] - p[ia], p[ic + 1] - p[ia + 1], p[ic + 2] - p[ia + 2]];
+    let c = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+    const around = [0, 1, 2].map((k) => n[ia + k] + n[ib + k] + n[ic + k]);
+    if (c[0] * around[0] + c[1] * around[1] + c[2] * around[2] < 0) c = c.map((x) => -x);
+    if (c[0] === 0 && c[1] === 0 && c[2] === 0) c = around;
+    const N = normalize3(c[0], c[1], c[2]);
+    for (let corner = 0; corner < 3; corner++) {
+      const i = 3 * f[3 * t + corner], o = 9 * t + 3 * corner;
+      for (let k = 0; k < 3; k++) {
+        positions[o + k] = p[i + k];
+        normals[o + k] = N[k];
+        centroids[o + k] = (p[ia + k] + p[ib + k] + p[ic + k]) / 3.0;
+      }
+      faces[3 * t + corner] = 3 * t + corner;
+    }
+  }
+  return { positions, normals, centroids, faces };
+}

@@ -1,16 +1,21 @@
 // meshes.js: the meshes in use, built once per shape and detail (geometry.js) and uploaded to
 // the renderer where it does not hold them yet (a renderer made after a lost context holds none).
-import { buildMesh } from "./geometry.js";
+// Flat shading draws its own form of the mesh (flatMesh: no vertex shared, centroids), kept beside.
+import { buildMesh, flatMesh } from "./geometry.js";
 
 export function createMeshes(teapot) {
   const built = new Map();
-  const keyOf = (scene) => `${scene.mesh.shape}:${scene.mesh.detail}`;
+  const keyOf = (scene) => `${scene.mesh.shape}:${scene.mesh.detail}${scene.shading === "flat" ? ":flat" : ""}`;
   return {
     keyOf,
     // The key the renderer knows `scene`'s mesh by.
     ensure(renderer, scene) {
       const key = keyOf(scene);
-      if (!built.has(key)) built.set(key, buildMesh(scene.mesh, teapot));
+      if (!built.has(key)) {
+        const smooth = keyOf({ ...scene, shading: "fragment" });
+        if (!built.has(smooth)) built.set(smooth, buildMesh(scene.mesh, teapot));
+        if (key !== smooth) built.set(key, flatMesh(built.get(smooth)));
+      }
       if (!renderer.hasMesh(key)) renderer.setMesh(key, built.get(key));
       return key;
     },

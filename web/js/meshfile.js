@@ -17,11 +17,9 @@
 // 5. Centring and scale: the bounding box centre c = (min + max) / 2 goes to the origin and
 //    every position becomes (p - c) * s with s = 1 / max |p - c|: the farthest vertex lies on
 //    the unit sphere, like the built-in shapes. Normals are unchanged.
-// Limits (bytes and triangles) come from the caller (the contract); see mesherrors.js for errors.
+// Formats and limits (bytes and triangles) come from the caller (the contract's mesh_file); see mesherrors.js for errors.
 import { MeshFileError } from "./mesherrors.js";
 import { parseObj, parseOff, parsePly, parseStl } from "./meshparse.js";
-
-export const FORMATS = ["obj", "stl", "ply", "off"];
 
 export function extensionOf(name) {
   const dot = name.lastIndexOf(".");
@@ -29,10 +27,11 @@ export function extensionOf(name) {
 }
 
 // bytes: Uint8Array of the whole file; name: its file name (the extension decides the format);
-// limits: {max_bytes, max_triangles}; progress(phase, fraction) with phase "parse" or "build".
+// limits: the contract's mesh_file {formats, max_bytes, max_triangles} (passed in, so that the
+// worker needs no fetch of params.json); progress(phase, fraction) with phase "parse" or "build".
 export function parseMeshFile(bytes, name, limits, progress = () => {}) {
   const ext = extensionOf(name);
-  if (!FORMATS.includes(ext)) throw new MeshFileError("unknown_format", { ext: ext ? `.${ext}` : name });
+  if (!limits.formats.includes(ext)) throw new MeshFileError("unknown_format", { ext: ext ? `.${ext}` : name });
   if (bytes.length > limits.max_bytes) {
     throw new MeshFileError("too_large_bytes", { bytes: bytes.length, max_bytes: limits.max_bytes });
   }

@@ -4,7 +4,8 @@ import { STRINGS } from "./i18n.js";
 import { CONTRACT } from "./contract.js";
 
 // The words of each compare mode's option (its value is CONTRACT.compares').
-const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen" };
+const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen",
+  "flat-vertex": "flatVertex", "flat-fragment": "flatFragment" };
 const RESOLUTION_WORDS = { fit: "fit", scene: "sceneSize" };
 
 export function showPageText(lang) {

@@ -40,14 +40,16 @@ export class Renderer {
     const gl = this.gl;
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
-    const buffers = [gl.createBuffer(), gl.createBuffer(), gl.createBuffer()];
-    [mesh.positions, mesh.normals].forEach((data, loc) => {
+    const buffers = [gl.createBuffer(), gl.createBuffer(), gl.createBuffer(), gl.createBuffer()];
+    // a_position 0, a_normal 1, and a_centroid 2 for a flat mesh (geometry.js flatMesh).
+    [mesh.positions, mesh.normals, mesh.centroids].forEach((data, loc) => {
+      if (!data) return;
       gl.bindBuffer(gl.ARRAY_BUFFER, buffers[loc]);
       gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(data), gl.STATIC_DRAW);
       gl.enableVertexAttribArray(loc);
       gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
     });
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[2]);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[3]);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(mesh.faces), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
     this.meshes.set(key, { vao, buffers, count: mesh.faces.length });
@@ -141,7 +143,8 @@ export class Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    const prog = this.program("shade.vert", "shade.frag", ["PROBE"]);
+    // Per pixel, except flat: there the values the triangle's one colour was computed from.
+    const prog = this.program("shade.vert", "shade.frag", scene.shading === "flat" ? ["SHADING_FLAT", "PROBE"] : ["PROBE"]);
     const base = this.uniformsFor(scene, w, h);
     const mesh = this.meshes.get(meshKey);
     const glY = h - 1 - py;

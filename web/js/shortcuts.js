@@ -32,7 +32,7 @@ export function setupShortcuts(store) {
   const toggleTerm = (term) => store.editScene(["terms", term], !scene().terms[term]);
   const actions = {
     a: () => toggleTerm("ambient"), d: () => toggleTerm("diffuse"), s: () => toggleTerm("specular"), e: () => toggleTerm("emission"),
-    v: () => store.editScene(["shading"], scene().shading === "vertex" ? "fragment" : "vertex"),
+    v: () => store.editScene(["shading"], next(CONTRACT.shading_methods, scene().shading)),
     b: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
     m: () => store.editScene(["mesh", "shape"], next(Object.keys(CONTRACT.shapes), scene().mesh.shape)),
     ...Object.fromEntries(CONTRACT.views.map((view, i) => [String(i + 1), () => store.set({ view })])),

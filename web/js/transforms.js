@@ -128,7 +128,7 @@ export function uniforms(scene) {
 // shadeLight per light with its index and type as constants (the loop unrolled, no branch on the
 // type, no uniform array indexed by a variable).
 export function shaderDefines(scene, specialized = false) {
-  const defines = scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
+  const defines = scene.shading === "fragment" ? [] : [glslName("SHADING", scene.shading)];   // SHADING_VERTEX, SHADING_FLAT
   if (!specialized) return defines;
   defines.push("SPECIALIZED");
   for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));

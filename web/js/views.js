@@ -60,9 +60,10 @@ export function panels(state, w, h, words) {
 function splitPanels(s, ui, frozen, w, h) {
   const x = Math.round(w * ui.divider);
   let left = s, right = frozen || s, label = () => "";
-  if (ui.compare === "vertex-fragment") {
-    left = variant(s, (v) => { v.shading = "vertex"; });
-    right = variant(s, (v) => { v.shading = "fragment"; });
+  const methods = ui.compare.split("-");   // "vertex-fragment", "flat-vertex", ...: two shading methods
+  if (methods.length === 2 && methods.every((m) => CONTRACT.shading_methods.includes(m))) {
+    left = variant(s, (v) => { v.shading = methods[0]; });
+    right = variant(s, (v) => { v.shading = methods[1]; });
     label = (scene) => scene.shading;
   } else if (ui.compare === "phong-blinn") {
     left = variant(s, (v) => { v.specular_model = "phong"; });

@@ -1,11 +1,17 @@
 #version 300 es
-// shade.frag: with SHADING_VERTEX the interpolated vertex colour; otherwise the lighting per pixel.
+// shade.frag: with SHADING_VERTEX the interpolated vertex colour, with SHADING_FLAT the triangle's
+// one colour; otherwise the lighting per pixel. The probe asks the equation at the pixel, or, flat,
+// at the triangle's centroid on its geometric normal (what the flat colour was computed from).
 precision highp float;
 precision highp int;
 
 #include "lighting.glsl"
 
-#ifdef SHADING_VERTEX
+#if defined(SHADING_FLAT)
+flat in vec3 v_colour;
+flat in vec3 v_worldPosition;
+flat in vec3 v_worldNormal;
+#elif defined(SHADING_VERTEX)
 in vec3 v_colour;
 #else
 in vec3 v_worldPosition;
@@ -41,7 +47,9 @@ vec4 probe(vec3 P, vec3 N, vec3 V) {
 #endif
 
 void main() {
-#ifdef SHADING_VERTEX
+#if defined(SHADING_FLAT) && defined(PROBE)
+    o_colour = probe(v_worldPosition, v_worldNormal, normalize(u_eyeWorldPosition - v_worldPosition));
+#elif defined(SHADING_VERTEX) || defined(SHADING_FLAT)
     o_colour = vec4(v_colour, 1.0);
 #elif defined(PROBE)
     vec3 N = normalize(v_worldNormal);

@@ -1,11 +1,16 @@
 #version 300 es
 // shade.vert: object to world to clip space; with SHADING_VERTEX defined, the lighting too
-// (Gouraud: the colour is computed here and interpolated across the triangle).
+// (Gouraud: the colour is computed here and interpolated across the triangle); with SHADING_FLAT
+// the lighting once per triangle (geometry's flatMesh gives every corner the triangle's centroid
+// and geometric normal, so all three compute the same colour, passed on uninterpolated).
 precision highp float;
 precision highp int;
 
 in vec3 a_position;        // object space
-in vec3 a_normal;          // object space
+in vec3 a_normal;          // object space (flat: the triangle's geometric normal)
+#ifdef SHADING_FLAT
+in vec3 a_centroid;        // object space: the triangle's centroid (a + b + c) / 3
+#endif
 
 uniform mat4 u_model;          // object -> world
 uniform mat3 u_normalMatrix;   // inverse transpose of u_model's 3x3: right under non-uniform scale
@@ -13,7 +18,11 @@ uniform mat4 u_viewProjection; // world -> clip
 
 #include "lighting.glsl"
 
-#ifdef SHADING_VERTEX
+#if defined(SHADING_FLAT)
+flat out vec3 v_colour;            // one colour over the triangle
+flat out vec3 v_worldPosition;     // the centroid, for the probe
+flat out vec3 v_worldNormal;       // the geometric normal, for the probe
+#elif defined(SHADING_VERTEX)
 out vec3 v_colour;
 #else
 out vec3 v_worldPosition;
@@ -28,7 +37,13 @@ void main() {
     vec3 worldNormal = normalize(u_normalMatrix * a_normal);
 #endif
     gl_Position = u_viewProjection * worldPosition;
-#ifdef SHADING_VERTEX
+#if defined(SHADING_FLAT)
+    vec3 P = (u_model * vec4(a_centroid, 1.0)).xyz;           // the equation at the centroid
+    vec3 V = normalize(u_eyeWorldPosition - P);
+    v_colour = shade(P, worldNormal, V);
+    v_worldPosition = P;
+    v_worldNormal = worldNormal;
+#elif defined(SHADING_VERTEX)
     vec3 V = normalize(u_eyeWorldPosition - worldPosition.xyz);   // towards the eye
     v_colour = shade(worldPosition.xyz, worldNormal, V);          // clamped at the vertex
 #else
