@@ -2,7 +2,7 @@
 """Lighting Explorer: one entry point for the maintainer and the class.
 
     python3 build.py serve [--port 8000] [--host 127.0.0.1]   the page, static, nothing installed
-    python3 build.py render SCENE.json --engine reference|app|browser --out OUT.png
+    python3 build.py render SCENE.json --engine reference|app|browser|truth --out OUT.png
     python3 build.py goldens [--check] [SCENE ...]            regenerate or check tests/scenes/*.png
     python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
     python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
@@ -200,7 +200,8 @@ def parser():
     s.set_defaults(func=cmd_serve, needs_venv=False)
     r = sub.add_parser("render", help="draw one scene with one engine")
     r.add_argument("scene")
-    r.add_argument("--engine", choices=["reference", "app", "browser"], default="reference")
+    r.add_argument("--engine", choices=["reference", "app", "browser", "truth"], default="reference",
+                   help="truth: the exact surface of a built-in shape, shaded per pixel (reference/truth.py)")
     r.add_argument("--out", required=True)
     r.set_defaults(func=cmd_render, needs_venv=True)
     g = sub.add_parser("goldens", help="regenerate the golden images of tests/scenes/ (and a report)")

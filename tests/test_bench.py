@@ -7,11 +7,12 @@ import time
 
 import pytest
 
+from reference.contract import CONTRACT
 from reference.paths import OUTPUT, ROOT, WEB
 from reference.tools.bench import choose, pareto
 from reference.tools.commands import bench_folder
 
-STUDIES = {"diffuse-sphere", "shiny-sphere", "narrow-spot-plane", "teapot"}
+STUDIES = {"diffuse-sphere", "diffuse-cube", "shiny-sphere", "narrow-spot-plane", "teapot"}
 POINT_KEYS = {"shading", "specular_model", "detail", "vertices", "triangles", "frame_ms", "frame_ms_spread",
               "gpu_ms", "max_error", "rmse", "share_within", "flip", "finite", "meets"}
 PUBLISHED = WEB / "bench"
@@ -51,22 +52,29 @@ def test_bench_json_is_complete(bench):
     for name, st in b["studies"].items():
         assert len(st["points"]) >= 8
         methods = {(p["shading"], p["specular_model"]) for p in st["points"]}
-        assert methods == {(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")}
+        assert methods == {(s, m) for s in CONTRACT["shading_methods"] for m in ("phong", "blinn-phong")}
         for p in st["points"]:
             assert set(p) == POINT_KEYS, set(p) ^ POINT_KEYS
             assert p["frame_ms"] > 0 and p["triangles"] > 0 and p["vertices"] > 0
             assert 0 <= p["max_error"] <= 255 and p["rmse"] >= 0 and 0 <= p["share_within"] <= 1 and 0 <= p["flip"] <= 1
             assert p["finite"] and p["meets"] == (p["max_error"] <= 1)
         assert st["pareto"] and all(0 <= i < len(st["points"]) for i in st["pareto"])
+        flat = [p for p in st["points"] if p["shading"] == "flat"]
+        assert all(p["vertices"] == 3 * p["triangles"] for p in flat)        # no vertex shared
         assert isinstance(st["auto_why"], str) and st["auto_why"]
         if st["auto"] is not None:
             assert st["auto"]["meets"] and 0 < st["auto_cost_vs_finest_fragment"]
         assert f"{name}: auto = " in stdout
+    # A cube under a directional light with no specular term: one colour per face is the truth,
+    # so flat shading meets 1/255 on the coarsest cube; on the shiny sphere it never does.
+    cube = b["studies"]["diffuse-cube"]
+    assert cube["flat_meets"] is not None and cube["flat_meets"]["detail"] == min(p["detail"] for p in cube["points"])
+    assert b["studies"]["shiny-sphere"]["flat_meets"] is None
     sc = b["scaling"]
-    assert {p["shading"] for p in sc["triangles"]} == {"vertex", "fragment"} and len(sc["pixels"]) >= 4
+    assert {p["shading"] for p in sc["triangles"]} == set(CONTRACT["shading_methods"]) and len(sc["pixels"]) >= 4
     assert set(sc["crossover_triangles_by_size"]) == {str(s) for s in sc["triangle_sizes"]}
     for row in b["specialization"]:
-        for shading in ("vertex", "fragment"):
+        for shading in CONTRACT["shading_methods"]:
             assert row[shading]["general_ms"] > 0 and row[shading]["specialized_ms"] > 0
             assert row[shading]["same_picture"]             # specializing changes no pixel
     assert len(b["stability"]) == 12
@@ -91,9 +99,23 @@ def test_auto_chooses_the_cheapest_within_tolerance_and_says_why():
            point("fragment", 1, 0.3, 5)]
     best, why = choose(pts)
     assert best["shading"] == "fragment" and best["detail"] == 3
-    assert why == "fragment blinn-phong at detail 3: 0.40 ms; vertex would need detail 6: 0.90 ms"
+    assert why == ("fragment blinn-phong at detail 3: 0.40 ms; vertex would need detail 6: 0.90 ms; "
+                   "flat shading meets it at no measured detail")
     assert choose([point("vertex", 1, 0.1, 9)])[0] is None
     assert [pts[i]["detail"] for i in pareto(pts)] == [2, 1, 3]
+
+
+def test_auto_takes_the_least_model_among_equal_costs():
+    """Flat and fragment shading both exact, flat's time within fragment's spread: flat; a flat
+    point clearly slower than the cheapest is not taken."""
+    tied = [{**point("fragment", 0, 0.30, 0), "frame_ms_spread": [0.28, 0.33]}, point("flat", 0, 0.32, 0),
+            point("vertex", 0, 0.31, 1), point("flat", 1, 0.50, 0)]
+    best, why = choose(tied)
+    assert (best["shading"], best["detail"]) == ("flat", 0)
+    assert why.startswith("flat blinn-phong at detail 0: 0.32 ms (the least model among those as fast as "
+                          "fragment blinn-phong at detail 0, 0.30 ms)")
+    slow = [{**point("fragment", 0, 0.30, 0), "frame_ms_spread": [0.28, 0.31]}, point("flat", 0, 0.32, 0)]
+    assert choose(slow)[0]["shading"] == "fragment"
 
 
 def test_page_auto_agrees_with_python(browser):
@@ -103,3 +125,6 @@ def test_page_auto_agrees_with_python(browser):
     got = browser.page.evaluate("async (pts) => (await import('./js/speed.js')).choose(pts)", pts)
     assert got["best"]["detail"] == 3
     assert got["why"] == choose(pts)[1].replace("fragment blinn-phong", "fragment")
+    tied = [{**point("fragment", 0, 0.30, 0), "frame_ms_spread": [0.28, 0.33]}, point("flat", 0, 0.32, 0)]
+    got = browser.page.evaluate("async (pts) => (await import('./js/speed.js')).choose(pts)", tied)
+    assert got["why"] == choose(tied)[1].replace(" blinn-phong", "")

@@ -1,7 +1,7 @@
 """Speed against accuracy (build.py bench).
 
-For each study scene (tests/studies/*.json): every method (vertex or fragment shading, Phong or
-Blinn-Phong) at every mesh detail is drawn by the app's own shaders in the EGL harness, timed, and
+For each study scene (tests/studies/*.json): every method (fragment, vertex or flat shading,
+Phong or Blinn-Phong) at every mesh detail is drawn by the app's own shaders in the EGL harness, timed, and
 its picture held to the `truth` engine (reference/truth.py): max error in 8-bit steps, RMSE, share
 of pixels within 1/255, and NVIDIA's FLIP. Then: how frame time grows with triangles and with
 pixels, what the specialized shader saves, which method and detail is the cheapest that meets the
@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from ..contract import SHAPES
+from ..contract import SHADING_METHODS, SHAPES
 from ..geometry import build_mesh
 from ..paths import ROOT
 from ..scene import load_scene
@@ -29,7 +29,10 @@ from .compare import errors
 from .progress import Progress
 
 STUDIES = ROOT / "tests" / "studies"
-METHODS = [(s, m) for s in ("vertex", "fragment") for m in ("phong", "blinn-phong")]
+METHODS = [(s, m) for s in SHADING_METHODS for m in ("phong", "blinn-phong")]
+# The contract lists the shading methods from the most model to the least (params.json
+# "shading_about"): between two that cost the same, "auto" takes the lesser.
+LEAST_MODEL_FIRST = SHADING_METHODS[::-1]
 DETAILS = {shape: v["study_details"] for shape, v in SHAPES.items()}
 QUICK_DETAILS = {shape: v["quick_details"] for shape, v in SHAPES.items()}
 SIZES = [128, 256, 512, 1024]
@@ -74,20 +77,30 @@ def describe_method(p):
 
 
 def choose(points):
-    """The cheapest point that meets the tolerance, and a sentence that says why."""
+    """The cheapest point that meets the tolerance, and a sentence that says why. No more model
+    than the scene needs: of the points that meet it and whose median time is within the
+    cheapest one's spread (at most its 75th percentile: the two cannot be told apart), the least
+    model (flat before vertex before fragment), then the coarsest mesh."""
     ok = [p for p in points if p["meets"]]
     if not ok:
         best = min(points, key=lambda p: p["max_error"])
         return None, f"nothing measured meets 1/255; closest: {describe_method(best)} ({best['max_error']}/255)"
-    best = min(ok, key=lambda p: p["frame_ms"])
+    cheapest = min(ok, key=lambda p: p["frame_ms"])
+    window = cheapest.get("frame_ms_spread", [cheapest["frame_ms"]] * 2)[1]
+    tied = [p for p in ok if p["frame_ms"] <= window]
+    best = min(tied, key=lambda p: (LEAST_MODEL_FIRST.index(p["shading"]), p["detail"], p["frame_ms"]))
     why = f"{describe_method(best)}: {best['frame_ms']:.2f} ms"
-    other = "fragment" if best["shading"] == "vertex" else "vertex"
-    rivals = [p for p in ok if p["shading"] == other]
-    if rivals:
-        r = min(rivals, key=lambda p: p["frame_ms"])
-        why += f"; {other} would need detail {r['detail']}: {r['frame_ms']:.2f} ms"
-    else:
-        why += f"; {other} shading meets it at no measured detail"
+    if best is not cheapest:
+        why += f" (the least model among those as fast as {describe_method(cheapest)}, {cheapest['frame_ms']:.2f} ms)"
+    for other in SHADING_METHODS:
+        if other == best["shading"]:
+            continue
+        rivals = [p for p in ok if p["shading"] == other]
+        if rivals:
+            r = min(rivals, key=lambda p: p["frame_ms"])
+            why += f"; {other} would need detail {r['detail']}: {r['frame_ms']:.2f} ms"
+        else:
+            why += f"; {other} shading meets it at no measured detail"
     return best, why
 
 
@@ -108,15 +121,18 @@ def study(app, path, settings, progress):
             s = {**scene, "shading": shading, "specular_model": model, "mesh": {**scene["mesh"], "detail": d}}
             image, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
             points.append({"shading": shading, "specular_model": model, "detail": d,
-                           "vertices": len(mesh["positions"]), "triangles": len(mesh["faces"]),
+                           "vertices": 3 * len(mesh["faces"]) if shading == "flat" else len(mesh["positions"]),
+                           "triangles": len(mesh["faces"]),
                            **cost, **errors(image, refs[model])})
             progress.step(f"{path.stem} {shading} {model} {d}")
     best, why = choose(points)
+    flat = [p for p in points if p["shading"] == "flat" and p["meets"]]
     finest = max(p["detail"] for p in points)
     reference_cost = next(p["frame_ms"] for p in points
                           if p["shading"] == "fragment" and p["detail"] == finest and p["specular_model"] == scene["specular_model"])
     return {"scene": path.name, "image": settings.size, "truth_seconds": truth_s, "points": points,
             "pareto": pareto(points), "auto": best, "auto_why": why,
+            "flat_meets": min(flat, key=lambda p: p["frame_ms"]) if flat else None,
             "auto_cost_vs_finest_fragment": (best["frame_ms"] / reference_cost) if best else None}
 
 
@@ -128,14 +144,14 @@ def scaling(app, settings, progress):
     for d in settings.details["sphere"]:
         mesh = build_mesh({**scene["mesh"], "detail": d})
         for size in out["triangle_sizes"]:
-            for shading in ("vertex", "fragment"):
+            for shading in SHADING_METHODS:
                 s = {**scene, "shading": shading, "image": {**scene["image"], "width": size, "height": size}}
                 _, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
                 out["triangles"].append({"shading": shading, "size": size, "triangles": len(mesh["faces"]), **cost})
         progress.step(f"scaling detail {d}")
     mesh = build_mesh({**scene["mesh"], "detail": 4})
     for size in settings.sizes:
-        for shading in ("vertex", "fragment"):
+        for shading in SHADING_METHODS:
             s = {**scene, "shading": shading, "image": {**scene["image"], "width": size, "height": size}}
             _, cost = frame_time(app, s, mesh, settings, shader_defines(s, True))
             out["pixels"].append({"shading": shading, "pixels": size * size, "size": size, **cost})
@@ -162,7 +178,7 @@ def specialization(app, settings, progress):
         detail = settings.details[scene["mesh"]["shape"]][-2 if len(settings.details[scene["mesh"]["shape"]]) > 1 else 0]
         mesh = build_mesh({**scene["mesh"], "detail": detail})
         row = {"scene": path.name, "detail": detail}
-        for shading in ("vertex", "fragment"):
+        for shading in SHADING_METHODS:
             s = {**scene, "shading": shading}
             general, g = frame_time(app, s, mesh, settings, shader_defines(s, False))
             special, p = frame_time(app, s, mesh, settings, shader_defines(s, True))

@@ -19,7 +19,8 @@ def charts(results, folder):
     renderer = results["machine"]["renderer"]
     written = []
     colours = {("vertex", "phong"): "#d95f02", ("vertex", "blinn-phong"): "#e6ab02",
-               ("fragment", "phong"): "#1b9e77", ("fragment", "blinn-phong"): "#7570b3"}
+               ("fragment", "phong"): "#1b9e77", ("fragment", "blinn-phong"): "#7570b3",
+               ("flat", "phong"): "#e7298a", ("flat", "blinn-phong"): "#666666"}
     for name, st in results["studies"].items():
         fig, ax = plt.subplots(figsize=(7, 4.6), dpi=110)
         pts = st["points"]
@@ -51,7 +52,7 @@ def charts(results, folder):
         written.append(out)
     sc = results["scaling"]
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8), dpi=110)
-    for shading, colour in (("vertex", "#d95f02"), ("fragment", "#7570b3")):
+    for shading, colour in (("vertex", "#d95f02"), ("fragment", "#7570b3"), ("flat", "#e7298a")):
         for size, style in zip(sc["triangle_sizes"], (":", "-")):
             t = [p for p in sc["triangles"] if p["shading"] == shading and p["size"] == size]
             a1.plot([p["triangles"] for p in t], [p["frame_ms"] for p in t], "o" + style, color=colour, ms=4,

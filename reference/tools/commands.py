@@ -4,6 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..contract import SHAPES
 from ..paths import OUTPUT, SCENES, WEB
 from ..scene import SceneError, load_scene
 from .compare import amplified, compare, golden_paths
@@ -77,6 +78,10 @@ class Engines:
 def render_command(scene_path, engine, out):
     scene = load_scene(scene_path)
     engines = Engines(Path(scene_path).resolve().parent)
+    if engine == "truth" and scene["mesh"]["file"]:
+        raise SceneError(f"{scene_path}: mesh.file: the truth engine draws a shape's exact surface, and a mesh "
+                         f"file has none (its triangles are all there is); allowed with --engine truth: "
+                         f"mesh.shape ({', '.join(SHAPES)}); draw a mesh file with --engine reference")
     if engine == "browser" and scene["mesh"]["file"]:
         raise SceneError(f"{scene_path}: mesh.file: the page draws the built-in shapes only; "
                          "allowed with --engine browser: mesh.shape")
@@ -88,6 +93,9 @@ def render_command(scene_path, engine, out):
     try:
         if engine == "reference":
             image = engines.reference(scene, mesh)["image"]
+        elif engine == "truth":
+            from ..truth import truth
+            image = truth(scene)["image"]
         elif engine == "app":
             image = engines.app(scene, mesh)[..., :3]
         else:
@@ -205,6 +213,10 @@ def bench_command(quick, out=None):
     for name, st in results["studies"].items():
         rel = st["auto_cost_vs_finest_fragment"]
         print(f"{name}: auto = {st['auto_why']}" + (f" ({100 * rel:.0f}% of fragment on the finest mesh)" if rel else ""))
+    for name, st in results["studies"].items():
+        f = st["flat_meets"]
+        print(f"{name}: flat " + (f"meets 1/255 at detail {f['detail']} ({f['specular_model']}): {f['frame_ms']:.2f} ms"
+                                  if f else "never meets 1/255 at a measured detail"))
     for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
         print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
     return results

@@ -2,12 +2,13 @@
 // method at the study's details of the mesh in view on this device and holds each picture to
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar.
+import { CONTRACT } from "./contract.js";
 import { say } from "./i18n.js";
 import { choose, DETAILS, measure } from "./speed.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
 
-const METHODS = ["vertex", "fragment"];
+const METHODS = CONTRACT.shading_methods;
 
 export function createSpeedPanel({ store, frame, meshes, boxes }) {
   const { table, result, machine, charts, frameTime, measureButton, autoButton } = boxes;

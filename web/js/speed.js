@@ -1,8 +1,9 @@
 // speed.js: speed against accuracy, live, in the user's own browser on the user's own GPU.
-// For the scene in view, every method (vertex or fragment shading) at a range of mesh details is
+// For the scene in view, every method (fragment, vertex or flat shading) at a range of mesh details is
 // drawn and timed (median of batches of frames, each frame waited for), and its picture held
 // to fragment shading on the finest mesh (the stand-in for the truth here; build.py bench holds
-// them to the exact surface). "auto" is the cheapest that keeps every pixel within 1/255.
+// them to the exact surface). "auto" is the cheapest that keeps every pixel within 1/255, or, of
+// those as fast as it (within its spread), the least model (contract.shading_about.order).
 
 import { CONTRACT } from "./contract.js";
 
@@ -52,7 +53,7 @@ export function measure(scene, { draw, read, finish, details, frames = 3 }) {
   const truth = read().data.slice();
   const { width: w, height: h } = read();
   const points = [];
-  for (const shading of ["vertex", "fragment"]) {
+  for (const shading of CONTRACT.shading_methods) {
     for (const detail of details) {
       const s = variant(shading, detail);
       draw(s); finish();                                   // warm-up: compile, upload
@@ -69,25 +70,39 @@ export function measure(scene, { draw, read, finish, details, frames = 3 }) {
       times.sort((a, b) => a - b);
       const px = read().data;
       const error = maxError(px, truth, comparable(px, truth, w, h));
-      points.push({ shading, detail, frame_ms: times[Math.floor(times.length / 2)], max_error: error, meets: error <= 1 });
+      const quartile = (q) => times[Math.min(times.length - 1, Math.floor(q * times.length))];
+      points.push({ shading, detail, frame_ms: times[Math.floor(times.length / 2)], frame_ms_spread: [quartile(0.25), quartile(0.75)],
+        max_error: error, meets: error <= 1 });
     }
   }
   return points;
 }
 
-// The cheapest point within 1/255, and why, in the words of bench.py's choose().
+// The cheapest point within 1/255, and why, in the words of bench.py's choose(): of the points
+// as fast as the cheapest (median at most its 75th percentile), the least model, then the
+// coarsest mesh.
+const LEAST_MODEL_FIRST = CONTRACT.shading_methods.slice().reverse();
+const cheapestOf = (list) => list.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
+
 export function choose(points) {
   const ok = points.filter((p) => p.meets);
   if (!ok.length) return { best: null, why: "nothing measured keeps every pixel within 1/255" };
-  const best = ok.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
+  const cheapest = cheapestOf(ok);
+  const window = (cheapest.frame_ms_spread || [cheapest.frame_ms, cheapest.frame_ms])[1];
+  const rank = (p) => [LEAST_MODEL_FIRST.indexOf(p.shading), p.detail, p.frame_ms];
+  const before = (a, b) => { const [x, y] = [rank(a), rank(b)]; for (let i = 0; i < 3; i++) if (x[i] !== y[i]) return x[i] < y[i]; return false; };
+  const best = ok.filter((p) => p.frame_ms <= window).reduce((a, b) => (before(b, a) ? b : a));
   let why = `${best.shading} at detail ${best.detail}: ${best.frame_ms.toFixed(2)} ms`;
-  const other = best.shading === "vertex" ? "fragment" : "vertex";
-  const rivals = ok.filter((p) => p.shading === other);
-  if (rivals.length) {
-    const r = rivals.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
-    why += `; ${other} would need detail ${r.detail}: ${r.frame_ms.toFixed(2)} ms`;
-  } else {
-    why += `; ${other} shading meets it at no measured detail`;
+  if (best !== cheapest) why += ` (the least model among those as fast as ${cheapest.shading} at detail ${cheapest.detail}, ${cheapest.frame_ms.toFixed(2)} ms)`;
+  for (const other of CONTRACT.shading_methods) {
+    if (other === best.shading) continue;
+    const rivals = ok.filter((p) => p.shading === other);
+    if (rivals.length) {
+      const r = cheapestOf(rivals);
+      why += `; ${other} would need detail ${r.detail}: ${r.frame_ms.toFixed(2)} ms`;
+    } else {
+      why += `; ${other} shading meets it at no measured detail`;
+    }
   }
   return { best, why };
 }
