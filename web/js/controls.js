@@ -70,6 +70,14 @@ export class Controls {
   emit(path, value) { this.onChange(path, value); this.sync(); }
 
   field(spec, path) {
+    // A mesh from a file: its name and a way back to the built-in shapes, no shape or detail.
+    const key = path.join(".");
+    if (this.scene.mesh.file && (key === "mesh.shape" || key === "mesh.detail")) {
+      if (key === "mesh.detail") return null;
+      const back = el("button", { type: "button", "data-path": key, text: this.strings.builtInShapes });
+      back.addEventListener("click", () => this.emit(["mesh"], { shape: spec.default, detail: CONTRACT.shapes[spec.default].default_detail, file: null }));
+      return el("div", { class: "ctl" }, el("span", { text: `${this.strings.meshFile}: ${this.scene.mesh.file}` }), back);
+    }
     switch (spec.type) {
       case "object": {
         const box = el("fieldset", { class: "object" }, el("legend", { text: this.label(spec) }));

@@ -9,6 +9,7 @@ import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
 import { notify } from "./messages.js";
+import { isMeshName, readMesh } from "./meshopen.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
@@ -87,7 +88,7 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-export function createIo({ store, frame, canvas }) {
+export function createIo({ store, frame, canvas, meshes }) {
   let written = null, exported, timer = null;
 
   function writeUrl() {
@@ -123,10 +124,25 @@ export function createIo({ store, frame, canvas }) {
       exported = JSON.stringify(sceneToFile(store.scene, store.ctx), null, 2) + "\n";
       download("scene.json", new Blob([exported], { type: "application/json" }));
     },
-    async importScene(file) {
+    // files: the scene file, and the mesh file it names where it names one (chosen together).
+    async importScene(files) {
+      files = [files].flat();
+      const file = files.find((f) => !isMeshName(f.name)) || files[0];
       const r = validated(await file.text(), store.ctx, file.name);
       for (const p of r.problems) notify(p, "error");
-      if (!r.unreadable) store.loadScene(r.scene);   // unreadable: nothing imported, the state kept
+      if (r.unreadable) return;                       // nothing imported, the state kept
+      const named = r.scene.mesh.file;
+      if (named) {
+        const mesh = files.find((f) => f.name === named.split("/").pop());
+        const held = meshes && meshes.file(named);
+        if (!mesh && !held) { notify({ key: "meshMissing", args: { name: file.name, file: named } }, "error"); return; }
+        if (mesh) {
+          const hash = await readMesh(store, meshes, await mesh.arrayBuffer(), named);
+          if (hash === null) return;                  // said why; the scene as it was
+          r.scene.mesh.hash = hash;
+        }
+      }
+      store.loadScene(r.scene);
     },
     saveImage() {
       frame.drawNow();

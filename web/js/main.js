@@ -18,6 +18,7 @@ import { createSpeedPanel } from "./speed-panel.js";
 import { setupToolbar } from "./toolbar.js";
 import { setupShortcuts } from "./shortcuts.js";
 import { createIo, readStart } from "./io.js";
+import { setupMeshOpen } from "./meshopen.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
 import { exposeHook } from "./testhook.js";
 
@@ -30,7 +31,10 @@ function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
   const build = () => { controls.strings = STRINGS[store.ui.lang]; controls.build(store.scene, store.ui.lang); };
   store.subscribe(["scene:new", "lang"], build);
-  store.subscribe(["scene"], () => controls.sync());
+  let fromFile = Boolean(store.scene.mesh.file);   // a mesh file has other controls than a shape
+  store.subscribe(["scene"], () => {
+    if (Boolean(store.scene.mesh.file) !== fromFile) { fromFile = !fromFile; build(); } else controls.sync();
+  });
   build();
 }
 
@@ -58,7 +62,8 @@ async function start() {
   }
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
-  const io = createIo({ store, frame, canvas });
+  const io = createIo({ store, frame, canvas, meshes });
+  setupMeshOpen({ store, meshes, input: $("#open-mesh"), dropTarget: canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
   createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider") });
@@ -71,7 +76,7 @@ async function start() {
     measureButton: $("#measure"), autoButton: $("#auto") } });
   frame.afterDraw(speed.showFrameTime);
   setupShortcuts(store);
-  const showStatus = () => setStatus(`${store.scene.mesh.shape}, ${store.scene.shading}, ${store.scene.specular_model}`);
+  const showStatus = () => setStatus(`${store.scene.mesh.file || store.scene.mesh.shape}, ${store.scene.shading}, ${store.scene.specular_model}`);
   store.subscribe(["scene.mesh", "scene.shading", "scene.specular_model"], showStatus);
 
   if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");

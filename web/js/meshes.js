@@ -5,7 +5,9 @@ import { buildMesh, flatMesh } from "./geometry.js";
 
 export function createMeshes(teapot) {
   const built = new Map();
-  const keyOf = (scene) => `${scene.mesh.shape}:${scene.mesh.detail}${scene.shading === "flat" ? ":flat" : ""}`;
+  const files = new Map();    // mesh.file name -> {mesh, hash} (meshopen.js puts them here)
+  const keyOf = (scene) => (scene.mesh.file ? `file:${scene.mesh.file}:${(files.get(scene.mesh.file) || {}).hash}`
+    : `${scene.mesh.shape}:${scene.mesh.detail}`) + (scene.shading === "flat" ? ":flat" : "");
   return {
     keyOf,
     // The key the renderer knows `scene`'s mesh by.
@@ -13,13 +15,18 @@ export function createMeshes(teapot) {
       const key = keyOf(scene);
       if (!built.has(key)) {
         const smooth = keyOf({ ...scene, shading: "fragment" });
-        if (!built.has(smooth)) built.set(smooth, buildMesh(scene.mesh, teapot));
+        if (!built.has(smooth)) {
+          if (scene.mesh.file && !files.has(scene.mesh.file)) throw new Error(`the mesh file ${scene.mesh.file} is not loaded`);
+          built.set(smooth, scene.mesh.file ? files.get(scene.mesh.file).mesh : buildMesh(scene.mesh, teapot));
+        }
         if (key !== smooth) built.set(key, flatMesh(built.get(smooth)));
       }
       if (!renderer.hasMesh(key)) renderer.setMesh(key, built.get(key));
       return key;
     },
     get: (key) => built.get(key),
+    addFile(name, mesh, hash) { files.set(name, { mesh, hash }); },
+    file: (name) => files.get(name),
     all: () => built,
   };
 }

@@ -17,7 +17,7 @@ export function setupToolbar({ store, io }) {
   on("#reset-camera", "click", () => resetCamera(store));
   on("#copy-link", "click", () => io.copyLink());
   on("#export-scene", "click", () => io.exportScene());
-  on("#import-scene", "change", (e) => { if (e.target.files[0]) io.importScene(e.target.files[0]); e.target.value = ""; });
+  on("#import-scene", "change", (e) => { if (e.target.files[0]) io.importScene([...e.target.files]); e.target.value = ""; });
   on("#save-image", "click", () => io.saveImage());
   on("#large-text", "click", () => store.set({ large: !store.ui.large }));
   on("#fullscreen", "click", toggleFullscreen);

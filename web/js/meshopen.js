@@ -1,0 +1,53 @@
+// meshopen.js: mesh files into the page. The open-mesh button and a file dropped on the view
+// read a mesh (meshfile.js, in a worker, with progress); a scene that names a mesh file brings
+// it along (chosen with it in the import dialog, or fetched beside a ?scene= file). A bad file
+// gets one message in the page's language and the scene stays as it was.
+import { CONTRACT } from "./contract.js";
+import { loadMeshFile, extensionOf } from "./meshfile.js";
+import { formatMeshError } from "./mesherrors.js";
+import { notify, setStatus } from "./messages.js";
+import { say } from "./i18n.js";
+
+// FNV-1a, 32 bits, of the file's bytes: 8 hex digits (the exported scene's mesh.hash).
+export function contentHash(bytes) {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < bytes.length; i++) h = Math.imul(h ^ bytes[i], 0x01000193);
+  return (h >>> 0).toString(16).padStart(8, "0");
+}
+
+export const isMeshName = (name) => CONTRACT.mesh_file.formats.includes(extensionOf(name));
+
+// Read `buffer` (ArrayBuffer) named `name` into `meshes`; -> its hash, or null after saying why.
+export async function readMesh(store, meshes, buffer, name) {
+  const hash = contentHash(new Uint8Array(buffer));
+  const lang = () => store.ui.lang;
+  try {
+    const mesh = await loadMeshFile(buffer, name, CONTRACT.mesh_file, (phase, f) =>
+      setStatus(say(lang(), "meshLoading", { name, phase, percent: Math.round(100 * f) })));
+    meshes.addFile(name, mesh, hash);
+    setStatus(say(lang(), "meshLoaded", { name, triangles: mesh.faces.length / 3 }));
+    return hash;
+  } catch (e) {
+    if (e && e.name === "MeshFileError") notify((l) => `${name}: ${formatMeshError(e, l)}`, "error");
+    else notify((l) => `${name}: ${e && e.message}`, "error");
+    return null;
+  }
+}
+
+// The open-mesh button and a drop on the view: the file becomes the scene's mesh.
+export function setupMeshOpen({ store, meshes, input, dropTarget }) {
+  async function open(file) {
+    const hash = await readMesh(store, meshes, await file.arrayBuffer(), file.name);
+    if (hash === null) return;
+    store.editScene(["mesh"], { shape: null, detail: null, file: file.name, hash });
+    notify({ key: "meshLocal" });
+  }
+  input.addEventListener("change", () => { if (input.files[0]) open(input.files[0]); input.value = ""; });
+  dropTarget.addEventListener("dragover", (e) => e.preventDefault());
+  dropTarget.addEventListener("drop", (e) => {
+    e.preventDefault();
+    const file = [...(e.dataTransfer ? e.dataTransfer.files : [])][0];
+    if (file) open(file);
+  });
+  return { open };
+}
