@@ -48,10 +48,14 @@ def make_server(host="127.0.0.1", port=8000, scenes_dir=SCENES, quiet=False):
 
 
 class BackgroundServer:
-    """A server on a free loopback port in a daemon thread: `with BackgroundServer() as url:`."""
+    """A server on a free loopback port in a daemon thread: `with BackgroundServer() as url:`.
+    `handler` (a request handler class or partial) replaces the project's own."""
 
-    def __init__(self, scenes_dir=SCENES):
-        self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True)
+    def __init__(self, scenes_dir=SCENES, handler=None):
+        if handler is None:
+            self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True)
+        else:
+            self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
 
     def __enter__(self):
         threading.Thread(target=self.server.serve_forever, daemon=True).start()

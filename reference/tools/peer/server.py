@@ -1,11 +1,10 @@
 """The peer benchmark's server, on 127.0.0.1 only: web/ at / (the page's own modules, as a user
 gets them), the benchmark pages at /peer/, the cached three.js build at /three/."""
 import functools
-import threading
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-from ...server import Handler
+from ..server import BackgroundServer, Handler
 
 PAGES = Path(__file__).resolve().parent / "pages"
 
@@ -24,19 +23,8 @@ class PeerHandler(Handler):
         return super().translate_path(path)
 
 
-class PeerServer:
+class PeerServer(BackgroundServer):
     """`with PeerServer(three_build) as url:` a server on a free loopback port in a thread."""
 
     def __init__(self, three_build):
-        import http.server
-        handler = functools.partial(PeerHandler, three_build=three_build)
-        self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-
-    def __enter__(self):
-        threading.Thread(target=self.server.serve_forever, daemon=True).start()
-        host, port = self.server.server_address[:2]
-        return f"http://{host}:{port}/"
-
-    def __exit__(self, *exc):
-        self.server.shutdown()
-        self.server.server_close()
+        super().__init__(handler=functools.partial(PeerHandler, three_build=three_build))

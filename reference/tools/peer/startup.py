@@ -3,7 +3,7 @@ frame, and a control change (a term's checkbox) to its pixels in the canvas."""
 import shutil
 import statistics
 
-from ...browser import CHROMIUM, CHROMIUM_ARGS
+from ..browser import CHROMIUM, CHROMIUM_ARGS
 from .server import PeerServer
 
 # Before the page's own scripts: keep the page's WebGL2 context, and when main.js sets
