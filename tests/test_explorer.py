@@ -14,7 +14,7 @@ from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
-from reference.scene import load_params, load_scene, parse_scene
+from reference.scene import format_error, load_params, load_scene, parse_scene
 from reference.tools.compare import compare, describe, golden_paths
 from reference.tools.images import read_png
 
@@ -393,17 +393,21 @@ def test_export_import_and_save_image(browser, page, tmp_path):
     bad.write_text(json.dumps({"material": {"preset": "Gold"}, "lights": [{"type": "spot", "cutoff": 95}]}))
     page.set_input_files("#import-scene", str(bad))
     page.wait_for_function("window.lightingExplorer.messages.length > 0")
-    assert "bad.json: lights[0].cutoff: 95 is out of range" in page.locator("#messages").text_content()
+    # in the page's language (Italian): the words the reference gives the same structured error
+    error = {"path": ["lights", 0, "cutoff"], "code": "out_of_range", "value": 95,
+             "allowed": {"kind": "number", "min": 0, "max": 90, "also": [180]}}
+    assert f"bad.json: {format_error(error, 'it')}" in page.locator("#messages").text_content()
     s = state(page)
     assert s["material"]["preset"] == "Gold" and s["lights"][0]["type"] == "spot" and s["lights"][0]["cutoff"] == 180
 
 
 BAD_STATES = [   # the messages are in the page's language (Italian unless the link says lang=en)
-    ("#s={not json&lang=en", "URL: the scene is not valid JSON"),
-    ("#s={not json", "URL: la scena non è JSON valido"),
-    ('#s={"lights":[{"cutoff":95,"diffuse":[1,0,0]}]}', "URL: lights[0].cutoff: 95 is out of range"),
-    ('#s={"material":{"shininess":-3}}&view=sideways', "URL: material.shininess: -3 is out of range"),
-    ('#s={"<img src=x onerror=window.hacked=1>":1}', "URL: <img src=x onerror=window.hacked=1>: unknown key"),
+    ("#s={not json&lang=en", "URL: not valid JSON ("),
+    ("#s={not json", "URL: JSON non valido ("),
+    ('#s={"lights":[{"cutoff":95,"diffuse":[1,0,0]}]}&lang=en', "URL: lights[0].cutoff: 95 is out of range"),
+    ('#s={"lights":[{"cutoff":95,"diffuse":[1,0,0]}]}', "URL: lights[0].cutoff: 95 è fuori dall'intervallo; ammesso: un numero in [0, 90], oppure esattamente 180"),
+    ('#s={"material":{"shininess":-3}}&view=sideways&lang=en', "URL: material.shininess: -3 is out of range"),
+    ('#s={"<img src=x onerror=window.hacked=1>":1}&lang=en', "URL: <img src=x onerror=window.hacked=1>: unknown key"),
     ("#view=sideways&lang=en", "URL: view=sideways is not allowed; allowed: single, split, terms, shininess"),
     ("#view=sideways", "URL: view=sideways non è ammesso; ammessi: single, split, terms, shininess"),
 ]

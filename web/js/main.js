@@ -34,6 +34,14 @@ function setupControls(store) {
   build();
 }
 
+// "first-frame" in the page's performance timeline once the first frame is really drawn (reading
+// a pixel back waits for the GPU; gl.finish() returns early in Chromium): the benchmark's time to
+// first frame.
+function markFirstFrame(gl) {
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  performance.mark("first-frame");
+}
+
 function showNoWebGL(lang, e) {
   document.body.classList.add("no-webgl");
   $("#fatal").textContent = STRINGS[lang].noWebGL2;
@@ -82,6 +90,7 @@ async function start() {
     if (x < canvas.width && y < canvas.height) probe.probeAt(x, y);
   }
   showStatus();
+  markFirstFrame(frame.renderer.gl);
   return { store, frame, meshes, probe, plots, speed, io };
 }
 

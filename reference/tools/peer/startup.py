@@ -6,9 +6,7 @@ import statistics
 from ..browser import CHROMIUM, CHROMIUM_ARGS
 from .server import PeerServer
 
-# Before the page's own scripts: keep the page's WebGL2 context, and when main.js sets
-# lightingExplorer.ready (after its first draw()), read one pixel back (the frame is then really
-# drawn) and note performance.now(), milliseconds since navigation began.
+# Before the page's own scripts: keep the page's WebGL2 context (for the control-to-pixels poll).
 WATCH = """(() => {
   const getContext = HTMLCanvasElement.prototype.getContext;
   HTMLCanvasElement.prototype.getContext = function (type, attrs) {
@@ -16,21 +14,10 @@ WATCH = """(() => {
     if (type === "webgl2" && c && !window.__peerGL) window.__peerGL = c;
     return c;
   };
-  const marks = (window.__peerMarks = {});
-  let api;
-  Object.defineProperty(window, "lightingExplorer", { configurable: true, get() { return api; }, set(v) {
-    api = v;
-    let ready = v.ready;
-    Object.defineProperty(v, "ready", { configurable: true, enumerable: true, get() { return ready; }, set(x) {
-      if (x && marks.first_frame_ms === undefined) {
-        const gl = window.__peerGL;
-        if (gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-        marks.first_frame_ms = performance.now();
-      }
-      ready = x;
-    } });
-  } });
 })();"""
+
+# The page marks "first-frame" (main.js) once its first frame is drawn and read back.
+FIRST_FRAME = "performance.getEntriesByName('first-frame').length > 0"
 
 # Toggle the diffuse term's checkbox; poll, once per animation frame after the page's own draw,
 # the pixel at the canvas's centre until it changes; milliseconds from the click.
@@ -69,7 +56,7 @@ def _open_default(browser, url):
     page = browser.new_page(viewport={"width": 1280, "height": 720})
     page.add_init_script(WATCH)
     page.goto(url + "index.html")
-    page.wait_for_function("window.__peerMarks && window.__peerMarks.first_frame_ms !== undefined", timeout=60000)
+    page.wait_for_function(FIRST_FRAME, timeout=60000)
     error = page.evaluate("window.lightingExplorer.error")
     if error:
         raise RuntimeError(f"the default page reports an error: {error}")
@@ -85,7 +72,7 @@ def first_frame(three_build, runs):
             browser = _launch(pw)
             try:
                 page = _open_default(browser, url)
-                times.append(page.evaluate("window.__peerMarks.first_frame_ms"))
+                times.append(page.evaluate("performance.getEntriesByName('first-frame')[0].startTime"))
                 dcl.append(page.evaluate("performance.getEntriesByType('navigation')[0].domContentLoadedEventEnd"))
             finally:
                 browser.close()
