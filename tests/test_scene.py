@@ -28,7 +28,7 @@ def test_defaults():
     s = parse_scene({})
     assert s["image"] == {"width": 256, "height": 256, "background": [0, 0, 0]}
     assert s["camera"]["eye"] == [0, 0, 4] and s["camera"]["fov_y"] == 45
-    assert s["mesh"] == {"shape": "sphere", "detail": 3, "file": None}
+    assert s["mesh"] == {"shape": "sphere", "detail": 3, "file": None, "hash": None}
     assert s["material"]["ambient"] == [0.2, 0.2, 0.2] and s["material"]["shininess"] == 0
     assert s["lights"] == [{"type": "directional", "position": [0, 0, 4], "direction": [0, 0, -1],
                             "ambient": [0, 0, 0], "diffuse": [1, 1, 1], "specular": [1, 1, 1],
