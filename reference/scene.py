@@ -13,6 +13,7 @@ too deep or too large (contract.input_limits), without recursion.
 """
 import json
 import math
+import re
 from pathlib import Path
 
 from .contract import CONTRACT, load_params
@@ -40,10 +41,17 @@ class SceneError(Exception):
 # ---------------------------------------------------------------------------------------------
 # Messages
 
+_QUOTED_KEY = re.compile(r'^$|[\x00-\x1f\x7f\u2028\u2029.\[\]"]')
+
+
 def where_text(path):
-    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'."""
+    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'. A key that is empty or holds a
+    control character, '.', '[', ']' or '"' is shown in JSON's quotes, so that a message stays one
+    line and its path reads one way."""
     out = ""
     for p in path:
+        if isinstance(p, str) and _QUOTED_KEY.search(p):
+            p = json.dumps(p, ensure_ascii=False)
         out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
     return out or "scene"
 
@@ -85,7 +93,7 @@ def number_text(v):
     if isinstance(v, int):
         if abs(v) < 10 ** 16:
             return str(v)
-        v = float(v)
+        v = _as_float(v)
     if math.isnan(v):
         return "NaN"
     if math.isinf(v):
@@ -96,6 +104,20 @@ def number_text(v):
         mantissa, exp = repr(v).split("e")
         return f"{mantissa}e{'+' if int(exp) >= 0 else '-'}{abs(int(exp))}"
     return repr(v)
+
+
+def _as_float(v):
+    """float(v), an integer too large for a float64 being +-Infinity (as JavaScript reads it)."""
+    try:
+        return float(v)
+    except OverflowError:
+        return math.inf if v > 0 else -math.inf
+
+
+def _json_int(digits):
+    """An integer literal as JavaScript's JSON.parse reads it when it is longer than a float64
+    holds exactly (and Python's int() would refuse 4,300 digits or more)."""
+    return int(digits) if len(digits) <= 15 else float(digits)
 
 
 def _words(group, key, lang):
@@ -194,7 +216,7 @@ def parse_text(text):
         return None, [{"path": [], "code": "too_deep", "value": None,
                        "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
     try:
-        return json.loads(text), []
+        return json.loads(text, parse_int=_json_int), []
     except json.JSONDecodeError as e:
         return None, [{"path": [], "code": "not_json", "raw": True,
                        "value": f"line {e.lineno}, column {e.colno}: {e.msg}", "allowed": {"kind": "json"}}]
@@ -232,7 +254,7 @@ def _check_number(value, spec, integer=False):
     allowed = _number_allowed(spec, integer)
     if not _is_number(value):
         raise _Invalid("not_number", allowed)
-    if not math.isfinite(value):
+    if not math.isfinite(_as_float(value)):
         raise _Invalid("not_finite", allowed)
     if integer and not float(value).is_integer():
         raise _Invalid("not_integer", allowed)
@@ -247,7 +269,7 @@ def _check_vec3(value, spec, rgb=False):
     allowed = {"kind": "rgb"} if rgb else {"kind": "vector", **{k: spec[k] for k in ("min", "max", "min_abs") if k in spec}}
     if not (isinstance(value, list) and len(value) == 3 and all(_is_number(v) for v in value)):
         raise _Invalid("not_vector", allowed)
-    if not all(math.isfinite(v) for v in value):
+    if not all(math.isfinite(_as_float(v)) for v in value):
         raise _Invalid("not_finite", allowed)
     lo, hi = (0.0, 1.0) if rgb else (spec.get("min"), spec.get("max"))
     if any((lo is not None and v < lo) or (hi is not None and v > hi) for v in value):
@@ -418,7 +440,7 @@ def load_scene(path):
     """Read and validate a scene file; mesh.file becomes an absolute path beside the scene."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")   # a byte-order mark is no mistake (the page ignores it too)
     except (OSError, UnicodeDecodeError) as e:
         raise SceneError([{"path": [], "code": "cannot_read", "raw": True,
                            "value": f"{e.__class__.__name__}: {e}", "allowed": {"kind": "file"}}], str(path)) from None

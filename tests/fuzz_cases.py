@@ -222,3 +222,76 @@ if __name__ == "__main__":
         print(f"{name}: {'accepted' if not errors else f'{len(errors)} errors'}")
         for e in errors:
             print("  " + format_error(e))
+
+
+# ---------------------------------------------------------------------------------------------
+# The bounds: every number of the scene format at its documented min and max, just inside, and
+# the extremes together; each must draw, finite, in the reference, the EGL app and the page.
+
+def _fields(spec, path=()):
+    for f in spec["fields"]:
+        q = (*path, f["key"])
+        if f["type"] == "object":
+            yield from _fields(f, q)
+        elif f["type"] == "list":
+            yield from _fields(f["item"], (*q, 0))
+        else:
+            yield q, f
+
+
+def _with(path, value, light="spot"):
+    raw = {"image": {"width": 24, "height": 24}, "lights": [{"type": light, "cutoff": 30}]}
+    node = raw
+    for k in path[:-1]:
+        node = node[k] if isinstance(k, int) else node.setdefault(k, {})
+    node[path[-1]] = value
+    return raw
+
+
+EXTREMES = {   # the documented limits together (far eye, tiny scale, far light, huge attenuation...)
+    "eye-far-scale-tiny": {"camera": {"eye": [1e4] * 3, "far": 1e7}, "transform": {"scale": [0.001] * 3}},
+    "eye-far-fov-1": {"camera": {"eye": [0, 0, 1e4], "fov_y": 1, "far": 1e5}},
+    "fov-179-near-min-far-max": {"camera": {"eye": [0, 0, 1e4], "fov_y": 179, "near": 1e-6, "far": 1e7}},
+    "near-far-both-min": {"camera": {"near": 1e-6, "far": 2e-6}},
+    "near-far-both-max": {"camera": {"near": 999999, "far": 1e6, "eye": [0, 0, 1e4]}},
+    "eye-target-min-apart-far-out": {"camera": {"eye": [1e4, 0, 0], "target": [1e4 - 1.1e-6, 0, 0]}},
+    "up-at-min-sine": {"camera": {"up": [0, 2e-6, 1]}},
+    "up-at-min-length": {"camera": {"up": [0, 1.1e-6, 0]}},
+    "scale-max-translate-max": {"transform": {"scale": [1000] * 3, "translate": [1e4] * 3}, "camera": {"far": 1e7}},
+    "scale-mixed": {"transform": {"scale": [1000, 0.001, -1000]}},
+    "light-far-attenuation-max": {"lights": [{"type": "point", "position": [1e4] * 3, "attenuation": [1e6] * 3}]},
+    "light-on-surface-quadratic-max": {"lights": [{"type": "point", "position": [0, 0, 1], "attenuation": [0, 0, 1e6]}]},
+    "attenuation-zero": {"lights": [{"type": "point", "position": [0, 0, 2], "attenuation": [0, 0, 0]}]},
+    "spot-narrow-sharp": {"lights": [{"type": "spot", "direction": [1.1e-6, 0, 0], "cutoff": 0, "exponent": 1000}]},
+    "spot-direction-max": {"lights": [{"type": "spot", "direction": [1e4, -1e4, 1e4], "cutoff": 90, "exponent": 1000}]},
+    "shininess-max": {"material": {"shininess": 10000, "specular": [1, 1, 1]}},
+    "object-far-in-view": {"transform": {"translate": [1e4] * 3}, "camera": {"eye": [1e4, 1e4, 9996], "target": [1e4] * 3},
+                           "lights": [{"type": "point", "position": [1e4, 1e4, 9997]}]},
+    "object-tiny-close": {"transform": {"scale": [0.001] * 3}, "camera": {"eye": [0, 0, 0.004], "near": 1e-6, "far": 1},
+                          "lights": [{"type": "point", "position": [0, 0, 0.003]}]},
+    "everything-at-a-limit": {"camera": {"eye": [1e4] * 3, "target": [-1e4] * 3, "near": 1e-6, "far": 1e7, "fov_y": 179},
+                              "transform": {"scale": [0.001] * 3, "translate": [-1e4] * 3, "rotate": [360, -360, 360]},
+                              "lights": [{"type": "spot", "position": [1e4, -1e4, 1e4], "direction": [-1e4, 1e4, -1e4],
+                                          "attenuation": [1e6] * 3, "exponent": 1000, "cutoff": 90}],
+                              "material": {"shininess": 10000}},
+}
+
+
+def bound_cases():
+    """[(name, raw)]: each number alone at min, max and just inside; each vector all-min,
+    all-max, mixed (and at min_abs); the EXTREMES. Pairs that the cross-checks refuse (near at
+    its max is not less than the default far) are left to the validator's tests."""
+    from reference.scene import load_params, validate
+    out = []
+    for path, f in _fields(load_params()["scene"]):
+        name = ".".join(map(str, path))
+        if f["type"] in ("number", "int") and "min" in f and "max" in f:
+            eps = 1 if f["type"] == "int" else (f["max"] - f["min"]) * 1e-9
+            out += [(f"{name}={v}", _with(path, v)) for v in (f["min"], f["max"], f["min"] + eps, f["max"] - eps)]
+        if f["type"] == "vec3":
+            lo, hi = f["min"], f["max"]
+            vs = [[lo] * 3, [hi] * 3, [lo, hi, lo]] + ([[f["min_abs"]] * 3, [-f["min_abs"], hi, f["min_abs"]]] if "min_abs" in f else [])
+            lights = ("spot", "point", "directional") if path[0] == "lights" else ("spot",)
+            out += [(f"{name}={v}-{t}", _with(path, v, t)) for v in vs for t in lights]
+    out += [(name, {"image": {"width": 24, "height": 24}, **raw}) for name, raw in EXTREMES.items()]
+    return [(n, r) for n, r in out if not validate(r)[1] or n in EXTREMES]

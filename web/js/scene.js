@@ -22,10 +22,16 @@ export class SceneError extends Error {
 // ------------------------------------------------------------------------------------------
 // Messages
 
-// ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene".
+// ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene". A key that is empty or holds a
+// control character, ".", "[", "]" or '"' is shown in JSON's quotes, so that a message stays one
+// line and its path reads one way (as reference/scene.py does).
+const QUOTED_KEY = /^$|[\u0000-\u001f\u007f\u2028\u2029.[\]"]/;
 export function whereText(path) {
   let out = "";
-  for (const p of path) out += typeof p === "number" ? `[${p}]` : out ? `.${p}` : String(p);
+  for (let p of path) {
+    if (typeof p === "string" && QUOTED_KEY.test(p)) p = JSON.stringify(p);
+    out += typeof p === "number" ? `[${p}]` : out ? `.${p}` : String(p);
+  }
   return out || "scene";
 }
 
@@ -144,7 +150,7 @@ export function parseText(text) {
   try {
     return { raw: JSON.parse(text), errors: [] };
   } catch (e) {
-    return { raw: null, errors: [{ path: [], code: "not_json", value: e.message, raw: true, allowed: { kind: "json" } }] };
+    return { raw: null, errors: [{ path: [], code: "not_json", value: e.message.replace(/\s+/g, " "), raw: true, allowed: { kind: "json" } }] };
   }
 }
 
