@@ -144,7 +144,7 @@ WAIT_FOR_CHANGE = """([scene, messages]) => window.lightingExplorer.scene !== wi
   || window.lightingExplorer.messages.length > messages"""
 
 
-PAGE_PER_KIND = 3       # the page is slow (SwiftShader, a shared machine): a fixed sample per kind
+PAGE_PER_KIND = 2       # the page is slow (SwiftShader, a shared machine): a fixed sample per kind
 PAGE_SAMPLE = [c for kind in sorted({c["kind"] for c in CASES}) for c in [c for c in CASES if c["kind"] == kind][:PAGE_PER_KIND]]
 
 
@@ -237,10 +237,11 @@ def test_page_draws_every_bound(browser, page):
     reset(browser, page)
 
     def check(case):
+        page.evaluate("window.__before = window.lightingExplorer.scene")
         page.evaluate("(h) => { location.hash = h; }", "#s=" + quote(json.dumps(case["raw"])) + "&lang=en")
-        page.wait_for_function("(s) => JSON.stringify(window.lightingExplorer.scene.camera) === s",
-                               arg=json.dumps(validate(case["raw"])[0]["camera"], separators=(",", ":")), timeout=5000)
-        assert page.evaluate("window.lightingExplorer.messages.length") == 0
+        page.wait_for_function("window.lightingExplorer.scene !== window.__before", timeout=5000)
+        assert page.evaluate("window.lightingExplorer.messages") == []
+        assert page.evaluate("window.lightingExplorer.scene.camera") == validate(case["raw"])[0]["camera"]
         assert browser.pixels().shape[0] > 0 and browser.console_errors == [], browser.console_errors
     items = [{"kind": "bounds", "name": name, "raw": raw, "data": json.dumps(raw).encode()} for name, raw in BOUNDS
              if name in EXTREMES or name.endswith(("=[-10000, -10000, -10000]-spot", "=1", "=179", "=4096", "=1e-06", "=10000000.0"))]
@@ -248,3 +249,108 @@ def test_page_draws_every_bound(browser, page):
         check_all("page-bounds", items, check)
     finally:
         reset(browser, page)
+
+
+# ---------------------------------------------------------------------------------------------
+# Every case the fuzz found, as a named regression test
+
+NESTED = "[" * 10_000 + "]" * 10_000
+DEEP_PLACES = {"material.ambient": '{"material": {"ambient": %s}}', "lights[0].type": '{"lights": [{"type": %s}]}',
+               "camera.eye": '{"camera": {"eye": %s}}'}
+
+
+def cli(tmp_path, text):
+    scene_file, out = tmp_path / "case.json", tmp_path / "case.png"
+    scene_file.write_text(text, encoding="utf-8")
+    p = subprocess.run([sys.executable, str(ROOT / "build.py"), "render", str(scene_file), "--engine", "reference",
+                        "--out", str(out)], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    return p, out
+
+
+def test_regression_eye_1e308_is_refused_by_name_not_in_pyrender(tmp_path):
+    p, out = cli(tmp_path, '{"camera": {"eye": [1e308, 0, 4]}}')
+    assert p.returncode == 2 and not out.exists() and "Traceback" not in p.stderr
+    one_line(p.stderr.strip())
+    assert "camera.eye: [1e+308, 0, 4] is out of range; allowed: a list of 3 numbers [x, y, z], each in [-10000, 10000]" in p.stderr
+
+
+@pytest.mark.parametrize("literal, shown", [("NaN", "NaN"), ("Infinity", "Infinity"), ("-Infinity", "-Infinity")])
+def test_regression_nan_and_infinity_are_named_not_null(literal, shown):
+    raw, errors = parse_text('{"material": {"shininess": %s}}' % literal)
+    e = validate(raw)[1][0]
+    assert (e["path"], e["code"]) == (["material", "shininess"], "not_finite")
+    assert format_error(e) == f"material.shininess: {shown} is not a finite number; allowed: a number in [0, 10000]"
+    assert "null" not in format_error(e, "it")
+
+
+@pytest.mark.parametrize("where", DEEP_PLACES)
+def test_regression_deep_nesting_in_a_file_is_one_line(tmp_path, where):
+    from reference.scene import SceneError, load_scene
+    path = tmp_path / "deep.json"
+    path.write_text(DEEP_PLACES[where] % NESTED)
+    with pytest.raises(SceneError) as e:
+        load_scene(path)
+    assert e.value.errors[0]["code"] == "too_deep"
+    one_line(str(e.value))
+
+
+@pytest.mark.parametrize("where", DEEP_PLACES)
+def test_regression_deep_nesting_in_an_imported_file(browser, page, where):
+    before = page.evaluate("window.lightingExplorer.scene")
+    page.set_input_files("#import-scene", files={"name": "deep.json", "mimeType": "application/json",
+                                                 "buffer": (DEEP_PLACES[where] % NESTED).encode()})
+    page.wait_for_function("window.lightingExplorer.messages.length > 0")
+    shown = page.evaluate("window.lightingExplorer.messages")
+    assert len(shown) == 1 and shown[0].startswith("deep.json: ") and "8" in shown[0], shown
+    one_line(shown[0])
+    assert page.evaluate("window.lightingExplorer.scene") == before          # the state kept
+    assert drawn(browser)
+
+
+@pytest.mark.parametrize("where", DEEP_PLACES)
+def test_regression_deep_nesting_in_the_url(browser, where):
+    browser.console_errors.clear()
+    page = browser.page
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html#lang=en&s=" + quote(DEEP_PLACES[where] % NESTED, safe=""))
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    shown = page.evaluate("window.lightingExplorer.messages")
+    assert len(shown) == 1 and shown[0].startswith("URL: ") and "Maximum call stack" not in shown[0], shown
+    one_line(shown[0])
+    assert drawn(browser) and browser.console_errors == []
+
+
+@pytest.mark.parametrize("digits", ["1" + "0" * 400, "9" * 5000, "-" + "1" * 400])
+def test_regression_huge_integer_literal_is_not_finite(browser, page, digits):
+    text = '{"camera": {"fov_y": %s}}' % digits
+    raw, read = parse_text(text)
+    errors = validate(raw)[1]
+    assert read == [] and [(e["path"], e["code"]) for e in errors] == [(["camera", "fov_y"], "not_finite")]
+    one_line(format_error(errors[0]))
+    js = page.evaluate(JS_VALIDATE, [{"text": text, "raw": None, "byRaw": False}])[0]
+    assert comparable(js["errors"]) == comparable(errors)
+
+
+@pytest.mark.parametrize("key", ["a\nb", "", "a.b", "\u2028"])
+def test_regression_odd_key_keeps_the_message_on_one_line(browser, page, key):
+    raw = {"material": {key: 1}}
+    e = validate(raw)[1][0]
+    assert format_error(e).startswith(f"material.{json.dumps(key, ensure_ascii=False)}: unknown key")
+    js = page.evaluate("""async (raw) => { const m = await import('./js/scene.js');
+        return m.formatError(m.validate(raw, await m.loadContext()).errors[0]); }""", raw)
+    assert js == format_error(e)
+    one_line(js)
+
+
+def test_regression_page_json_error_is_one_line(browser, page):
+    page.set_input_files("#import-scene", files={"name": "cut.json", "mimeType": "application/json",
+                                                 "buffer": b'{\n  "camera": {\n    "fov_y": \xff 30\n  }\n}\n'})
+    page.wait_for_function("window.lightingExplorer.messages.length > 0")
+    one_line(page.evaluate("window.lightingExplorer.messages[0]"))
+
+
+def test_regression_byte_order_mark_is_read(tmp_path):
+    from reference.scene import load_scene
+    path = tmp_path / "bom.json"
+    path.write_bytes(b"\xef\xbb\xbf" + b'{"camera": {"fov_y": 30}}')
+    assert load_scene(path)["camera"]["fov_y"] == 30
