@@ -109,3 +109,49 @@ def test_every_parameter_has_labels_in_both_languages():
     assert len(fields) > 30
     for f in fields:
         assert f["label"]["it"] and f["label"]["en"], f["key"]
+
+
+def readme_table(heading, first_column):
+    """{key: text} of the README table under `heading` whose first column is `first_column`."""
+    import re
+    from reference.paths import ROOT
+    text = (ROOT / "README.md").read_text(encoding="utf-8").split(heading, 1)[1]
+    table = text.split(f"| {first_column} |", 1)[1].split("\n\n", 1)[0]
+    return {m[1]: m[2] for m in re.finditer(r"^\| `([^`]+)` \| (.*) \|$", table, re.M)}
+
+
+def numbers_in(text):
+    import re
+    return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e[+-]?\d+)?", text)]
+
+
+def test_readme_states_every_range_and_limit_as_params_json_does():
+    params = load_params()
+    contract = params["contract"]
+    expected = {}
+
+    def walk(spec, prefix):
+        for f in spec["fields"]:
+            key = f"{prefix}{f['key']}"
+            if f["type"] == "object":
+                walk(f, key + ".")
+            elif f["type"] == "list":
+                expected[key] = [contract[f["max_items_from"]]]
+                walk(f["item"], key + "[].")
+            elif f["type"] == "rgb":
+                expected[key] = [0, 1]
+            elif key == "mesh.detail":
+                expected[key] = [0] + [s["max_detail"] for s in contract["shapes"].values()]
+            elif "min" in f:
+                expected[key] = ([f["min"], f["max"]] + f.get("also", []) + ([f["min_abs"]] if "min_abs" in f else [])
+                                 + ([contract["geometry_limits"]["min_length"]] if f.get("nonzero") else []))
+    walk(params["scene"], "")
+    stated = readme_table("### Ranges and limits", "key")
+    assert set(stated) == set(expected)
+    for key, text in stated.items():
+        assert numbers_in(text) == expected[key], (key, text)
+    limits = readme_table("### Ranges and limits", "limit")
+    given = {**contract["input_limits"], **contract["geometry_limits"]}
+    assert set(limits) == {k for k in given if k != "about"}
+    for key, text in limits.items():
+        assert numbers_in(text)[0] == given[key], (key, text)
