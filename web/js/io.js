@@ -3,7 +3,9 @@
 // and exported in the format of tests/scenes/; the picture is saved as PNG. What comes in is
 // validated (state.js, scene.js): the valid rest is kept, and what was wrong is said.
 import { decodeHash, encodeHash, sceneToFile } from "./state.js";
-import { formatError, parseText, validate } from "./scene.js";
+import { validate } from "./scene.js";
+import { parseText } from "./scenetext.js";
+import { formatError } from "./wording.js";
 import { CONTRACT } from "./contract.js";
 import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";

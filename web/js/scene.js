@@ -1,152 +1,17 @@
 // scene.js: read a scene (JSON), validate it against data/params.json, fill in the defaults.
 // Validation is data, not text: validate() walks the whole scene once, puts the default where a
-// value is wrong and returns every mistake as {path, code, value, allowed}; formatError() makes
-// the one-line message in the page's language from the words in params.json ("messages").
-// reference/scene.py walks the same file the same way and returns the same errors (a test
-// compares the two). checkLimits() refuses a value nested too deep or too large first, without
-// recursion.
+// value is wrong and returns every mistake as {path, code, value, allowed}, which wording.js words
+// in the page's language. reference/scene.py walks the same file the same way and returns the
+// same errors (a test compares the two). scenetext.js checks a text's size and nesting first.
 import { CONTRACT, PARAMS } from "./contract.js";
+import { checkLimits } from "./scenetext.js";
+import { SceneError } from "./wording.js";
+
+export { formatError, SceneError } from "./wording.js";   // the scene's errors, for its users
+export { parseText } from "./scenetext.js";
 
 const LIMITS = CONTRACT.input_limits;
 const GEOMETRY = CONTRACT.geometry_limits;
-
-export class SceneError extends Error {
-  constructor(errors, name = "scene", lang = "en") {
-    const more = errors.length > 1 ? ` (+${errors.length - 1})` : "";
-    super(`${name}: ${formatError(errors[0], lang)}${more}`);
-    this.errors = errors;
-    this.sceneName = name;
-  }
-}
-
-// ------------------------------------------------------------------------------------------
-// Messages
-
-// ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene".
-export function whereText(path) {
-  let out = "";
-  for (const p of path) out += typeof p === "number" ? `[${p}]` : out ? `.${p}` : String(p);
-  return out || "scene";
-}
-
-// A number in a message, as reference/scene.py writes it: integers as such, the shortest digits
-// that read back the same, an exponent below 1e-4 and from 1e16 ("1e-6", "1.5e+20").
-export function numberText(v) {
-  if (Number.isNaN(v)) return "NaN";
-  if (!Number.isFinite(v)) return v > 0 ? "Infinity" : "-Infinity";
-  if (Number.isInteger(v) && Math.abs(v) < 1e16) return String(v);
-  if (v !== 0 && !(Math.abs(v) >= 1e-4 && Math.abs(v) < 1e16)) return v.toExponential();
-  return String(v);
-}
-
-// A value as a message shows it: JSON-like, NaN and Infinity by name, cut to `limit` characters.
-// Iterative, so that no value can exhaust the stack.
-export function valueText(value, limit = 60) {
-  const TOKEN = Symbol("token");
-  const tok = (text) => ({ [TOKEN]: text });
-  let out = "";
-  const stack = [value];
-  while (stack.length && out.length <= limit) {
-    const v = stack.pop();
-    if (v !== null && typeof v === "object" && TOKEN in v) out += v[TOKEN];
-    else if (v === null || v === undefined || typeof v === "boolean") out += String(v === undefined ? null : v);
-    else if (typeof v === "number") out += numberText(v);
-    else if (typeof v === "string") out += JSON.stringify(v);
-    else if (Array.isArray(v)) {
-      const parts = [tok("[")];
-      v.forEach((item, i) => { if (i) parts.push(tok(", ")); parts.push(item); });
-      parts.push(tok("]"));
-      stack.push(...parts.reverse());
-    } else {
-      const parts = [tok("{")];
-      Object.entries(v).forEach(([k, item], i) => { if (i) parts.push(tok(", ")); parts.push(tok(`${JSON.stringify(k)}: `), item); });
-      parts.push(tok("}"));
-      stack.push(...parts.reverse());
-    }
-  }
-  return out.length <= limit && !stack.length ? out : `${out.slice(0, limit)}…`;
-}
-
-const words = (group, key, lang) => PARAMS.messages[group][key][lang];
-const fill = (text, fields) => text.replace(/\{(\w+)\}/g, (m, k) => (k in fields ? fields[k] : m));
-
-// What is allowed, in words: {kind: "number", min: 0, max: 90, also: [180]} ->
-// "a number in [0, 90], or exactly 180".
-export function allowedText(allowed, lang = "en") {
-  const w = (key) => words("allowed", key, lang);
-  const kind = allowed.kind;
-  if (kind === "number" || kind === "integer" || kind === "vector") {
-    let text = w(kind);
-    if (allowed.min !== undefined && allowed.max !== undefined) text += " " + fill(w("range"), { min: numberText(allowed.min), max: numberText(allowed.max) });
-    else if (allowed.min !== undefined) text += " " + fill(w("at_least"), { min: numberText(allowed.min) });
-    if (allowed.min_abs !== undefined) text += " " + fill(w("min_abs"), { min_abs: numberText(allowed.min_abs) });
-    for (const extra of allowed.also || []) text += fill(w("or_exactly"), { also: numberText(extra) });
-    return text;
-  }
-  if (kind === "keys" || kind === "one_of") {
-    return fill(w(kind), { values: allowed.values.map((v) => (kind === "keys" ? v : JSON.stringify(v))).join(", ") });
-  }
-  if (kind === "list") return fill(w("list"), { max_items: allowed.max_items });
-  if (kind === "string") return fill(w("string"), { max_length: allowed.max_length });
-  return w(kind);
-}
-
-// The one-line message of a structured error, in "it" or "en".
-export function formatError(error, lang = "en") {
-  const allowed = error.allowed || {};
-  const fields = {};
-  for (const [k, v] of Object.entries(allowed)) if (k !== "kind") fields[k] = typeof v === "number" ? numberText(v) : v;
-  const text = words("errors", error.code, lang);
-  if (text.includes("{allowed}")) fields.allowed = allowedText(allowed, lang);
-  if (allowed.shape) fields.shape = CONTRACT.shapes[allowed.shape].label[lang];
-  fields.where = whereText(error.path);
-  fields.value = error.raw ? String(error.value) : valueText(error.value);
-  return fill(text, fields);
-}
-
-// ------------------------------------------------------------------------------------------
-// Limits of any input, checked first and without recursion
-
-// [] or [one error]: the first place where `raw` is nested deeper than max_depth, holds more
-// than max_values values, or a string longer than max_string_length.
-export function checkLimits(raw) {
-  const stack = [[raw, [], 0]];
-  let count = 0;
-  while (stack.length) {
-    const [value, path, depth] = stack.pop();
-    if (++count > LIMITS.max_values) return [{ path: [], code: "too_many_values", value: null, allowed: { kind: "size", max_values: LIMITS.max_values } }];
-    if (value !== null && typeof value === "object") {
-      if (depth >= LIMITS.max_depth) return [{ path, code: "too_deep", value: null, allowed: { kind: "depth", max_depth: LIMITS.max_depth } }];
-      const entries = Array.isArray(value) ? value.map((v, i) => [i, v]) : Object.entries(value);
-      for (const [k, v] of entries) stack.push([v, [...path, k], depth + 1]);
-    } else if (typeof value === "string" && value.length > LIMITS.max_string_length) {
-      return [{ path, code: "too_long", value: value.length, allowed: { kind: "string", max_length: LIMITS.max_string_length } }];
-    }
-  }
-  return [];
-}
-
-// {raw, errors} of a scene's JSON text: its size and nesting are checked before JSON.parse.
-export function parseText(text) {
-  const size = new TextEncoder().encode(text).length;
-  if (size > LIMITS.max_bytes) return { raw: null, errors: [{ path: [], code: "too_large", value: size, allowed: { kind: "size", max_bytes: LIMITS.max_bytes } }] };
-  let depth = 0, deepest = 0, inString = false, escaped = false;
-  for (const ch of text) {
-    if (inString) {
-      if (escaped) escaped = false;
-      else if (ch === "\\") escaped = true;
-      else if (ch === '"') inString = false;
-    } else if (ch === '"') inString = true;
-    else if (ch === "[" || ch === "{") deepest = Math.max(deepest, ++depth);
-    else if (ch === "]" || ch === "}") depth--;
-  }
-  if (deepest > LIMITS.max_depth) return { raw: null, errors: [{ path: [], code: "too_deep", value: null, allowed: { kind: "depth", max_depth: LIMITS.max_depth } }] };
-  try {
-    return { raw: JSON.parse(text), errors: [] };
-  } catch (e) {
-    return { raw: null, errors: [{ path: [], code: "not_json", value: e.message, raw: true, allowed: { kind: "json" } }] };
-  }
-}
 
 // ------------------------------------------------------------------------------------------
 // Validation: one walk over params.json's fields
