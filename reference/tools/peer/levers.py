@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ...paths import OUTPUT, ROOT
-from ...tasks import log_write
+from ..files import log_write
 from .run import FULL, QUICK, Session, image_stats
 from .scenes import scene
 

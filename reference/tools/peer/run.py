@@ -16,8 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ...browser import CHROMIUM, CHROMIUM_ARGS
-from ...tasks import log_write, write_png
+from ..browser import CHROMIUM, CHROMIUM_ARGS
+from ..files import log_write
+from ..images import write_png
 from .scenes import points
 from .server import PeerServer
 

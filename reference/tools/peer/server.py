@@ -5,7 +5,7 @@ import threading
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-from ...server import Handler
+from ..server import Handler
 
 PAGES = Path(__file__).resolve().parent / "pages"
 

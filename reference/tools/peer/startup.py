@@ -3,11 +3,11 @@ frame, and a control change (a term's checkbox) to its pixels in the canvas."""
 import shutil
 import statistics
 
-from ...browser import CHROMIUM, CHROMIUM_ARGS
+from ..browser import CHROMIUM, CHROMIUM_ARGS
 from .server import PeerServer
 
 # Before the page's own scripts: keep the page's WebGL2 context, and when main.js sets
-# lightingExplorer.ready (after its first draw()), read one pixel back (the frame is then really
+# window.lightingExplorer with ready true (after its first draw()), read one pixel back (the frame is then really
 # drawn) and note performance.now(), milliseconds since navigation began.
 WATCH = """(() => {
   const getContext = HTMLCanvasElement.prototype.getContext;
@@ -18,17 +18,16 @@ WATCH = """(() => {
   };
   const marks = (window.__peerMarks = {});
   let api;
+  // testhook.js writes a new window.lightingExplorer once the page is built, its `ready` true
+  const mark = () => {
+    if (marks.first_frame_ms !== undefined) return;
+    const gl = window.__peerGL;
+    if (gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    marks.first_frame_ms = performance.now();
+  };
   Object.defineProperty(window, "lightingExplorer", { configurable: true, get() { return api; }, set(v) {
     api = v;
-    let ready = v.ready;
-    Object.defineProperty(v, "ready", { configurable: true, enumerable: true, get() { return ready; }, set(x) {
-      if (x && marks.first_frame_ms === undefined) {
-        const gl = window.__peerGL;
-        if (gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-        marks.first_frame_ms = performance.now();
-      }
-      ready = x;
-    } });
+    if (v && v.ready) mark();
   } });
 })();"""
 
