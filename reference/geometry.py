@@ -198,6 +198,12 @@ def teapot(detail):
 
 BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "teapot": teapot}
 
+# Shapes whose mesh is closed (each edge shared by two triangles, in opposite directions) and wound
+# counter-clockwise seen from outside, so that the page may cull their back faces when the eye is
+# outside (web/js/renderer.js). web/js/geometry.js CLOSED_SHAPES agrees (tests/test_browser.py);
+# tests/test_geometry.py holds each to its topology.
+CLOSED_SHAPES = ("sphere", "cube", "torus")
+
 
 def load_mesh_file(path):
     """A mesh file (OBJ, STL, PLY, OFF), by the rules the page applies too (reference/meshfile.py)."""

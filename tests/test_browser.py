@@ -18,9 +18,10 @@ def test_javascript_meshes_equal_python_meshes(browser, shape, detail):
         const g = await import('./js/geometry.js');
         const teapot = g.parseTeapot(await (await fetch('data/utah-teapot.txt')).text());
         const m = g.buildMesh({shape, detail}, teapot);
-        return {p: Array.from(m.positions), n: Array.from(m.normals), f: Array.from(m.faces)};
+        return {p: Array.from(m.positions), n: Array.from(m.normals), f: Array.from(m.faces), closed: m.closed};
     }""", [shape, detail])
     py = geometry.BUILDERS[shape](detail)
+    assert js["closed"] is (shape in geometry.CLOSED_SHAPES)      # the page culls only these
     np.testing.assert_array_equal(np.array(js["f"]).reshape(-1, 3), py["faces"])
     for key, k in (("p", "positions"), ("n", "normals")):
         ours = py[k].astype(np.float32)

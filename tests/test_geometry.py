@@ -81,6 +81,35 @@ def test_teapot_normals_point_outwards():
     assert (m["normals"][lid, 1] > 0).all()        # the lid and its knob face up
 
 
+def _boundary_and_winding(mesh):
+    """(directed edges without their reverse, whether no directed edge comes twice, fraction of triangles wound counter-clockwise about
+    their vertex normals), positions merged exactly so that patch and face seams join."""
+    f = mesh["faces"].reshape(-1, 3)
+    _, merged = np.unique(mesh["positions"], axis=0, return_inverse=True)
+    F = merged.ravel()[f]
+    edges = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    edges = edges[edges[:, 0] != edges[:, 1]]                       # collapsed patch rows
+    directed = set(map(tuple, edges))
+    open_edges = sum((b, a) not in directed for a, b in directed)
+    p, n = mesh["positions"], mesh["normals"]
+    g = np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]])
+    return open_edges, len(directed) == len(edges), float((np.einsum("ij,ij->i", g, n[f].sum(1)) > 0).mean())
+
+
+@pytest.mark.parametrize("shape", list(geometry.BUILDERS))
+def test_closed_shapes_are_closed_and_wound_outwards(shape):
+    """The page culls back faces only for CLOSED_SHAPES seen from outside: each must be closed
+    (every edge in both directions, none twice) and wound counter-clockwise about its normals at
+    every detail it is drawn at; the others must really be open (else they could be culled too)."""
+    details = (0, 1, 2, 3)
+    for detail in details:
+        open_edges, once, ccw = _boundary_and_winding(geometry.BUILDERS[shape](detail))
+        if shape in geometry.CLOSED_SHAPES:
+            assert open_edges == 0 and once and ccw == 1.0, (shape, detail, open_edges, once, ccw)
+        else:
+            assert open_edges > 0, (shape, detail)
+
+
 def test_unreadable_mesh_file(tmp_path):
     bad = tmp_path / "bad.stl"
     bad.write_bytes(b"\x00\x01 not a mesh at all")

@@ -3,6 +3,7 @@
 // the probe's vectors, at most once per animation frame however many changes came. A frame draws
 // and does nothing else: plots, overlays, the URL and the panels follow the store themselves.
 import { Renderer } from "./renderer.js";
+import { createFrameTimer } from "./frametime.js";
 import { shaderDefines } from "./transforms.js";
 import { pitfallDefines } from "./contract.js";
 import { STRINGS } from "./i18n.js";
@@ -22,6 +23,7 @@ function rendererName(gl) {
 // WebGLUnavailable where the browser has no WebGL2.
 export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored }) {
   let renderer = new Renderer(canvas, files);
+  let timer = createFrameTimer(renderer.gl);
   let lost = false, pending = false, restored = 0;
   const drawnListeners = [];
   const last = { panels: [], uniforms: undefined };
@@ -41,9 +43,11 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     pending = false;
     if (lost) return;
     const { w, h } = applyLayout();
-    const t0 = performance.now();
-    renderer.clear(store.scene.image.background);
     const list = panels(store, w, h, STRINGS[store.ui.lang]);
+    timer.begin();
+    // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
+    const whole = list.length === 1 && list[0].scissor.every((v, i) => v === [0, 0, w, h][i]);
+    if (!whole) renderer.clear(store.scene.image.background);
     for (const p of list) {
       const key = meshes.ensure(renderer, p.scene);
       const defines = shaderDefines(p.scene, true).concat(pitfallDefines(store.ui.pitfall));
@@ -55,9 +59,9 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
       const panel = list[probe.panel];
       renderer.drawLines(panel.scene, panel.rect, probeSegments(probe.values, store.ui.light));
     }
-    renderer.gl.finish();
+    timer.end();
     last.panels = list;
-    const stats = { ms: performance.now() - t0, panels: list.length };
+    const stats = { ...timer.reading, panels: list.length };
     for (const fn of drawnListeners) fn(stats);
   }
 
@@ -82,6 +86,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   canvas.addEventListener("webglcontextrestored", () => {
     lost = false;
     renderer = new Renderer(canvas, files);    // programs and buffers anew; the state is kept
+    timer = createFrameTimer(renderer.gl);
     restored += 1;
     onRestored();
     request();
@@ -89,7 +94,8 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
 
   return {
     request, drawNow, flush, applyLayout, rendererName: name,
-    afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, panels}) after each frame
+    afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (frametime.js)
+    get frameTime() { return { ...timer.reading, panels: last.panels.length }; },
     get renderer() { return renderer; },
     get panels() { return last.panels; },     // the panels of the last frame, as drawn
     get uniforms() { return last.uniforms; }, // the uniforms of the last single-panel frame

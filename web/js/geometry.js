@@ -202,8 +202,14 @@ export function teapot(detail, teapotData) {
   return merge(parts);
 }
 
-// The mesh of a validated scene's `mesh` section (teapotData from parseTeapot).
-export function buildMesh(meshSpec, teapotData) {
+// The shapes whose mesh is closed (every edge shared by two triangles, with opposite directions)
+// and wound counter-clockwise seen from outside: seen from outside, no back face of these can show,
+// so the renderer may cull them (renderer.js). Not the plane (open), not the teapot (open at the
+// spout and under the lid), not a mesh file. reference/geometry.py CLOSED_SHAPES agrees (tested,
+// with each shape's topology).
+export const CLOSED_SHAPES = ["sphere", "cube", "torus"];
+
+function shapeMesh(meshSpec, teapotData) {
   switch (meshSpec.shape) {
     case "sphere": return icosphere(meshSpec.detail);
     case "plane": return plane(meshSpec.detail);
@@ -212,4 +218,11 @@ export function buildMesh(meshSpec, teapotData) {
     case "teapot": return teapot(meshSpec.detail, teapotData);
     default: throw new Error("mesh files are drawn by build.py (render --engine reference|app); the page draws the built-in shapes");
   }
+}
+
+// The mesh of a validated scene's `mesh` section (teapotData from parseTeapot), with `closed`.
+export function buildMesh(meshSpec, teapotData) {
+  const mesh = shapeMesh(meshSpec, teapotData);
+  mesh.closed = CLOSED_SHAPES.includes(meshSpec.shape);
+  return mesh;
 }

@@ -4,6 +4,7 @@
 import { buildProgram, setUniforms } from "./program.js";
 import { shaderDefines, uniforms } from "./transforms.js";
 import { CONTRACT, indexOf } from "./contract.js";
+import { boundingSphere, frontFaceWinding } from "./culling.js";
 
 export class WebGLUnavailable extends Error {}
 
@@ -24,6 +25,10 @@ export class Renderer {
     this.floatTargets = !!gl.getExtension("EXT_color_buffer_float");
     const hp = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
     this.fragmentHighp = !!hp && hp.precision >= 23;
+    // What the renderer does to shade each visible pixel once; switchable for the peer
+    // benchmark's levers (reference/tools/peer/levers.py), which measure each against the others.
+    //   cull: skip back faces where no pixel can change (culling.js)
+    this.features = { cull: true };
   }
 
   // The program of vert + frag with `defines`, built once (program.js).
@@ -50,7 +55,7 @@ export class Renderer {
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[2]);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(mesh.faces), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    this.meshes.set(key, { vao, buffers, count: mesh.faces.length });
+    this.meshes.set(key, { vao, buffers, count: mesh.faces.length, closed: !!mesh.closed, bounds: boundingSphere(mesh.positions) });
   }
 
   // Use `prog` and set its uniforms from `values`; returns the names the program has but values lacks.
@@ -77,6 +82,7 @@ export class Renderer {
 
   // Draw a scene's mesh into rect = [x, y, w, h] (pixels, y from the top), clearing it first.
   // With `scissor` = [x, y, w, h], only that part of the rectangle is cleared and drawn (split view).
+  // Back faces are culled where culling.js shows that no pixel can change.
   draw(scene, meshKey, rect, { defines = shaderDefines(scene, true), extra = {}, background = scene.image.background, scissor = rect } = {}) {
     const gl = this.gl;
     const [x, y, w, h] = rect;
@@ -89,17 +95,25 @@ export class Renderer {
     gl.viewport(x, glY, w, h);
     gl.enable(gl.SCISSOR_TEST);
     gl.scissor(cx, this.canvas.height - cy - ch, cw, ch);
-    gl.disable(gl.CULL_FACE);
+    const mesh = this.meshes.get(meshKey);
+    const winding = this.features.cull ? frontFaceWinding(scene, mesh.closed, mesh.bounds) : null;
+    if (winding) {
+      gl.enable(gl.CULL_FACE);
+      gl.cullFace(gl.BACK);
+      gl.frontFace(winding === "CCW" ? gl.CCW : gl.CW);
+    } else {
+      gl.disable(gl.CULL_FACE);
+    }
     gl.disable(gl.BLEND);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LESS);
     gl.clearColor(background[0], background[1], background[2], 0.0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const mesh = this.meshes.get(meshKey);
     gl.bindVertexArray(mesh.vao);
     gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);
     gl.bindVertexArray(null);
     gl.disable(gl.SCISSOR_TEST);
+    gl.disable(gl.CULL_FACE);
     return values;
   }
 

@@ -91,15 +91,23 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     });
   }
 
-  // After each frame: how long it took, how many panels, on what.
+  // After each frame: how long a frame takes and how that was measured (frametime.js), the
+  // page's frames per second, how many panels, on what.
   function showFrameTime(stats) {
     lastFrame = stats || lastFrame;
-    if (lastFrame) frameTime.textContent = `${words("frame")}: ${lastFrame.ms.toFixed(1)} ms (${lastFrame.panels}×, ${frame.rendererName})`;
+    if (!lastFrame) return;
+    const f = lastFrame;
+    const ms = f.ms === null ? words("frameWaiting") : `${f.ms.toFixed(1)} ms`;
+    const how = words(f.method === "gpu" ? "frameGpu" : "frameSync");
+    frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${f.fps.toFixed(0)} ${words("fps")} (${f.panels}×, ${frame.rendererName})`;
+    frameTime.dataset.ms = f.ms === null ? "" : String(f.ms);
+    frameTime.dataset.method = f.method;
   }
 
   measureButton.addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
   autoButton.addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
   store.subscribe(["lang"], () => { showMeasured(); showBench(); showFrameTime(); });
+  setInterval(() => { if (lastFrame) showFrameTime(frame.frameTime); }, 1000);   // fps falls when nothing is drawn
   loadBench();
 
   return {
