@@ -487,6 +487,8 @@ def test_languages_use_the_lecture_words(browser, page):
 
 
 def test_frame_time_and_presenting(browser, page):
+    # a GPU timer's answer arrives a frame or more later: the readout shows it within a second
+    page.wait_for_function("document.querySelector('#frame-time').dataset.ms > 0", timeout=5000)
     assert page.locator("#frame-time").text_content().split(":")[1].strip().split(" ")[0].replace(".", "").isdigit()
     page.click("#large-text")
     assert page.evaluate("document.body.classList.contains('large')")

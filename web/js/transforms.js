@@ -126,15 +126,16 @@ export function uniforms(scene) {
 // The #defines the shaders are compiled with for this scene (reference/transforms.py agrees).
 // Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
 // shadeLight per light with its index and type as constants (the loop unrolled, no branch on the
-// type, no uniform array indexed by a variable).
-export function shaderDefines(scene, specialized = false) {
+// type, no uniform array indexed by a variable). With more lights than unrollUpTo (the peer
+// benchmark's "loop" lever), the shader's own loop over the lights instead.
+export function shaderDefines(scene, specialized = false, unrollUpTo = Infinity) {
   const defines = scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
   if (!specialized) return defines;
   defines.push("SPECIALIZED");
   for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));
   defines.push(`SPECULAR_MODEL ${glslName("SPECULAR", scene.specular_model)}`);
   const calls = scene.lights.map((l, i) => ` colour += lightSum(shadeLight(${i}, ${glslName("LIGHT", l.type)}, P, N, V));`).join("");
-  defines.push(`ADD_EACH_LIGHT(colour, P, N, V)${calls}`);
+  if (scene.lights.length <= unrollUpTo) defines.push(`ADD_EACH_LIGHT(colour, P, N, V)${calls}`);
   return defines;
 }
 

@@ -17,7 +17,7 @@ from ..files import log_write
 from .run import FULL, QUICK, Session, image_stats
 from .scenes import scene
 
-DEFAULT_VARIANTS = ["none", "cull", "prepass", "ulocs", "unroll", "cull+ulocs+unroll", "prepass+ulocs+unroll"]
+DEFAULT_VARIANTS = ["none", "nocull", "loop", "prepass", "nocull+prepass", "ulocs"]
 POINTS = [("sphere", 3, "1 point"), ("sphere", 3, "8 point"), ("sphere", 7, "1 point"), ("teapot", 8, "8 point")]
 
 
@@ -32,7 +32,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m reference.tools.peer.levers", description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true")
     p.add_argument("--size", type=int, default=512)
-    p.add_argument("--variant", action="append", help="a '+'-joined set of: cull, prepass, ulocs, unroll; none: an unpatched control")
+    p.add_argument("--variant", action="append", help="a '+'-joined set of: nocull, loop, cull, prepass, ulocs; none: an unchanged control")
     p.add_argument("--out", default=str(OUTPUT / "peer-levers"))
     args = p.parse_args(argv)
     timing = QUICK if args.quick else FULL

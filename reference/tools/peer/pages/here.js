@@ -3,15 +3,17 @@
 import { Renderer } from "/js/renderer.js";
 import { loadShaderFiles } from "/js/shaders.js";
 import { shaderDefines } from "/js/transforms.js";
-import { applyVariants } from "./variants.js";
+import { applyVariants, rendererFeatures } from "./variants.js";
 
 // The one place that knows the renderer's API: update it here when renderer.js changes.
 // Returns frame(), which draws the scene's mesh over the whole canvas as the page's redraw does.
-function adapter(canvas, files, scene, mesh) {
+// features: the renderer's switches (renderer.js `features`) to change for a lever.
+function adapter(canvas, files, scene, mesh, features = {}) {
   const renderer = new Renderer(canvas, files);
+  Object.assign(renderer.features, features);
   renderer.setMesh("peer", mesh);
   const rect = [0, 0, canvas.width, canvas.height];
-  const defines = shaderDefines(scene, true);
+  const defines = shaderDefines(scene, true, features.unrollUpTo);
   return { gl: renderer.gl, renderer, frame: () => renderer.draw(scene, "peer", rect, { defines }) };
 }
 
@@ -20,7 +22,7 @@ export async function makeSide(canvas, scene, mesh, variants) {
   // Diagnosis only (python -m reference.tools.peer --variant ...): patch the renderer's GL calls
   // on this copy before it is built; with no variants nothing is touched.
   const restore = applyVariants(canvas, variants, scene);
-  const side = adapter(canvas, files, scene, mesh);
+  const side = adapter(canvas, files, scene, mesh, rendererFeatures(variants));
   restore();
   return { gl: side.gl, frame: side.frame, triangles: mesh.faces.length / 3, version: "this page", mesh: "this project's mesh, indexed" };
 }

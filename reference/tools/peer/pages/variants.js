@@ -1,13 +1,23 @@
-// variants.js: diagnosis only. Each variant patches the WebGL2 context the page's renderer gets,
-// on this benchmark's copy, to measure one lever of issue 9 before anyone changes web/:
-//   cull      back faces culled (closed meshes seen from outside: no visible pixel can change)
+// variants.js: diagnosis only. Each variant changes, on this benchmark's copy, one lever of
+// issue 9, so that levers.py can measure it against the page's renderer as it is:
+//   nocull    the renderer's back-face culling switched off (renderer.features.cull)
+//   loop      the shader's loop over the lights instead of one unrolled call per light
+//   cull      back faces culled always, by patching the context (wrong for open meshes: the
+//             benchmark's pixel comparison shows where)
 //   prepass   a depth-only pre-pass (same vertex shader, empty fragment shader), then the
 //             shading pass with depthFunc LEQUAL: every visible pixel shaded once
 //   ulocs     uniform locations and active-uniform lists looked up once per program
-//   unroll    the light loop unrolled in the assembled shader, each light's type a constant
-//   none      nothing patched: a second unpatched canvas, the control (A/A) of the method
-// The benchmark compares every variant's picture with the unpatched one (same_pixels).
-const KNOWN = ["cull", "prepass", "ulocs", "unroll", "none"];
+//   none      nothing changed: a second canvas as the page draws, the control (A/A) of the method
+// The benchmark compares every variant's picture with the unchanged one (same_pixels).
+const KNOWN = ["nocull", "loop", "cull", "prepass", "ulocs", "none"];
+
+// The renderer's own switches (renderer.js features; shaderDefines' unrollUpTo) for the variants.
+export function rendererFeatures(variants) {
+  const out = {};
+  if (variants.includes("nocull")) out.cull = false;
+  if (variants.includes("loop")) out.unrollUpTo = 0;
+  return out;
+}
 
 function patchCull(gl) {
   const disable = gl.disable.bind(gl);
@@ -99,36 +109,15 @@ function patchPrepass(gl) {
   };
 }
 
-// The light loop of lighting.glsl unrolled: shadeLight copied once per light as shadeLight_k,
-// with [i] -> [k] and u_lightType[k] -> that light's LIGHT_* constant.
-function patchUnroll(gl, scene) {
-  const types = scene.lights.map((l) => `LIGHT_${l.type.toUpperCase()}`);
-  const shaderSource = gl.shaderSource.bind(gl);
-  gl.shaderSource = (s, src) => {
-    if (!/#define LIGHT_COUNT /.test(src)) { shaderSource(s, src); return; }
-    const head = "LightTerms shadeLight(int i, vec3 P, vec3 N, vec3 V) {";
-    const start = src.indexOf(head), end = src.indexOf("\n    return t;\n}\n", start);
-    const loop = /#ifdef LIGHT_COUNT\n\s*for \(int i = 0; i < LIGHT_COUNT; \+\+i\) \{[^\n]*\n#else\n[^\n]*\n[^\n]*\n#endif\n\s*LightTerms t = shadeLight\(i, P, N, V\);\n\s*colour \+= t\.I_ambient \+ t\.I_diffuse \+ t\.I_specular;\n\s*\}/;
-    if (start < 0 || end < 0 || !loop.test(src)) throw new Error("unroll: lighting.glsl no longer has the loop this variant rewrites");
-    const body = src.slice(start + head.length, end + "\n    return t;\n}\n".length);
-    const copies = types.map((type, k) => `LightTerms shadeLight_${k}(vec3 P, vec3 N, vec3 V) {` +
-      body.replaceAll("u_lightType[i]", `${type}`).replaceAll("[i]", `[${k}]`)).join("\n");
-    const calls = types.map((_, k) => `    { LightTerms t = shadeLight_${k}(P, N, V); colour += t.I_ambient + t.I_diffuse + t.I_specular; }`).join("\n");
-    const cut = end + "\n    return t;\n}\n".length;
-    shaderSource(s, (src.slice(0, cut) + copies + src.slice(cut)).replace(loop, calls));
-  };
-}
-
 // Patch the next webgl2 context the canvas hands out; returns the function that stops patching.
 export function applyVariants(canvas, variants, scene) {
   for (const v of variants) if (!KNOWN.includes(v)) throw new Error(`unknown variant ${v}; allowed: ${KNOWN.join(", ")}`);
-  if (!variants.length) return () => {};
+  if (!variants.some((v) => ["cull", "prepass", "ulocs"].includes(v))) return () => {};
   const getContext = canvas.getContext;
   canvas.getContext = function (type, attrs) {
     const gl = getContext.call(this, type, attrs);
     if (type !== "webgl2" || !gl) return gl;
     if (variants.includes("cull")) patchCull(gl);
-    if (variants.includes("unroll")) patchUnroll(gl, scene);
     if (variants.includes("prepass")) patchPrepass(gl);
     if (variants.includes("ulocs")) patchUniformLookups(gl);
     return gl;
