@@ -6,220 +6,19 @@ value is wrong and returns every mistake as an error dict
     {"path": ["lights", 0, "cutoff"], "code": "out_of_range", "value": 120,
      "allowed": {"kind": "number", "min": 0, "max": 90, "also": [180]}}
 
-from which `format_error(error, lang)` makes the one-line message in English or Italian (the words
-are in params.json's "messages"). web/js/scene.js walks the same file the same way and returns the
-same errors; a test compares the two. Before anything else, `check_limits` refuses a value nested
-too deep or too large (contract.input_limits), without recursion.
+which reference/wording.py words in English or Italian. web/js/scene.js walks the same file the
+same way and returns the same errors; a test compares the two. reference/scenetext.py checks a
+text's size and nesting before anything else.
 """
-import json
 import math
-import re
 from pathlib import Path
 
 from .contract import CONTRACT, load_params
 from .materials import load_materials
+from .scenetext import check_limits, parse_text
+from .wording import SceneError, as_float, format_error  # noqa: F401  (the scene's errors, for its users)
 
-INPUT_LIMITS = CONTRACT["input_limits"]
 GEOMETRY_LIMITS = CONTRACT["geometry_limits"]
-
-
-class SceneError(Exception):
-    """A user's mistake in a scene: `errors` (the structured errors), `name` (the file); the message
-    is the first error's, in English, prefixed by the name. Outside validation (a mesh file, a
-    command's argument) it may be a message alone, with no structured errors."""
-
-    def __init__(self, errors, name="scene"):
-        if isinstance(errors, str):
-            self.errors, self.name = [], None
-            super().__init__(errors)
-            return
-        self.errors, self.name = errors, name
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        super().__init__(f"{name}: {format_error(errors[0])}{more}")
-
-
-# ---------------------------------------------------------------------------------------------
-# Messages
-
-_QUOTED_KEY = re.compile(r'^$|[\x00-\x1f\x7f\u2028\u2029.\[\]"]')
-
-
-def where_text(path):
-    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'. A key that is empty or holds a
-    control character, '.', '[', ']' or '"' is shown in JSON's quotes, so that a message stays one
-    line and its path reads one way."""
-    out = ""
-    for p in path:
-        if isinstance(p, str) and _QUOTED_KEY.search(p):
-            p = json.dumps(p, ensure_ascii=False)
-        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
-    return out or "scene"
-
-
-def value_text(value, limit=60):
-    """A value as a message shows it: JSON-like, NaN and Infinity by name, cut to `limit`
-    characters. Iterative, so that no value can exhaust the stack."""
-    out, stack = [], [value]
-    while stack and sum(map(len, out)) <= limit:
-        v = stack.pop()
-        if isinstance(v, _Token):
-            out.append(v.text)
-        elif isinstance(v, bool) or v is None:
-            out.append(json.dumps(v))
-        elif isinstance(v, (int, float)):
-            out.append(number_text(v))
-        elif isinstance(v, str):
-            out.append(json.dumps(v, ensure_ascii=False))
-        elif isinstance(v, list):
-            parts = [_Token("[")] + [x for item in v for x in (_Token(", "), item)][1:] + [_Token("]")]
-            stack.extend(reversed(parts))
-        elif isinstance(v, dict):
-            items = [x for k, item in v.items() for x in (_Token(", "), _Token(json.dumps(k) + ": "), item)][1:]
-            stack.extend(reversed([_Token("{")] + items + [_Token("}")]))
-        else:
-            out.append(str(v))
-    text = "".join(out)
-    return text if len(text) <= limit and not stack else text[:limit] + "…"
-
-
-class _Token:
-    def __init__(self, text):
-        self.text = text
-
-
-def number_text(v):
-    """A number in a message, as web/js/scene.js writes it: integers as such, the shortest digits
-    that read back the same, an exponent below 1e-4 and from 1e16 ('1e-6', '1.5e+20')."""
-    if isinstance(v, int):
-        if abs(v) < 10 ** 16:
-            return str(v)
-        v = _as_float(v)
-    if math.isnan(v):
-        return "NaN"
-    if math.isinf(v):
-        return "Infinity" if v > 0 else "-Infinity"
-    if v.is_integer() and abs(v) < 1e16:
-        return str(int(v))
-    if v != 0 and not 1e-4 <= abs(v) < 1e16:
-        mantissa, exp = repr(v).split("e")
-        return f"{mantissa}e{'+' if int(exp) >= 0 else '-'}{abs(int(exp))}"
-    return repr(v)
-
-
-def _as_float(v):
-    """float(v), an integer too large for a float64 being +-Infinity (as JavaScript reads it)."""
-    try:
-        return float(v)
-    except OverflowError:
-        return math.inf if v > 0 else -math.inf
-
-
-def _json_int(digits):
-    """An integer literal as JavaScript's JSON.parse reads it when it is longer than a float64
-    holds exactly (and Python's int() would refuse 4,300 digits or more)."""
-    return int(digits) if len(digits) <= 15 else float(digits)
-
-
-def _words(group, key, lang):
-    return load_params()["messages"][group][key][lang]
-
-
-def allowed_text(allowed, lang="en"):
-    """What is allowed, in words: {"kind": "number", "min": 0, "max": 90, "also": [180]} ->
-    'a number in [0, 90], or exactly 180'."""
-    kind, w = allowed["kind"], (lambda key: _words("allowed", key, lang))
-    if kind in ("number", "integer", "vector"):
-        lo, hi = allowed.get("min"), allowed.get("max")
-        text = w(kind)
-        if lo is not None and hi is not None:
-            text += " " + w("range").format(min=number_text(lo), max=number_text(hi))
-        elif lo is not None:
-            text += " " + w("at_least").format(min=number_text(lo))
-        if allowed.get("min_abs") is not None:
-            text += " " + w("min_abs").format(min_abs=number_text(allowed["min_abs"]))
-        for extra in allowed.get("also", []):
-            text += w("or_exactly").format(also=number_text(extra))
-        return text
-    if kind in ("keys", "one_of"):
-        values = allowed["values"]
-        shown = ", ".join(v if kind == "keys" else json.dumps(v, ensure_ascii=False) for v in values)
-        return w(kind).format(values=shown)
-    if kind == "list":
-        return w("list").format(max_items=allowed["max_items"])
-    if kind == "string":
-        return w("string").format(max_length=allowed["max_length"])
-    return w(kind)
-
-
-def format_error(error, lang="en"):
-    """The one-line message of a structured error, in English or Italian."""
-    allowed = error.get("allowed") or {}
-    fields = {k: (number_text(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v)
-              for k, v in allowed.items() if k != "kind"}
-    text = _words("errors", error["code"], lang)
-    if "{allowed}" in text:
-        fields["allowed"] = allowed_text(allowed, lang)
-    if "shape" in allowed:
-        fields["shape"] = CONTRACT["shapes"][allowed["shape"]]["label"][lang]
-    value = error.get("value")
-    return text.format(where=where_text(error["path"]), value=value if error.get("raw") else value_text(value), **fields)
-
-
-# ---------------------------------------------------------------------------------------------
-# Limits of any input, checked first and without recursion
-
-def check_limits(raw):
-    """[] or [one error]: the first place where `raw` is nested deeper than max_depth, holds more
-    than max_values values, or a string longer than max_string_length."""
-    stack, count = [(raw, [], 0)], 0
-    while stack:
-        value, path, depth = stack.pop()
-        count += 1
-        if count > INPUT_LIMITS["max_values"]:
-            return [{"path": [], "code": "too_many_values", "value": None,
-                     "allowed": {"kind": "size", "max_values": INPUT_LIMITS["max_values"]}}]
-        if isinstance(value, (list, dict)):
-            if depth >= INPUT_LIMITS["max_depth"]:
-                return [{"path": path, "code": "too_deep", "value": None,
-                         "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
-            items = value.items() if isinstance(value, dict) else enumerate(value)
-            stack.extend((v, path + [k], depth + 1) for k, v in items)
-        elif isinstance(value, str) and len(value) > INPUT_LIMITS["max_string_length"]:
-            return [{"path": path, "code": "too_long", "value": len(value),
-                     "allowed": {"kind": "string", "max_length": INPUT_LIMITS["max_string_length"]}}]
-    return []
-
-
-def parse_text(text):
-    """(raw, errors) of a scene's JSON text: its size and nesting are checked before json.loads."""
-    size = len(text.encode("utf-8"))
-    if size > INPUT_LIMITS["max_bytes"]:
-        return None, [{"path": [], "code": "too_large", "value": size,
-                       "allowed": {"kind": "size", "max_bytes": INPUT_LIMITS["max_bytes"]}}]
-    depth, deepest, in_string, escaped = 0, 0, False, False
-    for ch in text:   # the nesting of the text itself, so that json.loads never recurses too far
-        if in_string:
-            if escaped:
-                escaped = False
-            elif ch == "\\":
-                escaped = True
-            elif ch == '"':
-                in_string = False
-        elif ch == '"':
-            in_string = True
-        elif ch in "[{":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif ch in "]}":
-            depth -= 1
-    if deepest > INPUT_LIMITS["max_depth"]:
-        return None, [{"path": [], "code": "too_deep", "value": None,
-                       "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
-    try:
-        return json.loads(text, parse_int=_json_int), []
-    except json.JSONDecodeError as e:
-        return None, [{"path": [], "code": "not_json", "raw": True,
-                       "value": f"line {e.lineno}, column {e.colno}: {e.msg}", "allowed": {"kind": "json"}}]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -254,7 +53,7 @@ def _check_number(value, spec, integer=False):
     allowed = _number_allowed(spec, integer)
     if not _is_number(value):
         raise _Invalid("not_number", allowed)
-    if not math.isfinite(_as_float(value)):
+    if not math.isfinite(as_float(value)):
         raise _Invalid("not_finite", allowed)
     if integer and not float(value).is_integer():
         raise _Invalid("not_integer", allowed)
@@ -269,7 +68,7 @@ def _check_vec3(value, spec, rgb=False):
     allowed = {"kind": "rgb"} if rgb else {"kind": "vector", **{k: spec[k] for k in ("min", "max", "min_abs") if k in spec}}
     if not (isinstance(value, list) and len(value) == 3 and all(_is_number(v) for v in value)):
         raise _Invalid("not_vector", allowed)
-    if not all(math.isfinite(_as_float(v)) for v in value):
+    if not all(math.isfinite(as_float(v)) for v in value):
         raise _Invalid("not_finite", allowed)
     lo, hi = (0.0, 1.0) if rgb else (spec.get("min"), spec.get("max"))
     if any((lo is not None and v < lo) or (hi is not None and v > hi) for v in value):
