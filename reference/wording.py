@@ -27,13 +27,13 @@ class SceneError(Exception):
 # ---------------------------------------------------------------------------------------------
 # Messages
 
-_QUOTED_KEY = re.compile(r'^$|[\x00-\x1f\x7f\u2028\u2029.\[\]"]')
+_QUOTED_KEY = re.compile(r"^$|[\x00-\x1f\x7f\u2028\u2029]")
 
 
 def where_text(path):
     """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'. A key that is empty or holds a
-    control character, '.', '[', ']' or '"' is shown in JSON's quotes, so that a message stays one
-    line and its path reads one way."""
+    control character or a line separator is shown in JSON's quotes, so that a message stays one
+    line and names it."""
     out = ""
     for p in path:
         if isinstance(p, str) and _QUOTED_KEY.search(p):

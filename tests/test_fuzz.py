@@ -331,7 +331,7 @@ def test_regression_huge_integer_literal_is_not_finite(browser, page, digits):
     assert comparable(js["errors"]) == comparable(errors)
 
 
-@pytest.mark.parametrize("key", ["a\nb", "", "a.b", "\u2028"])
+@pytest.mark.parametrize("key", ["a\nb", "", "\u2028", "\t"])
 def test_regression_odd_key_keeps_the_message_on_one_line(browser, page, key):
     raw = {"material": {key: 1}}
     e = validate(raw)[1][0]

@@ -16,9 +16,9 @@ export class SceneError extends Error {
 // Messages
 
 // ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene". A key that is empty or holds a
-// control character, ".", "[", "]" or '"' is shown in JSON's quotes, so that a message stays one
-// line and its path reads one way (as reference/wording.py does).
-const QUOTED_KEY = /^$|[\u0000-\u001f\u007f\u2028\u2029.[\]"]/;
+// control character or a line separator is shown in JSON's quotes, so that a message stays one
+// line and names it (as reference/wording.py does).
+const QUOTED_KEY = /^$|[\u0000-\u001f\u007f\u2028\u2029]/;
 export function whereText(path) {
   let out = "";
   for (let p of path) {
