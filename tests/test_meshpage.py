@@ -84,3 +84,63 @@ def test_flat_probe_shows_the_centroid_and_the_face_normal(browser):
         np.testing.assert_allclose(probe["N"], face_n[t], atol=1e-4)
         np.testing.assert_allclose(probe["colour"], ref["colour"][y, x], atol=1e-3)
     assert browser.console_errors == []
+
+
+def serve(page, routes):
+    """Answer the page's requests for `routes` {path under scenes/: (status, bytes)}."""
+    def answer(status, body):
+        return lambda route: route.fulfill(status=status, body=body)
+    for path, (status, body) in routes.items():
+        page.route(f"**/scenes/{path}", answer(status, body))
+
+
+def test_scene_from_a_url_fetches_its_mesh_beside_it_and_a_link_reproduces_it(browser):
+    """?scene= of a scene naming mesh.file: the mesh comes from beside the scene file, is drawn,
+    and the URL the page writes names it, so that the hash alone (no ?scene=) reopens the view."""
+    browser.console_errors.clear()
+    page = browser.page
+    serve(page, {"sub/with-square.json": (200, json.dumps({"mesh": {"file": "meshes/square.obj"}}).encode()),
+                 "sub/meshes/square.obj": (200, OBJ)})
+    try:
+        assert browser.open("sub/with-square.json") is None
+        assert state(page)["mesh"]["file"] == "meshes/square.obj"
+        drawn = browser.pixels()
+        assert drawn[..., :3].max() > 0
+        page.wait_for_function("location.hash.includes('mesh=')")
+        link = page.evaluate("location.hash")
+        assert "mesh=scenes%2Fsub%2Fmeshes%2Fsquare.obj" in link
+        page.goto("about:blank")
+        page.goto(browser.url + "index.html" + link)
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+        assert page.evaluate("window.lightingExplorer.error") is None
+        assert state(page)["mesh"]["file"] == "meshes/square.obj"
+        page.evaluate("window.lightingExplorer.draw()")
+        assert np.array_equal(browser.pixels(), drawn)
+    finally:
+        page.unroute("**/scenes/**")
+    assert browser.console_errors == []
+
+
+def test_scene_from_a_url_with_a_bad_or_missing_mesh_says_so_once_and_opens_the_default(browser):
+    browser.console_errors.clear()
+    page = browser.page
+    serve(page, {"bad.json": (200, json.dumps({"mesh": {"file": "nan.obj"}, "shading": "flat"}).encode()),
+                 "nan.obj": (200, b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                 "lost.json": (200, json.dumps({"mesh": {"file": "lost.obj"}}).encode()),
+                 "lost.obj": (404, b"")})
+    try:
+        page.goto(browser.url + "index.html?scene=scenes/bad.json#lang=en")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+        texts = page.evaluate("window.lightingExplorer.messages")
+        said = [t for t in texts if "nan.obj" in t]
+        assert len(said) == 1 and "NaN" in said[0] and "default scene" in said[0]
+        assert state(page)["mesh"]["file"] is None and state(page)["shading"] != "flat"
+        page.goto(browser.url + "index.html?scene=scenes/lost.json")          # Italian, the default
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+        said = [t for t in page.evaluate("window.lightingExplorer.messages") if "lost.obj" in t]
+        assert len(said) == 1 and "404" in said[0] and "scena predefinita" in said[0]
+        assert state(page)["mesh"]["file"] is None
+    finally:
+        page.unroute("**/scenes/**")
+    browser.console_errors[:] = [e for e in browser.console_errors if "404" not in e]
+    assert browser.console_errors == []

@@ -10,8 +10,9 @@ import { CONTRACT } from "./contract.js";
 import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
-import { notify } from "./messages.js";
-import { isMeshName, readMesh } from "./meshopen.js";
+import { notify, textOf } from "./messages.js";
+import { isMeshName, readMesh, fetchMesh } from "./meshopen.js";
+import { say } from "./i18n.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
@@ -56,13 +57,20 @@ export function readHash(hash, ctx, scene) {
     if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
     else problems.push({ key: "urlNoSuchLight", args: { key: "light", value: given.light } });
   }
-  return { scene: found, ui, probe: given.probe, problems };
+  return { scene: found, ui, probe: given.probe, meshUrl: given.mesh, problems };
 }
 
-// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}.
-export async function readStart(ctx) {
+// A mesh problem at start-up, said once with what the page does about it.
+const withDefault = (problem) => (lang) => `${textOf(problem, lang)}; ${say(lang, "meshDefault")}`;
+
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. A scene that names
+// a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh= setting)
+// into `meshes`; where it cannot be, one message says why and the page opens the default scene.
+export async function readStart(ctx, meshes) {
   const problems = [], ui = {};
-  let scene = validate({}, ctx).scene;
+  const fallback = validate({}, ctx).scene;
+  let scene = fallback;
+  const lang = () => (LANGUAGES.includes(decodeHash(location.hash).ui.lang) ? decodeHash(location.hash).ui.lang : "it");
   const file = new URLSearchParams(location.search).get("scene");
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
@@ -71,13 +79,31 @@ export async function readStart(ctx) {
       const r = validated(await response.text(), ctx, file);
       scene = r.scene;
       problems.push(...r.problems);
+      const named = scene.mesh.file;
+      if (named) {
+        const got = await fetchMesh(meshes, new URL(named, new URL(file, location.href)), named, lang);
+        if (got.problem) { problems.push(withDefault(got.problem)); scene = fallback; }
+        else scene.mesh.hash = got.hash;
+      }
     } else {
       problems.push({ key: "sceneHttp", args: { name: file, status: response.status } });
     }
   }
   if (!location.hash) return { scene, ui, problems };
   const hash = readHash(location.hash, ctx, scene);
-  return { scene: hash.scene || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems: [...problems, ...hash.problems] };
+  problems.push(...hash.problems);
+  let found = hash.scene;
+  const named = found && found.mesh.file;
+  if (named && !meshes.file(named)) {
+    if (!hash.meshUrl) {
+      problems.push({ key: "meshNotLoaded", args: { name: "URL", file: named } });
+      found = fallback;
+    } else {
+      const got = await fetchMesh(meshes, new URL(hash.meshUrl, location.href), named, lang);
+      if (got.problem) { problems.push(withDefault(got.problem)); found = fallback; }
+    }
+  }
+  return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems };
 }
 
 function download(name, blob) {
@@ -97,7 +123,8 @@ export function createIo({ store, frame, canvas, meshes }) {
     clearTimeout(timer);
     const ui = store.ui;
     const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
-      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null };
+      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
+      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
@@ -107,6 +134,11 @@ export function createIo({ store, frame, canvas, meshes }) {
   window.addEventListener("hashchange", () => {
     if (decodeHash(location.hash).sceneText === null || location.href === written) return;
     const read = readHash(location.hash, store.ctx, store.scene);
+    const named = read.scene && read.scene.mesh.file;
+    if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
+      notify({ key: "meshMissing", args: { name: "URL", file: named } }, "error");
+      return;
+    }
     store.loadScene(read.scene);
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");

@@ -56,9 +56,9 @@ function showNoWebGL(lang, e) {
 async function start() {
   const [ctx, files, teapotText] = await Promise.all([loadContext(), loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text())]);
-  const opening = await readStart(ctx);
-  const store = createStore(ctx, opening.scene, opening.ui, fail);
   const meshes = createMeshes(parseTeapot(teapotText));
+  const opening = await readStart(ctx, meshes);
+  const store = createStore(ctx, opening.scene, opening.ui, fail);
   let frame;
   try {
     frame = createFrame({ canvas, files, store, meshes, onError: fail,

@@ -5,7 +5,8 @@ import { buildMesh, flatMesh } from "./geometry.js";
 
 export function createMeshes(teapot) {
   const built = new Map();
-  const files = new Map();    // mesh.file name -> {mesh, hash} (meshopen.js puts them here)
+  const files = new Map();    // mesh.file name -> {mesh, hash, url} (meshopen.js puts them here; url: where
+                              // it was fetched from, null for a local file)
   const keyOf = (scene) => (scene.mesh.file ? `file:${scene.mesh.file}:${(files.get(scene.mesh.file) || {}).hash}`
     : `${scene.mesh.shape}:${scene.mesh.detail}`) + (scene.shading === "flat" ? ":flat" : "");
   return {
@@ -25,7 +26,7 @@ export function createMeshes(teapot) {
       return key;
     },
     get: (key) => built.get(key),
-    addFile(name, mesh, hash) { files.set(name, { mesh, hash }); },
+    addFile(name, mesh, hash, url = null) { files.set(name, { mesh, hash, url }); },
     file: (name) => files.get(name),
     all: () => built,
   };

@@ -17,21 +17,46 @@ export function contentHash(bytes) {
 
 export const isMeshName = (name) => CONTRACT.mesh_file.formats.includes(extensionOf(name));
 
-// Read `buffer` (ArrayBuffer) named `name` into `meshes`; -> its hash, or null after saying why.
-export async function readMesh(store, meshes, buffer, name) {
+// Read `buffer` (ArrayBuffer) named `name` into `meshes` (`url`: where it was fetched from, if it
+// was); -> {hash} or {problem} (a message lang -> text, messages.js). lang() words the progress.
+async function load(meshes, buffer, name, lang, url = null) {
   const hash = contentHash(new Uint8Array(buffer));
-  const lang = () => store.ui.lang;
   try {
     const mesh = await loadMeshFile(buffer, name, CONTRACT.mesh_file, (phase, f) =>
       setStatus(say(lang(), "meshLoading", { name, phase, percent: Math.round(100 * f) })));
-    meshes.addFile(name, mesh, hash);
+    meshes.addFile(name, mesh, hash, url);
     setStatus(say(lang(), "meshLoaded", { name, triangles: mesh.faces.length / 3 }));
-    return hash;
+    return { hash };
   } catch (e) {
-    if (e && e.name === "MeshFileError") notify((l) => `${name}: ${formatMeshError(e, l)}`, "error");
-    else notify((l) => `${name}: ${e && e.message}`, "error");
-    return null;
+    const said = e && e.name === "MeshFileError" ? (l) => formatMeshError(e, l) : () => String(e && e.message);
+    return { problem: (l) => `${name}: ${said(l)}` };
   }
+}
+
+// Read `buffer` named `name` into `meshes`; -> its hash, or null after saying why.
+export async function readMesh(store, meshes, buffer, name) {
+  const r = await load(meshes, buffer, name, () => store.ui.lang);
+  if (r.problem) notify(r.problem, "error");
+  return r.problem ? null : r.hash;
+}
+
+// A mesh file named by a scene that came from a URL: fetched from `url` (a URL object) and read
+// into `meshes` under `name` (the scene's mesh.file). -> {hash} or {problem}; the page says it.
+export async function fetchMesh(meshes, url, name, lang = () => "it") {
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    return { problem: { key: "meshFetch", args: { name, status: e.message } } };
+  }
+  if (!response.ok) return { problem: { key: "meshFetch", args: { name, status: `HTTP ${response.status}` } } };
+  return load(meshes, await response.arrayBuffer(), name, lang, linkUrl(url));
+}
+
+// `url` as a link carries it: relative to the page where it is on the page's own host.
+function linkUrl(url) {
+  const here = new URL(".", location.href);
+  return url.href.startsWith(here.href) ? url.href.slice(here.href.length) : url.href;
 }
 
 // The open-mesh button and a drop on the view: the file becomes the scene's mesh.
