@@ -18,7 +18,8 @@ class BrowserError(RuntimeError):
 
 
 class Browser:
-    """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors."""
+    """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors. The page
+    finds scenes_dir at scenes/, so a mesh file a scene names relative to itself is served too."""
 
     def __init__(self, scenes_dir):
         self.scenes_dir = Path(scenes_dir)

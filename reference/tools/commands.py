@@ -82,9 +82,6 @@ def render_command(scene_path, engine, out):
         raise SceneError(f"{scene_path}: mesh.file: the truth engine draws a shape's exact surface, and a mesh "
                          f"file has none (its triangles are all there is); allowed with --engine truth: "
                          f"mesh.shape ({', '.join(SHAPES)}); draw a mesh file with --engine reference")
-    if engine == "browser" and scene["mesh"]["file"]:
-        raise SceneError(f"{scene_path}: mesh.file: the page draws the built-in shapes only; "
-                         "allowed with --engine browser: mesh.shape")
     try:
         from ..geometry import build_mesh
         mesh = build_mesh(scene["mesh"])   # a bad mesh file is the user's mistake: say so first
