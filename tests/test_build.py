@@ -9,6 +9,7 @@ import time
 import urllib.request
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from reference.paths import ROOT, SCENES
@@ -129,3 +130,21 @@ def test_serve_serves_the_page_and_the_scenes():
     finally:
         proc.terminate()
         proc.wait(10)
+
+
+@pytest.mark.browser
+def test_render_in_the_browser_draws_a_scene_with_a_mesh_file(tmp_path):
+    """--engine browser on a scene naming a mesh file beside it: the page fetches it and draws
+    what the golden shows, within the browser's tolerance."""
+    from reference.tools.compare import compare, golden_paths
+    from reference.tools.images import read_png
+    from reference.tolerance import TOL
+    scene = SCENES / "mesh-torus-obj.json"
+    out = tmp_path / "o.png"
+    r = run("render", scene, "--engine", "browser", "--out", out)
+    assert r.returncode == 0, r.stderr
+    golden, mask = (read_png(p) for p in golden_paths(scene))
+    drawn = read_png(out)
+    # The PNG has no coverage (alpha): its colours are held to the golden's on the compared pixels.
+    fig = compare(np.dstack([drawn, np.full(drawn.shape[:2], 255, np.uint8)]), golden, mask)
+    assert fig["max_error"] <= TOL.max_steps and fig["share_within"] >= TOL.min_share_within, fig
