@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from .browser import Browser
+from .tools.browser import Browser
 from .mesherrors import LIMITS
 from .paths import OUTPUT
 
