@@ -152,7 +152,7 @@ def page_load(page, name, limits=LIMITS):
     errors_before = len(page.console_errors)
     out = page.page.evaluate("""async ([name, limits, data]) => {
         const { loadMeshFile } = await import('./js/meshfile.js');
-        const { formatMeshError } = await import('./js/mesherrors.js');
+        const { formatMeshError } = await import('./js/meshwording.js');
         const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0)).buffer;
         const phases = new Set();
         try {

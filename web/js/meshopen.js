@@ -4,7 +4,7 @@
 // gets one message in the page's language and the scene stays as it was.
 import { CONTRACT } from "./contract.js";
 import { loadMeshFile, extensionOf } from "./meshfile.js";
-import { formatMeshError } from "./mesherrors.js";
+import { formatMeshError } from "./meshwording.js";
 import { notify, setStatus } from "./messages.js";
 import { say } from "./i18n.js";
 
