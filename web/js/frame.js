@@ -9,13 +9,23 @@ import { STRINGS } from "./i18n.js";
 import { canvasLayout, panels, probeSegments } from "./views.js";
 
 // The store's topics that change the picture.
-const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large"];
+const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large", "split"];
 
-// The GPU's name as WebGL tells it, shortened ("SwiftShader Device (Subzero)").
+// The GPU's name as WebGL tells it, shortened: "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device
+// (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)".
+export function shortRendererName(full) {
+  let s = full.replace(/^ANGLE \((.*)\)$/, "$1");
+  const parts = s.split(/,\s*(?![^()]*\))/);            // commas outside parentheses
+  s = parts.length > 1 ? parts[1] : parts[0];
+  s = s.replace(/\s*\(0x[0-9a-f]+\)/gi, "").trim();         // device ids
+  const api = s.match(/^(?:Vulkan|OpenGL(?: ES)?|Direct3D\d*|Metal)[\s\d.]*\((.*)\)$/);
+  return (api ? api[1] : s) || full;
+}
+
 function rendererName(gl) {
   const dbg = gl.getExtension("WEBGL_debug_renderer_info");
   if (!dbg) return "WebGL2";
-  return gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL).replace(/^ANGLE \((.*)\)$/, "$1").split(",").slice(0, 2).join(",");
+  return shortRendererName(gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL));
 }
 
 // onError(e) for a frame that failed; onLost(), onRestored() for the WebGL context. Throws
@@ -27,13 +37,19 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   const last = { panels: [], uniforms: undefined };
   const name = rendererName(renderer.gl);
 
-  // The canvas sized for the store's view (a drawing buffer that changes size is cleared).
+  // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
+  // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
+  // one the page scrolls, and the view takes its width and at most 60 % of the window's height.
   function applyLayout() {
-    const room = canvas.closest(".stage").getBoundingClientRect().width;
-    const layout = canvasLayout(store.ui, store.scene, room, window.innerHeight, window.devicePixelRatio);
+    const stage = canvas.closest(".stage");
+    const box = stage.getBoundingClientRect();
+    const fills = window.innerWidth > 820;
+    const roomH = fills ? box.height : Math.min(box.width * 0.75, window.innerHeight * 0.6);
+    const layout = canvasLayout(store.ui, store.scene, box.width, roomH, window.devicePixelRatio);
     renderer.resize(layout.w, layout.h);
-    canvas.style.width = `${layout.css}px`;
-    canvas.parentElement.style.width = `${layout.css}px`;
+    canvas.style.width = `${layout.css[0]}px`;
+    canvas.style.height = `${layout.css[1]}px`;
+    canvas.parentElement.style.width = `${layout.css[0]}px`;
     return layout;
   }
 
@@ -57,7 +73,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     }
     renderer.gl.finish();
     last.panels = list;
-    const stats = { ms: performance.now() - t0, panels: list.length };
+    const stats = { ms: performance.now() - t0, panels: list.length, w, h };
     for (const fn of drawnListeners) fn(stats);
   }
 

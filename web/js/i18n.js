@@ -31,6 +31,10 @@ export const STRINGS = {
     speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore max {method}",
     benchMachine: "{renderer}, {cpus} CPU{quick}: {studies}. L'ombreggiatura per vertice smette di convenire a: {crossovers}.",
     benchQuick: " (esecuzione rapida)", benchNever: "mai, fino alla mesh più fine", benchTriangles: "{n} triangoli",
+    controlsButton: "controlli", splitLayout: "disposizione", splitSide: "due copie affiancate", splitWipe: "tendina su un oggetto",
+    before: "prima (bloccata)", after: "dopo (ora)", drawingSize: "disegno: {w}×{h} pixel ({how}); immagine del file della scena: {sw}×{sh}",
+    showHandles: "maniglie delle luci", keyHandles: "mostra / nascondi le maniglie delle luci",
+    viewLabel: "la scena disegnata: trascina per ruotare, clic per sondare un pixel, Ctrl+rotella o pizzico per lo zoom",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -61,6 +65,10 @@ export const STRINGS = {
     speedDetail: "detail", speedMs: "{method} ms", speedError: "{method} max error",
     benchMachine: "{renderer}, {cpus} CPUs{quick}: {studies}. Vertex shading stops paying at: {crossovers}.",
     benchQuick: " (quick run)", benchNever: "never, up to the finest mesh", benchTriangles: "{n} triangles",
+    controlsButton: "controls", splitLayout: "layout", splitSide: "two copies side by side", splitWipe: "wipe across one object",
+    before: "before (frozen)", after: "after (now)", drawingSize: "drawing: {w}×{h} pixels ({how}); the scene file's image: {sw}×{sh}",
+    showHandles: "light handles", keyHandles: "show / hide the light handles",
+    viewLabel: "the rendered scene: drag to orbit, click to probe a pixel, Ctrl+wheel or pinch to zoom",
   },
 };
 
@@ -82,6 +90,8 @@ export const SHORTCUTS = [
   ["l", { it: "italiano / English", en: "italiano / English" }],
   ["h", { it: "questo aiuto", en: "this help" }],
   ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
+  ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
+  ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);

@@ -20,6 +20,9 @@ import { setupShortcuts } from "./shortcuts.js";
 import { createIo, readStart } from "./io.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
 import { exposeHook } from "./testhook.js";
+import { setupDrawer } from "./drawer.js";
+import { boundingSphere } from "./bounds.js";
+import { say } from "./i18n.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -28,7 +31,12 @@ const canvas = $("#view");
 // language, its values read again after any change of the scene.
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
-  const build = () => { controls.strings = STRINGS[store.ui.lang]; controls.build(store.scene, store.ui.lang); };
+  const build = () => {
+    controls.strings = STRINGS[store.ui.lang];
+    controls.build(store.scene, store.ui.lang);
+    const summary = $("#controls .group-view > summary");   // "view and camera" tells the drawing's real size
+    if (summary) summary.after($("#drawing-size"));
+  };
   store.subscribe(["scene:new", "lang"], build);
   store.subscribe(["scene"], () => controls.sync());
   build();
@@ -61,16 +69,37 @@ async function start() {
   const io = createIo({ store, frame, canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
-  createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider") });
   const probe = createProbePanel({ store, frame, meshes, valuesBox: $("#probe-values"), equationBox: $("#equation") });
-  setupOrbit({ canvas, store, onClick: probe.probeAt });
+  createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider"), onClick: probe.probeAt });
+  let sphere = { key: "", value: null };     // the object's bounding sphere, for the scene as it is
+  const objectSphere = () => {
+    const key = meshes.keyOf(store.scene) + JSON.stringify(store.scene.transform);
+    if (key !== sphere.key) {
+      meshes.ensure(frame.renderer, store.scene);
+      sphere = { key, value: boundingSphere(meshes.get(meshes.keyOf(store.scene)).positions, store.scene.transform) };
+    }
+    return sphere.value;
+  };
+  setupOrbit({ canvas, store, onClick: probe.probeAt, sphere: objectSphere });
   const plots = createPlotsPanel({ store, lightSelect: $("#plot-light"), figures: $("#plots-figures"),
     tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt") });
   const speed = createSpeedPanel({ store, frame, meshes, boxes: { table: $("#speed-table"), result: $("#speed-result"),
     machine: $("#bench-machine"), charts: $("#bench-charts"), frameTime: $("#frame-time"),
     measureButton: $("#measure"), autoButton: $("#auto") } });
   frame.afterDraw(speed.showFrameTime);
-  setupShortcuts(store);
+  const size = $("#drawing-size");
+  let drawn = null;
+  const showSize = (stats) => {
+    drawn = stats || drawn;
+    if (!drawn) return;
+    const { width: sw, height: sh } = store.scene.image;
+    const how = say(store.ui.lang, store.ui.res === "scene" ? "sceneSize" : "fit");
+    size.textContent = say(store.ui.lang, "drawingSize", { w: drawn.w, h: drawn.h, how, sw, sh });
+  };
+  frame.afterDraw(showSize);
+  store.subscribe(["lang"], () => showSize());
+  const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close") });
+  setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false) });
   const showStatus = () => setStatus(`${store.scene.mesh.shape}, ${store.scene.shading}, ${store.scene.specular_model}`);
   store.subscribe(["scene.mesh", "scene.shading", "scene.specular_model"], showStatus);
 

@@ -1,8 +1,11 @@
-// orbit.js: the camera by the pointer. Drag on the view to orbit the eye about the target, the
-// wheel to zoom; a press that does not move is a click (the probe). "Reset camera" goes back to
-// the scene's own camera.
+// orbit.js: the camera by the pointer. Drag on the view to orbit the eye about the target; the
+// wheel zooms only with Ctrl held (a touchpad's pinch) or while the view has the focus (clicked
+// or reached by Tab), so that the wheel scrolls the page everywhere else; a press that does not
+// move is a click (the probe). The eye never enters the object's bounding sphere (bounds.js).
+// "Reset camera" goes back to the scene's own camera.
 import { clone } from "./state.js";
 import { followPointer, placeIn } from "./drag.js";
+import { outside } from "./bounds.js";
 
 const CLICK_SLOP = 4;          // pixels a press may move and still be a click
 const RADIANS_PER_PIXEL = 0.01;
@@ -10,19 +13,21 @@ const ZOOM_PER_WHEEL = 0.001;  // the distance is multiplied by exp(this * delta
 const MAX_ELEVATION = 1.55;    // radians: just short of the pole, where "up" would be lost
 
 // The eye turned by dAzimuth about the vertical, tilted by dElevation, its distance times zoom
-// (kept within the near and far planes' reach).
-export function orbitEye(camera, dAzimuth, dElevation, zoom) {
+// (kept within the near and far planes' reach, and out of `sphere`, {center, radius}, if given).
+export function orbitEye(camera, dAzimuth, dElevation, zoom, sphere = null) {
   const v = camera.eye.map((c, i) => c - camera.target[i]);
   let r = Math.hypot(...v);
   const az = Math.atan2(v[0], v[2]) + dAzimuth;
   const el = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, Math.asin(Math.max(-1, Math.min(1, v[1] / r))) + dElevation));
   r = Math.max(camera.near * 2, Math.min(camera.far * 0.5, r * zoom));
   const t = camera.target;
-  return [t[0] + r * Math.cos(el) * Math.sin(az), t[1] + r * Math.sin(el), t[2] + r * Math.cos(el) * Math.cos(az)];
+  const d = [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
+  if (sphere) r = Math.min(outside(sphere, t, d, r, camera.near * 1.5), camera.far * 0.5);
+  return t.map((x, i) => x + r * d[i]);
 }
 
-function orbit(store, dAzimuth, dElevation, zoom) {
-  store.editScene(["camera", "eye"], orbitEye(store.scene.camera, dAzimuth, dElevation, zoom));
+function orbit(store, dAzimuth, dElevation, zoom, sphere) {
+  store.editScene(["camera", "eye"], orbitEye(store.scene.camera, dAzimuth, dElevation, zoom, sphere && sphere()));
   store.clearProbe();
 }
 
@@ -31,8 +36,9 @@ export function resetCamera(store) {
   store.clearProbe();
 }
 
-// onClick(px, py): a click at that pixel of the canvas's drawing buffer.
-export function setupOrbit({ canvas, store, onClick }) {
+// onClick(px, py): a click at that pixel of the canvas's drawing buffer; sphere(): the object's
+// bounding sphere now.
+export function setupOrbit({ canvas, store, onClick, sphere }) {
   canvas.addEventListener("pointerdown", (e) => {
     if (e.button !== 0) return;
     let x = e.clientX, y = e.clientY, moved = false;
@@ -42,12 +48,17 @@ export function setupOrbit({ canvas, store, onClick }) {
       moved = true;
       x = ev.clientX;
       y = ev.clientY;
-      orbit(store, -dx * RADIANS_PER_PIXEL, dy * RADIANS_PER_PIXEL, 1);
+      orbit(store, -dx * RADIANS_PER_PIXEL, dy * RADIANS_PER_PIXEL, 1, sphere);
     }, (ev) => {
       if (moved) return;
       const [u, v] = placeIn(canvas, ev);
       onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
     });
   });
-  canvas.addEventListener("wheel", (e) => { e.preventDefault(); orbit(store, 0, 0, Math.exp(e.deltaY * ZOOM_PER_WHEEL)); }, { passive: false });
+  canvas.addEventListener("wheel", (e) => {
+    if (!e.ctrlKey && document.activeElement !== canvas) return;    // the page scrolls
+    e.preventDefault();
+    orbit(store, 0, 0, Math.exp(e.deltaY * ZOOM_PER_WHEEL), sphere);
+  }, { passive: false });
+  return { orbit: (dAzimuth, dElevation, zoom) => orbit(store, dAzimuth, dElevation, zoom, sphere) };
 }

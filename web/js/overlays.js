@@ -1,6 +1,8 @@
 // overlays.js: what sits over the canvas as page elements: the panels' labels, the split view's
 // divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
-// the camera) and the names of the probe's vectors. Placed anew whenever what they show changes.
+// the camera; only those inside the view are shown, a press on one that does not move probes the
+// pixel under it, and a switch hides them all) and the names of the probe's vectors (pushed apart
+// where two would overlap). Placed anew whenever what they show changes.
 import { STRINGS } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { panels, probeSegments } from "./views.js";
@@ -9,7 +11,7 @@ import { add, length, normalize, rayPlane, scale, sub } from "./vecmath.js";
 import { followPointer, placeIn } from "./drag.js";
 
 // The store's topics the overlays show.
-const SHOWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "lang", "large", "frozen"];
+const SHOWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "lang", "large", "frozen", "split", "handles"];
 const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 
@@ -30,7 +32,20 @@ function element(className, text, x, y) {
   return d;
 }
 
-export function createOverlays({ store, frame, canvas, overlay, divider }) {
+const CLICK_SLOP = 4;   // pixels a press on a handle may move and still be a click (a probe)
+
+// Labels [{x, y}] moved down, in place, until no two are closer than `gap` pixels.
+export function spreadLabels(labels, gap) {
+  const placed = [];
+  for (const l of [...labels].sort((a, b) => a.y - b.y)) {
+    for (let tries = 0; tries < 12 && placed.some((p) => Math.abs(p.x - l.x) < gap * 1.5 && Math.abs(p.y - l.y) < gap); tries++) l.y += gap / 2;
+    placed.push(l);
+  }
+  return labels;
+}
+
+// onClick(px, py): a click at that pixel of the canvas's drawing buffer (the probe).
+export function createOverlays({ store, frame, canvas, overlay, divider, onClick = () => {} }) {
   // A world point in the canvas's w x h pixels, through a panel's [x, y, w, h]; null behind the eye.
   const onScreen = (vp, rect, p) => {
     const { ndc, w: depth } = projectPoint(vp, p);
@@ -45,15 +60,17 @@ export function createOverlays({ store, frame, canvas, overlay, divider }) {
     const list = panels(store, w, h, words);
     overlay.replaceChildren();
     for (const p of list) if (p.label) overlay.append(element("panel-label", p.label, (p.scissor[0] + 4) * sx, (p.scissor[1] + 4) * sy));
-    divider.hidden = store.ui.view !== "split";
+    const wipe = store.ui.view === "split" && store.ui.split === "wipe";
+    divider.hidden = !wipe;
     divider.style.left = `${store.ui.divider * 100}%`;
-    if (store.ui.view === "single" || store.ui.view === "split") {
+    const inView = (at) => at && at[0] >= 0 && at[1] >= 0 && at[0] <= w && at[1] <= h;
+    if ((store.ui.view === "single" || wipe) && store.ui.handles) {
       const camera = store.scene.camera;
       const vp = viewProjection(camera, w, h);
       store.scene.lights.forEach((light, i) => {
         for (const [role, point] of Object.entries(handlePoints(light, camera))) {
           const at = onScreen(vp, [0, 0, w, h], point);
-          if (!at) continue;
+          if (!inView(at)) continue;
           const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
           g.dataset.light = String(i);
           g.dataset.role = role;
@@ -67,10 +84,14 @@ export function createOverlays({ store, frame, canvas, overlay, divider }) {
     if (probe && probe.panel < list.length) {
       const panel = list[probe.panel];
       const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
+      const labels = [];
       for (const s of probeSegments(probe.values, store.ui.light)) {
         const at = onScreen(vp, panel.rect, s.to);
-        if (!at) continue;
-        const d = element("vector-label", s.name, at[0] * sx, at[1] * sy);
+        if (inView(at)) labels.push({ x: at[0] * sx, y: at[1] * sy, s });
+      }
+      const gap = 1.3 * parseFloat(getComputedStyle(overlay).fontSize);
+      for (const { x, y, s } of spreadLabels(labels, gap)) {
+        const d = element("vector-label", s.name, x, y);
         d.style.color = `rgb(${s.colour.map((c) => Math.round(255 * c)).join(",")})`;
         overlay.append(d);
       }
@@ -84,7 +105,10 @@ export function createOverlays({ store, frame, canvas, overlay, divider }) {
     const camera = store.scene.camera;
     const inv = invert4(viewProjection(camera, canvas.width, canvas.height));
     const forward = normalize(sub(camera.target, camera.eye));
+    let moved = false;
     followPointer((ev) => {
+      if (!moved && Math.hypot(ev.clientX - e.clientX, ev.clientY - e.clientY) < CLICK_SLOP) return;
+      moved = true;
       const [u, v] = placeIn(canvas, ev);
       const nx = u * 2 - 1, ny = 1 - v * 2;
       const near = projectPoint(inv, [nx, ny, -1]).ndc, far = projectPoint(inv, [nx, ny, 1]).ndc;
@@ -95,6 +119,10 @@ export function createOverlays({ store, frame, canvas, overlay, divider }) {
       if (light.type === "directional") aim(sub(camera.target, p));
       else if (role === "main") store.editScene(["lights", i, "position"], p);
       else aim(sub(p, light.position));
+    }, (ev) => {
+      if (moved) return;
+      const [u, v] = placeIn(canvas, ev);     // a click: the handle does not hide the surface
+      if (u >= 0 && u < 1 && v >= 0 && v < 1) onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
     });
   }
 

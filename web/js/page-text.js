@@ -6,6 +6,7 @@ import { CONTRACT } from "./contract.js";
 // The words of each compare mode's option (its value is CONTRACT.compares').
 const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen" };
 const RESOLUTION_WORDS = { fit: "fit", scene: "sceneSize" };
+const SPLIT_WORDS = { side: "splitSide", wipe: "splitWipe" };
 
 export function showPageText(lang) {
   const words = STRINGS[lang];
@@ -15,6 +16,8 @@ export function showPageText(lang) {
   for (const o of document.querySelectorAll("#view-mode option")) o.textContent = words[o.value];
   for (const o of document.querySelectorAll("#compare option")) o.textContent = words[COMPARE_WORDS[o.value]];
   for (const o of document.querySelectorAll("#resolution option")) o.textContent = words[RESOLUTION_WORDS[o.value]];
+  for (const o of document.querySelectorAll("#split-layout option")) o.textContent = words[SPLIT_WORDS[o.value]];
+  document.querySelector("#view").setAttribute("aria-label", words.viewLabel);
   const pitfall = document.querySelector("#pitfall");
   const value = pitfall.value;
   pitfall.replaceChildren(pitfall.options[0], ...CONTRACT.pitfalls.map((p) => {

@@ -27,7 +27,18 @@ function showHelp(list, lang) {
   }
 }
 
-export function setupShortcuts(store) {
+// A box that takes typed text: there a letter is a letter, not a shortcut. A slider, a menu, a
+// check box or a button is not one (a shortcut still works after using one).
+const TEXT_TYPES = new Set(["text", "number", "search", "email", "url", "tel", "password"]);
+export function isTextBox(target) {
+  if (!target || !target.closest) return false;
+  if (target.isContentEditable || target.closest("textarea")) return true;
+  const input = target.closest("input");
+  return Boolean(input && TEXT_TYPES.has(input.type));
+}
+
+// extra: more keys and their actions ({c: toggleDrawer}); escape, if given, runs too.
+export function setupShortcuts(store, extra = {}) {
   const scene = () => store.scene;
   const toggleTerm = (term) => store.editScene(["terms", term], !scene().terms[term]);
   const actions = {
@@ -39,11 +50,12 @@ export function setupShortcuts(store) {
     r: () => resetCamera(store), f: toggleFullscreen, g: () => store.set({ large: !store.ui.large }),
     l: () => store.set({ lang: next(LANGUAGES, store.ui.lang) }),
     h: () => toggleHelp(), "?": () => toggleHelp(),
-    escape: () => { toggleHelp(false); store.clearProbe(); },
+    ...extra,
+    escape: () => { toggleHelp(false); store.clearProbe(); if (extra.escape) extra.escape(); },
   };
   document.addEventListener("keydown", (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
-    if (e.target.closest && e.target.closest("input, select, textarea")) return;
+    if (isTextBox(e.target)) return;
     const action = actions[e.key.toLowerCase()];
     if (action) { e.preventDefault(); action(); }
   });

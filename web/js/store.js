@@ -17,11 +17,13 @@ export const DEFAULT_UI = {
   light: 0,                  // the light the plots and the probe's vectors show
   tennis: 12, tilt: 30,      // the tennis balls: rays, and the patch's tilt in degrees
   pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
+  handles: true,             // the lights' handles shown over the view
+  split: "side",             // the split view: "side" (two whole copies) or "wipe" (views.js SPLIT_LAYOUTS)
 };
 export const DIVIDER_RANGE = [0.05, 0.95];
 
 // Settings whose change makes the probed numbers stale.
-const DROPS_PROBE = new Set(["view", "res", "pitfall"]);
+const DROPS_PROBE = new Set(["view", "res", "pitfall", "split"]);
 
 // ctx: {params, materials} (scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {

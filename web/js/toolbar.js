@@ -12,6 +12,8 @@ export function setupToolbar({ store, io }) {
   on("#view-mode", "change", (e) => store.set({ view: e.target.value }));
   on("#compare", "change", (e) => (e.target.value === "frozen" ? store.freeze() : store.set({ compare: e.target.value })));
   on("#freeze", "click", () => store.freeze());
+  on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
+  on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
   on("#pitfall", "change", (e) => store.set({ pitfall: e.target.value }));
   on("#reset-camera", "click", () => resetCamera(store));
@@ -30,13 +32,16 @@ export function setupToolbar({ store, io }) {
     $("#view-mode").value = ui.view;
     $("#compare").value = ui.compare;
     $("#compare-box").hidden = ui.view !== "split";
+    $("#split-layout").value = ui.split;
+    $("#show-handles").checked = ui.handles;
+    $("#large-text").setAttribute("aria-pressed", String(ui.large));
     $("#resolution").value = ui.res;
     $("#pitfall").value = ui.pitfall;
     document.body.classList.toggle("large", ui.large);
   };
   // Set up before the overlays: the page's words and text size settle before anything is placed.
   store.subscribe(["lang"], () => showPageText(store.ui.lang));
-  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large"], show);
+  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles"], show);
   showPageText(store.ui.lang);
   show();
 }

@@ -9,19 +9,21 @@ export const RESOLUTIONS = ["fit", "scene"];
 export const VECTOR_COLOURS = { N: [1, 1, 1], L: [1, 0.85, 0.2], V: [0.3, 0.8, 1], R: [1, 0.3, 0.3], H: [0.4, 1, 0.4] };
 const VECTOR_LENGTH = 0.5;
 
-// The drawing buffer's size w x h, and the canvas's width on the page, css (its aspect kept, no
+// The drawing buffer's size w x h, and the canvas's size on the page, css [width, height] (no
 // letterbox: a pixel on the page is a pixel of the image, for the probe and the handles).
-// room: the width the page gives the view; tall: the window's height.
-export function canvasLayout(ui, scene, room, tall, dpr) {
-  tall = Math.max(200, tall * 0.75);
+// roomW x roomH: the room the page gives the view (frame.js measures it).
+export function canvasLayout(ui, scene, roomW, roomH, dpr) {
+  roomW = Math.max(64, roomW);
+  roomH = Math.max(64, roomH);
   if (ui.res === "scene") {
     const { width, height } = scene.image;
-    return { w: width, h: height, css: Math.min(room, (tall * width) / height) };
+    const k = Math.min(roomW / width, roomH / height);
+    return { w: width, h: height, css: [width * k, height * k] };
   }
   dpr = Math.min(dpr || 1, 2);
-  const cssW = room, cssH = Math.min(room * 0.75, tall);
   const clamp = (n) => Math.max(64, Math.min(2048, Math.round(n * dpr)));
-  return { w: clamp(cssW), h: clamp(cssH), css: cssW };
+  const w = clamp(roomW), h = clamp(roomH);
+  return { w, h, css: [w / dpr, h / dpr] };
 }
 
 function variant(scene, change) { const s = clone(scene); change(s); return s; }
@@ -31,7 +33,7 @@ function variant(scene, change) { const s = clone(scene); change(s); return s; }
 export function panels(state, w, h, words) {
   const { scene: s, ui } = state;
   switch (ui.view) {
-    case "split": return splitPanels(s, ui, state.frozen, w, h);
+    case "split": return splitPanels(s, ui, state.frozen, w, h, words);
     case "terms": {
       const names = CONTRACT.terms;
       const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
@@ -56,9 +58,10 @@ export function panels(state, w, h, words) {
   }
 }
 
-// Two scenes over the whole canvas, each drawn on its side of the divider.
-function splitPanels(s, ui, frozen, w, h) {
-  const x = Math.round(w * ui.divider);
+// Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
+// scene drawn on its side of the divider ("wipe"). Each side is labelled.
+export const SPLIT_LAYOUTS = ["side", "wipe"];
+function splitPanels(s, ui, frozen, w, h, words) {
   let left = s, right = frozen || s, label = () => "";
   if (ui.compare === "vertex-fragment") {
     left = variant(s, (v) => { v.shading = "vertex"; });
@@ -68,7 +71,15 @@ function splitPanels(s, ui, frozen, w, h) {
     left = variant(s, (v) => { v.specular_model = "phong"; });
     right = variant(s, (v) => { v.specular_model = "blinn-phong"; });
     label = (scene) => scene.specular_model;
+  } else {
+    label = (scene) => (scene === left ? words.after : words.before);
   }
+  if (ui.split === "side") {
+    const half = Math.floor(w / 2);
+    const a = [0, 0, half, h], b = [half, 0, w - half, h];
+    return [{ scene: left, rect: a, scissor: a, label: label(left) }, { scene: right, rect: b, scissor: b, label: label(right) }];
+  }
+  const x = Math.round(w * ui.divider);
   return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left) },
     { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right) }];
 }
