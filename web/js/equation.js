@@ -14,16 +14,39 @@ const sup = (a, b) => m("msup", a, b);
 const row = (...c) => m("mrow", ...c);
 const paren = (...c) => row(mo("("), ...c, mo(")"));
 const num = (x) => (Math.abs(x) < 5e-7 ? "0" : x.toFixed(4).replace(/\.?0+$/, "") || "0");
-const vec = (v) => mn(`(${v.map(num).join(", ")})`);
-const math = (...c) => { const e = m("math", row(...c)); e.setAttribute("display", "block"); return e; };
+// A vector's numbers, (x, y, z): a row whose commas are joints a line may break at (math()).
+const vec = (v) => {
+  const r = row(mo("("), ...v.flatMap((x, i) => (i ? [mo(","), mn(num(x))] : [mn(num(x))])), mo(")"));
+  r.dataset.joints = "";
+  return r;
+};
+// A line of the equation that wraps, where its column is narrow, at its own joints: before a
+// "+" or a "→", after a "," or a "="; each piece its own <math>, the line a block of them (layout.css).
+const BREAK_BEFORE = new Set(["+", "→"]), BREAK_AFTER = new Set([",", "="]);
+const isMo = (c, set) => c.localName === "mo" && set.has(c.textContent);
+function math(...c) {
+  const line = document.createElement("div");
+  line.className = "math-line";
+  let piece = [];
+  const close = () => { if (piece.length) line.append(m("math", row(...piece))); piece = []; };
+  for (const x of c.flatMap((x) => (x !== BREAK && x.dataset && "joints" in x.dataset ? [...x.children] : [x]))) {
+    if (x === BREAK) { close(); continue; }
+    if (isMo(x, BREAK_BEFORE)) close();
+    piece.push(x);
+    if (isMo(x, BREAK_AFTER)) close();
+  }
+  close();
+  return line;
+}
+const BREAK = Symbol("break");   // a joint math() may break at, inside a bracket the eye keeps
 
 // The general equation, as the scene's specular model writes it.
 export function generalEquation(model) {
   const spec = model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n"));
-  return math(mi("I"), mo("="), sub("k", "e"), mo("+"), sub("I", "ga"), sub("k", "a"), mo("+"),
-    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"),
-    paren(sub("I", "a"), sub("k", "a"), mo("+"), sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")),
-      mo("+"), sub("I", "s"), sub("k", "s"), spec));
+  return math(mi("I"), mo("="), sub("k", "e"), BREAK, mo("+"), sub("I", "ga"), sub("k", "a"), mo("+"),
+    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("), BREAK,
+    sub("I", "a"), sub("k", "a"), mo("+"), sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")),
+    mo("+"), sub("I", "s"), sub("k", "s"), spec, mo(")"));
 }
 
 const add = (a, b) => a.map((x, i) => x + b[i]);

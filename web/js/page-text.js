@@ -13,6 +13,7 @@ export function showPageText(lang) {
   document.documentElement.lang = lang;
   for (const e of document.querySelectorAll("[data-t]")) e.textContent = words[e.dataset.t];
   for (const e of document.querySelectorAll("[data-t-title]")) e.title = words[e.dataset.tTitle];
+  for (const e of document.querySelectorAll("[data-t-label]")) e.setAttribute("aria-label", words[e.dataset.tLabel]);
   for (const o of document.querySelectorAll("#view-mode option")) o.textContent = words[o.value];
   for (const o of document.querySelectorAll("#compare option")) o.textContent = words[COMPARE_WORDS[o.value]];
   for (const o of document.querySelectorAll("#resolution option")) o.textContent = words[RESOLUTION_WORDS[o.value]];

@@ -33,6 +33,7 @@ export function setupToolbar({ store, io }) {
     $("#compare").value = ui.compare;
     $("#compare-box").hidden = ui.view !== "split";
     $("#split-layout").value = ui.split;
+    $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
     $("#show-handles").checked = ui.handles;
     $("#large-text").setAttribute("aria-pressed", String(ui.large));
     $("#resolution").value = ui.res;
@@ -41,7 +42,7 @@ export function setupToolbar({ store, io }) {
   };
   // Set up before the overlays: the page's words and text size settle before anything is placed.
   store.subscribe(["lang"], () => showPageText(store.ui.lang));
-  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles"], show);
+  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles", "frozen"], show);
   showPageText(store.ui.lang);
   show();
 }
