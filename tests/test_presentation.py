@@ -24,6 +24,11 @@ def open_page(browser, width, height, hash_=""):
     return page
 
 
+def settled(page):
+    """Wait until the drawer's slide (and any other animation) has ended."""
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+
+
 def probe_centre(page):
     box = page.locator("#view").bounding_box()
     page.mouse.click(box["x"] + box["width"] * 0.45, box["y"] + box["height"] * 0.45)
@@ -48,7 +53,7 @@ def test_the_view_fills_a_projector_and_nothing_wraps_or_is_cut(browser, width, 
     assert m["overflowing"] == [] and m["share"] >= 0.70, m
     page.click("#drawer-button")          # and the controls, all of them open, in the drawer
     page.evaluate("document.querySelectorAll('#drawer details').forEach((d) => { d.open = true; })")
-    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+    settled(page)
     m = page.evaluate(MEASURE)
     assert m["overflowing"] == [] and m["rows"] == 1, m
     page.keyboard.press("Escape")
@@ -70,6 +75,7 @@ def test_tablets_and_phones_still_work(browser, width, height):
     m = page.evaluate(MEASURE)
     assert m["overflowing"] == [] and m["docScroll"][0] == width and m["inside"], m
     page.click("#drawer-button")
+    settled(page)
     box = page.locator("#drawer").bounding_box()
     assert box["x"] >= 0 and box["x"] + box["width"] <= width and box["width"] >= min(width, 300)
     page.select_option('select[data-path="mesh.shape"]', "torus")

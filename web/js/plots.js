@@ -10,11 +10,24 @@ function svg(tag, attrs = {}, text) {
   return e;
 }
 
-const W = 260, H = 150, M = { l: 34, r: 10, t: 10, b: 30 };
+const W = 260, H = 170, M = { l: 34, r: 10, t: 28, b: 32 };
 
-// A line chart: series [{points: [[x, y]], class}], axes from xr, yr.
-function chart(title, xr, yr, xlabel, series, ticks = {}) {
-  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": title });
+// The figure's title, visible, over the plot area (the curves start below it).
+const title = (root, text) => root.append(svg("text", { x: 6, y: 16, class: "plot-title" }, text));
+
+// A legend at the plot area's top right: [{text, class}], a short line of each series' style.
+function legend(root, items) {
+  items.forEach((item, i) => {
+    const y = M.t + 12 + i * 15, x = W - M.r - 6;
+    root.append(svg("line", { x1: x - 22, x2: x - 4, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
+    root.append(svg("text", { x: x - 26, y, class: "legend", "text-anchor": "end" }, item.text));
+  });
+}
+
+// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr.
+function chart(name, xr, yr, xlabel, series, ticks = {}) {
+  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
+  title(root, name);
   const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
   const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
   root.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, class: "frame" }));
@@ -35,6 +48,8 @@ function chart(title, xr, yr, xlabel, series, ticks = {}) {
     const d = s.points.map(([x, y], i) => `${i ? "L" : "M"}${sx(x).toFixed(2)},${sy(Math.min(Math.max(y, yr[0] - 1), yr[1] + 1)).toFixed(2)}`).join("");
     root.append(svg("path", { d, class: `series ${s.class}`, "clip-path": `url(#${clip})` }));
   }
+  const named = series.filter((s) => s.legend);
+  if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
   return root;
 }
 
@@ -45,8 +60,8 @@ export function attenuationPlot(light, t) {
   const att = (d) => { const den = c1 + c2 * d + c3 * d * d; return den <= 1 ? 1 : 1 / den; };
   const ds = range(0, 10, 200);
   return chart(t.attenuationPlot, [0, 10], [0, 1.1], t.distance, [
-    { points: ds.map((d) => [d, att(d)]), class: "main" },
-    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical" },
+    { points: ds.map((d) => [d, att(d)]), class: "main", legend: t.legendLecture },
+    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical", legend: t.legendPhysical },
   ], { x: [0, 2, 4, 6, 8, 10], y: [0, 0.5, 1] });
 }
 
@@ -66,8 +81,10 @@ export function spotPlot(light, t) {
 
 // The specular lobe as a polar plot: r(theta) = cos(theta)^n about the mirror direction.
 export function lobePlot(n, t) {
-  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": t.lobePlot });
-  const cx = W / 2, cy = H - 20, r = Math.min(W / 2 - 10, H - 30);
+  const name = `${t.lobePlot}, n = ${Number(n.toPrecision(4))}`;
+  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
+  title(root, name);
+  const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
   root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
   root.append(svg("line", { x1: cx, x2: cx, y1: cy, y2: cy - r, class: "tick" }));
   const pts = range(-90, 90, 360).map((deg) => {
@@ -76,7 +93,6 @@ export function lobePlot(n, t) {
     return [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
   });
   root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: "series main" }));
-  root.append(svg("text", { x: 6, y: 14, class: "axis-label" }, `${t.lobePlot}, n = ${Number(n.toPrecision(4))}`));
   return root;
 }
 
