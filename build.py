@@ -31,6 +31,10 @@ BROWSER_PACKAGES = ["chromium"]
 # git ignores, served only by the benchmark's own server; never part of the page.
 THREE_PIN = "three@0.187.0"
 PEER_CACHE = ROOT / ".cache" / "peer"
+# axe-core, for the accessibility test alone (tests/test_accessibility.py): pinned, installed by
+# npm into a folder git ignores, injected into the page by the test; never served to users.
+AXE_PIN = "axe-core@4.14.1"
+AXE_CACHE = ROOT / ".cache" / "axe"
 
 
 def say(msg):
@@ -127,6 +131,31 @@ def three_build():
     return package / "build", version
 
 
+def npm_install(pin, cache):
+    """Install the pinned npm package `pin` (name@version) into cache/ unless it is there; returns
+    its folder."""
+    name, version = pin.split("@")
+    package = cache / "node_modules" / name
+    manifest = package / "package.json"
+    if not (manifest.exists() and f'"version": "{version}"' in manifest.read_text()):
+        if shutil.which("npm") is None:
+            if is_root():
+                apt_install(["npm"])
+            else:
+                fail(f"installing {pin} needs npm: sudo apt-get install npm", 3)
+        cache.mkdir(parents=True, exist_ok=True)
+        if run(["npm", "install", "--prefix", cache, "--no-save", "--no-audit", "--no-fund",
+                "--loglevel=error", pin]) != 0 or not manifest.exists():
+            fail(f"npm could not install {pin} into {cache}", 3)
+        say(f"wrote {package}")
+    return package
+
+
+def axe_core():
+    """The path of axe-core's axe.min.js (installed into .cache/axe/ when missing)."""
+    return npm_install(AXE_PIN, AXE_CACHE) / "axe.min.js"
+
+
 def reexec_in_venv():
     """Run this same command again with .venv's Python (a no-op when already there)."""
     if inside_venv():
@@ -186,6 +215,7 @@ def cmd_bench_peer(args):
 
 def cmd_test(args):
     ensure_debian()
+    axe_core()          # the accessibility test's checker, before pytest starts
     status = subprocess.run([sys.executable, "-m", "pytest", str(ROOT / "tests"), *args.pytest_args],
                             cwd=ROOT).returncode
     return status

@@ -109,7 +109,7 @@ def test_large_text_scales_what_a_room_reads(browser, page):
       const box = document.querySelector('#plots-figures svg.plot');
       const scale = box.getBoundingClientRect().width / box.viewBox.baseVal.width;   // an svg's px are its viewBox's
       return { body: px('body'), h2: px('.side h2'), h1: px('h1'), summary: px('#controls summary'),
-               tick: px('#plots-figures .tick-label') * scale, title: px('#plots-figures .plot-title') * scale,
+               tick: px('#plots-figures .tick-label') * scale, title: px('#plots-figures .plot-title'),
                legend: px('#plots-figures .legend') * scale, math: px('#equation math'), label: px('.vector-label') };
     }"""
     box = page.locator("#view").bounding_box()

@@ -92,15 +92,17 @@ export class Controls {
   }
 
   // A slider (where there is a range) and a number box for the exact value.
-  numberPair(spec, path, index, get, set) {
+  // suffix: what tells this box from its row's others (" x", " r"), for its name to a screen reader.
+  numberPair(spec, path, index, get, set, suffix = "") {
     // mesh.detail: its range is the current shape's (data/params.json, contract.shapes)
     if (spec.max_from === "shapes") spec = { ...spec, max: CONTRACT.shapes[this.scene.mesh.shape].max_detail };
     const id = `c${++uid}`;
     const key = path.join(".") + (index === undefined ? "" : `.${index}`);
     const map = sliderMap(spec);
     const hasSlider = Number.isFinite(map.lo) && Number.isFinite(map.hi);
-    const slider = hasSlider ? el("input", { type: "range", min: map.lo, max: map.hi, step: map.step, "data-path": key, "data-role": "slider", "aria-label": key }) : null;
-    const box = el("input", { type: "number", id, step: spec.type === "int" ? 1 : "any", min: spec.min, max: spec.max, "data-path": key, "data-role": "number" });
+    const name = spec.label ? `${this.label(spec)}${suffix}` : key;
+    const slider = hasSlider ? el("input", { type: "range", min: map.lo, max: map.hi, step: map.step, "data-path": key, "data-role": "slider", "aria-label": name }) : null;
+    const box = el("input", { type: "number", id, step: spec.type === "int" ? 1 : "any", min: spec.min, max: spec.max, "data-path": key, "data-role": "number", "aria-label": name });
     const clampToSpec = (v) => {
       if (spec.also && spec.also.includes(v)) return v;
       if (spec.min !== undefined) v = Math.max(spec.min, v);
@@ -142,7 +144,7 @@ export class Controls {
         if (spec.nonzero && next.every((c) => c === 0)) return;          // never a zero direction
         if (spec.nonzero_components && next[i] === 0) return;
         this.emit(path, next);
-      });
+      }, ` ${axis}`);
       wrap.append(el("div", { class: "row" }, el("span", { class: "axis", text: axis }), slider, box));
     });
     return wrap;
@@ -153,7 +155,7 @@ export class Controls {
     const id = `c${++uid}`;
     const key = path.join(".");
     const picker = el("input", { type: "color", id, "data-path": key, "data-role": "colour" });
-    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${key} ${this.strings.intensity}` });
+    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(spec)} ${this.strings.intensity}` });
     const get = () => getAt(this.scene, path);
     const split = () => { const c = get(); const m = Math.max(...c); return { m, hue: m > 0 ? c.map((x) => x / m) : [1, 1, 1] }; };
     const hex = (c) => "#" + c.map((x) => Math.round(255 * x).toString(16).padStart(2, "0")).join("");
@@ -169,11 +171,11 @@ export class Controls {
     });
     const exact = el("div", { class: "row exact" });
     ["r", "g", "b"].forEach((channel, i) => {
-      const { box } = this.numberPair({ type: "number", min: 0, max: 1 }, path, i, () => get()[i], (v) => {
+      const { box } = this.numberPair({ type: "number", min: 0, max: 1, label: spec.label }, path, i, () => get()[i], (v) => {
         const next = get().slice();
         next[i] = v;
         this.emit(path, next);
-      });
+      }, ` ${channel}`);
       box.removeAttribute("id");
       exact.append(el("span", { class: "axis", text: channel }), box);
     });

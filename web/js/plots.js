@@ -10,15 +10,24 @@ function svg(tag, attrs = {}, text) {
   return e;
 }
 
-const W = 260, H = 170, M = { l: 34, r: 10, t: 28, b: 32 };
+const W = 260, H = 150, M = { l: 34, r: 10, t: 10, b: 32 };
 
-// The figure's title, visible, over the plot area (the curves start below it).
-const title = (root, text) => root.append(svg("text", { x: 6, y: 16, class: "plot-title" }, text));
+// A plot with its title above it, as page text (it wraps in a narrow column, and grows with
+// large text): <figure class="plot-box"><figcaption class="plot-title">.
+function titled(root, text) {
+  const fig = document.createElement("figure");
+  fig.className = "plot-box";
+  const cap = document.createElement("figcaption");
+  cap.className = "plot-title";
+  cap.textContent = text;
+  fig.append(cap, root);
+  return fig;
+}
 
 // A legend at the plot area's top right: [{text, class}], a short line of each series' style.
 function legend(root, items) {
   items.forEach((item, i) => {
-    const y = M.t + 12 + i * 15, x = W - M.r - 6;
+    const y = M.t + 0.3 * (H - M.t - M.b) + i * 16, x = W - M.r - 6;   // right, below the top: clear of most curves
     root.append(svg("line", { x1: x - 22, x2: x - 4, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
     root.append(svg("text", { x: x - 26, y, class: "legend", "text-anchor": "end" }, item.text));
   });
@@ -27,7 +36,6 @@ function legend(root, items) {
 // A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr.
 function chart(name, xr, yr, xlabel, series, ticks = {}) {
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
-  title(root, name);
   const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
   const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
   root.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, class: "frame" }));
@@ -50,7 +58,7 @@ function chart(name, xr, yr, xlabel, series, ticks = {}) {
   }
   const named = series.filter((s) => s.legend);
   if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
-  return root;
+  return titled(root, name);
 }
 
 const range = (a, b, n) => Array.from({ length: n + 1 }, (_, i) => a + ((b - a) * i) / n);
@@ -83,7 +91,6 @@ export function spotPlot(light, t) {
 export function lobePlot(n, t) {
   const name = `${t.lobePlot}, n = ${Number(n.toPrecision(4))}`;
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
-  title(root, name);
   const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
   root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
   root.append(svg("line", { x1: cx, x2: cx, y1: cy, y2: cy - r, class: "tick" }));
@@ -93,7 +100,7 @@ export function lobePlot(n, t) {
     return [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
   });
   root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: "series main" }));
-  return root;
+  return titled(root, name);
 }
 
 // N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees: the patch
