@@ -29,7 +29,16 @@ def state(page):
     return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
 
 
+def drawer(page):
+    """The page with its controls' drawer open (through its button), for a control in it."""
+    if page.get_attribute("#drawer-button", "aria-expanded") != "true":
+        page.click("#drawer-button")
+        page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+    return page
+
+
 def open_all_groups(page):
+    drawer(page)
     while page.locator("#controls details:not([open]) > summary").count():
         page.locator("#controls details:not([open]) > summary").first.click()
 
@@ -54,10 +63,10 @@ def set_number(page, key, value):
 
 def set_through_controls(page, scene):
     """Drive the page's controls until its state is `scene` (a validated scene)."""
-    page.select_option("#resolution", "scene")
+    drawer(page).select_option("#resolution", "scene")
     lights = len(state(page)["lights"])
     while lights < len(scene["lights"]):
-        page.click('[data-action="add-light"]')
+        drawer(page).click('[data-action="add-light"]')
         lights += 1
     while lights > len(scene["lights"]):
         page.click(f'[data-action="remove-light-{lights - 1}"]')
@@ -109,7 +118,7 @@ def test_url_round_trips_the_state(browser, page):
     scene = load_scene(SCENES / "several-lights.json")
     set_through_controls(page, scene)
     page.select_option("#view-mode", "split")
-    page.select_option("#language", "en")
+    drawer(page).select_option("#language", "en")
     page.wait_for_timeout(200)
     url = page.evaluate("location.href")
     before, pixels = state(page), browser.pixels()
@@ -202,6 +211,7 @@ def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
     set_through_controls(page, load_scene(SCENES / "vertex-coarse-sphere.json"))
     page.select_option("#view-mode", "split")
     page.select_option("#compare", "vertex-fragment")
+    page.select_option("#split-layout", "wipe")       # the wipe: one object, each half its own
     px = browser.pixels()
     for name, cols in (("vertex-coarse-sphere", slice(0, 124)), ("fragment-coarse-sphere", slice(132, 256))):
         golden, mask = (read_png(p) for p in golden_paths(SCENES / f"{name}.json"))
@@ -225,7 +235,7 @@ def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
 
 
 def test_term_panels_and_shininess_row(browser, page):
-    page.select_option("#resolution", "scene")
+    drawer(page).select_option("#resolution", "scene")
     set_through_controls(page, load_scene(SCENES / "all-terms.json"))
     page.select_option("#view-mode", "terms")
     labels = page.locator(".panel-label").all_text_contents()
@@ -247,11 +257,11 @@ def test_term_panels_and_shininess_row(browser, page):
 
 def test_every_control_changes_the_picture_live(browser, page):
     """A sample of controls, each moved as a user would: the canvas changes at once."""
-    page.select_option("#resolution", "scene")
+    drawer(page).select_option("#resolution", "scene")
     open_all_groups(page)
-    page.locator('[data-path="material.specular.0"][data-role="number"]').fill("0.9")
-    page.locator('[data-path="material.specular.0"][data-role="number"]').blur()
-    page.select_option('select[data-path="lights.0.type"]', "point")
+    drawer(page).locator('[data-path="material.specular.0"][data-role="number"]').fill("0.9")
+    drawer(page).locator('[data-path="material.specular.0"][data-role="number"]').blur()
+    drawer(page).select_option('select[data-path="lights.0.type"]', "point")
     set_number(page, "lights.0.position.0", 2)
     moves = [
         ("slider", "material.shininess", "600"), ("slider", "lights.0.attenuation.1", "0.5"),
@@ -277,33 +287,33 @@ def test_every_control_changes_the_picture_live(browser, page):
         assert not np.array_equal(before, browser.pixels()), key
     # a spot with cutoff 180 is a point light (no cone); a cutoff makes the cone
     before = browser.pixels()
-    page.select_option('select[data-path="lights.0.type"]', "spot")
+    drawer(page).select_option('select[data-path="lights.0.type"]', "spot")
     assert np.array_equal(before, browser.pixels())
     set_number(page, "lights.0.direction.0", -0.5)
     set_number(page, "lights.0.cutoff", 15)
     assert not np.array_equal(before, browser.pixels())
     # the shininess slider is fine-grained near 0 and reaches 1000; the exact value is editable
-    page.locator('[data-path="material.shininess"][data-role="slider"]').fill("100")
+    drawer(page).locator('[data-path="material.shininess"][data-role="slider"]').fill("100")
     assert state(page)["material"]["shininess"] == pytest.approx(1.0)
-    page.locator('[data-path="material.shininess"][data-role="slider"]').fill("1000")
+    drawer(page).locator('[data-path="material.shininess"][data-role="slider"]').fill("1000")
     assert state(page)["material"]["shininess"] == pytest.approx(1000.0)
     set_number(page, "material.shininess", 12.5)
     assert state(page)["material"]["shininess"] == 12.5
 
 
 def test_lights_are_added_removed_and_dragged(browser, page):
-    page.select_option("#resolution", "scene")
+    drawer(page).select_option("#resolution", "scene")
     open_all_groups(page)
     for _ in range(7):
-        page.click('[data-action="add-light"]')
+        drawer(page).click('[data-action="add-light"]')
     assert len(state(page)["lights"]) == 8
-    assert page.locator('[data-action="add-light"]').is_disabled()
+    assert drawer(page).locator('[data-action="add-light"]').is_disabled()
     for _ in range(7):
         open_all_groups(page)
-        page.click('[data-action="remove-light-1"]')
+        drawer(page).click('[data-action="remove-light-1"]')
     assert len(state(page)["lights"]) == 1
     open_all_groups(page)
-    page.select_option('select[data-path="lights.0.type"]', "point")
+    drawer(page).select_option('select[data-path="lights.0.type"]', "point")
     set_number(page, "lights.0.position.0", 0.5)
     set_number(page, "lights.0.position.2", 2.0)
     page.locator("#view").scroll_into_view_if_needed()
@@ -315,10 +325,10 @@ def test_lights_are_added_removed_and_dragged(browser, page):
     page.mouse.up()
     moved = state(page)["lights"][0]["position"]
     assert moved[0] < 0.5 and moved[1] > 0.0 and moved[2] == pytest.approx(2.0)   # in the view plane
-    assert float(page.locator('[data-path="lights.0.position.0"][data-role="number"]').input_value()) == \
+    assert float(drawer(page).locator('[data-path="lights.0.position.0"][data-role="number"]').input_value()) == \
         pytest.approx(moved[0], abs=1e-4)
     # a spot's aim handle turns its direction
-    page.select_option('select[data-path="lights.0.type"]', "spot")
+    drawer(page).select_option('select[data-path="lights.0.type"]', "spot")
     page.locator("#view").scroll_into_view_if_needed()
     aim = page.locator('.gizmo[data-light="0"][data-role="aim"]').bounding_box()
     before = state(page)["lights"][0]["direction"]
@@ -348,7 +358,7 @@ def test_camera_orbits_zooms_and_resets(browser, page):
 
 def test_plots_follow_the_controls(browser, page):
     open_all_groups(page)
-    page.select_option('select[data-path="lights.0.type"]', "spot")
+    drawer(page).select_option('select[data-path="lights.0.type"]', "spot")
     paths = lambda: page.locator("#plots-figures path.series.main").evaluate_all("ps => ps.map(p => p.getAttribute('d'))")
     before = paths()
     set_number(page, "lights.0.attenuation.2", 0.5)
@@ -376,7 +386,7 @@ def test_tennis_balls_follow_the_cosine_law(browser, page, rays, tilt):
 def test_export_import_and_save_image(browser, page, tmp_path):
     set_through_controls(page, load_scene(SCENES / "light-spot.json"))
     with page.expect_download() as d:
-        page.click("#export-scene")
+        drawer(page).click("#export-scene")
     exported = tmp_path / "exported.json"
     d.value.save_as(exported)
     again = load_scene(exported)          # the same format as tests/scenes/, valid for build.py
@@ -384,14 +394,14 @@ def test_export_import_and_save_image(browser, page, tmp_path):
     for key in ("camera", "mesh", "transform", "lights", "shading", "specular_model", "terms", "global_ambient"):
         assert again[key] == original[key], key
     with page.expect_download() as d:
-        page.click("#save-image")
+        drawer(page).click("#save-image")
     png = tmp_path / "image.png"
     d.value.save_as(png)
     assert read_png(png).shape[:2] == (256, 256)
     # import a scene file with one mistake: the message names it, the rest is taken
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"material": {"preset": "Gold"}, "lights": [{"type": "spot", "cutoff": 95}]}))
-    page.set_input_files("#import-scene", str(bad))
+    drawer(page).set_input_files("#import-scene", str(bad))
     page.wait_for_function("window.lightingExplorer.messages.length > 0")
     assert "bad.json: lights[0].cutoff: 95 is out of range" in page.locator("#messages").text_content()
     s = state(page)
@@ -479,7 +489,7 @@ def test_languages_use_the_lecture_words(browser, page):
     text = page.locator("body").text_content()
     for word in ("ambiente", "riflessione diffusa", "riflessione speculare", "emissione"):
         assert word in text
-    page.select_option("#language", "en")
+    drawer(page).select_option("#language", "en")
     text = page.locator("body").text_content()
     for word in ("ambient", "diffuse reflection", "specular reflection", "emission", "Lighting Explorer"):
         assert word in text
@@ -507,7 +517,7 @@ def test_layout_from_projector_to_phone(browser, width, height):
     assert page.evaluate("document.documentElement.scrollWidth") <= width
     view = page.locator("#view").bounding_box()
     assert view["width"] > 0.6 * min(width, 900) and view["x"] >= 0 and view["x"] + view["width"] <= width
-    controls = page.locator("#controls").bounding_box()
+    controls = drawer(page).locator("#controls").bounding_box()        # the controls, in their drawer
     assert controls["width"] > 250 and controls["x"] + controls["width"] <= width
     shots = OUTPUT / "screenshots"
     shots.mkdir(parents=True, exist_ok=True)
@@ -533,7 +543,7 @@ def test_screenshot_for_a_person(browser):
 
 
 def test_auto_measures_here_and_chooses(browser, page):
-    page.select_option("#resolution", "scene")
+    drawer(page).select_option("#resolution", "scene")
     page.click("#auto")
     page.wait_for_function("window.lightingExplorer.auto !== undefined", timeout=120000)
     auto = page.evaluate("window.lightingExplorer.auto")
@@ -550,11 +560,11 @@ def test_pitfall_menu_switches_the_naive_variant(browser):
     browser.open("non-uniform-scale.json")
     page = browser.page
     correct = browser.pixels()
-    page.select_option("#pitfall", "model-normals")
+    drawer(page).select_option("#pitfall", "model-normals")
     naive = browser.pixels()
     assert (np.abs(naive.astype(int) - correct.astype(int)).max(-1) > 10).sum() > 500
     assert "pit=model-normals" in page.evaluate("location.hash")
-    page.select_option("#pitfall", "")
+    drawer(page).select_option("#pitfall", "")
     assert np.array_equal(browser.pixels(), correct)
     assert browser.console_errors == []
 
