@@ -117,7 +117,8 @@ def test_split_view_shows_two_whole_labelled_copies(browser, page):
     left, right = px[:, : w // 2, :3].max(-1), px[:, w // 2:, :3].max(-1)
     for half in (left, right):                                          # a whole sphere in each half
         cols = (half > 20).any(0).nonzero()[0]
-        assert 0 < cols[0] and cols[-1] < w // 2 - 1 and (half > 230).sum() > 0
+        rows = (half > 20).any(1).nonzero()[0]
+        assert 0 < cols[0] and cols[-1] < w // 2 - 1 and 0 < rows[0] and rows[-1] < h - 1
     page.select_option("#compare", "frozen")
     assert page.locator(".panel-label").all_text_contents() == ["dopo (ora)", "prima (bloccata)"]
     page.select_option("#split-layout", "wipe")
@@ -128,12 +129,14 @@ def test_split_view_shows_two_whole_labelled_copies(browser, page):
 # -- 14: shortcuts after a menu or a slider ---------------------------------------------------------
 
 def test_shortcuts_work_after_a_menu_or_a_slider_but_not_in_a_text_box(browser, page):
-    page.select_option("#view-mode", "single")                           # the menu keeps the focus
+    page.locator("#view-mode").focus()                                   # a menu used by keyboard
+    page.keyboard.press("ArrowDown")
+    assert page.locator("#view-mode").input_value() == "split"
     assert page.evaluate("document.activeElement.id") == "view-mode"
     ambient = state(page)["terms"]["ambient"]
     page.keyboard.press("a")
     assert state(page)["terms"]["ambient"] != ambient
-    assert page.locator("#view-mode").input_value() == "single"          # the menu did not jump
+    assert page.locator("#view-mode").input_value() == "split"           # the menu did not jump
     open_drawer(page)
     slider = page.locator('[data-path="material.shininess"][data-role="slider"]')
     slider.focus()

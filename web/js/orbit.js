@@ -55,7 +55,7 @@ export function setupOrbit({ canvas, store, onClick, sphere }) {
       onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
     });
   });
-  canvas.addEventListener("wheel", (e) => {
+  canvas.parentElement.addEventListener("wheel", (e) => {    // over the view and its handles alike
     if (!e.ctrlKey && document.activeElement !== canvas) return;    // the page scrolls
     e.preventDefault();
     orbit(store, 0, 0, Math.exp(e.deltaY * ZOOM_PER_WHEEL), sphere);
