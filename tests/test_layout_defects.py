@@ -157,5 +157,6 @@ def test_view_and_camera_shows_the_real_drawing_size_and_a_short_renderer_name(b
     w, h = page.evaluate("[document.querySelector('#view').width, document.querySelector('#view').height]")
     assert f"{w}×{h}" in text and "256×256" in text and (w, h) != (256, 256)
     frame = page.locator("#frame-time").text_content()
-    assert frame.count("(") == frame.count(")") and "0x" not in frame and len(frame) < 80, frame
-    assert re.search(r"SwiftShader Device \(Subzero\)\)$", frame), frame
+    name = re.search(r"\(\d+×, (.*)\)$", frame).group(1)                 # "(1×, <the device>)" at the end
+    assert frame.count("(") == frame.count(")") and "0x" not in name and len(name) < 40, frame
+    assert name == "SwiftShader Device (Subzero)", frame
