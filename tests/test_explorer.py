@@ -550,6 +550,7 @@ def test_screenshot_for_a_person(browser):
 
 def test_auto_measures_here_and_chooses(browser, page):
     drawer(page).select_option("#resolution", "scene")
+    page.click("#drawer-close")                      # the drawer lies over the speed panel
     page.click("#auto")
     page.wait_for_function("window.lightingExplorer.auto !== undefined", timeout=120000)
     auto = page.evaluate("window.lightingExplorer.auto")
