@@ -7,15 +7,19 @@ import { CONTRACT } from "./contract.js";
 const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen",
   "flat-vertex": "flatVertex", "flat-fragment": "flatFragment" };
 const RESOLUTION_WORDS = { fit: "fit", scene: "sceneSize" };
+const SPLIT_WORDS = { side: "splitSide", wipe: "splitWipe" };
 
 export function showPageText(lang) {
   const words = STRINGS[lang];
   document.documentElement.lang = lang;
   for (const e of document.querySelectorAll("[data-t]")) e.textContent = words[e.dataset.t];
   for (const e of document.querySelectorAll("[data-t-title]")) e.title = words[e.dataset.tTitle];
+  for (const e of document.querySelectorAll("[data-t-label]")) e.setAttribute("aria-label", words[e.dataset.tLabel]);
   for (const o of document.querySelectorAll("#view-mode option")) o.textContent = words[o.value];
   for (const o of document.querySelectorAll("#compare option")) o.textContent = words[COMPARE_WORDS[o.value]];
   for (const o of document.querySelectorAll("#resolution option")) o.textContent = words[RESOLUTION_WORDS[o.value]];
+  for (const o of document.querySelectorAll("#split-layout option")) o.textContent = words[SPLIT_WORDS[o.value]];
+  document.querySelector("#view").setAttribute("aria-label", words.viewLabel);
   const pitfall = document.querySelector("#pitfall");
   const value = pitfall.value;
   pitfall.replaceChildren(pitfall.options[0], ...CONTRACT.pitfalls.map((p) => {
