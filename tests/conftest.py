@@ -109,3 +109,20 @@ def pytest_terminal_summary(terminalreporter):
             f"{engine}: {len(figs)} scenes; worst max error {figs[worst_max]['max_error']}/255 ({worst_max}); "
             f"lowest share within 1/255 {100 * figs[worst_share]['share_within']:.3f}% ({worst_share}); "
             f"lowest IoU {100 * figs[worst_iou]['iou']:.3f}% ({worst_iou})")
+
+
+# ---------------------------------------------------------------------------------------------
+# The page's controls, reached as a user reaches them
+
+def drawer(page):
+    """The page with its controls' drawer open (through its button), for a control in it."""
+    if page.get_attribute("#drawer-button", "aria-expanded") != "true":
+        page.click("#drawer-button")
+        page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+    return page
+
+
+def open_all_groups(page):
+    drawer(page)
+    while page.locator("#controls details:not([open]) > summary").count():
+        page.locator("#controls details:not([open]) > summary").first.click()

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import assert_matches_golden
+from conftest import assert_matches_golden, drawer, open_all_groups
 from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
@@ -27,20 +27,6 @@ CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff
 
 def state(page):
     return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
-
-
-def drawer(page):
-    """The page with its controls' drawer open (through its button), for a control in it."""
-    if page.get_attribute("#drawer-button", "aria-expanded") != "true":
-        page.click("#drawer-button")
-        page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
-    return page
-
-
-def open_all_groups(page):
-    drawer(page)
-    while page.locator("#controls details:not([open]) > summary").count():
-        page.locator("#controls details:not([open]) > summary").first.click()
 
 
 def leaves(value, spec, path):

@@ -4,7 +4,7 @@ import json
 
 import numpy as np
 
-from conftest import SCENES
+from conftest import SCENES, open_all_groups
 from test_explorer import click_pixel
 from reference.geometry import build_mesh
 from reference.render import COVERED, render, world_flat
@@ -58,6 +58,7 @@ def test_open_mesh_draws_it_and_a_bad_file_keeps_the_scene(page, tmp_path):
 
 def test_flat_is_chosen_in_the_control_panel(browser, page):
     before = browser.pixels()
+    open_all_groups(page)
     page.select_option("select[data-path='shading']", "flat")
     page.wait_for_function("window.lightingExplorer.scene.shading === 'flat'")
     page.evaluate("window.lightingExplorer.draw()")
