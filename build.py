@@ -3,7 +3,7 @@
 
     python3 build.py serve [--port 8000] [--host 127.0.0.1]   the page, static, nothing installed
     python3 build.py render SCENE.json --engine reference|app|browser --out OUT.png
-    python3 build.py goldens [--check] [SCENE ...]            regenerate or check tests/scenes/*.png
+    python3 build.py goldens [--check] [SCENE ...]            regenerate or check web/scenes/*.png
     python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
     python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
@@ -203,7 +203,7 @@ def parser():
     r.add_argument("--engine", choices=["reference", "app", "browser"], default="reference")
     r.add_argument("--out", required=True)
     r.set_defaults(func=cmd_render, needs_venv=True)
-    g = sub.add_parser("goldens", help="regenerate the golden images of tests/scenes/ (and a report)")
+    g = sub.add_parser("goldens", help="regenerate the golden images of web/scenes/ (and a report)")
     g.add_argument("--check", action="store_true", help="write nothing; exit 1 where a golden is stale")
     g.add_argument("scenes", nargs="*")
     g.set_defaults(func=cmd_goldens, needs_venv=True)

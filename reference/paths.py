@@ -8,5 +8,5 @@ SHADERS = WEB / "shaders"
 PARAMS_FILE = DATA / "params.json"
 MATERIALS_FILE = DATA / "materials.tsv"
 TEAPOT_FILE = DATA / "utah-teapot.txt"
-SCENES = ROOT / "tests" / "scenes"
+SCENES = WEB / "scenes"   # the golden scenes: under web/, so that any static copy of the page has them
 OUTPUT = ROOT / "output"  # ignored: reports, failed-test images, benchmark results

@@ -379,7 +379,7 @@ def test_export_import_and_save_image(browser, page, tmp_path):
         page.click("#export-scene")
     exported = tmp_path / "exported.json"
     d.value.save_as(exported)
-    again = load_scene(exported)          # the same format as tests/scenes/, valid for build.py
+    again = load_scene(exported)          # the same format as web/scenes/, valid for build.py
     original = load_scene(SCENES / "light-spot.json")
     for key in ("camera", "mesh", "transform", "lights", "shading", "specular_model", "terms", "global_ambient"):
         assert again[key] == original[key], key

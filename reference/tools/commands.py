@@ -19,7 +19,7 @@ ENGINES = ("reference", "app", "browser")
 # Scene files
 
 def scene_files(names=()):
-    """The scene files named (paths or names in tests/scenes/), or all of tests/scenes/*.json."""
+    """The scene files named (paths or names in web/scenes/), or all of web/scenes/*.json."""
     if not names:
         return sorted(SCENES.glob("*.json"))
     out = []

@@ -1,8 +1,10 @@
 """The static server of the page (stdlib only, so that `build.py serve` needs nothing installed).
 
-/            -> web/
-/scenes/...  -> a folder of scene files (tests/scenes/ by default), so that
-                index.html?scene=scenes/NAME.json opens any golden scene.
+/            -> web/, as any static host serves it: the golden scenes are web/scenes/ and the
+                lesson web/lesson/, so index.html?scene=scenes/NAME.json opens a golden scene
+                with nothing of this server's own.
+/scenes/...  -> another folder of scene files, only where one is given (the bench's study
+                scenes, tests/studies/): a tool's convenience, never the page's.
 """
 import functools
 import http.server
@@ -26,7 +28,7 @@ class Handler(http.server.SimpleHTTPRequestHandler):
 
     def translate_path(self, path):
         p = unquote(urlsplit(path).path)
-        if p.startswith("/scenes/"):
+        if p.startswith("/scenes/") and self.scenes_dir != SCENES:
             rel = Path(p[len("/scenes/"):])
             if ".." in rel.parts:
                 return str(self.scenes_dir / "__denied__")

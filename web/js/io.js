@@ -1,6 +1,6 @@
 // io.js: the state in and out of the page. The URL holds the whole state in its hash (a link
 // reproduces the view); ?scene=FILE opens a scene file at its own size; scene files are imported
-// and exported in the format of tests/scenes/; the picture is saved as PNG. What comes in is
+// and exported in the format of web/scenes/; the picture is saved as PNG. What comes in is
 // validated (state.js, scene.js): the valid rest is kept, and what was wrong is said.
 import { decodeHash, encodeHash, sceneToFile } from "./state.js";
 import { formatError, parseText, validate } from "./scene.js";

@@ -1,4 +1,4 @@
-// store.js: the one state of the page: the scene (the scene-file format of tests/scenes/), the
+// store.js: the one state of the page: the scene (the scene-file format of web/scenes/), the
 // page's settings (ui), and what the view derives from them (the frozen scene of a before | after
 // split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
 // with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
