@@ -9,4 +9,6 @@ PARAMS_FILE = DATA / "params.json"
 MATERIALS_FILE = DATA / "materials.tsv"
 TEAPOT_FILE = DATA / "utah-teapot.txt"
 SCENES = WEB / "scenes"   # the golden scenes: under web/, so that any static copy of the page has them
+LESSON = WEB / "lesson"   # the lesson: lesson.json lists its steps, each a scene file beside it
+LESSON_FILE = LESSON / "lesson.json"
 OUTPUT = ROOT / "output"  # ignored: reports, failed-test images, benchmark results

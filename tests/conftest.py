@@ -14,9 +14,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import pytest
 
-from reference.paths import SCENES
+from reference.paths import SCENES, WEB
+from reference.tools.commands import scene_files
 
-SCENE_FILES = sorted(SCENES.glob("*.json"))
+SCENE_FILES = scene_files()   # the golden scenes (web/scenes/), then the lesson's (web/lesson/)
+
+
+def page_address(path):
+    """What Browser.open takes for a scene file under web/: its name in web/scenes/, else its
+    address from web/ (lesson/01-lambert.json)."""
+    path = Path(path)
+    return path.name if path.parent == SCENES else path.relative_to(WEB).as_posix()
 FIGURES = {}   # (engine, scene) -> figures, for the summary at the end
 MARKERS = {"browser": "draws in headless Chromium (the `browser` or `page` fixture)",
            "gl": "draws through EGL: the app's shaders or the reference's visibility (the `egl` or "

@@ -5,7 +5,7 @@ Tolerance (reference/tolerance.py): on the pixels the reference marks as compare
 import numpy as np
 import pytest
 
-from conftest import SCENE_FILES, assert_matches_golden
+from conftest import SCENE_FILES, assert_matches_golden, page_address
 from reference.scene import load_scene
 from reference.transforms import shader_defines, uniforms
 
@@ -31,7 +31,7 @@ def test_specialized_shader_matches_golden(path, app_renderer):
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
 def test_browser_matches_golden(path, browser):
     browser.console_errors.clear()
-    actual = browser.render(path.name)
+    actual = browser.render(page_address(path))
     # The page set exactly the uniforms the Python harness sets (float64 before the GPU).
     page = browser.page.evaluate("window.lightingExplorer.uniforms")
     ours = uniforms(load_scene(path))

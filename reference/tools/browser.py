@@ -47,8 +47,11 @@ class Browser:
         return self._browser.new_context(**options)
 
     def open(self, scene_file=None, timeout_ms=60000):
-        """Load index.html?scene=scenes/<scene_file> and wait until it has drawn (or failed)."""
-        query = f"?scene=scenes/{scene_file}" if scene_file else ""
+        """Load index.html?scene=scenes/<scene_file> (or ?scene=<scene_file> where it names a
+        folder of web/: lesson/01-lambert.json) and wait until it has drawn (or failed)."""
+        query = ""
+        if scene_file:
+            query = f"?scene={scene_file}" if "/" in scene_file.split("#")[0] else f"?scene=scenes/{scene_file}"
         self.page.goto(self.url + "index.html" + query)
         self.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready",
                                     timeout=timeout_ms)

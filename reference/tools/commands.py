@@ -1,10 +1,11 @@
 """What build.py's commands do once the environment is there: render, goldens (and their
 report), bench."""
+import json
 from pathlib import Path
 
 import numpy as np
 
-from ..paths import OUTPUT, SCENES, WEB
+from ..paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from ..scene import SceneError, load_scene
 from .compare import amplified, compare, golden_paths
 from .files import log_write
@@ -18,19 +19,25 @@ ENGINES = ("reference", "app", "browser")
 # ---------------------------------------------------------------------------------------------
 # Scene files
 
+def lesson_scene_files():
+    """The lesson's scenes, in its order (web/lesson/lesson.json lists them)."""
+    return [LESSON / step["scene"] for step in json.loads(LESSON_FILE.read_text("utf-8"))["steps"]]
+
+
 def scene_files(names=()):
-    """The scene files named (paths or names in web/scenes/), or all of web/scenes/*.json."""
+    """The scene files named (paths, or names in web/scenes/ or web/lesson/), or every golden
+    scene: web/scenes/*.json, then the lesson's."""
     if not names:
-        return sorted(SCENES.glob("*.json"))
+        return sorted(SCENES.glob("*.json")) + lesson_scene_files()
     out = []
     for n in names:
         p = Path(n)
-        if not p.exists() and (SCENES / n).exists():
-            p = SCENES / n
-        if not p.exists() and (SCENES / f"{n}.json").exists():
-            p = SCENES / f"{n}.json"
+        for folder in (SCENES, LESSON):
+            for candidate in (folder / n, folder / f"{n}.json"):
+                if not p.exists() and candidate.exists():
+                    p = candidate
         if not p.exists():
-            raise SceneError(f"{n}: no such scene file; allowed: a path, or a name in {SCENES}")
+            raise SceneError(f"{n}: no such scene file; allowed: a path, or a name in {SCENES} or {LESSON}")
         out.append(p)
     return out
 
@@ -58,12 +65,17 @@ class Engines:
         return self._app.render(scene, build_mesh(scene["mesh"]) if mesh is None else mesh)
 
     def browser(self, scene_path):
+        """A scene under web/ is opened by its own address (scenes/NAME.json, lesson/NAME.json),
+        as a static host serves it; another folder is served as /scenes/."""
         from .browser import Browser
         scene_path = Path(scene_path).resolve()
-        if self._browser is None or self._browser.scenes_dir != scene_path.parent:
+        folder, name = scene_path.parent, scene_path.name
+        if scene_path.is_relative_to(WEB):
+            folder, name = SCENES, scene_path.relative_to(WEB).as_posix()
+        if self._browser is None or self._browser.scenes_dir != folder:
             self.close()
-            self._browser = Browser(scene_path.parent).__enter__()
-        return self._browser.render(scene_path.name)
+            self._browser = Browser(folder).__enter__()
+        return self._browser.render(name)
 
     def close(self):
         if self._browser is not None:

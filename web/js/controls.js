@@ -4,6 +4,7 @@
 import { getAt } from "./state.js";
 import { CONTRACT } from "./contract.js";
 import { enumValues } from "./scene.js";
+import { valueWords } from "./i18n.js";
 
 const el = (tag, attrs = {}, ...children) => {
   const e = document.createElement(tag);
@@ -192,7 +193,7 @@ export class Controls {
     if (spec.default === null) s.append(el("option", { value: "", text: this.strings.none }));
     for (const v of values) {
       const star = spec.values_from === "materials" && this.ctx.materials[v].lecture ? " ★" : "";
-      s.append(el("option", { value: v, text: v + star }));
+      s.append(el("option", { value: v, text: valueWords(this.lang, spec.key, v, CONTRACT) + star }));
     }
     s.addEventListener("change", () => this.emit(path, s.value === "" ? null : s.value));
     this.syncers.push(() => { const v = getAt(this.scene, path); s.value = v === null ? "" : v; });

@@ -31,6 +31,9 @@ export const STRINGS = {
     speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore max {method}",
     benchMachine: "{renderer}, {cpus} CPU{quick}: {studies}. L'ombreggiatura per vertice smette di convenire a: {crossovers}.",
     benchQuick: " (esecuzione rapida)", benchNever: "mai, fino alla mesh più fine", benchTriangles: "{n} triangoli",
+    lessonStart: "lezione", lessonPrev: "◀ indietro", lessonNext: "avanti ▶", lessonExit: "esci dalla lezione",
+    statusLine: "{shape}, ombreggiatura {shading}, {model}; luci: {lights}", noLights: "nessuna",
+    lessonCount: "passo {n} di {count}", lessonControls: "In questo passo", lessonMissing: "Lezione non disponibile ({reason})",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -61,6 +64,9 @@ export const STRINGS = {
     speedDetail: "detail", speedMs: "{method} ms", speedError: "{method} max error",
     benchMachine: "{renderer}, {cpus} CPUs{quick}: {studies}. Vertex shading stops paying at: {crossovers}.",
     benchQuick: " (quick run)", benchNever: "never, up to the finest mesh", benchTriangles: "{n} triangles",
+    lessonStart: "lesson", lessonPrev: "◀ previous", lessonNext: "next ▶", lessonExit: "leave the lesson",
+    statusLine: "{shape}, shading {shading}, {model}; lights: {lights}", noLights: "none",
+    lessonCount: "step {n} of {count}", lessonControls: "In this step", lessonMissing: "Lesson not available ({reason})",
   },
 };
 
@@ -90,4 +96,30 @@ export const LANGUAGES = Object.keys(STRINGS);
 export function say(lang, key, args = {}) {
   const text = (STRINGS[lang] || STRINGS.en)[key] ?? STRINGS.en[key] ?? key;
   return text.replace(/\{(\w+)\}/g, (whole, name) => (name in args ? String(args[name]) : whole));
+}
+
+// The words of the scene's enumerated values (the values themselves are the scene file's and the
+// contract's), with the lecture's words: luci direzionali, posizionali, spot (faretti). A value with
+// no entry here is shown as it is (a shape's words are contract.shapes[*].label).
+export const VALUE_WORDS = {
+  type: { directional: { it: "direzionale", en: "directional" }, point: { it: "posizionale", en: "positional (point)" },
+    spot: { it: "spot (faretto)", en: "spot" } },
+  shading: { fragment: { it: "per fragment", en: "per fragment" }, vertex: { it: "per vertice (Gouraud)", en: "per vertex (Gouraud)" } },
+  specular_model: { phong: { it: "Phong", en: "Phong" }, "blinn-phong": { it: "Blinn-Phong", en: "Blinn-Phong" } },
+};
+
+// The materials of data/materials.tsv in Italian (their English names are the file's).
+export const MATERIAL_NAMES = {
+  it: { Emerald: "smeraldo", Jade: "giada", Obsidian: "ossidiana", Pearl: "perla", Ruby: "rubino", Turquoise: "turchese",
+    Brass: "ottone", Bronze: "bronzo", Chrome: "cromo", Copper: "rame", Gold: "oro", Silver: "argento",
+    "Polished Bronze": "bronzo lucido", "Polished Copper": "rame lucido", "Polished Gold": "oro lucido",
+    "Polished Silver": "argento lucido", Pewter: "peltro", "Black Plastic": "plastica nera", "Black Rubber": "gomma nera" },
+};
+
+// The words for value `value` of the field `key` (a scene field's key: "type", "shape", "preset", ...).
+export function valueWords(lang, key, value, contract) {
+  if (key === "shape" && contract.shapes[value] && contract.shapes[value].label) return contract.shapes[value].label[lang];
+  if (key === "preset") return (MATERIAL_NAMES[lang] || {})[value] || value;
+  const w = (VALUE_WORDS[key] || {})[value];
+  return w ? w[lang] : value;
 }

@@ -9,11 +9,12 @@ import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
 import { notify } from "./messages.js";
+import { stepSettings } from "./lesson.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
 // could be used, and a message per structured error, worded in whatever language the page is in.
-function validated(text, ctx, name) {
+export function validated(text, ctx, name) {
   const read = parseText(text);
   const { scene, errors } = validate(read.errors.length ? {} : read.raw, ctx);
   const problems = [...read.errors, ...errors].map((e) => (lang) => `${name}: ${formatError(e, lang)}`);
@@ -25,13 +26,24 @@ const CHOICES = {
   view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
   res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
 };
-const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall"];
+const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe"];
 
 // A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
-export function readHash(hash, ctx, scene) {
+// lesson: {steps} (lesson.js): step=N opens step N's scene and settings, unless the hash holds a
+// scene of its own (a link made in the lesson: the step's caption over the scene as it was).
+export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
   const { sceneText, ui: given } = decodeHash(hash);
-  const problems = [], ui = {};
-  let found = null;
+  const problems = [];
+  let found = null, ui = {};
+  if (given.step !== undefined) {
+    const n = Number(given.step);
+    if (Number.isInteger(n) && n >= 1 && n <= lesson.steps.length) {
+      ui = stepSettings(lesson, n);
+      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[n - 1].scene));
+    } else {
+      problems.push({ key: "urlOutOfRange", args: { key: "step", value: given.step, lo: 1, hi: lesson.steps.length } });
+    }
+  }
   if (sceneText !== null) {
     const r = validated(sceneText, ctx, "URL");
     found = r.scene;
@@ -48,6 +60,9 @@ export function readHash(hash, ctx, scene) {
     else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
   }
   if (given.large !== undefined) ui.large = given.large === "1";
+  if (given.probe !== undefined && !/^\d+,\d+$/.test(given.probe)) {
+    problems.push({ key: "urlNotAllowed", args: { key: "probe", value: given.probe, allowed: "x,y" } });
+  }
   if (given.light !== undefined) {
     const l = Number(given.light), n = (found || scene).lights.length;
     if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
@@ -56,11 +71,15 @@ export function readHash(hash, ctx, scene) {
   return { scene: found, ui, probe: given.probe, problems };
 }
 
-// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}.
-export async function readStart(ctx) {
-  const problems = [], ui = {};
-  let scene = validate({}, ctx).scene;
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. With neither a
+// scene file nor a hash, the lesson's first step (a class starts there; lesson.js).
+export async function readStart(ctx, lesson = { steps: [] }) {
+  const problems = [];
+  let scene = validate({}, ctx).scene, ui = {};
   const file = new URLSearchParams(location.search).get("scene");
+  if (!file && !location.hash && lesson.steps.length) {
+    return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
+  }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
     const response = await fetch(file);
@@ -73,7 +92,7 @@ export async function readStart(ctx) {
     }
   }
   if (!location.hash) return { scene, ui, problems };
-  const hash = readHash(location.hash, ctx, scene);
+  const hash = readHash(location.hash, ctx, scene, lesson);
   return { scene: hash.scene || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems: [...problems, ...hash.problems] };
 }
 
@@ -87,14 +106,15 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-export function createIo({ store, frame, canvas }) {
+export function createIo({ store, frame, canvas, lesson }) {
   let written = null, exported, timer = null;
 
   function writeUrl() {
     clearTimeout(timer);
     const ui = store.ui;
     const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
-      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null };
+      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
+      step: ui.step || null, probe: ui.probe || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
@@ -102,9 +122,10 @@ export function createIo({ store, frame, canvas }) {
 
   // A hash typed or pasted into the address bar (not the one this page wrote).
   window.addEventListener("hashchange", () => {
-    if (decodeHash(location.hash).sceneText === null || location.href === written) return;
-    const read = readHash(location.hash, store.ctx, store.scene);
-    store.loadScene(read.scene);
+    const typed = decodeHash(location.hash);
+    if ((typed.sceneText === null && typed.ui.step === undefined) || location.href === written) return;
+    const read = readHash(location.hash, store.ctx, store.scene, lesson);
+    if (read.scene) store.loadScene(read.scene);
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");
   });

@@ -17,7 +17,9 @@ import { createPlotsPanel } from "./plots-panel.js";
 import { createSpeedPanel } from "./speed-panel.js";
 import { setupToolbar } from "./toolbar.js";
 import { setupShortcuts } from "./shortcuts.js";
-import { createIo, readStart } from "./io.js";
+import { createIo, readStart, validated } from "./io.js";
+import { loadLesson, setupLesson } from "./lesson.js";
+import { statusText } from "./status-line.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
 import { exposeHook } from "./testhook.js";
 
@@ -44,7 +46,8 @@ function showNoWebGL(lang, e) {
 async function start() {
   const [ctx, files, teapotText] = await Promise.all([loadContext(), loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text())]);
-  const opening = await readStart(ctx);
+  const lesson = await loadLesson((text, name) => validated(text, ctx, name));
+  const opening = await readStart(ctx, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
   const meshes = createMeshes(parseTeapot(teapotText));
   let frame;
@@ -58,7 +61,7 @@ async function start() {
   }
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
-  const io = createIo({ store, frame, canvas });
+  const io = createIo({ store, frame, canvas, lesson });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
   createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider") });
@@ -71,18 +74,19 @@ async function start() {
     measureButton: $("#measure"), autoButton: $("#auto") } });
   frame.afterDraw(speed.showFrameTime);
   setupShortcuts(store);
-  const showStatus = () => setStatus(`${store.scene.mesh.shape}, ${store.scene.shading}, ${store.scene.specular_model}`);
-  store.subscribe(["scene.mesh", "scene.shading", "scene.specular_model"], showStatus);
+  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas });
+  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
+  store.subscribe(["scene", "lang"], showStatus);
 
   if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");
-  reportProblems(opening.problems);
+  reportProblems([...lesson.problems, ...opening.problems]);
   frame.drawNow();
   if (/^\d+,\d+$/.test(opening.probe || "")) {
     const [x, y] = opening.probe.split(",").map(Number);
     if (x < canvas.width && y < canvas.height) probe.probeAt(x, y);
   }
   showStatus();
-  return { store, frame, meshes, probe, plots, speed, io };
+  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar };
 }
 
 exposeHook();

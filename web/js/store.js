@@ -17,6 +17,7 @@ export const DEFAULT_UI = {
   light: 0,                  // the light the plots and the probe's vectors show
   tennis: 12, tilt: 30,      // the tennis balls: rays, and the patch's tilt in degrees
   pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
+  step: null,                // the lesson's step shown (1-based, lesson.js), null outside the lesson
 };
 export const DIVIDER_RANGE = [0.05, 0.95];
 

@@ -18,7 +18,7 @@ function readPixels(frame) {
 export function exposeHook(rooms = null, ready = false) {
   const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts };
   if (rooms) {
-    const { store, frame, meshes, probe, plots, speed, io } = rooms;
+    const { store, frame, meshes, probe, plots, speed, io, lesson } = rooms;
     Object.assign(entries, {
       scene: () => store.scene,
       uniforms: () => frame.uniforms,
@@ -35,6 +35,10 @@ export function exposeHook(rooms = null, ready = false) {
       readPixels: () => () => readPixels(frame),
       draw: () => () => frame.drawNow(),
       measure: () => () => speed.runMeasure(),
+      ui: () => store.ui,
+      step: () => store.ui.step,
+      lesson: () => lesson.steps.map((s) => ({ file: s.file, panel: s.panel, controls: s.controls, ui: s.ui, title: s.title })),
+      status: () => document.querySelector("#status").textContent,
     });
   }
   const hook = {};

@@ -1,0 +1,11 @@
+// status-line.js: the line under the view, in the page's language: what is drawn and how
+// (shape, shading, specular model, the lights' types), from the scene as it is now.
+import { say, valueWords } from "./i18n.js";
+import { CONTRACT } from "./contract.js";
+
+export function statusText(scene, lang) {
+  const v = (key, value) => valueWords(lang, key, value, CONTRACT);
+  const lights = scene.lights.map((l) => v("type", l.type)).join(", ");
+  return say(lang, "statusLine", { shape: v("shape", scene.mesh.shape), shading: v("shading", scene.shading),
+    model: v("specular_model", scene.specular_model), lights: lights || say(lang, "noLights") });
+}
