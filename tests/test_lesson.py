@@ -1,0 +1,173 @@
+"""The lesson (web/lesson/), as a lecturer runs it in headless Chromium: stepped with PageDown
+(what a presentation clicker sends), the arrows and the on-screen buttons; each step's scene,
+view, caption and first controls; the step in the URL; and the page served from a copy of web/
+by a plain static server (no route of the project's own)."""
+import json
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import pytest
+
+from conftest import assert_matches_golden
+from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
+from reference.scene import load_scene
+
+STEPS = json.loads(LESSON_FILE.read_text("utf-8"))["steps"]
+SCREENSHOTS = OUTPUT / "screenshots"
+
+
+def lesson_scene(name):
+    """A lesson scene as the page holds it (load_scene adds the file's name)."""
+    scene = load_scene(LESSON / name)
+    scene.pop("name", None)
+    return scene
+
+
+def hook(page, name):
+    return page.evaluate(f"JSON.parse(JSON.stringify(window.lightingExplorer.{name}))")
+
+
+def wait_url(page, text):
+    page.wait_for_function(f"location.href.includes({json.dumps(text)})", timeout=5000)
+
+
+def test_the_lesson_follows_the_lecture():
+    """Twelve steps, each a scene file of web/lesson/ with words in both languages."""
+    assert len(STEPS) == 12
+    for s in STEPS:
+        assert (LESSON / s["scene"]).exists()
+        load_scene(LESSON / s["scene"])           # valid, as a golden scene (test_goldens draws it)
+        for words in (s["title"], s["caption"]):
+            assert set(words) == {"it", "en"} and all(words.values())
+        assert s["caption"]["it"] != s["caption"]["en"]
+    views = [s["ui"].get("view") for s in STEPS]
+    assert views[4] == "shininess" and views[6] == "terms"                  # n = 1, 5, 10, 100; the terms
+    assert STEPS[5]["ui"] == {"view": "split", "compare": "phong-blinn"}    # Phong | Blinn-Phong
+    assert STEPS[11]["ui"]["compare"] == "vertex-fragment"
+    assert STEPS[0]["panel"] == "tennis" and STEPS[9]["panel"] == "plots"
+
+
+def test_pagedown_walks_the_whole_lesson(browser, page):
+    """The page opens on step 1; PageDown goes through every step, each with its scene, view,
+    caption, controls first and step in the URL; one screenshot per step in output/screenshots/."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    page.locator("body").click(position={"x": 5, "y": 5})   # a clicker's key goes to the page
+    for n, step in enumerate(STEPS, 1):
+        assert hook(page, "step") == n
+        assert hook(page, "scene") == lesson_scene(step["scene"])
+        ui = hook(page, "ui")
+        assert ui["view"] == step["ui"].get("view", "single")
+        if "compare" in step["ui"]:
+            assert ui["compare"] == step["ui"]["compare"]
+        assert page.locator("#lesson-caption").inner_text() == step["caption"]["it"]
+        assert page.locator("#lesson-title").inner_text().startswith(f"{n}. ")
+        first = page.locator("#lesson-controls [data-path]").evaluate_all("es => es.map((e) => e.dataset.path)")
+        for path in step["controls"]:
+            assert any(p == path or p.startswith(path + ".") for p in first), (n, path, first)
+        if step.get("probe"):
+            assert hook(page, "probe") is not None         # the step probed its pixel
+        wait_url(page, f"step={n}")
+        page.screenshot(path=str(SCREENSHOTS / f"lesson-{n:02d}.png"))
+        page.keyboard.press("PageDown")
+    assert hook(page, "step") == len(STEPS)               # the last step stays the last
+    page.keyboard.press("PageUp")
+    assert hook(page, "step") == len(STEPS) - 1
+    page.keyboard.press("ArrowLeft")
+    assert hook(page, "step") == len(STEPS) - 2
+    page.keyboard.press("ArrowRight")
+    assert hook(page, "step") == len(STEPS) - 1
+    page.click("#lesson-prev")
+    assert hook(page, "step") == len(STEPS) - 2
+    page.click("#lesson-next")
+    assert hook(page, "step") == len(STEPS) - 1
+
+
+def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(page):
+    page.goto(page.url.split("#")[0] + "#step=2&lang=en")
+    page.reload()
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    assert hook(page, "step") == 2
+    assert page.locator("#lesson-caption").inner_text() == STEPS[1]["caption"]["en"]
+    slider = page.locator('#controls [data-path="material.shininess"][data-role="slider"]')
+    slider.focus()
+    page.keyboard.press("ArrowRight")                    # the slider's own key
+    assert hook(page, "step") == 2
+    page.keyboard.press("PageDown")                      # the clicker's
+    assert hook(page, "step") == 3
+
+
+def test_a_link_reopens_the_step_and_its_probe(browser, page):
+    """A shared link carries the step, the view, the split position and the probed pixel."""
+    page.keyboard.press("PageDown")
+    for _ in range(5):
+        page.keyboard.press("PageDown")                  # step 7: the terms, a probed pixel
+    assert hook(page, "step") == 7
+    probed = hook(page, "ui")["probe"]
+    assert probed and hook(page, "probe") is not None
+    wait_url(page, "probe=" + probed.replace(",", "%2C"))
+    url = page.evaluate("location.href")
+    before = hook(page, "probe")
+    page.goto("about:blank")
+    page.goto(url)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    assert hook(page, "step") == 7 and hook(page, "ui")["view"] == "terms"
+    assert hook(page, "probe") == before
+    assert page.locator("#lesson-caption").is_visible()
+
+
+def test_a_bad_step_in_the_url_is_said_and_the_rest_kept(browser):
+    browser.console_errors.clear()
+    error = browser.open("all-terms.json#step=99&lang=en")
+    assert error == "URL: step=99 is out of range; allowed: a number in [1, 12]"
+    assert hook(browser.page, "step") is None
+    scene = load_scene(SCENES / "all-terms.json")
+    scene.pop("name")
+    assert hook(browser.page, "scene") == scene
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def static_copy(tmp_path_factory):
+    """A copy of web/ served by `python3 -m http.server`, nothing else."""
+    root = tmp_path_factory.mktemp("static") / "web"
+    shutil.copytree(WEB, root)
+    port = free_port()
+    server = subprocess.Popen([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"],
+                              cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}/"
+    for _ in range(100):
+        try:
+            urllib.request.urlopen(url, timeout=1).close()
+            break
+        except OSError:
+            time.sleep(0.1)
+    yield url
+    server.terminate()
+    server.wait()
+
+
+def test_a_plain_static_server_gives_the_lesson_and_the_golden_scenes(browser, static_copy):
+    page = browser.page
+    page.set_viewport_size({"width": 1280, "height": 720})
+    browser.console_errors.clear()
+    page.goto(static_copy + "index.html")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    assert hook(page, "error") is None and hook(page, "step") == 1
+    assert hook(page, "scene") == lesson_scene(STEPS[0]["scene"])
+    page.keyboard.press("PageDown")
+    assert hook(page, "scene") == lesson_scene(STEPS[1]["scene"])
+    for name in ("scenes/all-terms.json", "lesson/10-attenuation.json"):
+        page.goto(f"{static_copy}index.html?scene={name}")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        assert hook(page, "error") is None
+        assert_matches_golden(browser.pixels(), WEB / name, "static")
+    assert browser.console_errors == []
