@@ -48,7 +48,7 @@ def test_the_lesson_follows_the_lecture():
     assert views[4] == "shininess" and views[6] == "terms"                  # n = 1, 5, 10, 100; the terms
     assert STEPS[5]["ui"] == {"view": "split", "compare": "phong-blinn"}    # Phong | Blinn-Phong
     assert STEPS[11]["ui"]["compare"] == "vertex-fragment"
-    assert STEPS[0]["panel"] == "tennis" and STEPS[9]["panel"] == "plots"
+    assert STEPS[0]["panel"] == "tennis" and STEPS[9]["panel"] == "attenuation"
 
 
 def test_pagedown_walks_the_whole_lesson(browser, page):
@@ -68,6 +68,11 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
         first = page.locator("#lesson-controls [data-path]").evaluate_all("es => es.map((e) => e.dataset.path)")
         for path in step["controls"]:
             assert any(p == path or p.startswith(path + ".") for p in first), (n, path, first)
+        if step["panel"]:                                 # its figure beside the caption
+            assert page.locator("#lesson-figure").is_visible()
+            assert page.locator("#lesson-figure svg, #lesson-figure math").count() > 0
+        view = page.locator("#view").bounding_box()
+        assert 0 <= view["y"] < 720 - 200, view          # the view stays in sight
         if step.get("probe"):
             assert hook(page, "probe") is not None         # the step probed its pixel
         wait_url(page, f"step={n}")

@@ -8,7 +8,9 @@ import { DEFAULT_UI } from "./store.js";
 import { say } from "./i18n.js";
 
 export const LESSON_FOLDER = "lesson/";
-const PANELS = { probe: ".probe", plots: "#plots-figures", tennis: "#tennis-figure" };
+// The figures a step shows beside its caption (moved there from their panels, and back after).
+const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
+  lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
 // What a step leaves as it was: the language, the text size, the resolution, the tennis balls.
 const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall"];
 
@@ -65,8 +67,22 @@ export function setupLesson({ store, lesson, probeAt, canvas }) {
     store.flush();            // the controls rebuilt and the view drawn before the probe looks
     const probe = lesson.steps[n - 1].probe;
     if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
-    const panel = PANELS[lesson.steps[n - 1].panel];
-    if (panel) $(panel).scrollIntoView({ block: "nearest" });
+  }
+
+  // The step's figures beside its caption; the last step's back where they were.
+  const away = [];   // [element, placeholder]
+  function showFigures() {
+    for (const [e, mark] of away.splice(0)) mark.replaceWith(e);
+    const n = step();
+    const box = $("#lesson-figure");
+    for (const sel of (n && PANELS[lesson.steps[n - 1].panel]) || []) {
+      const e = $(sel), mark = document.createComment(sel);
+      e.replaceWith(mark);
+      box.append(e);
+      away.push([e, mark]);
+    }
+    box.hidden = away.length === 0;
+    $(".stage").scrollTop = 0;     // the view and its caption in sight
   }
   const step = () => store.ui.step;
 
@@ -118,8 +134,10 @@ export function setupLesson({ store, lesson, probeAt, canvas }) {
     if (move) { e.preventDefault(); goTo(step() + move); }
   });
   store.subscribe(["step", "lang"], show);
+  store.subscribe(["step"], showFigures);
   store.subscribe(["step", "lang", "scene:new"], putControlsFirst);
   show();
+  showFigures();
   putControlsFirst();
   return { goTo, get steps() { return lesson.steps; } };
 }
