@@ -18,6 +18,7 @@ const el = (tag, attrs = {}, ...children) => {
 };
 
 let uid = 0;
+const UNIT_WORDS = { deg: "unitDeg", px: "unitPx" };   // a unit's words in i18n.js
 const fmtNum = (v) => (Number.isInteger(v) ? String(v) : String(Number(v.toPrecision(6))));
 
 // Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
@@ -89,7 +90,7 @@ export class Controls {
 
   caption(spec, id) {
     return el("label", { for: id }, this.label(spec), spec.symbol ? el("span", { class: "symbol", text: ` ${spec.symbol}` }) : null,
-      spec.unit ? el("span", { class: "unit", text: ` (${spec.unit})` }) : null);
+      spec.unit ? el("span", { class: "unit", text: ` (${this.strings[UNIT_WORDS[spec.unit]] || spec.unit})` }) : null);
   }
 
   // A slider (where there is a range) and a number box for the exact value.

@@ -1,7 +1,8 @@
 // overlays.js: what sits over the canvas as page elements: the panels' labels, the split view's
 // divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
 // the camera) and the names of the probe's vectors. Placed anew whenever what they show changes.
-import { STRINGS } from "./i18n.js";
+import { STRINGS, valueWords } from "./i18n.js";
+import { CONTRACT } from "./contract.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { panels, probeSegments } from "./views.js";
 import { invert4, projectPoint, viewProjection } from "./transforms.js";
@@ -57,7 +58,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider }) {
           const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
           g.dataset.light = String(i);
           g.dataset.role = role;
-          g.title = `${words.light} ${i + 1} (${light.type})`;
+          g.title = `${words.light} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
           g.addEventListener("pointerdown", (e) => dragHandle(e, i, role, point));
           overlay.append(g);
         }

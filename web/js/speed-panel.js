@@ -3,7 +3,9 @@
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar.
 import { say } from "./i18n.js";
-import { choose, DETAILS, measure } from "./speed.js";
+import { cheapestOf, choose, DETAILS, measure } from "./speed.js";
+import { valueWords } from "./i18n.js";
+import { CONTRACT } from "./contract.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
 
@@ -28,7 +30,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     });
     const chosen = choose(points);
     speed = { points, ...chosen };
-    measured = { details, points, why: chosen.why, size: `${w}x${h}` };
+    measured = { details, points, why: chosen.why, best: chosen.best, rival: chosen.rival, size: `${w}x${h}` };
     showMeasured();
     frame.drawNow();
     return chosen;
@@ -61,7 +63,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
       }
       return cells("td", row);
     }));
-    result.textContent = `${words("chosen")}: ${measured.why} (${frame.rendererName}, ${measured.size})`;
+    result.textContent = `${words("chosen")}: ${verdict(measured.best, measured.rival)} (${frame.rendererName}, ${measured.size})`;
   }
 
   async function loadBench() {
@@ -73,12 +75,33 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     charts.replaceChildren(...[...Object.keys(bench.studies), "scaling"].map((name) => {
       const img = document.createElement("img");
       img.src = `bench/${name}.png`;
-      img.alt = name;
+      img.alt = studyName(name);
+      img.dataset.study = name;
       img.className = "chart";
       return img;
     }));
     showBench();
   }
+
+  // The choice and its reason in the page's language (choose() in speed.js, bench.py's auto).
+  function verdict(best, rival) {
+    if (!best) return words("verdictNone");
+    const lang = store.ui.lang;
+    const how = (p) => valueWords(lang, "shading", p.shading, CONTRACT);
+    const text = words("verdictBest", { method: how(best), detail: best.detail, ms: best.frame_ms.toFixed(2) });
+    const other = best.shading === "vertex" ? "fragment" : "vertex";
+    return text + (rival ? words("verdictRival", { method: how(rival), detail: rival.detail, ms: rival.frame_ms.toFixed(2) })
+      : words("verdictNoRival", { method: valueWords(lang, "shading", other, CONTRACT) }));
+  }
+
+  // A study of bench.json in the page's words: its name, its choice and the rival's.
+  function studyWords(name, study) {
+    const ok = study.points.filter((p) => p.max_error <= 1 && p.specular_model === study.auto.specular_model);
+    const rival = cheapestOf(ok.filter((p) => p.shading !== study.auto.shading));
+    return `${studyName(name)}: ${verdict(study.auto, rival)}`;
+  }
+
+  const studyName = (name) => (words(`study:${name}`) === `study:${name}` ? name : words(`study:${name}`));
 
   function showBench() {
     if (!bench) return;
@@ -87,7 +110,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
       .map(([size, n]) => `${size}x${size}: ${n === null ? words("benchNever") : words("benchTriangles", { n })}`).join(", ");
     machine.textContent = words("benchMachine", {
       renderer: m.renderer_full, cpus: m.cpus, quick: m.quick ? words("benchQuick") : "",
-      studies: Object.entries(bench.studies).map(([k, v]) => `${k}: ${v.auto_why}`).join("; "), crossovers,
+      studies: Object.entries(bench.studies).map(([k, v]) => studyWords(k, v)).join("; "), crossovers,
     });
   }
 
@@ -99,7 +122,10 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
 
   measureButton.addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
   autoButton.addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
-  store.subscribe(["lang"], () => { showMeasured(); showBench(); showFrameTime(); });
+  store.subscribe(["lang"], () => {
+    showMeasured(); showBench(); showFrameTime();
+    for (const img of charts.querySelectorAll("img[data-study]")) img.alt = studyName(img.dataset.study);
+  });
   loadBench();
 
   return {

@@ -80,6 +80,7 @@ export function choose(points) {
   const ok = points.filter((p) => p.meets);
   if (!ok.length) return { best: null, why: "nothing measured keeps every pixel within 1/255" };
   const best = ok.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
+  const rival = cheapestOf(ok.filter((p) => p.shading !== best.shading));
   let why = `${best.shading} at detail ${best.detail}: ${best.frame_ms.toFixed(2)} ms`;
   const other = best.shading === "vertex" ? "fragment" : "vertex";
   const rivals = ok.filter((p) => p.shading === other);
@@ -89,5 +90,10 @@ export function choose(points) {
   } else {
     why += `; ${other} shading meets it at no measured detail`;
   }
-  return { best, why };
+  return { best, rival, why };
+}
+
+// The cheapest of points, null for none.
+export function cheapestOf(points) {
+  return points.length ? points.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a)) : null;
 }

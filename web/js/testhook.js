@@ -36,6 +36,7 @@ export function exposeHook(rooms = null, ready = false) {
       draw: () => () => frame.drawNow(),
       measure: () => () => speed.runMeasure(),
       ui: () => store.ui,
+      rendererName: () => frame.rendererName,
       step: () => store.ui.step,
       lesson: () => lesson.steps.map((s) => ({ file: s.file, panel: s.panel, controls: s.controls, ui: s.ui, title: s.title })),
       status: () => document.querySelector("#status").textContent,

@@ -1,0 +1,103 @@
+"""Defect 16: in Italian the page shows Italian. Every visible text, option label and tooltip is
+collected in Italian mode and in English mode, over the lesson's steps with every panel open; a
+word that the two modes share is English left over, unless it is one of the few names used as
+they are (the issue's list) or a word Italian shares with English (below, each with its reason)."""
+import json
+import re
+
+import pytest
+
+from reference.paths import WEB
+
+# The issue's names used as they are.
+NAMES = {"Phong", "Blinn", "Gouraud", "vertex", "fragment", "shader", "RGB", "PNG", "WebGL"}
+# Words Italian and English share here, and why each is allowed.
+SHARED = {
+    "Lambert",            # a name
+    "italiano", "English",  # the language menu names each language in its own words
+    "spot",               # the lecture's word: luci spot (faretti)
+    "pixel", "link", "bit",  # Italian uses these words
+    "camera",             # the lecture's "camera" (the virtual camera)
+    "per",                # Italian "per" (per vertice, per fragment)
+    "pow", "normalize",   # GLSL functions, named in the pitfalls' menu as code
+    "build", "bench",     # the command build.py bench, named as code
+    "min", "cos",         # the formula's functions
+    "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
+    "cutoff",             # params.json's Italian label "angolo di cutoff" (the lead's file; see the report)
+}
+
+COLLECT = """() => {
+  const out = [];
+  const seen = (e) => e && e.checkVisibility();
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const e = n.parentElement;
+    if (n.textContent.trim() && seen(e) && !e.closest('script, math')) out.push(n.textContent.trim());
+  }
+  for (const o of document.querySelectorAll('select option')) out.push(o.textContent.trim());
+  for (const e of document.querySelectorAll('[title]')) if (seen(e)) out.push(e.title);
+  for (const e of document.querySelectorAll('img[alt]')) if (seen(e)) out.push(e.alt);
+  return out.filter(Boolean);
+}"""
+
+
+def texts(browser, lang):
+    """Everything a person reads in `lang`, over the lesson's steps with every panel open."""
+    page, out = browser.page, []
+    for step in range(1, 13):
+        page.goto(browser.url + f"index.html#step={step}&lang={lang}")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+        while page.locator("#controls details:not([open]) > summary").count():
+            page.locator("#controls details:not([open]) > summary").first.click()
+        if page.locator("#bench-box:not([open]) > summary").count():
+            page.locator("#bench-box > summary").click()
+        found = page.evaluate(COLLECT)
+        devices = [page.evaluate("window.lightingExplorer.rendererName"),      # the devices' own names
+                   json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]]
+        for d in devices:
+            found = [t.replace(d, "") for t in found]
+        out += found
+    return out
+
+
+def words(items):
+    return {w.lower() for t in items for w in re.findall(r"[A-Za-zÀ-ÿ]{3,}", t)}
+
+
+@pytest.fixture(scope="module")
+def both(browser):
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    return texts(browser, "it"), texts(browser, "en")
+
+
+def test_italian_mode_shows_no_english(both):
+    it, en = both
+    allowed = {w.lower() for w in NAMES | SHARED}
+    left = sorted((words(it) & words(en)) - allowed)
+    where = {w: sorted({t for t in it if w in t.lower()})[:3] for w in left}
+    assert not left, f"English in Italian mode: {left}; where: {where}"
+
+
+def test_the_lecture_words_are_there(both):
+    it, _ = both
+    shown = " ".join(it)
+    for w in ("direzionale", "posizionale", "faretto", "sfera", "piano", "cubo", "toro", "teiera"):
+        assert w in shown, w
+
+
+def measured_words(browser, lang):
+    page = browser.page
+    page.goto(browser.url + f"index.html#step=12&lang={lang}")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    page.click("#measure")
+    page.wait_for_function("document.querySelector('#speed-result').textContent.length > 0", timeout=120000)
+    device = page.evaluate("window.lightingExplorer.rendererName")
+    return [page.locator(s).inner_text().replace(device, "") for s in ("#speed-result", "#speed-table")]
+
+
+def test_the_speed_verdict_is_in_italian(browser):
+    """'Measure here' says its choice in the page's language (it said 'fragment at detail 4')."""
+    it, en = measured_words(browser, "it"), measured_words(browser, "en")
+    allowed = {w.lower() for w in NAMES | SHARED}
+    assert not (words(it) & words(en)) - allowed, ((words(it) & words(en)) - allowed, it)
+    assert "dettaglio" in it[0]
