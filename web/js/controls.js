@@ -4,7 +4,7 @@
 import { getAt } from "./state.js";
 import { CONTRACT } from "./contract.js";
 import { enumValues } from "./scene.js";
-import { valueWords } from "./i18n.js";
+import { say, valueWords } from "./i18n.js";
 
 const el = (tag, attrs = {}, ...children) => {
   const e = document.createElement(tag);
@@ -18,8 +18,14 @@ const el = (tag, attrs = {}, ...children) => {
 };
 
 let uid = 0;
+// The light's fields each light type uses (the lighting model's: a directional light has no
+// position nor attenuation, only a spot has a cone); a field not named here applies to all.
+const APPLIES_TO = { position: ["point", "spot"], direction: ["directional", "spot"], attenuation: ["point", "spot"],
+  cutoff: ["spot"], exponent: ["spot"] };
+// The components' names of a vec3 field (x, y, z unless named here).
+const COMPONENTS = { attenuation: ["c1", "c2", "c3"] };
 const UNIT_WORDS = { deg: "unitDeg", px: "unitPx" };   // a unit's words in i18n.js
-const fmtNum = (v) => (Number.isInteger(v) ? String(v) : String(Number(v.toPrecision(6))));
+const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
 
 // Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
 function sliderMap(spec) {
@@ -38,6 +44,7 @@ export class Controls {
     this.strings = strings;
     this.onChange = onChange;
     this.syncers = [];
+    this.onClamp = () => {};   // (text): a number typed was out of range, and was clamped
   }
 
   label(spec) { return spec.label[this.lang] || spec.label.en; }
@@ -113,12 +120,20 @@ export class Controls {
     box.addEventListener("change", () => {
       const v = Number(box.value);
       if (box.value === "" || !Number.isFinite(v)) { box.value = fmtNum(get()); return; }
-      set(clampToSpec(v));
+      const used = clampToSpec(v);
+      set(used);
+      box.value = fmtNum(get());             // what is in use, even while the box has the focus
+      const clamped = used !== v;
+      box.classList.toggle("clamped", clamped);
+      box.title = clamped ? say(this.lang, "clampedTo", { typed: String(v), used: fmtNum(used),
+        lo: spec.min ?? "-∞", hi: spec.max ?? "∞" }) : "";
+      if (clamped) this.onClamp(box.title);
     });
     this.syncers.push(() => {
       const v = get();
       if (slider) slider.value = String(map.toSlider(v));
       if (document.activeElement !== box) box.value = fmtNum(v);
+      if (box.classList.contains("clamped") && Number(box.value) !== v) { box.classList.remove("clamped"); box.title = ""; }
       if (spec.key === "detail" && slider) {
         const cap = CONTRACT.shapes[this.scene.mesh.shape].max_detail;
         slider.max = box.max = cap;
@@ -136,7 +151,7 @@ export class Controls {
     const wrap = el("div", { class: "ctl vec3" });
     const id = `c${++uid}`;
     wrap.append(this.caption(spec, id));
-    ["x", "y", "z"].forEach((axis, i) => {
+    (COMPONENTS[spec.key] || ["x", "y", "z"]).forEach((axis, i) => {
       const comp = { ...spec, type: "number", min: spec.min, max: spec.max };
       const { slider, box } = this.numberPair(comp, path, i, () => getAt(this.scene, path)[i], (v) => {
         const next = getAt(this.scene, path).slice();
@@ -221,7 +236,22 @@ export class Controls {
         const remove = el("button", { type: "button", class: "remove", "data-action": `remove-light-${i}`, text: this.strings.removeLight });
         remove.addEventListener("click", () => { lights.splice(i, 1); this.onChange(path, lights); this.build(this.scene, this.lang); });
         panel.append(remove);
-        for (const f of spec.item.fields) { const c = this.field(f, [...path, i, f.key]); if (c) panel.append(c); }
+        const unused = el("details", { class: "unused" }, el("summary")), fields = [];
+        for (const f of spec.item.fields) {
+          const c = this.field(f, [...path, i, f.key]);
+          if (c) { c.dataset.field = f.key; panel.append(c); fields.push(c); }
+        }
+        panel.append(unused);
+        // What the light's type does not use waits, closed, at the end of its panel.
+        this.syncers.push(() => {
+          const type = getAt(this.scene, [...path, i, "type"]);
+          unused.querySelector("summary").textContent = `${this.strings.unusedBy} ${valueWords(this.lang, "type", type, CONTRACT)}`;
+          for (const c of fields) {                 // in params.json's order, each where it belongs
+            const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
+            if (applies) unused.before(c); else unused.append(c);
+          }
+          unused.hidden = unused.children.length === 1;
+        });
         box.append(panel);
       });
       const add = el("button", { type: "button", "data-action": "add-light", text: this.strings.addLight, disabled: lights.length >= CONTRACT.max_lights });

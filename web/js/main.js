@@ -30,6 +30,7 @@ const canvas = $("#view");
 // language, its values read again after any change of the scene.
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
+  controls.onClamp = (text) => notify(text);
   const build = () => { controls.strings = STRINGS[store.ui.lang]; controls.build(store.scene, store.ui.lang); };
   store.subscribe(["scene:new", "lang"], build);
   store.subscribe(["scene"], () => controls.sync());

@@ -32,6 +32,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   function showTennis() {
     raysInput.value = String(store.ui.tennis);
     tiltInput.value = String(store.ui.tilt);
+    document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
     const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, STRINGS[store.ui.lang]);
     tennisBox.replaceChildren(svg);
     tennis = { received, expected };

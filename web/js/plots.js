@@ -84,7 +84,10 @@ export function lobePlot(n, t) {
 // catches about N cos(tilt) of them. Returns {svg, received}.
 export function tennisBalls(n, tilt, t) {
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot tennis", role: "img", "aria-label": t.tennis });
-  const cx = W / 2, patch = 160, y0 = 110;
+  // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
+  // at the bottom: half its width fits between the rays' start and the caption.
+  const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
+  const cx = W / 2;
   const half = (patch / 2) * Math.cos((tilt * Math.PI) / 180);
   const dy = (patch / 2) * Math.sin((tilt * Math.PI) / 180);
   let received = 0;
@@ -92,13 +95,13 @@ export function tennisBalls(n, tilt, t) {
     const x = cx - patch / 2 + (patch * (i + 0.5)) / n;        // one ray per 1/N of the untilted patch
     const hit = Math.abs(x - cx) <= half;
     received += hit;
-    const yHit = hit ? y0 - ((x - cx) / half) * dy : H - 8;
+    const yHit = hit ? y0 - ((x - cx) / half) * dy : bottom + 6;
     root.append(svg("line", { x1: x, x2: x, y1: 8, y2: yHit, class: hit ? "ray hit" : "ray miss" }));
-    root.append(svg("circle", { cx: x, cy: hit ? yHit - 3 : H - 8, r: 2.5, class: hit ? "ball hit" : "ball miss" }));
+    root.append(svg("circle", { cx: x, cy: hit ? yHit - 3 : bottom + 6, r: 2.5, class: hit ? "ball hit" : "ball miss" }));
   }
   root.append(svg("line", { x1: cx - half, y1: y0 + dy, x2: cx + half, y2: y0 - dy, class: "patch" }));
   const expected = n * Math.cos((tilt * Math.PI) / 180);
   root.append(svg("text", { x: 6, y: H - 2, class: "axis-label" },
-    `${t.received}: ${received} / ${n};  N cos θ = ${expected.toFixed(2)}`));
+    `θ = ${tilt}°; ${t.received}: ${received} / ${n};  N cos θ = ${expected.toFixed(2)}`));
   return { svg: root, received, expected };
 }
