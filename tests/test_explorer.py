@@ -545,7 +545,8 @@ def test_auto_measures_here_and_chooses(browser, page):
     auto = page.evaluate("window.lightingExplorer.auto")
     text = page.locator("#speed-result").text_content()
     assert auto["best"] is not None and auto["best"]["meets"]
-    assert f"{auto['best']['shading']} at detail {auto['best']['detail']}:" in text and " ms" in text
+    method = {"fragment": "per fragment", "vertex": "per vertice (Gouraud)"}[auto["best"]["shading"]]   # in Italian
+    assert f"{method} al dettaglio {auto['best']['detail']}:" in text and " ms" in text
     s = state(page)
     assert s["shading"] == auto["best"]["shading"] and s["mesh"]["detail"] == auto["best"]["detail"]
     assert page.locator("#speed-table tr").count() == 1 + len(SHAPES[s["mesh"]["shape"]]["study_details"])

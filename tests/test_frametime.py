@@ -26,7 +26,7 @@ def test_frame_time_readout_matches_a_synchronised_measurement(browser):
     browser.page.set_viewport_size({"width": 1280, "height": 720})
     assert browser.open("several-lights.json") is None
     r = browser.page.evaluate(MEASURE)
-    words = {"gpu": "timer GPU", "sync": "tempo reale sincronizzato"}      # the page opens in Italian
+    words = {"gpu": "misurato dalla GPU", "sync": "tempo reale sincronizzato"}      # the page opens in Italian
     assert words[r["method"]] in r["text"] and "fotogrammi/s" in r["text"], r["text"]
     shown, measured = statistics.median(r["readouts"]), statistics.median(r["independent"])
     assert abs(shown - measured) <= 0.25 * measured, r

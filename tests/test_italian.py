@@ -23,6 +23,7 @@ SHARED = {
     "build", "bench",     # the command build.py bench, named as code
     "min", "cos",         # the formula's functions
     "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
+    "GPU",                # an acronym, as RGB
     "cutoff",             # params.json's Italian label "angolo di cutoff" (the lead's file; see the report)
 }
 

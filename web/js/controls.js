@@ -241,16 +241,17 @@ export class Controls {
           const c = this.field(f, [...path, i, f.key]);
           if (c) { c.dataset.field = f.key; panel.append(c); fields.push(c); }
         }
-        panel.append(unused);
+        const anchor = document.createComment("fields the type does not use");
+        panel.append(anchor);
         // What the light's type does not use waits, closed, at the end of its panel.
         this.syncers.push(() => {
           const type = getAt(this.scene, [...path, i, "type"]);
           unused.querySelector("summary").textContent = `${this.strings.unusedBy} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
             const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
-            if (applies) unused.before(c); else unused.append(c);
+            if (applies) anchor.before(c); else unused.append(c);
           }
-          unused.hidden = unused.children.length === 1;
+          if (unused.children.length > 1) anchor.after(unused); else unused.remove();
         });
         box.append(panel);
       });

@@ -10,7 +10,7 @@ export const STRINGS = {
     resetCamera: "reimposta la camera", saveImage: "salva immagine", exportScene: "esporta scena", importScene: "importa scena",
     copyLink: "copia il link", fullscreen: "schermo intero", largeText: "testo grande", help: "aiuto", language: "Lingua",
     addLight: "aggiungi luce", removeLight: "rimuovi", light: "Luce", none: "—", intensity: "intensità", colour: "colore",
-    frameGpu: "timer GPU", frameSync: "tempo reale sincronizzato", frameWaiting: "misura in corso", fps: "fotogrammi/s",
+    frameGpu: "misurato dalla GPU", frameSync: "tempo reale sincronizzato", frameWaiting: "misura in corso", fps: "fotogrammi/s",
     frame: "tempo per fotogramma", probeHint: "Clicca sull'oggetto per vedere N, L, V, R, H e l'equazione in quel pixel.",
     probeTitle: "Il pixel", equation: "Equazione", atPixel: "in questo pixel", sum: "somma", clamped: "limitato a [0, 1]",
     eightBit: "8 bit", ambientT: "ambiente", diffuseT: "riflessione diffusa", specularT: "riflessione speculare", emissionT: "emissione",
