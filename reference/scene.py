@@ -16,7 +16,7 @@ from pathlib import Path
 from .contract import CONTRACT, load_params
 from .materials import load_materials
 from .scenetext import check_limits, parse_text
-from .wording import SceneError, format_error  # noqa: F401  (the scene's errors, for its users)
+from .wording import SceneError, as_float, format_error  # noqa: F401  (the scene's errors, for its users)
 
 GEOMETRY_LIMITS = CONTRACT["geometry_limits"]
 
@@ -53,7 +53,7 @@ def _check_number(value, spec, integer=False):
     allowed = _number_allowed(spec, integer)
     if not _is_number(value):
         raise _Invalid("not_number", allowed)
-    if not math.isfinite(value):
+    if not math.isfinite(as_float(value)):
         raise _Invalid("not_finite", allowed)
     if integer and not float(value).is_integer():
         raise _Invalid("not_integer", allowed)
@@ -68,7 +68,7 @@ def _check_vec3(value, spec, rgb=False):
     allowed = {"kind": "rgb"} if rgb else {"kind": "vector", **{k: spec[k] for k in ("min", "max", "min_abs") if k in spec}}
     if not (isinstance(value, list) and len(value) == 3 and all(_is_number(v) for v in value)):
         raise _Invalid("not_vector", allowed)
-    if not all(math.isfinite(v) for v in value):
+    if not all(math.isfinite(as_float(v)) for v in value):
         raise _Invalid("not_finite", allowed)
     lo, hi = (0.0, 1.0) if rgb else (spec.get("min"), spec.get("max"))
     if any((lo is not None and v < lo) or (hi is not None and v > hi) for v in value):
@@ -239,7 +239,7 @@ def load_scene(path):
     """Read and validate a scene file; mesh.file becomes an absolute path beside the scene."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")   # a byte-order mark is no mistake (the page ignores it too)
     except (OSError, UnicodeDecodeError) as e:
         raise SceneError([{"path": [], "code": "cannot_read", "raw": True,
                            "value": f"{e.__class__.__name__}: {e}", "allowed": {"kind": "file"}}], str(path)) from None

@@ -9,6 +9,13 @@ from .contract import CONTRACT
 INPUT_LIMITS = CONTRACT["input_limits"]
 
 
+def _json_int(digits):
+    """An integer literal as JavaScript's JSON.parse reads it when it is longer than a float64
+    holds exactly (and Python's int() would refuse 4,300 digits or more): a float, Infinity
+    beyond 1.8e308."""
+    return int(digits) if len(digits) <= 15 else float(digits)
+
+
 def check_limits(raw):
     """[] or [one error]: the first place where `raw` is nested deeper than max_depth, holds more
     than max_values values, or a string longer than max_string_length."""
@@ -57,7 +64,7 @@ def parse_text(text):
         return None, [{"path": [], "code": "too_deep", "value": None,
                        "allowed": {"kind": "depth", "max_depth": INPUT_LIMITS["max_depth"]}}]
     try:
-        return json.loads(text), []
+        return json.loads(text, parse_int=_json_int), []
     except json.JSONDecodeError as e:
         return None, [{"path": [], "code": "not_json", "raw": True,
                        "value": f"line {e.lineno}, column {e.colno}: {e.msg}", "allowed": {"kind": "json"}}]

@@ -4,6 +4,7 @@ web/js/wording.js writes the same lines (a test compares the two).
 """
 import json
 import math
+import re
 
 from .contract import CONTRACT, load_params
 
@@ -26,10 +27,17 @@ class SceneError(Exception):
 # ---------------------------------------------------------------------------------------------
 # Messages
 
+_QUOTED_KEY = re.compile(r"^$|[\x00-\x1f\x7f\u2028\u2029]")
+
+
 def where_text(path):
-    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'."""
+    """["lights", 0, "cutoff"] -> 'lights[0].cutoff'; [] -> 'scene'. A key that is empty or holds a
+    control character or a line separator is shown in JSON's quotes, so that a message stays one
+    line and names it."""
     out = ""
     for p in path:
+        if isinstance(p, str) and _QUOTED_KEY.search(p):
+            p = json.dumps(p, ensure_ascii=False)
         out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
     return out or "scene"
 
@@ -65,13 +73,21 @@ class _Token:
         self.text = text
 
 
+def as_float(v):
+    """float(v), an integer too large for a float64 being +-Infinity (as JavaScript reads it)."""
+    try:
+        return float(v)
+    except OverflowError:
+        return math.inf if v > 0 else -math.inf
+
+
 def number_text(v):
     """A number in a message, as web/js/scene.js writes it: integers as such, the shortest digits
     that read back the same, an exponent below 1e-4 and from 1e16 ('1e-6', '1.5e+20')."""
     if isinstance(v, int):
         if abs(v) < 10 ** 16:
             return str(v)
-        v = float(v)
+        v = as_float(v)
     if math.isnan(v):
         return "NaN"
     if math.isinf(v):

@@ -18,6 +18,7 @@ import { createSpeedPanel } from "./speed-panel.js";
 import { setupToolbar } from "./toolbar.js";
 import { setupShortcuts } from "./shortcuts.js";
 import { createIo, readStart, validated } from "./io.js";
+import { setupMeshOpen } from "./meshopen.js";
 import { loadLesson, setupLesson } from "./lesson.js";
 import { statusText } from "./status-line.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
@@ -33,7 +34,10 @@ function setupControls(store) {
   controls.onClamp = (text) => notify(text);
   const build = () => { controls.strings = STRINGS[store.ui.lang]; controls.build(store.scene, store.ui.lang); };
   store.subscribe(["scene:new", "lang"], build);
-  store.subscribe(["scene"], () => controls.sync());
+  let fromFile = Boolean(store.scene.mesh.file);   // a mesh file has other controls than a shape
+  store.subscribe(["scene"], () => {
+    if (Boolean(store.scene.mesh.file) !== fromFile) { fromFile = !fromFile; build(); } else controls.sync();
+  });
   build();
 }
 
@@ -70,7 +74,8 @@ async function start() {
   }
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
-  const io = createIo({ store, frame, canvas, lesson });
+  const io = createIo({ store, frame, canvas, meshes, lesson });
+  setupMeshOpen({ store, meshes, input: $("#open-mesh"), dropTarget: canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
   createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider") });

@@ -42,6 +42,6 @@ export function parseText(text) {
   try {
     return { raw: JSON.parse(text), errors: [] };
   } catch (e) {
-    return { raw: null, errors: [{ path: [], code: "not_json", value: e.message, raw: true, allowed: { kind: "json" } }] };
+    return { raw: null, errors: [{ path: [], code: "not_json", value: e.message.replace(/\s+/g, " "), raw: true, allowed: { kind: "json" } }] };
   }
 }

@@ -2,14 +2,15 @@
 // method at the study's details of the mesh in view on this device and holds each picture to
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar.
+import { CONTRACT } from "./contract.js";
 import { say } from "./i18n.js";
-import { cheapestOf, choose, DETAILS, measure } from "./speed.js";
+import { choose, DETAILS, measure } from "./speed.js";
 import { valueWords } from "./i18n.js";
 import { CONTRACT } from "./contract.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
 
-const METHODS = ["vertex", "fragment"];
+const METHODS = CONTRACT.shading_methods;
 
 export function createSpeedPanel({ store, frame, meshes, boxes }) {
   const { table, result, machine, charts, frameTime, measureButton, autoButton } = boxes;
@@ -30,7 +31,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     });
     const chosen = choose(points);
     speed = { points, ...chosen };
-    measured = { details, points, why: chosen.why, best: chosen.best, rival: chosen.rival, size: `${w}x${h}` };
+    measured = { details, points, why: chosen.why, chosen, size: `${w}x${h}` };
     showMeasured();
     frame.drawNow();
     return chosen;
@@ -63,7 +64,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
       }
       return cells("td", row);
     }));
-    result.textContent = `${words("chosen")}: ${verdict(measured.best, measured.rival)} (${frame.rendererName}, ${measured.size})`;
+    result.textContent = `${words("chosen")}: ${verdict(measured.chosen)} (${frame.rendererName}, ${measured.size})`;
   }
 
   async function loadBench() {
@@ -83,22 +84,24 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     showBench();
   }
 
-  // The choice and its reason in the page's language (choose() in speed.js, bench.py's auto).
-  function verdict(best, rival) {
+  // The choice and its reason in the page's language, from choose()'s result (speed.js).
+  function verdict({ best, cheapest, others }) {
     if (!best) return words("verdictNone");
     const lang = store.ui.lang;
-    const how = (p) => valueWords(lang, "shading", p.shading, CONTRACT);
-    const text = words("verdictBest", { method: how(best), detail: best.detail, ms: best.frame_ms.toFixed(2) });
-    const other = best.shading === "vertex" ? "fragment" : "vertex";
-    return text + (rival ? words("verdictRival", { method: how(rival), detail: rival.detail, ms: rival.frame_ms.toFixed(2) })
-      : words("verdictNoRival", { method: valueWords(lang, "shading", other, CONTRACT) }));
+    const how = (method) => valueWords(lang, "shading", method, CONTRACT);
+    const at = (p) => ({ method: how(p.shading), detail: p.detail, ms: p.frame_ms.toFixed(2) });
+    let text = words("verdictBest", at(best));
+    if (cheapest && best !== cheapest) text += words("verdictCheapest", at(cheapest));
+    for (const { method, point } of others) {
+      text += point ? words("verdictRival", at(point)) : words("verdictNoRival", { method: how(method) });
+    }
+    return text;
   }
 
-  // A study of bench.json in the page's words: its name, its choice and the rival's.
+  // A study of bench.json in the page's words: its name, and its choice as the page makes it.
   function studyWords(name, study) {
-    const ok = study.points.filter((p) => p.max_error <= 1 && p.specular_model === study.auto.specular_model);
-    const rival = cheapestOf(ok.filter((p) => p.shading !== study.auto.shading));
-    return `${studyName(name)}: ${verdict(study.auto, rival)}`;
+    const points = study.points.filter((p) => p.specular_model === study.auto.specular_model);
+    return `${studyName(name)}: ${verdict(choose(points))}`;
   }
 
   const studyName = (name) => (words(`study:${name}`) === `study:${name}` ? name : words(`study:${name}`));

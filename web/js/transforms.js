@@ -129,7 +129,7 @@ export function uniforms(scene) {
 // type, no uniform array indexed by a variable). With more lights than unrollUpTo (the peer
 // benchmark's "loop" lever), the shader's own loop over the lights instead.
 export function shaderDefines(scene, specialized = false, unrollUpTo = Infinity) {
-  const defines = scene.shading === "vertex" ? ["SHADING_VERTEX"] : [];
+  const defines = scene.shading === "fragment" ? [] : [glslName("SHADING", scene.shading)];   // SHADING_VERTEX, SHADING_FLAT
   if (!specialized) return defines;
   defines.push("SPECIALIZED");
   for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));

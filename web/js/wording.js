@@ -15,10 +15,16 @@ export class SceneError extends Error {
 // ------------------------------------------------------------------------------------------
 // Messages
 
-// ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene".
+// ["lights", 0, "cutoff"] -> "lights[0].cutoff"; [] -> "scene". A key that is empty or holds a
+// control character or a line separator is shown in JSON's quotes, so that a message stays one
+// line and names it (as reference/wording.py does).
+const QUOTED_KEY = /^$|[\u0000-\u001f\u007f\u2028\u2029]/;
 export function whereText(path) {
   let out = "";
-  for (const p of path) out += typeof p === "number" ? `[${p}]` : out ? `.${p}` : String(p);
+  for (let p of path) {
+    if (typeof p === "string" && QUOTED_KEY.test(p)) p = JSON.stringify(p);
+    out += typeof p === "number" ? `[${p}]` : out ? `.${p}` : String(p);
+  }
   return out || "scene";
 }
 
