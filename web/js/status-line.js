@@ -6,6 +6,7 @@ import { CONTRACT } from "./contract.js";
 export function statusText(scene, lang) {
   const v = (key, value) => valueWords(lang, key, value, CONTRACT);
   const lights = scene.lights.map((l) => v("type", l.type)).join(", ");
-  return say(lang, "statusLine", { shape: scene.mesh.file || v("shape", scene.mesh.shape),   // a mesh file by its name shading: v("shading", scene.shading),
+  // a mesh file is named by its file
+  return say(lang, "statusLine", { shape: scene.mesh.file || v("shape", scene.mesh.shape), shading: v("shading", scene.shading),
     model: v("specular_model", scene.specular_model), lights: lights || say(lang, "noLights") });
 }
