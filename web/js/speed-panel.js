@@ -3,10 +3,8 @@
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar.
 import { CONTRACT } from "./contract.js";
-import { say } from "./i18n.js";
+import { say, valueWords } from "./i18n.js";
 import { choose, DETAILS, measure } from "./speed.js";
-import { valueWords } from "./i18n.js";
-import { CONTRACT } from "./contract.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
 
