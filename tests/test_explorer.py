@@ -375,7 +375,7 @@ def test_export_import_and_save_image(browser, page, tmp_path):
         drawer(page).click("#export-scene")
     exported = tmp_path / "exported.json"
     d.value.save_as(exported)
-    again = load_scene(exported)          # the same format as tests/scenes/, valid for build.py
+    again = load_scene(exported)          # the same format as web/scenes/, valid for build.py
     original = load_scene(SCENES / "light-spot.json")
     for key in ("camera", "mesh", "transform", "lights", "shading", "specular_model", "terms", "global_ambient"):
         assert again[key] == original[key], key
@@ -542,7 +542,9 @@ def test_auto_measures_here_and_chooses(browser, page):
     auto = page.evaluate("window.lightingExplorer.auto")
     text = page.locator("#speed-result").text_content()
     assert auto["best"] is not None and auto["best"]["meets"]
-    assert f"{auto['best']['shading']} at detail {auto['best']['detail']}:" in text and " ms" in text
+    method = {"fragment": "per fragment", "vertex": "per vertice (Gouraud)",
+              "flat": "piatta (una volta per triangolo)"}[auto["best"]["shading"]]   # in Italian
+    assert f"{method} al dettaglio {auto['best']['detail']}:" in text and " ms" in text
     s = state(page)
     assert s["shading"] == auto["best"]["shading"] and s["mesh"]["detail"] == auto["best"]["detail"]
     assert page.locator("#speed-table tr").count() == 1 + len(SHAPES[s["mesh"]["shape"]]["study_details"])

@@ -15,7 +15,7 @@ export const STRINGS = {
     resetCamera: "reimposta la camera", saveImage: "salva immagine", exportScene: "esporta scena", importScene: "importa scena",
     copyLink: "copia il link", fullscreen: "schermo intero", largeText: "testo grande", help: "aiuto", language: "Lingua",
     addLight: "aggiungi luce", removeLight: "rimuovi", light: "Luce", none: "—", intensity: "intensità", colour: "colore",
-    frameGpu: "timer GPU", frameSync: "tempo reale sincronizzato", frameWaiting: "misura in corso", fps: "fotogrammi/s",
+    frameGpu: "misurato dalla GPU", frameSync: "tempo reale sincronizzato", frameWaiting: "misura in corso", fps: "fotogrammi/s",
     frame: "tempo per fotogramma", probeHint: "Clicca sull'oggetto per vedere N, L, V, R, H e l'equazione in quel pixel.",
     probeTitle: "Il pixel", equation: "Equazione", atPixel: "in questo pixel", sum: "somma", clamped: "limitato a [0, 1]",
     eightBit: "8 bit", ambientT: "ambiente", diffuseT: "riflessione diffusa", specularT: "riflessione speculare", emissionT: "emissione",
@@ -26,9 +26,9 @@ export const STRINGS = {
     noWebGL2: "Questo browser non offre WebGL2, necessario all'esploratore.", contextLost: "Contesto WebGL perso: ripristino in corso…",
     contextRestored: "Contesto WebGL ripristinato.", linkCopied: "Link copiato.", highpMissing: "Questo dispositivo non ha precisione highp nel fragment shader: i valori possono essere imprecisi.",
     noSurface: "Nessuna superficie in quel pixel.",
-    pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "auto",
-    speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il fragment shading sulla mesh più fine; auto sceglie il più economico che tiene ogni pixel entro 1/255.",
-    benchCharts: "grafici di build.py bench", chosen: "scelto", measuring: "misurazione…",
+    pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "scegli da solo",
+    speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il calcolo per fragment al dettaglio più fine; «scegli da solo» prende il più economico che tiene ogni pixel entro 1/255.",
+    benchCharts: "grafici delle misure (build.py bench)", chosen: "scelto", measuring: "misurazione…",
     error: "Errore: {message}",
     urlNotAllowed: "URL: {key}={value} non è ammesso; ammessi: {allowed}",
     urlOutOfRange: "URL: {key}={value} è fuori intervallo; ammesso: un numero in [{lo}, {hi}]",
@@ -37,9 +37,18 @@ export const STRINGS = {
     meshFetch: "{name}: impossibile caricare il file della mesh ({status})",
     meshNotLoaded: "{name}: la scena nomina il file della mesh {file}, che il link non porta con sé; si mostra la scena predefinita",
     meshDefault: "si mostra la scena predefinita",
-    speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore max {method}",
+    speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore massimo {method}",
     benchMachine: "{renderer}, {cpus} CPU{quick}: {studies}. L'ombreggiatura per vertice smette di convenire a: {crossovers}.",
     benchQuick: " (esecuzione rapida)", benchNever: "mai, fino alla mesh più fine", benchTriangles: "{n} triangoli",
+    verdictNone: "nessuna misura tiene ogni pixel entro 1/255", verdictBest: "{method} al dettaglio {detail}: {ms} ms",
+    verdictCheapest: " (il metodo più semplice tra quelli veloci quanto {method} al dettaglio {detail}, {ms} ms)",
+    verdictRival: "; {method} richiederebbe il dettaglio {detail}: {ms} ms", verdictNoRival: "; {method}: nessun dettaglio misurato basta",
+    "study:diffuse-sphere": "sfera diffusa", "study:narrow-spot-plane": "piano sotto uno spot stretto", "study:shiny-sphere": "sfera lucida",
+    "study:teapot": "teiera", "study:diffuse-cube": "cubo diffuso", "study:scaling": "costo in funzione dei triangoli", unitDeg: "°", unitPx: "px",
+    clampedTo: "{typed} è fuori intervallo: usato {used} (ammesso: da {lo} a {hi})", unusedBy: "non usati da una luce",
+    lessonStart: "lezione", lessonPrev: "◀ indietro", lessonNext: "avanti ▶", lessonExit: "esci dalla lezione",
+    statusLine: "{shape}, ombreggiatura {shading}, {model}; luci: {lights}", noLights: "nessuna",
+    lessonCount: "passo {n} di {count}", lessonControls: "In questo passo", lessonMissing: "Lezione non disponibile ({reason})",
     controlsButton: "controlli", splitLayout: "disposizione", splitSide: "affiancate", splitWipe: "a tendina",
     before: "prima (bloccata)", after: "dopo (ora)", drawingSize: "disegno: {w}×{h} pixel ({how}); immagine del file della scena: {sw}×{sh}",
     legendLecture: "min(1/(c₁+c₂d+c₃d²), 1)", legendPhysical: "1/d² (fisica)",
@@ -89,6 +98,15 @@ export const STRINGS = {
     legendLecture: "min(1/(c₁+c₂d+c₃d²), 1)", legendPhysical: "1/d² (physics)",
     showHandles: "light handles", keyHandles: "show / hide the light handles",
     viewLabel: "the rendered scene: drag to orbit, click to probe a pixel, Ctrl+wheel or pinch to zoom",
+    verdictNone: "nothing measured keeps every pixel within 1/255", verdictBest: "{method} at detail {detail}: {ms} ms",
+    verdictCheapest: " (the least model among those as fast as {method} at detail {detail}, {ms} ms)",
+    verdictRival: "; {method} would need detail {detail}: {ms} ms", verdictNoRival: "; {method}: no measured detail meets it",
+    "study:diffuse-sphere": "diffuse sphere", "study:narrow-spot-plane": "plane under a narrow spot", "study:shiny-sphere": "shiny sphere",
+    "study:teapot": "teapot", "study:diffuse-cube": "diffuse cube", "study:scaling": "cost against triangles", unitDeg: "°", unitPx: "px",
+    clampedTo: "{typed} is out of range: {used} is used (allowed: {lo} to {hi})", unusedBy: "not used by a light of type",
+    lessonStart: "lesson", lessonPrev: "◀ previous", lessonNext: "next ▶", lessonExit: "leave the lesson",
+    statusLine: "{shape}, shading {shading}, {model}; lights: {lights}", noLights: "none",
+    lessonCount: "step {n} of {count}", lessonControls: "In this step", lessonMissing: "Lesson not available ({reason})",
   },
 };
 
@@ -120,4 +138,31 @@ export const LANGUAGES = Object.keys(STRINGS);
 export function say(lang, key, args = {}) {
   const text = (STRINGS[lang] || STRINGS.en)[key] ?? STRINGS.en[key] ?? key;
   return text.replace(/\{(\w+)\}/g, (whole, name) => (name in args ? String(args[name]) : whole));
+}
+
+// The words of the scene's enumerated values (the values themselves are the scene file's and the
+// contract's), with the lecture's words: luci direzionali, posizionali, spot (faretti). A value with
+// no entry here is shown as it is (a shape's words are contract.shapes[*].label).
+export const VALUE_WORDS = {
+  type: { directional: { it: "direzionale", en: "directional" }, point: { it: "posizionale", en: "positional (point)" },
+    spot: { it: "spot (faretto)", en: "spot" } },
+  shading: { fragment: { it: "per fragment", en: "per fragment" }, vertex: { it: "per vertice (Gouraud)", en: "per vertex (Gouraud)" },
+    flat: { it: "piatta (una volta per triangolo)", en: "flat (once per triangle)" } },
+  specular_model: { phong: { it: "Phong", en: "Phong" }, "blinn-phong": { it: "Blinn-Phong", en: "Blinn-Phong" } },
+};
+
+// The materials of data/materials.tsv in Italian (their English names are the file's).
+export const MATERIAL_NAMES = {
+  it: { Emerald: "smeraldo", Jade: "giada", Obsidian: "ossidiana", Pearl: "perla", Ruby: "rubino", Turquoise: "turchese",
+    Brass: "ottone", Bronze: "bronzo", Chrome: "cromo", Copper: "rame", Gold: "oro", Silver: "argento",
+    "Polished Bronze": "bronzo lucido", "Polished Copper": "rame lucido", "Polished Gold": "oro lucido",
+    "Polished Silver": "argento lucido", Pewter: "peltro", "Black Plastic": "plastica nera", "Black Rubber": "gomma nera" },
+};
+
+// The words for value `value` of the field `key` (a scene field's key: "type", "shape", "preset", ...).
+export function valueWords(lang, key, value, contract) {
+  if (key === "shape" && contract.shapes[value] && contract.shapes[value].label) return contract.shapes[value].label[lang];
+  if (key === "preset") return (MATERIAL_NAMES[lang] || {})[value] || value;
+  const w = (VALUE_WORDS[key] || {})[value];
+  return w ? w[lang] : value;
 }

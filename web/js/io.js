@@ -1,6 +1,6 @@
 // io.js: the state in and out of the page. The URL holds the whole state in its hash (a link
 // reproduces the view); ?scene=FILE opens a scene file at its own size; scene files are imported
-// and exported in the format of tests/scenes/; the picture is saved as PNG. What comes in is
+// and exported in the format of web/scenes/; the picture is saved as PNG. What comes in is
 // validated (state.js, scene.js): the valid rest is kept, and what was wrong is said.
 import { decodeHash, encodeHash, sceneToFile } from "./state.js";
 import { validate } from "./scene.js";
@@ -11,13 +11,14 @@ import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
 import { notify, textOf } from "./messages.js";
+import { stepSettings } from "./lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "./meshopen.js";
 import { say } from "./i18n.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
 // could be used, and a message per structured error, worded in whatever language the page is in.
-function validated(text, ctx, name) {
+export function validated(text, ctx, name) {
   const read = parseText(text);
   const { scene, errors } = validate(read.errors.length ? {} : read.raw, ctx);
   const problems = [...read.errors, ...errors].map((e) => (lang) => `${name}: ${formatError(e, lang)}`);
@@ -29,13 +30,24 @@ const CHOICES = {
   view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
   res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
 };
-const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall"];
+const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe"];
 
 // A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
-export function readHash(hash, ctx, scene) {
+// lesson: {steps} (lesson.js): step=N opens step N's scene and settings, unless the hash holds a
+// scene of its own (a link made in the lesson: the step's caption over the scene as it was).
+export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
   const { sceneText, ui: given } = decodeHash(hash);
-  const problems = [], ui = {};
-  let found = null;
+  const problems = [];
+  let found = null, ui = {};
+  if (given.step !== undefined) {
+    const n = Number(given.step);
+    if (Number.isInteger(n) && n >= 1 && n <= lesson.steps.length) {
+      ui = stepSettings(lesson, n);
+      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[n - 1].scene));
+    } else {
+      problems.push({ key: "urlOutOfRange", args: { key: "step", value: given.step, lo: 1, hi: lesson.steps.length } });
+    }
+  }
   if (sceneText !== null) {
     const r = validated(sceneText, ctx, "URL");
     found = r.scene;
@@ -52,6 +64,9 @@ export function readHash(hash, ctx, scene) {
     else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
   }
   if (given.large !== undefined) ui.large = given.large === "1";
+  if (given.probe !== undefined && !/^\d+,\d+$/.test(given.probe)) {
+    problems.push({ key: "urlNotAllowed", args: { key: "probe", value: given.probe, allowed: "x,y" } });
+  }
   if (given.light !== undefined) {
     const l = Number(given.light), n = (found || scene).lights.length;
     if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
@@ -63,15 +78,19 @@ export function readHash(hash, ctx, scene) {
 // A mesh problem at start-up, said once with what the page does about it.
 const withDefault = (problem) => (lang) => `${textOf(problem, lang)}; ${say(lang, "meshDefault")}`;
 
-// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. A scene that names
-// a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh= setting)
-// into `meshes`; where it cannot be, one message says why and the page opens the default scene.
-export async function readStart(ctx, meshes) {
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. With neither a
+// scene file nor a hash, the lesson's first step (a class starts there; lesson.js). A scene that
+// names a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh=
+// setting) into `meshes`; where it cannot be, one message says why and the page opens the default.
+export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const problems = [], ui = {};
   const fallback = validate({}, ctx).scene;
   let scene = fallback;
   const lang = () => (LANGUAGES.includes(decodeHash(location.hash).ui.lang) ? decodeHash(location.hash).ui.lang : "it");
   const file = new URLSearchParams(location.search).get("scene");
+  if (!file && !location.hash && lesson.steps.length) {
+    return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
+  }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
     const response = await fetch(file);
@@ -90,7 +109,7 @@ export async function readStart(ctx, meshes) {
     }
   }
   if (!location.hash) return { scene, ui, problems };
-  const hash = readHash(location.hash, ctx, scene);
+  const hash = readHash(location.hash, ctx, scene, lesson);
   problems.push(...hash.problems);
   let found = hash.scene;
   const named = found && found.mesh.file;
@@ -116,7 +135,7 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-export function createIo({ store, frame, canvas, meshes }) {
+export function createIo({ store, frame, canvas, meshes, lesson }) {
   let written = null, exported, timer = null;
 
   function writeUrl() {
@@ -124,7 +143,8 @@ export function createIo({ store, frame, canvas, meshes }) {
     const ui = store.ui;
     const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
       large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
-      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null };
+      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null,
+      step: ui.step || null, probe: ui.probe || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
@@ -132,14 +152,15 @@ export function createIo({ store, frame, canvas, meshes }) {
 
   // A hash typed or pasted into the address bar (not the one this page wrote).
   window.addEventListener("hashchange", () => {
-    if (decodeHash(location.hash).sceneText === null || location.href === written) return;
-    const read = readHash(location.hash, store.ctx, store.scene);
+    const typed = decodeHash(location.hash);
+    if ((typed.sceneText === null && typed.ui.step === undefined) || location.href === written) return;
+    const read = readHash(location.hash, store.ctx, store.scene, lesson);
     const named = read.scene && read.scene.mesh.file;
     if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
       notify({ key: "meshMissing", args: { name: "URL", file: named } }, "error");
       return;
     }
-    store.loadScene(read.scene);
+    if (read.scene) store.loadScene(read.scene);
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");
   });

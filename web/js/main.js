@@ -17,8 +17,10 @@ import { createPlotsPanel } from "./plots-panel.js";
 import { createSpeedPanel } from "./speed-panel.js";
 import { setupToolbar } from "./toolbar.js";
 import { setupShortcuts } from "./shortcuts.js";
-import { createIo, readStart } from "./io.js";
+import { createIo, readStart, validated } from "./io.js";
 import { setupMeshOpen } from "./meshopen.js";
+import { loadLesson, setupLesson } from "./lesson.js";
+import { statusText } from "./status-line.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
 import { exposeHook } from "./testhook.js";
 import { setupDrawer } from "./drawer.js";
@@ -32,6 +34,7 @@ const canvas = $("#view");
 // language, its values read again after any change of the scene.
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
+  controls.onClamp = (text) => notify(text);
   const build = () => {
     controls.strings = STRINGS[store.ui.lang];
     controls.build(store.scene, store.ui.lang);
@@ -64,8 +67,9 @@ function showNoWebGL(lang, e) {
 async function start() {
   const [ctx, files, teapotText] = await Promise.all([loadContext(), loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text())]);
+  const lesson = await loadLesson((text, name) => validated(text, ctx, name));
   const meshes = createMeshes(parseTeapot(teapotText));
-  const opening = await readStart(ctx, meshes);
+  const opening = await readStart(ctx, meshes, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
   let frame;
   try {
@@ -78,7 +82,7 @@ async function start() {
   }
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
-  const io = createIo({ store, frame, canvas, meshes });
+  const io = createIo({ store, frame, canvas, meshes, lesson });
   setupMeshOpen({ store, meshes, input: $("#open-mesh"), dropTarget: canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
@@ -113,11 +117,12 @@ async function start() {
   store.subscribe(["lang"], () => showSize());
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close") });
   setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false) });
-  const showStatus = () => setStatus(`${store.scene.mesh.file || store.scene.mesh.shape}, ${store.scene.shading}, ${store.scene.specular_model}`);
-  store.subscribe(["scene.mesh", "scene.shading", "scene.specular_model"], showStatus);
+  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas });
+  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
+  store.subscribe(["scene", "lang"], showStatus);
 
   if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");
-  reportProblems(opening.problems);
+  reportProblems([...lesson.problems, ...opening.problems]);
   frame.drawNow();
   if (/^\d+,\d+$/.test(opening.probe || "")) {
     const [x, y] = opening.probe.split(",").map(Number);
@@ -125,7 +130,7 @@ async function start() {
   }
   showStatus();
   markFirstFrame(frame.renderer.gl);
-  return { store, frame, meshes, probe, plots, speed, io };
+  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar };
 }
 
 exposeHook();

@@ -3,7 +3,8 @@
 // the camera; only those inside the view are shown, a press on one that does not move probes the
 // pixel under it, and a switch hides them all) and the names of the probe's vectors (pushed apart
 // where two would overlap). Placed anew whenever what they show changes.
-import { STRINGS } from "./i18n.js";
+import { STRINGS, valueWords } from "./i18n.js";
+import { CONTRACT } from "./contract.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { panels, probeSegments } from "./views.js";
 import { invert4, projectPoint, viewProjection } from "./transforms.js";
@@ -74,7 +75,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
           const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
           g.dataset.light = String(i);
           g.dataset.role = role;
-          g.title = `${words.light} ${i + 1} (${light.type})`;
+          g.title = `${words.light} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
           g.addEventListener("pointerdown", (e) => dragHandle(e, i, role, point));
           overlay.append(g);
         }

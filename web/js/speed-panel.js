@@ -3,7 +3,7 @@
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar.
 import { CONTRACT } from "./contract.js";
-import { say } from "./i18n.js";
+import { say, valueWords } from "./i18n.js";
 import { choose, DETAILS, measure } from "./speed.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
@@ -29,7 +29,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     });
     const chosen = choose(points);
     speed = { points, ...chosen };
-    measured = { details, points, why: chosen.why, size: `${w}x${h}` };
+    measured = { details, points, why: chosen.why, chosen, size: `${w}x${h}` };
     showMeasured();
     frame.drawNow();
     return chosen;
@@ -62,7 +62,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
       }
       return cells("td", row);
     }));
-    result.textContent = `${words("chosen")}: ${measured.why} (${frame.rendererName}, ${measured.size})`;
+    result.textContent = `${words("chosen")}: ${verdict(measured.chosen)} (${frame.rendererName}, ${measured.size})`;
   }
 
   async function loadBench() {
@@ -74,12 +74,35 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     charts.replaceChildren(...[...Object.keys(bench.studies), "scaling"].map((name) => {
       const img = document.createElement("img");
       img.src = `bench/${name}.png`;
-      img.alt = name;
+      img.alt = studyName(name);
+      img.dataset.study = name;
       img.className = "chart";
       return img;
     }));
     showBench();
   }
+
+  // The choice and its reason in the page's language, from choose()'s result (speed.js).
+  function verdict({ best, cheapest, others }) {
+    if (!best) return words("verdictNone");
+    const lang = store.ui.lang;
+    const how = (method) => valueWords(lang, "shading", method, CONTRACT);
+    const at = (p) => ({ method: how(p.shading), detail: p.detail, ms: p.frame_ms.toFixed(2) });
+    let text = words("verdictBest", at(best));
+    if (cheapest && best !== cheapest) text += words("verdictCheapest", at(cheapest));
+    for (const { method, point } of others) {
+      text += point ? words("verdictRival", at(point)) : words("verdictNoRival", { method: how(method) });
+    }
+    return text;
+  }
+
+  // A study of bench.json in the page's words: its name, and its choice as the page makes it.
+  function studyWords(name, study) {
+    const points = study.points.filter((p) => p.specular_model === study.auto.specular_model);
+    return `${studyName(name)}: ${verdict(choose(points))}`;
+  }
+
+  const studyName = (name) => (words(`study:${name}`) === `study:${name}` ? name : words(`study:${name}`));
 
   function showBench() {
     if (!bench) return;
@@ -88,7 +111,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
       .map(([size, n]) => `${size}x${size}: ${n === null ? words("benchNever") : words("benchTriangles", { n })}`).join(", ");
     machine.textContent = words("benchMachine", {
       renderer: m.renderer_full, cpus: m.cpus, quick: m.quick ? words("benchQuick") : "",
-      studies: Object.entries(bench.studies).map(([k, v]) => `${k}: ${v.auto_why}`).join("; "), crossovers,
+      studies: Object.entries(bench.studies).map(([k, v]) => studyWords(k, v)).join("; "), crossovers,
     });
   }
 
@@ -107,7 +130,10 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
 
   measureButton.addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
   autoButton.addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
-  store.subscribe(["lang"], () => { showMeasured(); showBench(); showFrameTime(); });
+  store.subscribe(["lang"], () => {
+    showMeasured(); showBench(); showFrameTime();
+    for (const img of charts.querySelectorAll("img[data-study]")) img.alt = studyName(img.dataset.study);
+  });
   setInterval(() => { if (lastFrame) showFrameTime(frame.frameTime); }, 1000);   // fps falls when nothing is drawn
   loadBench();
 

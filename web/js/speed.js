@@ -82,16 +82,17 @@ export function measure(scene, { draw, read, finish, details, frames = 3 }) {
 // as fast as the cheapest (median at most its 75th percentile), the least model, then the
 // coarsest mesh.
 const LEAST_MODEL_FIRST = CONTRACT.shading_methods.slice().reverse();
-const cheapestOf = (list) => list.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a));
 
 export function choose(points) {
   const ok = points.filter((p) => p.meets);
-  if (!ok.length) return { best: null, why: "nothing measured keeps every pixel within 1/255" };
+  if (!ok.length) return { best: null, cheapest: null, others: [], why: "nothing measured keeps every pixel within 1/255" };
   const cheapest = cheapestOf(ok);
   const window = (cheapest.frame_ms_spread || [cheapest.frame_ms, cheapest.frame_ms])[1];
   const rank = (p) => [LEAST_MODEL_FIRST.indexOf(p.shading), p.detail, p.frame_ms];
   const before = (a, b) => { const [x, y] = [rank(a), rank(b)]; for (let i = 0; i < 3; i++) if (x[i] !== y[i]) return x[i] < y[i]; return false; };
   const best = ok.filter((p) => p.frame_ms <= window).reduce((a, b) => (before(b, a) ? b : a));
+  const others = CONTRACT.shading_methods.filter((m) => m !== best.shading)
+    .map((method) => ({ method, point: cheapestOf(ok.filter((p) => p.shading === method)) }));
   let why = `${best.shading} at detail ${best.detail}: ${best.frame_ms.toFixed(2)} ms`;
   if (best !== cheapest) why += ` (the least model among those as fast as ${cheapest.shading} at detail ${cheapest.detail}, ${cheapest.frame_ms.toFixed(2)} ms)`;
   for (const other of CONTRACT.shading_methods) {
@@ -104,5 +105,10 @@ export function choose(points) {
       why += `; ${other} shading meets it at no measured detail`;
     }
   }
-  return { best, why };
+  return { best, cheapest, others, why };   // why: in English, as bench.py says it; the page words it (speed-panel.js)
+}
+
+// The cheapest of points, null for none.
+export function cheapestOf(points) {
+  return points.length ? points.reduce((a, b) => (b.frame_ms < a.frame_ms ? b : a)) : null;
 }

@@ -1,4 +1,4 @@
-// store.js: the one state of the page: the scene (the scene-file format of tests/scenes/), the
+// store.js: the one state of the page: the scene (the scene-file format of web/scenes/), the
 // page's settings (ui), and what the view derives from them (the frozen scene of a before | after
 // split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
 // with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
@@ -19,6 +19,7 @@ export const DEFAULT_UI = {
   pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
   handles: true,             // the lights' handles shown over the view
   split: "side",             // the split view: "side" (two whole copies) or "wipe" (views.js SPLIT_LAYOUTS)
+  step: null,                // the lesson's step shown (1-based, lesson.js), null outside the lesson
 };
 export const DIVIDER_RANGE = [0.05, 0.95];
 
