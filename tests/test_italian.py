@@ -24,6 +24,7 @@ SHARED = {
     "min", "cos",         # the formula's functions
     "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
     "GPU",                # an acronym, as RGB
+    "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "cutoff",             # params.json's Italian label "angolo di cutoff" (the lead's file; see the report)
 }
 

@@ -53,7 +53,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
   function showMeasured() {
     if (!measured) return;
     const head = [words("speedDetail")];
-    for (const method of METHODS) head.push(words("speedMs", { method }), words("speedError", { method }));
+    for (const m of METHODS) { const method = words(`short:${m}`); head.push(words("speedMs", { method }), words("speedError", { method })); }
     table.replaceChildren(cells("th", head), ...measured.details.map((d) => {
       const row = [String(d)];
       for (const method of METHODS) {
