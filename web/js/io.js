@@ -10,9 +10,10 @@ import { CONTRACT } from "./contract.js";
 import { LANGUAGES } from "./i18n.js";
 import { DIVIDER_RANGE } from "./store.js";
 import { RESOLUTIONS } from "./views.js";
-import { notify } from "./messages.js";
+import { notify, textOf } from "./messages.js";
 import { stepSettings } from "./lesson.js";
-import { isMeshName, readMesh } from "./meshopen.js";
+import { isMeshName, readMesh, fetchMesh } from "./meshopen.js";
+import { say } from "./i18n.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
@@ -71,14 +72,21 @@ export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
     if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
     else problems.push({ key: "urlNoSuchLight", args: { key: "light", value: given.light } });
   }
-  return { scene: found, ui, probe: given.probe, problems };
+  return { scene: found, ui, probe: given.probe, meshUrl: given.mesh, problems };
 }
 
+// A mesh problem at start-up, said once with what the page does about it.
+const withDefault = (problem) => (lang) => `${textOf(problem, lang)}; ${say(lang, "meshDefault")}`;
+
 // What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. With neither a
-// scene file nor a hash, the lesson's first step (a class starts there; lesson.js).
-export async function readStart(ctx, lesson = { steps: [] }) {
-  const problems = [];
-  let scene = validate({}, ctx).scene, ui = {};
+// scene file nor a hash, the lesson's first step (a class starts there; lesson.js). A scene that
+// names a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh=
+// setting) into `meshes`; where it cannot be, one message says why and the page opens the default.
+export async function readStart(ctx, meshes, lesson = { steps: [] }) {
+  const problems = [], ui = {};
+  const fallback = validate({}, ctx).scene;
+  let scene = fallback;
+  const lang = () => (LANGUAGES.includes(decodeHash(location.hash).ui.lang) ? decodeHash(location.hash).ui.lang : "it");
   const file = new URLSearchParams(location.search).get("scene");
   if (!file && !location.hash && lesson.steps.length) {
     return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
@@ -90,13 +98,31 @@ export async function readStart(ctx, lesson = { steps: [] }) {
       const r = validated(await response.text(), ctx, file);
       scene = r.scene;
       problems.push(...r.problems);
+      const named = scene.mesh.file;
+      if (named) {
+        const got = await fetchMesh(meshes, new URL(named, new URL(file, location.href)), named, lang);
+        if (got.problem) { problems.push(withDefault(got.problem)); scene = fallback; }
+        else scene.mesh.hash = got.hash;
+      }
     } else {
       problems.push({ key: "sceneHttp", args: { name: file, status: response.status } });
     }
   }
   if (!location.hash) return { scene, ui, problems };
   const hash = readHash(location.hash, ctx, scene, lesson);
-  return { scene: hash.scene || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems: [...problems, ...hash.problems] };
+  problems.push(...hash.problems);
+  let found = hash.scene;
+  const named = found && found.mesh.file;
+  if (named && !meshes.file(named)) {
+    if (!hash.meshUrl) {
+      problems.push({ key: "meshNotLoaded", args: { name: "URL", file: named } });
+      found = fallback;
+    } else {
+      const got = await fetchMesh(meshes, new URL(hash.meshUrl, location.href), named, lang);
+      if (got.problem) { problems.push(withDefault(got.problem)); found = fallback; }
+    }
+  }
+  return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems };
 }
 
 function download(name, blob) {
@@ -117,6 +143,7 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
     const ui = store.ui;
     const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
       large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
+      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null,
       step: ui.step || null, probe: ui.probe || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
@@ -128,6 +155,11 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
     const typed = decodeHash(location.hash);
     if ((typed.sceneText === null && typed.ui.step === undefined) || location.href === written) return;
     const read = readHash(location.hash, store.ctx, store.scene, lesson);
+    const named = read.scene && read.scene.mesh.file;
+    if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
+      notify({ key: "meshMissing", args: { name: "URL", file: named } }, "error");
+      return;
+    }
     if (read.scene) store.loadScene(read.scene);
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");
