@@ -7,6 +7,8 @@ import re
 
 import pytest
 
+from conftest import open_all_groups
+
 from reference.paths import WEB
 
 # The issue's names used as they are.
@@ -25,6 +27,7 @@ SHARED = {
     "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
     "GPU",                # an acronym, as RGB
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
+    "file",               # Italian says "il file" ("file della mesh", "il file della scena")
     "cutoff",             # params.json's Italian label "angolo di cutoff" (the lead's file; see the report)
 }
 
@@ -49,10 +52,8 @@ def texts(browser, lang):
     for step in range(1, 13):
         page.goto(browser.url + f"index.html#step={step}&lang={lang}")
         page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
-        while page.locator("#controls details:not([open]) > summary").count():
-            page.locator("#controls details:not([open]) > summary").first.click()
-        if page.locator("#bench-box:not([open]) > summary").count():
-            page.locator("#bench-box > summary").click()
+        open_all_groups(page)
+        page.evaluate("document.querySelector('#bench-box').open = true")   # under the open drawer: read, not clicked
         found = page.evaluate(COLLECT)
         devices = [page.evaluate("window.lightingExplorer.rendererName"),      # the devices' own names
                    json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]]
@@ -91,6 +92,8 @@ def measured_words(browser, lang):
     page = browser.page
     page.goto(browser.url + f"index.html#step=12&lang={lang}")
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    if page.get_attribute("#drawer-button", "aria-expanded") == "true":   # the drawer lies over the side column
+        page.click("#drawer-button")
     page.click("#measure")
     page.wait_for_function("document.querySelector('#speed-result').textContent.length > 0", timeout=120000)
     device = page.evaluate("window.lightingExplorer.rendererName")

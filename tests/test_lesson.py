@@ -12,7 +12,7 @@ import urllib.request
 
 import pytest
 
-from conftest import assert_matches_golden
+from conftest import drawer, assert_matches_golden
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -97,7 +97,7 @@ def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(page):
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
     assert hook(page, "step") == 2
     assert page.locator("#lesson-caption").inner_text() == STEPS[1]["caption"]["en"]
-    slider = page.locator('#controls [data-path="material.shininess"][data-role="slider"]')
+    slider = drawer(page).locator('#controls [data-path="material.shininess"][data-role="slider"]')
     slider.focus()
     page.keyboard.press("ArrowRight")                    # the slider's own key
     assert hook(page, "step") == 2

@@ -103,7 +103,7 @@ def test_scene_from_a_url_fetches_its_mesh_beside_it_and_a_link_reproduces_it(br
     serve(page, {"sub/with-square.json": (200, json.dumps({"mesh": {"file": "meshes/square.obj"}}).encode()),
                  "sub/meshes/square.obj": (200, OBJ)})
     try:
-        assert browser.open("sub/with-square.json") is None
+        assert browser.open("scenes/sub/with-square.json") is None
         assert state(page)["mesh"]["file"] == "meshes/square.obj"
         drawn = browser.pixels()
         assert drawn[..., :3].max() > 0

@@ -2,6 +2,8 @@
 number boxes, the light's fields, the tennis-balls figure."""
 import pytest
 
+from conftest import open_all_groups
+
 from reference.paths import SCENES
 
 
@@ -9,8 +11,7 @@ def open_en(browser, scene="all-terms.json", extra=""):
     browser.console_errors.clear()
     assert browser.open(f"{scene}#lang=en{extra}") is None
     page = browser.page
-    while page.locator("#controls details:not([open]) > summary").count():
-        page.locator("#controls details:not([open]) > summary").first.click()
+    open_all_groups(page)
     return page
 
 

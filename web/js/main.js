@@ -35,11 +35,12 @@ const canvas = $("#view");
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
   controls.onClamp = (text) => notify(text);
+  const sizeLine = $("#drawing-size");   // kept: a rebuild of the panel would drop it with the old controls
   const build = () => {
     controls.strings = STRINGS[store.ui.lang];
     controls.build(store.scene, store.ui.lang);
     const summary = $("#controls .group-view > summary");   // "view and camera" tells the drawing's real size
-    if (summary) summary.after($("#drawing-size"));
+    if (summary && sizeLine) summary.after(sizeLine);
   };
   store.subscribe(["scene:new", "lang"], build);
   let fromFile = Boolean(store.scene.mesh.file);   // a mesh file has other controls than a shape

@@ -1,5 +1,5 @@
 """A figure, not a test: how long the page takes to parse (in its worker) and upload a
-1M-triangle mesh file, binary STL and OBJ, here. `python -m reference.meshbench [--triangles N]`.
+1M-triangle mesh file, binary STL and OBJ, here. `python -m reference.tools.meshbench [--triangles N]`.
 
 The mesh: a torus grid of 1000 x 500 quads (exactly 1,000,000 triangles, 500,000 positions),
 written by trimesh into output/meshbench/. Parse: loadMeshFile (web/js/meshfile.js in
@@ -12,9 +12,9 @@ import time
 
 import numpy as np
 
-from .tools.browser import Browser
-from .mesherrors import LIMITS
-from .paths import OUTPUT
+from .browser import Browser
+from ..mesherrors import LIMITS
+from ..paths import OUTPUT
 
 PAGE_TIMING = """async ([name, limits, repeats]) => {
     const { loadMeshFile } = await import('./js/meshfile.js');
