@@ -113,22 +113,9 @@ def ensure_debian(browser=True):
 
 
 def three_build():
-    """Install the pinned three.js into .cache/peer/ unless it is there; returns its build/ folder."""
-    name, version = THREE_PIN.split("@")
-    package = PEER_CACHE / "node_modules" / name
-    manifest = package / "package.json"
-    if not (manifest.exists() and f'"version": "{version}"' in manifest.read_text()):
-        if shutil.which("npm") is None:
-            if is_root():
-                apt_install(["npm"])
-            else:
-                fail("the peer benchmark needs npm to install three.js: sudo apt-get install npm", 3)
-        PEER_CACHE.mkdir(parents=True, exist_ok=True)
-        if run(["npm", "install", "--prefix", PEER_CACHE, "--no-save", "--no-audit", "--no-fund",
-                "--loglevel=error", THREE_PIN]) != 0 or not manifest.exists():
-            fail(f"npm could not install {THREE_PIN} into {PEER_CACHE}", 3)
-        say(f"wrote {package}")
-    return package / "build", version
+    """Install the pinned three.js into .cache/peer/ unless it is there; returns (its build/ folder,
+    its version)."""
+    return npm_install(THREE_PIN, PEER_CACHE) / "build", THREE_PIN.split("@")[1]
 
 
 def npm_install(pin, cache):
