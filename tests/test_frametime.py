@@ -1,7 +1,8 @@
 """The frame-time readout tells the truth: what it shows (web/js/frametime.js: the GPU timer where
 the browser offers one, else a frame's wall time synchronised by reading one pixel, sampled now and
 then) agrees within 25 % with an independent synchronised measurement of the same scene, taken in
-turn with it in the same page. Two measurements compared; no time asserted."""
+turn with it in the same page (a frame's wall time between two pixel reads, less the cost of a read
+of an idle GPU: the round trip to the GPU process that no GPU timer sees). Two measurements compared; no time asserted."""
 import statistics
 
 MEASURE = """async () => {
@@ -14,9 +15,12 @@ MEASURE = """async () => {
     const until = performance.now() + 1300;            // the page redraws; its timer samples
     while (performance.now() < until) { le.draw(); await nextFrame(); }
     readouts.push(Number(box.dataset.ms));
-    const times = [];                                  // each frame waited for by a pixel read
-    for (let k = 0; k < 7; k++) { sync(); const t0 = performance.now(); le.draw(); sync(); times.push(performance.now() - t0); }
-    independent.push(median(times));
+    const times = [], reads = [];                      // each frame waited for by a pixel read,
+    for (let k = 0; k < 7; k++) {                      // less what that read itself costs (a read of
+      sync(); const r0 = performance.now(); sync(); reads.push(performance.now() - r0);   // an idle GPU)
+      sync(); const t0 = performance.now(); le.draw(); sync(); times.push(performance.now() - t0);
+    }
+    independent.push(median(times) - median(reads));
   }
   return { readouts, independent, method: box.dataset.method, text: box.textContent };
 }"""
