@@ -33,11 +33,11 @@ function rendererName(gl) {
 // WebGLUnavailable where the browser has no WebGL2.
 export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored }) {
   let renderer = new Renderer(canvas, files);
-  let timer = createFrameTimer(renderer.gl);
+  let timer = null;                // made with the first frame (createFrameTimer asks the GPU process)
   let lost = false, pending = false, restored = 0;
   const drawnListeners = [];
   const last = { panels: [], uniforms: undefined };
-  const name = rendererName(renderer.gl);
+  let name = null;
 
   // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
   // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
@@ -60,6 +60,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     if (lost) return;
     const { w, h } = applyLayout();
     const list = panels(store, w, h, STRINGS[store.ui.lang]);
+    timer = timer || createFrameTimer(renderer.gl);
     timer.begin();
     // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
     const whole = list.length === 1 && list[0].scissor.every((v, i) => v === [0, 0, w, h][i]);
@@ -102,16 +103,17 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   canvas.addEventListener("webglcontextrestored", () => {
     lost = false;
     renderer = new Renderer(canvas, files);    // programs and buffers anew; the state is kept
-    timer = createFrameTimer(renderer.gl);
+    timer = null;
     restored += 1;
     onRestored();
     request();
   });
 
   return {
-    request, drawNow, flush, applyLayout, rendererName: name,
+    request, drawNow, flush, applyLayout,
+    get rendererName() { return name || (name = rendererName(renderer.gl)); },
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (frametime.js)
-    get frameTime() { return { ...timer.reading, panels: last.panels.length }; },
+    get frameTime() { return timer && { ...timer.reading, panels: last.panels.length }; },
     get renderer() { return renderer; },
     get panels() { return last.panels; },     // the panels of the last frame, as drawn
     get uniforms() { return last.uniforms; }, // the uniforms of the last single-panel frame

@@ -16,8 +16,9 @@ const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall"];
 
 // The lesson file and every step's scene, fetched and validated once (the steps then switch at
 // once, and a class can go on without the network): {steps: [{...step, scene}], problems}.
-// validated(text, name) -> {scene, problems, unreadable} (io.js).
-export async function loadLesson(validated) {
+// validator: a promise of validated(text, name) -> {scene, problems, unreadable} (io.js); the
+// files download while it is still being made.
+export async function loadLesson(validator) {
   const problems = [];
   let steps = [];
   try {
@@ -30,6 +31,7 @@ export async function loadLesson(validated) {
   const texts = await Promise.all(steps.map((s) => fetch(LESSON_FOLDER + s.scene)
     .then((r) => (r.ok ? r.text() : Promise.reject(new Error(`HTTP ${r.status}`))))
     .catch((e) => ({ failed: e.message }))));
+  const validated = await validator;
   steps = steps.map((s, i) => {
     if (texts[i].failed !== undefined) {
       problems.push({ key: "sceneHttp", args: { name: LESSON_FOLDER + s.scene, status: texts[i].failed } });

@@ -66,9 +66,12 @@ function showNoWebGL(lang, e) {
 }
 
 async function start() {
-  const [ctx, files, teapotText] = await Promise.all([loadContext(), loadShaderFiles(),
-    fetch("data/utah-teapot.txt").then((r) => r.text())]);
-  const lesson = await loadLesson((text, name) => validated(text, ctx, name));
+  // Everything the page reads, downloading at once (index.html preloads it, js/context.js has
+  // the WebGL2 context made meanwhile).
+  const context = loadContext();
+  const [ctx, files, teapotText, lesson] = await Promise.all([context, loadShaderFiles(),
+    fetch("data/utah-teapot.txt").then((r) => r.text()),
+    loadLesson(context.then((c) => (text, name) => validated(text, c, name)))]);
   const meshes = createMeshes(parseTeapot(teapotText));
   const opening = await readStart(ctx, meshes, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
@@ -122,7 +125,6 @@ async function start() {
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
   store.subscribe(["scene", "lang"], showStatus);
 
-  if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");
   reportProblems([...lesson.problems, ...opening.problems]);
   frame.drawNow();
   if (/^\d+,\d+$/.test(opening.probe || "")) {
@@ -131,6 +133,7 @@ async function start() {
   }
   showStatus();
   markFirstFrame(frame.renderer.gl);
+  if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");
   return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar };
 }
 

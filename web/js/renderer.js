@@ -5,6 +5,7 @@ import { buildProgram, setUniforms } from "./program.js";
 import { shaderDefines, uniforms } from "./transforms.js";
 import { CONTRACT, indexOf } from "./contract.js";
 import { boundingSphere, frontFaceWinding } from "./culling.js";
+import { getContext } from "./context.js";
 
 export class WebGLUnavailable extends Error {}
 
@@ -15,20 +16,29 @@ export class Renderer {
   constructor(canvas, shaderFiles) {
     this.canvas = canvas;
     this.files = shaderFiles;
-    // antialias off: one sample per pixel, as the goldens; preserveDrawingBuffer: readable later.
-    const gl = canvas.getContext("webgl2", { antialias: false, preserveDrawingBuffer: true, alpha: true, premultipliedAlpha: false });
+    const gl = getContext(canvas);     // made early, as the page loaded (context.js)
     if (!gl) throw new WebGLUnavailable("This browser offers no WebGL2, which the Lighting Explorer needs.");
     this.gl = gl;
     this.programs = new Map();
     this.meshes = new Map();
-    this.timer = gl.getExtension("EXT_disjoint_timer_query_webgl2");
-    this.floatTargets = !!gl.getExtension("EXT_color_buffer_float");
-    const hp = gl.getShaderPrecisionFormat(gl.FRAGMENT_SHADER, gl.HIGH_FLOAT);
-    this.fragmentHighp = !!hp && hp.precision >= 23;
+    // Nothing is asked of the GPU process here: its first answer waits until the context is made,
+    // which the page spends building its panels instead (the getters below ask when first needed).
     // What the renderer does to shade each visible pixel once; switchable for the peer
     // benchmark's levers (reference/tools/peer/levers.py), which measure each against the others.
     //   cull: skip back faces where no pixel can change (culling.js)
     this.features = { cull: true };
+  }
+
+  // Float colour targets, which the probe reads its values from.
+  get floatTargets() {
+    if (this._floatTargets === undefined) this._floatTargets = !!this.gl.getExtension("EXT_color_buffer_float");
+    return this._floatTargets;
+  }
+
+  // Whether fragment shaders have a full float (the probe's values and the goldens assume one).
+  get fragmentHighp() {
+    const hp = this.gl.getShaderPrecisionFormat(this.gl.FRAGMENT_SHADER, this.gl.HIGH_FLOAT);
+    return !!hp && hp.precision >= 23;
   }
 
   // The program of vert + frag with `defines`, built once (program.js).
