@@ -60,14 +60,19 @@ uniform float u_spotExponent[MAX_LIGHTS];
 //   PITFALL_MODEL_NORMALS  (shade.vert) normals through the model matrix, not its inverse transpose
 //   PITFALL_UNNORMALIZED   (shade.frag) the interpolated normal used without renormalizing
 
+// A note on the guards. A test that differs from pixel to pixel (x <= 0, N.L <= 0) computes the
+// value first and then chooses (`test ? value : 0.0`) rather than branching around it: software
+// WebGL (SwiftShader) pays for every branch that neighbouring pixels take differently, once per
+// light. A test on a uniform, the same for every pixel (n == 0, a cutoff of 180), stays an `if`.
+
 // x^n with 0^0 = 1: GLSL leaves pow(0, 0) undefined and pow(x < 0, n) too.
 float powSafe(float x, float n) {
 #ifdef PITFALL_RAW_POW
     return pow(x, n);
 #else
     if (n == 0.0) return 1.0;
-    if (x <= 0.0) return 0.0;
-    return pow(x, n);
+    float p = pow(x, n);
+    return x > 0.0 ? p : 0.0;             // whatever pow made of x <= 0 is not used
 #endif
 }
 
@@ -89,8 +94,7 @@ float attenuation(float d, vec3 c) {
 #ifdef PITFALL_UNCAPPED
     return 1.0 / denominator;
 #else
-    if (denominator <= 1.0) return 1.0;   // 1/denominator >= 1, so the cap wins (and no 1/0)
-    return 1.0 / denominator;
+    return 1.0 / max(denominator, 1.0);   // the cap, and no 1/0: below 1, 1/denominator > 1
 #endif
 }
 
@@ -98,8 +102,8 @@ float attenuation(float d, vec3 c) {
 float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {
     if (cosCutoff <= -1.0) return 1.0;     // cutoff 180: no cone at all
     float s = dot(-L, D);                  // cosine of the angle between the axis and the ray
-    if (s < cosCutoff) return 0.0;         // outside the cone
-    return powSafe(s, exponent);
+    float inside = powSafe(s, exponent);
+    return s >= cosCutoff ? inside : 0.0;  // 0 outside the cone
 }
 
 struct IncidentLight {
@@ -119,7 +123,8 @@ IncidentLight incidentLight(int i, int type, vec3 P, vec3 N) {
 #ifdef PITFALL_NO_ZERO_CHECK
     light.L = toLight / d;
 #else
-    light.L = d > 0.0 ? toLight / d : N;                  // a light at P itself: straight above
+    vec3 L = toLight / d;
+    light.L = d > 0.0 ? L : N;                            // a light at P itself: straight above
 #endif
     light.att = attenuation(d, u_attenuation[i]);
     if (type == LIGHT_SPOT) {                             // a spot: a bulb inside a cone
@@ -145,25 +150,32 @@ vec3 reflected(vec3 N, vec3 L, float NdotL) {
 vec3 halfway(vec3 L, vec3 V) {
     vec3 LplusV = L + V;
     float lengthLV = length(LplusV);
-#ifndef PITFALL_NO_ZERO_CHECK
-    if (lengthLV == 0.0) return vec3(0.0);
+    vec3 H = LplusV / lengthLV;
+#ifdef PITFALL_NO_ZERO_CHECK
+    return H;
+#else
+    return lengthLV > 0.0 ? H : vec3(0.0);
 #endif
-    return LplusV / lengthLV;
 }
 
 // The specular factor: Phong (R.V)^n or Blinn-Phong (N.H)^n; never a highlight on the unlit side.
 float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {
+    bool lit = true;
 #ifndef PITFALL_NO_GATE
-    if (NdotL <= 0.0) return 0.0;
+    lit = NdotL > 0.0;                     // the unlit side has no highlight
 #endif
+    float spec;
     if (SPECULAR_MODEL == SPECULAR_PHONG) {
-        return powSafe(positive(dot(reflected(N, L, NdotL), V)), u_shininess);
-    }
-    vec3 H = halfway(L, V);
+        spec = powSafe(positive(dot(reflected(N, L, NdotL), V)), u_shininess);
+    } else {
+        vec3 H = halfway(L, V);
+        spec = powSafe(positive(dot(N, H)), u_shininess);
 #ifndef PITFALL_NO_ZERO_CHECK
-    if (H == vec3(0.0)) return 0.0;        // L = -V: no halfway vector, no highlight
+        bool hasH = H != vec3(0.0);        // L = -V: no halfway vector, no highlight
+        lit = lit && hasH;
 #endif
-    return powSafe(positive(dot(N, H)), u_shininess);
+    }
+    return lit ? spec : 0.0;
 }
 
 // Everything light i does at P, term by term (the probe reads each part).
