@@ -180,13 +180,15 @@ def test_probe_draws_the_vectors(browser):
     browser.console_errors.clear()
     browser.open("light-point.json")
     page = browser.page
-    before = browser.pixels()
+    before = page.locator(".view-wrap").screenshot()
     probe = click_pixel(page, 128, 128)
     assert probe is not None
     labels = page.locator(".vector-label").all_text_contents()
     assert sorted(labels) == ["H", "L", "N", "R", "V"]
-    after = browser.pixels()
-    assert (np.abs(after.astype(int) - before.astype(int)).max(-1) > 30).sum() > 20   # the lines
+    # the arrows lie over the canvas (an SVG layer: tests/test_view_visuals.py), not in it
+    assert page.locator(".vector-arrows g[data-vector]").count() == 5
+    after = page.locator(".view-wrap").screenshot()
+    assert before != after
     page.keyboard.press("Escape")
     page.wait_for_timeout(100)
     assert page.locator(".vector-label").count() == 0

@@ -1,16 +1,16 @@
 // frame.js: the picture. It holds the renderer (made anew after a lost WebGL context; the state
-// is the store's, so nothing else is lost) and draws the frame: the view's panels (views.js) and
-// the probe's vectors, at most once per animation frame however many changes came. A frame draws
+// is the store's, so nothing else is lost) and draws the frame: the view's panels (views.js), each
+// with its mesh's edges over it where the wireframe is on, at most once per animation frame however many changes came. A frame draws
 // and does nothing else: plots, overlays, the URL and the panels follow the store themselves.
 import { Renderer } from "./renderer.js";
 import { createFrameTimer } from "./frametime.js";
 import { shaderDefines } from "./transforms.js";
 import { pitfallDefines } from "./contract.js";
 import { STRINGS } from "./i18n.js";
-import { canvasLayout, panels, probeSegments } from "./views.js";
+import { canvasLayout, panels } from "./views.js";
 
 // The store's topics that change the picture.
-const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large", "split"];
+const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large", "split", "wire"];
 
 // The GPU's name as WebGL tells it, shortened: "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device
 // (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)".
@@ -68,12 +68,8 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
       const key = meshes.ensure(renderer, p.scene);
       const defines = shaderDefines(p.scene, true).concat(pitfallDefines(store.ui.pitfall));
       const values = renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
+      if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
       if (list.length === 1) last.uniforms = values;
-    }
-    const probe = store.probe;
-    if (probe && probe.panel < list.length) {
-      const panel = list[probe.panel];
-      renderer.drawLines(panel.scene, panel.rect, probeSegments(probe.values, store.ui.light));
     }
     timer.end();
     last.panels = list;

@@ -54,6 +54,12 @@ export const STRINGS = {
     legendLecture: "min(1/(c₁+c₂d+c₃d²), 1)", legendPhysical: "1/d² (fisica)",
     showHandles: "maniglie delle luci", keyHandles: "mostra / nascondi le maniglie delle luci",
     viewLabel: "la scena disegnata: trascina per ruotare, clic per sondare un pixel, Ctrl+rotella o pizzico per lo zoom",
+    // -- view visuals (wireframe, probe diagram, image with labels)
+    showWire: "spigoli dei triangoli", saveOverlays: "con frecce ed etichette",
+    exportDiagram: "scarica il diagramma", diagramLabel: "N, L, R, V, H nel piano di N e L nel pixel sondato, con gli angoli θ e α",
+    diagramCaption: "Nel piano di N e L (luce {light}); la linea è la superficie.", diagramProjected: "{names} proiettati nel piano (fuori di {angles}).",
+    diagramProjectedOne: "{names} proiettato nel piano (fuori di {angles}).", diagramTheta: "θ: tra N e L", diagramAlphaPhong: "α: tra R e V",
+    diagramAlphaBlinn: "α: tra N e H", diagramSurface: "superficie", diagramAnd: " e ",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -107,6 +113,12 @@ export const STRINGS = {
     lessonStart: "lesson", lessonPrev: "◀ previous", lessonNext: "next ▶", lessonExit: "leave the lesson",
     statusLine: "{shape}, shading {shading}, {model}; lights: {lights}", noLights: "none",
     lessonCount: "step {n} of {count}", lessonControls: "In this step", lessonMissing: "Lesson not available ({reason})",
+    // -- view visuals (wireframe, probe diagram, image with labels)
+    showWire: "triangle edges", saveOverlays: "with arrows and labels",
+    exportDiagram: "download the diagram", diagramLabel: "N, L, R, V, H in the plane of N and L at the probed pixel, with the angles θ and α",
+    diagramCaption: "In the plane of N and L (light {light}); the line is the surface.", diagramProjected: "{names} projected into the plane (out of it by {angles}).",
+    diagramProjectedOne: "{names} projected into the plane (out of it by {angles}).", diagramTheta: "θ: between N and L", diagramAlphaPhong: "α: between R and V",
+    diagramAlphaBlinn: "α: between N and H", diagramSurface: "surface", diagramAnd: " and ",
   },
 };
 
@@ -130,6 +142,7 @@ export const SHORTCUTS = [
   ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
   ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
   ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
+  ["w", { it: "mostra / nascondi gli spigoli dei triangoli", en: "show / hide the triangle edges" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);

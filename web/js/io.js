@@ -14,6 +14,7 @@ import { notify, textOf } from "./messages.js";
 import { stepSettings } from "./lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "./meshopen.js";
 import { say } from "./i18n.js";
+import { snapshot } from "./snapshot.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
@@ -30,7 +31,7 @@ const CHOICES = {
   view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
   res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
 };
-const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe"];
+const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe", "wire"];
 
 // A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
 // lesson: {steps} (lesson.js): step=N opens step N's scene and settings, unless the hash holds a
@@ -64,6 +65,7 @@ export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
     else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
   }
   if (given.large !== undefined) ui.large = given.large === "1";
+  if (given.wire !== undefined) ui.wire = given.wire === "1";
   if (given.probe !== undefined && !/^\d+,\d+$/.test(given.probe)) {
     problems.push({ key: "urlNotAllowed", args: { key: "probe", value: given.probe, allowed: "x,y" } });
   }
@@ -125,7 +127,8 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems };
 }
 
-function download(name, blob) {
+// A file for the browser to download: `name`, of `blob`'s bytes.
+export function download(name, blob) {
   const a = document.createElement("a");
   a.href = URL.createObjectURL(blob);
   a.download = name;
@@ -135,7 +138,8 @@ function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-export function createIo({ store, frame, canvas, meshes, lesson }) {
+// marks(): what the overlays placed over the view (overlays.js), for an image that includes them.
+export function createIo({ store, frame, canvas, meshes, lesson, marks = () => null }) {
   let written = null, exported, timer = null;
 
   function writeUrl() {
@@ -144,7 +148,7 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
     const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
       large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
       mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null,
-      step: ui.step || null, probe: ui.probe || null };
+      step: ui.step || null, probe: ui.probe || null, wire: ui.wire ? 1 : null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
@@ -199,9 +203,15 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
       }
       store.loadScene(r.scene);
     },
-    saveImage() {
+    // The picture as an opaque PNG; with `overlays`, the arrows, the labels and the lesson's words too.
+    saveImage({ overlays = false } = {}) {
       frame.drawNow();
-      canvas.toBlob((b) => download("lighting-explorer.png", b), "image/png");
+      const inLesson = overlays && store.ui.step && !document.querySelector("#lesson").hidden;
+      const image = snapshot({ canvas, background: store.scene.image.background, marks: overlays ? marks() : null,
+        fontPx: parseFloat(getComputedStyle(document.querySelector("#overlay")).fontSize), large: store.ui.large,
+        lesson: inLesson ? { title: document.querySelector("#lesson-title").textContent,
+          caption: document.querySelector("#lesson-caption").textContent } : null });
+      image.toBlob((b) => download("lighting-explorer.png", b), "image/png");
     },
   };
 }

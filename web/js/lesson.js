@@ -12,7 +12,7 @@ export const LESSON_FOLDER = "lesson/";
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
   lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
 // What a step leaves as it was: the language, the text size, the resolution, the tennis balls.
-const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall"];
+const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall", "wire"];
 
 // The lesson file and every step's scene, fetched and validated once (the steps then switch at
 // once, and a class can go on without the network): {steps: [{...step, scene}], problems}.

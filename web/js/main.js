@@ -13,6 +13,7 @@ import { createFrame } from "./frame.js";
 import { createOverlays } from "./overlays.js";
 import { setupOrbit } from "./orbit.js";
 import { createProbePanel } from "./probe-panel.js";
+import { createProbeDiagram } from "./probe-diagram.js";
 import { createPlotsPanel } from "./plots-panel.js";
 import { createSpeedPanel } from "./speed-panel.js";
 import { setupToolbar } from "./toolbar.js";
@@ -83,12 +84,14 @@ async function start() {
   }
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
-  const io = createIo({ store, frame, canvas, meshes, lesson });
+  let overlays = null;
+  const io = createIo({ store, frame, canvas, meshes, lesson, marks: () => overlays && overlays.marks });
   setupMeshOpen({ store, meshes, input: $("#open-mesh"), dropTarget: canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
   const probe = createProbePanel({ store, frame, meshes, valuesBox: $("#probe-values"), equationBox: $("#equation") });
-  createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider"), onClick: probe.probeAt });
+  createProbeDiagram({ store, box: $("#probe-diagram") });
+  overlays = createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider"), onClick: probe.probeAt });
   let sphere = { key: "", value: null };     // the object's bounding sphere, for the scene as it is
   const objectSphere = () => {
     const key = meshes.keyOf(store.scene) + JSON.stringify(store.scene.transform);

@@ -1,8 +1,10 @@
 // overlays.js: what sits over the canvas as page elements: the panels' labels, the split view's
 // divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
 // the camera; only those inside the view are shown, a press on one that does not move probes the
-// pixel under it, and a switch hides them all) and the names of the probe's vectors (pushed apart
-// where two would overlap). Placed anew whenever what they show changes.
+// pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
+// layer, thick enough for the back of a room, and their names (pushed apart where two would
+// overlap). Placed anew whenever what they show changes; `marks` keeps what was placed, in the
+// canvas's pixels, for an image that includes them (snapshot.js).
 import { STRINGS, valueWords } from "./i18n.js";
 import { CONTRACT } from "./contract.js";
 import { DIVIDER_RANGE } from "./store.js";
@@ -15,6 +17,36 @@ import { followPointer, placeIn } from "./drag.js";
 const SHOWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "lang", "large", "frozen", "split", "handles"];
 const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
+const SVG_NS = "http://www.w3.org/2000/svg";
+// The probe's arrows in CSS pixels: the shaft's width, the head's length and width (large text: thicker).
+export const ARROW_SIZES = { normal: { shaft: 4, head: 16, width: 14 }, large: { shaft: 6, head: 24, width: 20 } };
+
+// An arrow from (x0, y0) to (x1, y1): its shaft's end (the head's base) and its head's three
+// corners. The head shrinks on an arrow shorter than it.
+export function arrowGeometry(x0, y0, x1, y1, sizes) {
+  const len = Math.hypot(x1 - x0, y1 - y0) || 1;
+  const ux = (x1 - x0) / len, uy = (y1 - y0) / len;
+  const head = Math.min(sizes.head, len * 0.6), half = (sizes.width / 2) * (head / sizes.head);
+  const bx = x1 - ux * head, by = y1 - uy * head;
+  return { base: [bx, by], head: [[x1, y1], [bx - uy * half, by + ux * half], [bx + uy * half, by - ux * half]] };
+}
+
+// The arrow as an SVG group: a shaft over a black outline, and a head outlined in black, to
+// stand out on any shading.
+function arrowShape(x0, y0, x1, y1, colour, sizes) {
+  const { base, head } = arrowGeometry(x0, y0, x1, y1, sizes);
+  const svgElement = (name, attributes) => {
+    const e = document.createElementNS(SVG_NS, name);
+    for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, String(v));
+    return e;
+  };
+  const line = { x1: x0, y1: y0, x2: base[0], y2: base[1], "stroke-linecap": "round" };
+  const g = svgElement("g", {});
+  g.append(svgElement("line", { ...line, stroke: "#000", "stroke-width": sizes.shaft + 2 }),
+    svgElement("line", { ...line, stroke: colour, "stroke-width": sizes.shaft }),
+    svgElement("polygon", { points: head.map((p) => p.join(",")).join(" "), fill: colour, stroke: "#000", "stroke-width": 1.5 }));
+  return g;
+}
 
 // Where a light's handles sit: {main, aim?} in world space.
 function handlePoints(light, camera) {
@@ -53,6 +85,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     return depth <= 0 ? null : [rect[0] + ((ndc[0] + 1) / 2) * rect[2], rect[1] + ((1 - ndc[1]) / 2) * rect[3]];
   };
 
+  let marks = { sx: 1, sy: 1, labels: [], arrows: [] };
   function place() {
     const { w, h } = frame.applyLayout();
     const box = canvas.getBoundingClientRect();
@@ -60,7 +93,12 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     const words = STRINGS[store.ui.lang];
     const list = panels(store, w, h, words);
     overlay.replaceChildren();
-    for (const p of list) if (p.label) overlay.append(element("panel-label", p.label, (p.scissor[0] + 4) * sx, (p.scissor[1] + 4) * sy));
+    marks = { sx, sy, labels: [], arrows: [] };
+    for (const p of list) {
+      if (!p.label) continue;
+      overlay.append(element("panel-label", p.label, (p.scissor[0] + 4) * sx, (p.scissor[1] + 4) * sy));
+      marks.labels.push({ kind: "panel", text: p.label, x: p.scissor[0] + 4, y: p.scissor[1] + 4 });
+    }
     const wipe = store.ui.view === "split" && store.ui.split === "wipe";
     divider.hidden = !wipe;
     divider.style.left = `${store.ui.divider * 100}%`;
@@ -82,20 +120,39 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       });
     }
     const probe = store.probe;
-    if (probe && probe.panel < list.length) {
-      const panel = list[probe.panel];
-      const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
-      const labels = [];
-      for (const s of probeSegments(probe.values, store.ui.light)) {
-        const at = onScreen(vp, panel.rect, s.to);
-        if (inView(at)) labels.push({ x: at[0] * sx, y: at[1] * sy, s });
-      }
-      const gap = 1.3 * parseFloat(getComputedStyle(overlay).fontSize);
-      for (const { x, y, s } of spreadLabels(labels, gap)) {
-        const d = element("vector-label", s.name, x, y);
-        d.style.color = `rgb(${s.colour.map((c) => Math.round(255 * c)).join(",")})`;
-        overlay.append(d);
-      }
+    if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe, w, h, sx, sy);
+  }
+
+  // The probe's vectors from the probed point: an arrow each, in an SVG layer over the canvas
+  // (CSS pixels), and its name at its tip.
+  function showVectors(panel, probe, w, h, sx, sy) {
+    const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
+    const from = onScreen(vp, panel.rect, probe.values.P);
+    if (!from) return;
+    const sizes = ARROW_SIZES[store.ui.large ? "large" : "normal"];
+    const svg = document.createElementNS(SVG_NS, "svg");
+    svg.setAttribute("class", "vector-arrows");
+    svg.setAttribute("width", String(w * sx));
+    svg.setAttribute("height", String(h * sy));
+    svg.setAttribute("aria-hidden", "true");
+    const labels = [];
+    for (const s of probeSegments(probe.values, store.ui.light)) {
+      const at = onScreen(vp, panel.rect, s.to);
+      if (!at) continue;
+      const colour = `rgb(${s.colour.map((c) => Math.round(255 * c)).join(",")})`;
+      const g = arrowShape(from[0] * sx, from[1] * sy, at[0] * sx, at[1] * sy, colour, sizes);
+      g.dataset.vector = s.name;
+      svg.append(g);
+      marks.arrows.push({ name: s.name, colour, x0: from[0], y0: from[1], x1: at[0], y1: at[1] });
+      if (at[0] >= 0 && at[1] >= 0 && at[0] <= w && at[1] <= h) labels.push({ x: at[0] * sx, y: at[1] * sy, s, colour });
+    }
+    overlay.append(svg);
+    const gap = 1.3 * parseFloat(getComputedStyle(overlay).fontSize) * (store.ui.large ? 1.25 : 1);
+    for (const { x, y, s, colour } of spreadLabels(labels, gap)) {
+      const d = element("vector-label", s.name, x, y);
+      d.style.color = colour;
+      overlay.append(d);
+      marks.labels.push({ kind: "vector", text: s.name, x: x / sx, y: y / sy, colour });
     }
   }
 
@@ -135,5 +192,5 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
   store.subscribe(SHOWN, place);
   window.addEventListener("resize", place);
   place();
-  return { place };
+  return { place, get marks() { return marks; } };
 }

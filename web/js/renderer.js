@@ -10,6 +10,8 @@ export class WebGLUnavailable extends Error {}
 
 // What a probe pass can write (u_probeOutput in shade.frag): name -> number.
 const PROBE_OUTPUTS = indexOf(CONTRACT.probe_outputs);
+// The wireframe's edges: RGB and how much of it covers the shading (the rest shows through).
+export const WIRE_COLOUR = [1, 0.35, 1, 0.55];
 
 export class Renderer {
   constructor(canvas, shaderFiles) {
@@ -57,7 +59,7 @@ export class Renderer {
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[3]);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(mesh.faces), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    this.meshes.set(key, { vao, buffers, count: mesh.faces.length, closed: !!mesh.closed, bounds: boundingSphere(mesh.positions) });
+    this.meshes.set(key, { vao, buffers, faces: mesh.faces, count: mesh.faces.length, closed: !!mesh.closed, bounds: boundingSphere(mesh.positions) });
   }
 
   // Use `prog` and set its uniforms from `values`; returns the names the program has but values lacks.
@@ -119,28 +121,58 @@ export class Renderer {
     return values;
   }
 
-  // Segments (pairs of world points) in flat colours over what is drawn, e.g. the probe's vectors.
-  drawLines(scene, rect, segments) {
+  // The mesh's triangle edges (each once) over what draw() drew into rect, in one colour, where
+  // the surface does not hide them (the wireframe overlay). Built once per mesh, on first use.
+  drawWire(scene, meshKey, rect, { scissor = rect, colour = WIRE_COLOUR } = {}) {
     const gl = this.gl;
     const [x, y, w, h] = rect;
+    const [cx, cy, cw, ch] = scissor;
+    const mesh = this.meshes.get(meshKey);
+    if (!mesh.wire) mesh.wire = this.edgeArray(mesh);
     const prog = this.program("lines.vert", "lines.frag", []);
-    const vp = this.uniformsFor(scene, w, h).u_viewProjection;
+    const u = this.uniformsFor(scene, w, h);
+    this.setUniforms(prog, { u_model: u.u_model, u_viewProjection: u.u_viewProjection, u_lineColour: colour.slice(0, 3) });
     gl.viewport(x, this.canvas.height - y - h, w, h);
-    gl.disable(gl.DEPTH_TEST);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(cx, this.canvas.height - cy - ch, cw, ch);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LEQUAL);
+    gl.depthMask(false);
+    // Colour blended by the colour's alpha; the canvas's alpha only grows (a surface stays opaque).
+    gl.enable(gl.BLEND);
+    gl.blendColor(0, 0, 0, colour[3]);
+    gl.blendFuncSeparate(gl.CONSTANT_ALPHA, gl.ONE_MINUS_CONSTANT_ALPHA, gl.CONSTANT_ALPHA, gl.ONE);
+    gl.bindVertexArray(mesh.wire.vao);
+    gl.drawElements(gl.LINES, mesh.wire.count, gl.UNSIGNED_INT, 0);
+    gl.bindVertexArray(null);
+    gl.disable(gl.BLEND);
+    gl.depthMask(true);
+    gl.depthFunc(gl.LESS);
+    gl.disable(gl.SCISSOR_TEST);
+  }
+
+  // The edges of a mesh's triangles, each pair of corners once, as a vertex array for gl.LINES.
+  edgeArray(mesh) {
+    const gl = this.gl;
+    const seen = new Set(), pairs = [];
+    const n = mesh.faces.length;
+    for (let t = 0; t < n; t += 3) {
+      for (const [a, b] of [[mesh.faces[t], mesh.faces[t + 1]], [mesh.faces[t + 1], mesh.faces[t + 2]], [mesh.faces[t + 2], mesh.faces[t]]]) {
+        const key = Math.min(a, b) * 4294967296 + Math.max(a, b);
+        if (!seen.has(key)) { seen.add(key); pairs.push(a, b); }
+      }
+    }
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
-    const buf = gl.createBuffer();
-    gl.bindBuffer(gl.ARRAY_BUFFER, buf);
+    gl.bindBuffer(gl.ARRAY_BUFFER, mesh.buffers[0]);
     gl.enableVertexAttribArray(0);
-    for (const { from, to, colour } of segments) {
-      this.setUniforms(prog, { u_viewProjection: vp, u_lineColour: colour });
-      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([...from, ...to]), gl.DYNAMIC_DRAW);
-      gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
-      gl.drawArrays(gl.LINES, 0, 2);
-    }
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    const edges = gl.createBuffer();
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, edges);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(pairs), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    gl.deleteBuffer(buf);
-    gl.deleteVertexArray(vao);
+    mesh.buffers.push(edges);
+    return { vao, count: pairs.length };
   }
 
   // Ask the shader itself what it computed at pixel (px, py) of a w x h view (y from the top):

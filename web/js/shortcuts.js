@@ -50,6 +50,7 @@ export function setupShortcuts(store, extra = {}) {
     r: () => resetCamera(store), f: toggleFullscreen, g: () => store.set({ large: !store.ui.large }),
     l: () => store.set({ lang: next(LANGUAGES, store.ui.lang) }),
     h: () => toggleHelp(), "?": () => toggleHelp(),
+    w: () => store.set({ wire: !store.ui.wire }),
     ...extra,
     escape: () => { toggleHelp(false); store.clearProbe(); if (extra.escape) extra.escape(); },
   };

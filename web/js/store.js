@@ -18,6 +18,7 @@ export const DEFAULT_UI = {
   tennis: 12, tilt: 30,      // the tennis balls: rays, and the patch's tilt in degrees
   pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
   handles: true,             // the lights' handles shown over the view
+  wire: false,               // the mesh's triangle edges drawn over the shading
   split: "side",             // the split view: "side" (two whole copies) or "wipe" (views.js SPLIT_LAYOUTS)
   step: null,                // the lesson's step shown (1-based, lesson.js), null outside the lesson
 };

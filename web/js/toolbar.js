@@ -14,13 +14,14 @@ export function setupToolbar({ store, io }) {
   on("#freeze", "click", () => store.freeze());
   on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
   on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
+  on("#show-wire", "change", (e) => store.set({ wire: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
   on("#pitfall", "change", (e) => store.set({ pitfall: e.target.value }));
   on("#reset-camera", "click", () => resetCamera(store));
   on("#copy-link", "click", () => io.copyLink());
   on("#export-scene", "click", () => io.exportScene());
   on("#import-scene", "change", (e) => { if (e.target.files[0]) io.importScene([...e.target.files]); e.target.value = ""; });
-  on("#save-image", "click", () => io.saveImage());
+  on("#save-image", "click", () => io.saveImage({ overlays: $("#save-overlays").checked }));
   on("#large-text", "click", () => store.set({ large: !store.ui.large }));
   on("#fullscreen", "click", toggleFullscreen);
   on("#help-button", "click", () => toggleHelp());
@@ -35,6 +36,7 @@ export function setupToolbar({ store, io }) {
     $("#split-layout").value = ui.split;
     $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
     $("#show-handles").checked = ui.handles;
+    $("#show-wire").checked = ui.wire;
     $("#large-text").setAttribute("aria-pressed", String(ui.large));
     $("#resolution").value = ui.res;
     $("#pitfall").value = ui.pitfall;
@@ -42,7 +44,7 @@ export function setupToolbar({ store, io }) {
   };
   // Set up before the overlays: the page's words and text size settle before anything is placed.
   store.subscribe(["lang"], () => showPageText(store.ui.lang));
-  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles", "frozen"], show);
+  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles", "frozen", "wire"], show);
   showPageText(store.ui.lang);
   show();
 }

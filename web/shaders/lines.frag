@@ -1,5 +1,5 @@
 #version 300 es
-// lines.frag: one flat colour per vector.
+// lines.frag: one flat colour (the wireframe's edges; the renderer blends it over the shading).
 precision highp float;
 
 uniform vec3 u_lineColour;

@@ -1,10 +1,13 @@
 #version 300 es
-// lines.vert: the probe's vectors N, L, V, R, H as 3D segments, in world space.
+// lines.vert: the mesh's triangle edges (the wireframe overlay), object to world to clip space,
+// pulled a hair toward the eye so that the surface they lie on does not hide them.
 precision highp float;
 
-in vec3 a_position;              // world space
+in vec3 a_position;              // object space
+uniform mat4 u_model;            // object -> world
 uniform mat4 u_viewProjection;   // world -> clip
 
 void main() {
-    gl_Position = u_viewProjection * vec4(a_position, 1.0);
+    gl_Position = u_viewProjection * (u_model * vec4(a_position, 1.0));
+    gl_Position.z -= 0.0005 * gl_Position.w;   // in front of its own surface, behind any other
 }
