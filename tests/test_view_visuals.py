@@ -65,6 +65,15 @@ def screenshot_of(page, selector):
     return np.asarray(Image.open(io.BytesIO(page.locator(selector).screenshot())).convert("RGB"))
 
 
+def assert_labels_apart(page):
+    """The five vector names are shown and no two of their boxes overlap."""
+    boxes = page.locator(".vector-label").evaluate_all("ls => ls.map(l => { const r = l.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; })")
+    assert len(boxes) == 5
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (a, b)
+
+
 def test_the_probe_draws_thick_arrows_with_heads_and_apart_labels(browser, page):
     page = open_with(browser, scene_hash(SHINY, res="scene"))
     before = pixels(page)
@@ -85,16 +94,15 @@ def test_the_probe_draws_thick_arrows_with_heads_and_apart_labels(browser, page)
     for name in ("L", "R", "H"):
         assert colour_count(view_after, VECTOR_RGB[name], 20) > colour_count(view_before, VECTOR_RGB[name], 20) + 40, name
     assert np.array_equal(pixels(page), before)
-    # the names do not overlap one another
-    boxes = page.locator(".vector-label").evaluate_all("ls => ls.map(l => { const r = l.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; })")
-    assert len(boxes) == 5
-    for i, a in enumerate(boxes):
-        for b in boxes[i + 1:]:
-            assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (a, b)
-    # large text (the g key, then the button): thicker shafts and bigger heads
+    assert_labels_apart(page)
+    # large text (the g key, then the button): thicker shafts and bigger heads, names still apart
+    heads = lambda: page.evaluate("[...document.querySelectorAll('.vector-arrows polygon')].map(p => p.getBBox().width + p.getBBox().height)")
+    normal_heads = heads()
     page.keyboard.press("g")
     page.wait_for_timeout(150)
     assert min(shafts()) > 4
+    assert sum(heads()) > sum(normal_heads)
+    assert_labels_apart(page)
     page.click("#large-text")
     page.wait_for_timeout(150)
     assert set(shafts()) == {4}
