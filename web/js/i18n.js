@@ -54,6 +54,9 @@ export const STRINGS = {
     legendLecture: "min(1/(c₁+c₂d+c₃d²), 1)", legendPhysical: "1/d² (fisica)",
     showHandles: "maniglie delle luci", keyHandles: "mostra / nascondi le maniglie delle luci",
     viewLabel: "la scena disegnata: trascina per ruotare, clic per sondare un pixel, Ctrl+rotella o pizzico per lo zoom",
+    // -- interaction: undo / redo, animation, reset scene
+    undo: "annulla", redo: "ripeti", resetScene: "reimposta la scena",
+    play: "anima", turnWhat: "fa girare", turnLight: "la luce", turnObject: "l'oggetto", turnSpeed: "velocità",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -107,6 +110,9 @@ export const STRINGS = {
     lessonStart: "lesson", lessonPrev: "◀ previous", lessonNext: "next ▶", lessonExit: "leave the lesson",
     statusLine: "{shape}, shading {shading}, {model}; lights: {lights}", noLights: "none",
     lessonCount: "step {n} of {count}", lessonControls: "In this step", lessonMissing: "Lesson not available ({reason})",
+    // -- interaction: undo / redo, animation, reset scene
+    undo: "undo", redo: "redo", resetScene: "reset scene",
+    play: "animate", turnWhat: "turn", turnLight: "the light", turnObject: "the object", turnSpeed: "speed",
   },
 };
 
@@ -130,6 +136,9 @@ export const SHORTCUTS = [
   ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
   ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
   ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
+  ["Ctrl+Z", { it: "annulla", en: "undo" }],
+  ["Ctrl+Shift+Z, Ctrl+Y", { it: "ripeti", en: "redo" }],
+  ["p", { it: "anima / ferma la luce o l'oggetto", en: "animate / pause the light or the object" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);

@@ -148,7 +148,8 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
-  const writeUrlSoon = () => { clearTimeout(timer); timer = setTimeout(writeUrl, 50); };
+  // While the animation plays the URL waits: it is written once, when it pauses (animation.js).
+  const writeUrlSoon = () => { clearTimeout(timer); if (!store.ui.playing) timer = setTimeout(writeUrl, 50); };
 
   // A hash typed or pasted into the address bar (not the one this page wrote).
   window.addEventListener("hashchange", () => {
@@ -164,7 +165,7 @@ export function createIo({ store, frame, canvas, meshes, lesson }) {
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");
   });
-  store.subscribe(URL_SETTINGS, writeUrlSoon);
+  store.subscribe([...URL_SETTINGS, "playing"], writeUrlSoon);
   writeUrlSoon();
 
   return {

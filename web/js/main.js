@@ -26,6 +26,8 @@ import { exposeHook } from "./testhook.js";
 import { setupDrawer } from "./drawer.js";
 import { boundingSphere } from "./bounds.js";
 import { say } from "./i18n.js";
+import { createHistory } from "./history.js";
+import { createAnimation, setupAnimationControls } from "./animation.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -72,6 +74,7 @@ async function start() {
   const meshes = createMeshes(parseTeapot(teapotText));
   const opening = await readStart(ctx, meshes, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
+  const history = createHistory(store, { undo: $("#undo"), redo: $("#redo") });
   let frame;
   try {
     frame = createFrame({ canvas, files, store, meshes, onError: fail,
@@ -117,7 +120,11 @@ async function start() {
   frame.afterDraw(showSize);
   store.subscribe(["lang"], () => showSize());
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close") });
-  setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false) });
+  const animation = createAnimation({ store, history, frame });
+  setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
+  $("#reset-scene").addEventListener("click", () => store.restoreScene(structuredClone(store.opened)));
+  setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false),
+    p: animation.toggle });
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
   store.subscribe(["scene", "lang"], showStatus);
@@ -131,7 +138,7 @@ async function start() {
   }
   showStatus();
   markFirstFrame(frame.renderer.gl);
-  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar };
+  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar, history };
 }
 
 exposeHook();

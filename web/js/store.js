@@ -5,6 +5,7 @@
 // scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen".
 import { clone, setAt } from "./state.js";
 import { CONTRACT } from "./contract.js";
+import { showShape } from "./shape-view.js";
 
 // The settings a page starts with (a URL's hash may say otherwise: io.js).
 export const DEFAULT_UI = {
@@ -20,6 +21,9 @@ export const DEFAULT_UI = {
   handles: true,             // the lights' handles shown over the view
   split: "side",             // the split view: "side" (two whole copies) or "wipe" (views.js SPLIT_LAYOUTS)
   step: null,                // the lesson's step shown (1-based, lesson.js), null outside the lesson
+  playing: false,            // the animation turns the light or the object (animation.js)
+  turn: "light",             // what it turns: "light" (about the vertical through the target) or "object"
+  speed: 30,                 // degrees per second
 };
 export const DIVIDER_RANGE = [0.05, 0.95];
 
@@ -28,8 +32,11 @@ const DROPS_PROBE = new Set(["view", "res", "pitfall", "split"]);
 
 // ctx: {params, materials} (scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
-  const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), frozen: null, probe: null };
+  const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), opened: clone(scene),
+    frozen: null, probe: null };
   const subscribers = [];
+  const watchers = [];   // fn(path) before each change of the scene (path null: the whole scene; history.js)
+  const beforeChange = (path) => { for (const fn of watchers) fn(path); };
   let changed = new Set();
   let queued = false;
 
@@ -71,16 +78,21 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     get frozen() { return state.frozen; },
     get probe() { return state.probe; },
     get initialCamera() { return state.initialCamera; },
+    get opened() { return state.opened; },      // the scene as it was opened ("reset scene")
 
     // One value of the scene, at a path of its keys (["lights", 0, "cutoff"]).
     editScene(path, value) {
+      beforeChange(path);
       setAt(state.scene, path, value);
       const s = state.scene;
       if (path[0] === "material" && path[1] === "preset" && s.material.preset) {
         const preset = ctx.materials[s.material.preset];   // a preset brings its values
         for (const k of ["ambient", "diffuse", "specular", "shininess"]) s.material[k] = clone(preset[k]);
       }
-      if (path[0] === "mesh" && path[1] === "shape") s.mesh.detail = CONTRACT.shapes[s.mesh.shape].default_detail;
+      if (path[0] === "mesh" && path[1] === "shape") {
+        s.mesh.detail = CONTRACT.shapes[s.mesh.shape].default_detail;
+        showShape(s);                                      // a camera and a light that show it
+      }
       if (path[0] !== "camera") clearProbe();              // the probed numbers no longer hold
       keepLight();
       note("scene", `scene.${path[0]}`);
@@ -88,13 +100,27 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
 
     // A new scene (a file imported, a link followed): its camera is the one "reset" goes back to.
     loadScene(scene) {
+      beforeChange(null);
       state.scene = scene;
       state.initialCamera = clone(scene.camera);
+      state.opened = clone(scene);
       state.frozen = null;
       state.ui.light = 0;
       clearProbe();
       note("scene", "scene:new", "frozen", "light", ...Object.keys(scene).map((k) => `scene.${k}`));
     },
+
+    // Another whole scene in place of this one (undo, redo, reset scene): what was opened stays.
+    restoreScene(scene) {
+      beforeChange(null);
+      state.scene = scene;
+      clearProbe();
+      keepLight();
+      note("scene", "scene:new", ...Object.keys(scene).map((k) => `scene.${k}`));
+    },
+
+    // fn(path) before each change of the scene: path as editScene's, null for a whole scene.
+    watchScene(fn) { watchers.push(fn); },
 
     // Page settings: {view: "split", ...}.
     set(changes) {

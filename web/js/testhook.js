@@ -18,7 +18,7 @@ function readPixels(frame) {
 export function exposeHook(rooms = null, ready = false) {
   const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts };
   if (rooms) {
-    const { store, frame, meshes, probe, plots, speed, io, lesson } = rooms;
+    const { store, frame, meshes, probe, plots, speed, io, lesson, history } = rooms;
     Object.assign(entries, {
       scene: () => store.scene,
       uniforms: () => frame.uniforms,
@@ -40,6 +40,7 @@ export function exposeHook(rooms = null, ready = false) {
       step: () => store.ui.step,
       lesson: () => lesson.steps.map((s) => ({ file: s.file, panel: s.panel, controls: s.controls, ui: s.ui, title: s.title })),
       status: () => document.querySelector("#status").textContent,
+      history: () => history.steps,
     });
   }
   const hook = {};

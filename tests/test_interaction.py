@@ -1,0 +1,286 @@
+"""Ready for a real class (issue 8), the interaction: undo / redo, the animation of the light or
+the object, touch (orbit, pinch, tap), reset scene, and each shape opening with a camera and a
+light that show it (defect 5). Everything through the page's real controls: keys, buttons, the
+mouse, touch events sent as a touch screen sends them."""
+import base64
+import json
+import math
+
+import numpy as np
+import pytest
+
+from conftest import drawer, open_all_groups
+
+DEFAULT = "#s=%7B%7D&lang=en"     # the default scene (validate({})), outside the lesson
+
+
+def open_at(browser, page, hash_=DEFAULT):
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html" + hash_)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.evaluate("document.activeElement && document.activeElement.blur()")
+    return page
+
+
+def state(page):
+    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
+
+
+def steps(page):
+    return page.evaluate("window.lightingExplorer.history")
+
+
+def pixels(page):
+    px = page.evaluate("window.lightingExplorer.readPixels()")
+    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
+
+
+def drag_view(page, dx, dy, moves=8):
+    box = page.locator("#view").bounding_box()     # beside the object and the light's handle
+    x, y = box["x"] + box["width"] * 0.2, box["y"] + box["height"] * 0.8
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for i in range(1, moves + 1):
+        page.mouse.move(x + dx * i / moves, y + dy * i / moves)
+    page.mouse.up()
+
+
+# ---------------------------------------------------------------------------------------------
+# Undo / redo
+
+def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_buttons(browser, page):
+    open_at(browser, page)
+    before = state(page)
+    drag_view(page, 120, 40)
+    after = state(page)
+    assert after["camera"]["eye"] != before["camera"]["eye"]
+    assert steps(page) == {"undo": 1, "redo": 0}          # eight moves of the pointer, one step
+    page.keyboard.press("Control+z")
+    assert state(page) == before
+    page.keyboard.press("Control+Shift+z")
+    assert state(page) == after
+    page.keyboard.press("Control+z")
+    page.keyboard.press("Control+y")
+    assert state(page) == after
+    assert page.locator("#redo").is_disabled()
+    page.click("#undo")
+    assert state(page) == before and page.locator("#undo").is_disabled()
+    page.click("#redo")
+    assert state(page) == after
+
+
+def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, page):
+    open_at(browser, page)
+    open_all_groups(page)
+    before = state(page)
+    slider = page.locator('[data-path="camera.fov_y"][data-role="slider"]')
+    slider.scroll_into_view_if_needed()
+    box = slider.bounding_box()
+    y = box["y"] + box["height"] / 2
+    page.mouse.move(box["x"] + box["width"] * 0.2, y)
+    page.mouse.down()
+    for i in range(1, 9):
+        page.mouse.move(box["x"] + box["width"] * (0.2 + 0.07 * i), y)
+    page.mouse.up()
+    moved = state(page)
+    assert moved["camera"]["fov_y"] != before["camera"]["fov_y"]
+    assert steps(page)["undo"] == 1
+    page.keyboard.press("Control+z")
+    assert state(page) == before
+    page.locator('input[data-path="terms.ambient"]').uncheck()    # a new edit: nothing left to redo
+    assert steps(page) == {"undo": 1, "redo": 0}
+    assert page.locator("#redo").is_disabled()
+
+
+def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
+    open_at(browser, page)
+    page.keyboard.press("a")
+    assert state(page)["terms"]["ambient"] is False
+    open_all_groups(page)
+    page.locator('[data-path="camera.fov_y"][data-role="number"]').focus()
+    page.keyboard.press("Control+z")
+    assert state(page)["terms"]["ambient"] is False and steps(page)["undo"] == 1
+    page.locator('[data-path="camera.fov_y"][data-role="number"]').blur()
+    page.keyboard.press("Escape")                                  # the drawer closed; the focus on its button
+    page.keyboard.press("Control+z")
+    assert state(page)["terms"]["ambient"] is True
+
+
+def test_the_history_is_bounded(browser, page):
+    open_at(browser, page)
+    for i in range(110):
+        page.keyboard.press("a" if i % 2 else "d")    # two paths in turn: each press is a step
+    assert steps(page)["undo"] == 100
+    for _ in range(100):
+        page.keyboard.press("Control+z")
+    assert steps(page) == {"undo": 0, "redo": 100}
+    # 110 toggles, the last 100 undone: the first 10 remain, 5 of each term: both off
+    assert state(page)["terms"]["ambient"] is False and state(page)["terms"]["diffuse"] is False
+    page.keyboard.press("Control+z")                   # the oldest 10 were dropped: nothing further back
+    assert state(page)["terms"]["ambient"] is False
+
+
+# ---------------------------------------------------------------------------------------------
+# Animation
+
+ANGLE = """() => { const s = window.lightingExplorer.scene, d = s.lights[0].direction;
+  return [performance.now(), Math.atan2(d[0], d[2]) * 180 / Math.PI, s.transform.rotate[1]]; }"""
+
+
+def angle_rate(page, which, wait_ms=900):
+    """Degrees per second of the light's direction (which=1) or the object's rotate[1] (which=2)."""
+    t0 = page.evaluate(ANGLE)
+    page.wait_for_timeout(wait_ms)
+    t1 = page.evaluate(ANGLE)
+    d = (t1[which] - t0[which] + 540) % 360 - 180
+    return d / ((t1[0] - t0[0]) / 1000)
+
+
+def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):
+    open_at(browser, page)
+    page.wait_for_timeout(100)                  # the URL of the opening written
+    url, before, first = page.evaluate("window.lightingExplorer.url"), state(page), pixels(page)
+    page.keyboard.press("p")
+    page.wait_for_function("window.lightingExplorer.scene.lights[0].direction[0] < -0.2")
+    assert page.evaluate("window.lightingExplorer.ui.playing") is True
+    assert page.evaluate("window.lightingExplorer.url") == url          # no URL written while it plays
+    assert not np.array_equal(pixels(page), first)
+    page.keyboard.press("p")
+    still = state(page)
+    page.wait_for_timeout(300)
+    assert state(page) == still and still["lights"][0]["direction"] != before["lights"][0]["direction"]
+    assert still["lights"][0]["direction"][1] == before["lights"][0]["direction"][1]    # about the vertical
+    page.wait_for_function(f"window.lightingExplorer.url !== {json.dumps(url)}")    # written once paused
+    assert json.dumps(still["lights"][0]["direction"][0])[:6] in page.evaluate("decodeURIComponent(location.hash)")
+    assert steps(page)["undo"] == 1
+    page.keyboard.press("Control+z")
+    assert state(page) == before
+
+
+def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser, page):
+    open_at(browser, page)
+    drawer(page)
+    page.locator("#turn-speed").fill("20")
+    page.click("#play")
+    page.wait_for_function("window.lightingExplorer.scene.lights[0].direction[0] !== 0")
+    slow = angle_rate(page, 1)
+    page.locator("#turn-speed").fill("80")
+    fast = angle_rate(page, 1)
+    print(f"light: {slow:.1f} and {fast:.1f} degrees/s at speeds 20 and 80")
+    assert abs(slow) > 0 and 3.0 < fast / slow < 5.0
+    page.select_option("#turn", "object")
+    lights = state(page)["lights"]
+    turned = angle_rate(page, 2)
+    assert state(page)["lights"] == lights and turned != 0
+    page.click("#play")
+    assert page.get_attribute("#play", "aria-pressed") == "false"
+
+
+def test_a_lesson_step_stops_the_animation(browser, page):
+    open_at(browser, page, "#step=1&lang=en")
+    page.keyboard.press("p")
+    page.wait_for_function("window.lightingExplorer.ui.playing && window.lightingExplorer.history.undo === 1")
+    page.click("#lesson-next")
+    assert page.evaluate("window.lightingExplorer.ui.playing") is False
+    still = state(page)
+    page.wait_for_timeout(300)
+    assert state(page) == still
+
+
+# ---------------------------------------------------------------------------------------------
+# Touch
+
+def touch(cdp, kind, points):
+    cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": i, "radiusX": 4, "radiusY": 4, "force": 1} for i, (x, y) in enumerate(points)]})
+
+
+def distance(page):
+    c = state(page)["camera"]
+    return math.dist(c["eye"], c["target"])
+
+
+def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
+    context = browser.new_context(has_touch=True, viewport={"width": 1280, "height": 720})
+    try:
+        page = context.new_page()
+        errors = []
+        page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        open_at(browser, page)
+        cdp = context.new_cdp_session(page)
+        box = page.locator("#view").bounding_box()
+        cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] * 0.8
+        eye = state(page)["camera"]["eye"]
+        ox, oy = box["x"] + box["width"] * 0.2, box["y"] + box["height"] * 0.8     # beside the light's handle
+        touch(cdp, "touchStart", [(ox, oy)])
+        for i in range(1, 9):
+            touch(cdp, "touchMove", [(ox + 15 * i, oy)])
+        touch(cdp, "touchEnd", [])
+        assert state(page)["camera"]["eye"] != eye and page.evaluate("window.lightingExplorer.probe") is None
+        assert steps(page)["undo"] == 1                          # one drag, one step
+        r = distance(page)
+        touch(cdp, "touchStart", [(cx - 30, cy), (cx + 30, cy)])
+        for i in range(1, 9):
+            touch(cdp, "touchMove", [(cx - 30 - 2.5 * i, cy), (cx + 30 + 2.5 * i, cy)])
+        touch(cdp, "touchEnd", [])
+        closer = distance(page)
+        assert closer < r * 0.8, (r, closer)                      # fingers 60 -> 100 px apart: closer
+        for _ in range(3):                                        # and never into the object
+            touch(cdp, "touchStart", [(cx - 10, cy), (cx + 10, cy)])
+            for i in range(1, 9):
+                touch(cdp, "touchMove", [(cx - 10 - 40 * i, cy), (cx + 10 + 40 * i, cy)])
+            touch(cdp, "touchEnd", [])
+        assert 1.0 < distance(page) < closer
+        tx, ty = box["x"] + box["width"] * 0.45, box["y"] + box["height"] * 0.55    # on the sphere, now close
+        touch(cdp, "touchStart", [(tx, ty)])
+        touch(cdp, "touchEnd", [])
+        page.wait_for_function("window.lightingExplorer.probe !== null")
+        assert errors == []
+    finally:
+        context.close()
+
+
+# ---------------------------------------------------------------------------------------------
+# Reset scene
+
+def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page):
+    open_at(browser, page, "#step=1&lang=en")
+    page.click("#lesson-next")
+    opened = state(page)
+    page.keyboard.press("d")
+    drag_view(page, 80, 0)
+    edited = state(page)
+    assert edited != opened
+    drawer(page).click("#reset-scene")
+    assert state(page) == opened
+    page.keyboard.press("Control+z")
+    assert state(page) == edited
+
+
+# ---------------------------------------------------------------------------------------------
+# Defect 5: a shape picked opens with a camera and a light that show it
+
+def brightness_levels(rgb, background):
+    """The object's pixels (those not the background), their share of the view, their luminance,
+    and how many bands of 24 levels hold at least 3 % of them."""
+    obj = np.any(rgb[..., :3] != np.array(background) * 255, axis=-1)
+    lum = (rgb[..., :3][obj] @ np.array([0.2126, 0.7152, 0.0722]))
+    hist = np.bincount((lum // 24).astype(int), minlength=11)
+    return obj.mean(), lum, int((hist >= 0.03 * obj.sum()).sum())
+
+
+@pytest.mark.parametrize("shape", ["plane", "cube", "torus", "teapot", "sphere"])
+def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
+    open_at(browser, page)
+    drawer(page).select_option('select[data-path="mesh.shape"]', "teapot" if shape == "sphere" else shape)
+    if shape == "sphere":
+        page.select_option('select[data-path="mesh.shape"]', "sphere")
+    rgb = pixels(page)
+    share, lum, levels = brightness_levels(rgb, state(page)["image"]["background"])
+    print(f"{shape}: {100 * share:.1f} % of the view, {levels} brightness bands, mean {lum.mean():.0f}/255")
+    assert share > 0.08, share
+    if shape == "plane":     # flat under a directional light: one level by Lambert's law, and lit
+        assert lum.mean() > 60
+    else:                    # the faces turned to the light differ
+        assert levels >= 3, levels
