@@ -203,8 +203,10 @@ def cmd_bench_peer(args):
 def cmd_test(args):
     ensure_debian()
     axe_core()          # the accessibility test's checker, before pytest starts
-    status = subprocess.run([sys.executable, "-m", "pytest", str(ROOT / "tests"), *args.pytest_args],
-                            cwd=ROOT).returncode
+    # The whole suite, unless the arguments name tests of their own (a file, a folder, file::test).
+    names_tests = any(not a.startswith("-") and (ROOT / a.split("::")[0]).exists() for a in args.pytest_args)
+    where = [] if names_tests else [str(ROOT / "tests")]
+    status = subprocess.run([sys.executable, "-m", "pytest", *where, *args.pytest_args], cwd=ROOT).returncode
     return status
 
 
