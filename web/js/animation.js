@@ -5,7 +5,7 @@
 // the whole run is one step of the history; a lesson step or a scene loaded stops it.
 import { clone } from "./state.js";
 
-const MAX_STEP_S = 0.1;   // a frame after a long pause (a hidden tab) moves at most this much time
+const MAX_STEP_S = 1;   // seconds: a frame after a long pause (a hidden tab) turns at most this much
 
 // v turned by `angle` radians about the vertical (y) axis.
 function turnY(v, angle) {
