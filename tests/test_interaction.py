@@ -63,7 +63,7 @@ def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_button
     page.keyboard.press("Control+y")
     assert state(page) == after
     assert page.locator("#redo").is_disabled()
-    page.click("#undo")
+    drawer(page).click("#undo")
     assert state(page) == before and page.locator("#undo").is_disabled()
     page.click("#redo")
     assert state(page) == after
