@@ -60,6 +60,9 @@ export const STRINGS = {
     diagramCaption: "Nel piano di N e L (luce {light}); la linea è la superficie.", diagramProjected: "{names} proiettati nel piano (fuori di {angles}).",
     diagramProjectedOne: "{names} proiettato nel piano (fuori di {angles}).", diagramTheta: "θ: tra N e L", diagramAlphaPhong: "α: tra R e V",
     diagramAlphaBlinn: "α: tra N e H", diagramSurface: "superficie", diagramAnd: " e ",
+    // -- interaction: undo / redo, animation, reset scene
+    undo: "annulla", redo: "ripeti", resetScene: "reimposta la scena",
+    play: "anima", turnWhat: "fa girare", turnLight: "la luce", turnObject: "l'oggetto", turnSpeed: "velocità",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -119,6 +122,9 @@ export const STRINGS = {
     diagramCaption: "In the plane of N and L (light {light}); the line is the surface.", diagramProjected: "{names} projected into the plane (out of it by {angles}).",
     diagramProjectedOne: "{names} projected into the plane (out of it by {angles}).", diagramTheta: "θ: between N and L", diagramAlphaPhong: "α: between R and V",
     diagramAlphaBlinn: "α: between N and H", diagramSurface: "surface", diagramAnd: " and ",
+    // -- interaction: undo / redo, animation, reset scene
+    undo: "undo", redo: "redo", resetScene: "reset scene",
+    play: "animate", turnWhat: "turn", turnLight: "the light", turnObject: "the object", turnSpeed: "speed",
   },
 };
 
@@ -143,6 +149,9 @@ export const SHORTCUTS = [
   ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
   ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
   ["w", { it: "mostra / nascondi gli spigoli dei triangoli", en: "show / hide the triangle edges" }],
+  ["Ctrl+Z", { it: "annulla", en: "undo" }],
+  ["Ctrl+Shift+Z, Ctrl+Y", { it: "ripeti", en: "redo" }],
+  ["p", { it: "anima / ferma la luce o l'oggetto", en: "animate / pause the light or the object" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);
