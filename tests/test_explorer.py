@@ -555,9 +555,11 @@ def test_pitfall_menu_switches_the_naive_variant(browser):
     browser.open("non-uniform-scale.json")
     page = browser.page
     correct = browser.pixels()
-    drawer(page).select_option("#pitfall", "model-normals")
-    naive = browser.pixels()
-    assert (np.abs(naive.astype(int) - correct.astype(int)).max(-1) > 10).sum() > 500
+    drawer(page).select_option("#pitfall", "model-normals")     # its own scene, pitfall | correct
+    page.wait_for_function("document.querySelector('#pitfall-line').dataset.changed !== undefined")
+    naive = browser.pixels().astype(int)
+    half = naive.shape[1] // 2
+    assert (np.abs(naive[:, :half] - naive[:, half:2 * half]).max(-1) > 10).sum() > 500
     assert "pit=model-normals" in page.evaluate("location.hash")
     drawer(page).select_option("#pitfall", "")
     assert np.array_equal(browser.pixels(), correct)

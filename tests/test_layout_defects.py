@@ -110,7 +110,7 @@ def test_split_view_shows_two_whole_labelled_copies(browser, page):
     page.select_option("#view-mode", "split")
     page.select_option("#compare", "phong-blinn")
     assert page.locator("#split-layout").input_value() == "side"
-    assert page.locator(".panel-label").all_text_contents() == ["phong", "blinn-phong"]
+    assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]   # the page's words
     assert not page.locator("#divider").is_visible()
     px = browser.pixels()
     h, w = px.shape[:2]

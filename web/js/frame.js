@@ -5,7 +5,6 @@
 import { Renderer } from "./renderer.js";
 import { createFrameTimer } from "./frametime.js";
 import { shaderDefines } from "./transforms.js";
-import { pitfallDefines } from "./contract.js";
 import { STRINGS } from "./i18n.js";
 import { canvasLayout, panels, probeSegments } from "./views.js";
 
@@ -66,7 +65,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     if (!whole) renderer.clear(store.scene.image.background);
     for (const p of list) {
       const key = meshes.ensure(renderer, p.scene);
-      const defines = shaderDefines(p.scene, true).concat(pitfallDefines(store.ui.pitfall));
+      const defines = shaderDefines(p.scene, true).concat(p.defines);   // the pitfall's, where the panel draws it
       const values = renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
       if (list.length === 1) last.uniforms = values;
     }

@@ -54,6 +54,17 @@ export const STRINGS = {
     legendLecture: "min(1/(c₁+c₂d+c₃d²), 1)", legendPhysical: "1/d² (fisica)",
     showHandles: "maniglie delle luci", keyHandles: "mostra / nascondi le maniglie delle luci",
     viewLabel: "la scena disegnata: trascina per ruotare, clic per sondare un pixel, Ctrl+rotella o pizzico per lo zoom",
+    // -- pitfalls, measure progress, wording
+    pitfallCompare: "trappola | corretto", pitfallSide: "con la trappola", correctSide: "corretto",
+    pitfallMeasuring: "misura della differenza…",
+    pitfallChanges: "su questo dispositivo la trappola cambia il {share} % dei pixel, fino a {max}/255",
+    pitfallNoChange: "su questo dispositivo questa trappola non cambia nessun pixel (differenza massima 0/255): la GPU fa già ciò che fa la protezione",
+    pitfallNotInCompare: "in questo confronto nessuna delle due metà disegna la trappola: scegli «trappola | corretto» per vederla accanto all'immagine corretta",
+    pitfallEveryPanel: "la trappola è disegnata in tutta la vista; la vista divisa «trappola | corretto» la mette accanto all'immagine corretta e la misura",
+    pitfallBack: "«nessuna» riporta la scena e la vista di prima",
+    measureProgress: "avanzamento della misura", measureStep: "misura {done} di {total}", measureCancel: "annulla",
+    measureCancelled: "misura annullata: nessun risultato applicato", meshBuilding: "costruzione della mesh…",
+    frameIdle: "fermo", lectureStar: "★ = materiale della tabella della lezione",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -107,6 +118,17 @@ export const STRINGS = {
     lessonStart: "lesson", lessonPrev: "◀ previous", lessonNext: "next ▶", lessonExit: "leave the lesson",
     statusLine: "{shape}, shading {shading}, {model}; lights: {lights}", noLights: "none",
     lessonCount: "step {n} of {count}", lessonControls: "In this step", lessonMissing: "Lesson not available ({reason})",
+    // -- pitfalls, measure progress, wording
+    pitfallCompare: "pitfall | correct", pitfallSide: "with the pitfall", correctSide: "correct",
+    pitfallMeasuring: "measuring the difference…",
+    pitfallChanges: "on this device the pitfall changes {share} % of pixels, by up to {max}/255",
+    pitfallNoChange: "on this device this pitfall changes no pixel (max difference 0/255): the GPU already does what the guard does",
+    pitfallNotInCompare: "in this comparison neither half draws the pitfall: choose «pitfall | correct» to see it beside the correct picture",
+    pitfallEveryPanel: "the pitfall is drawn in the whole view; the split view «pitfall | correct» puts it beside the correct picture and measures it",
+    pitfallBack: "«none» brings back the scene and view of before",
+    measureProgress: "measurement progress", measureStep: "measuring {done} of {total}", measureCancel: "cancel",
+    measureCancelled: "measurement cancelled: no result applied", meshBuilding: "building the mesh…",
+    frameIdle: "idle", lectureStar: "★ = a material of the lecture's table",
   },
 };
 

@@ -26,6 +26,7 @@ import { exposeHook } from "./testhook.js";
 import { setupDrawer } from "./drawer.js";
 import { boundingSphere } from "./bounds.js";
 import { say } from "./i18n.js";
+import { createPitfalls } from "./pitfalls.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -105,6 +106,7 @@ async function start() {
     machine: $("#bench-machine"), charts: $("#bench-charts"), frameTime: $("#frame-time"),
     measureButton: $("#measure"), autoButton: $("#auto") } });
   frame.afterDraw(speed.showFrameTime);
+  createPitfalls({ store, frame, meshes, select: $("#pitfall"), line: $("#pitfall-line") });
   const size = $("#drawing-size");
   let drawn = null;
   const showSize = (stats) => {

@@ -5,7 +5,7 @@ import { CONTRACT } from "./contract.js";
 
 // The words of each compare mode's option (its value is CONTRACT.compares').
 const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen",
-  "flat-vertex": "flatVertex", "flat-fragment": "flatFragment" };
+  "flat-vertex": "flatVertex", "flat-fragment": "flatFragment", pitfall: "pitfallCompare" };
 const RESOLUTION_WORDS = { fit: "fit", scene: "sceneSize" };
 const SPLIT_WORDS = { side: "splitSide", wipe: "splitWipe" };
 

@@ -15,7 +15,7 @@ export function setupToolbar({ store, io }) {
   on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
   on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
-  on("#pitfall", "change", (e) => store.set({ pitfall: e.target.value }));
+  // #pitfall: pitfalls.js (a pitfall opens its own scene and comparison)
   on("#reset-camera", "click", () => resetCamera(store));
   on("#copy-link", "click", () => io.copyLink());
   on("#export-scene", "click", () => io.exportScene());

@@ -3,7 +3,8 @@
 // the canvas; and the probe's vectors. Pure functions of the store's state: the frame draws
 // them (frame.js), the overlays name them (overlays.js), the probe finds its panel in them.
 import { clone } from "./state.js";
-import { CONTRACT } from "./contract.js";
+import { CONTRACT, pitfallDefines } from "./contract.js";
+import { valueWords } from "./i18n.js";
 
 export const RESOLUTIONS = ["fit", "scene"];
 export const VECTOR_COLOURS = { N: [1, 1, 1], L: [1, 0.85, 0.2], V: [0.3, 0.8, 1], R: [1, 0.3, 0.3], H: [0.4, 1, 0.4] };
@@ -28,12 +29,19 @@ export function canvasLayout(ui, scene, roomW, roomH, dpr) {
 
 function variant(scene, change) { const s = clone(scene); change(s); return s; }
 
-// The panels of the view in a w x h canvas: [{scene, rect, scissor, label}], rect and scissor
-// [x, y, w, h] in pixels from the top left; `words` the page's words (i18n.js).
+// The panels of the view in a w x h canvas: [{scene, rect, scissor, label, defines}], rect and
+// scissor [x, y, w, h] in pixels from the top left; `words` the page's words (i18n.js); defines:
+// the pitfall's (contract.pitfalls) where the panel draws it.
 export function panels(state, w, h, words) {
-  const { scene: s, ui } = state;
+  const { ui } = state;
+  if (ui.view === "split") return splitPanels(state.scene, ui, state.frozen, w, h, words);
+  // Outside the split view every panel draws the pitfall (there is nothing beside it to mislead).
+  const defines = pitfallDefines(ui.pitfall);
+  return viewPanels(state.scene, ui, w, h, words).map((p) => ({ ...p, defines }));
+}
+
+function viewPanels(s, ui, w, h, words) {
   switch (ui.view) {
-    case "split": return splitPanels(s, ui, state.frozen, w, h, words);
     case "terms": {
       const names = CONTRACT.terms;
       const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
@@ -59,30 +67,37 @@ export function panels(state, w, h, words) {
 }
 
 // Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
-// scene drawn on its side of the divider ("wipe"). Each side is labelled.
+// scene drawn on its side of the divider ("wipe"). Each side is labelled in the page's words. Only
+// "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it.
 export const SPLIT_LAYOUTS = ["side", "wipe"];
 function splitPanels(s, ui, frozen, w, h, words) {
   let left = s, right = frozen || s, label = () => "";
+  const pitfall = CONTRACT.pitfalls.find((p) => p.key === ui.pitfall);
+  const leftDefines = ui.compare === "pitfall" ? pitfallDefines(ui.pitfall) : [];
   const methods = ui.compare.split("-");   // "vertex-fragment", "flat-vertex", ...: two shading methods
   if (methods.length === 2 && methods.every((m) => CONTRACT.shading_methods.includes(m))) {
     left = variant(s, (v) => { v.shading = methods[0]; });
     right = variant(s, (v) => { v.shading = methods[1]; });
-    label = (scene) => scene.shading;
+    label = (scene) => valueWords(ui.lang, "shading", scene.shading, CONTRACT);
   } else if (ui.compare === "phong-blinn") {
     left = variant(s, (v) => { v.specular_model = "phong"; });
     right = variant(s, (v) => { v.specular_model = "blinn-phong"; });
-    label = (scene) => scene.specular_model;
+    label = (scene) => valueWords(ui.lang, "specular_model", scene.specular_model, CONTRACT);
+  } else if (ui.compare === "pitfall") {
+    right = variant(s, () => {});                // the same scene, drawn without the pitfall
+    label = (scene) => (scene === left ? `${words.pitfallSide}: ${pitfall ? pitfall.label[ui.lang] : words.pitfallNone}` : words.correctSide);
   } else {
     label = (scene) => (scene === left ? words.after : words.before);
   }
   if (ui.split === "side") {
     const half = Math.floor(w / 2);
-    const a = [0, 0, half, h], b = [half, 0, w - half, h];
-    return [{ scene: left, rect: a, scissor: a, label: label(left) }, { scene: right, rect: b, scissor: b, label: label(right) }];
+    const a = [0, 0, half, h], b = [half, 0, half, h];        // two halves of one size: pixel beside pixel
+    return [{ scene: left, rect: a, scissor: a, label: label(left), defines: leftDefines },
+      { scene: right, rect: b, scissor: b, label: label(right), defines: [] }];
   }
   const x = Math.round(w * ui.divider);
-  return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left) },
-    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right) }];
+  return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left), defines: leftDefines },
+    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [] }];
 }
 
 // The index of the panel whose scissor holds pixel (px, py), -1 for none.
