@@ -30,7 +30,8 @@ function rendererName(gl) {
 
 // onError(e) for a frame that failed; onLost(), onRestored() for the WebGL context. Throws
 // WebGLUnavailable where the browser has no WebGL2.
-export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored }) {
+// onBusy(true) before a large mesh is built, onBusy(false) once it is drawn.
+export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored, onBusy = () => {} }) {
   let renderer = new Renderer(canvas, files);
   let timer = createFrameTimer(renderer.gl);
   let lost = false, pending = false, restored = 0;
@@ -83,9 +84,13 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   function request() {
     if (pending) return;
     pending = true;
+    const draw = () => { try { drawNow(); } catch (e) { onError(e); } };
     requestAnimationFrame(() => {
       if (!pending) return;             // drawn already, on demand
-      try { drawNow(); } catch (e) { onError(e); }
+      if (!meshes.large(store.scene)) { draw(); return; }
+      // A large mesh to build: say so, and build once that is painted (a task after this frame).
+      onBusy(true);
+      setTimeout(() => { if (pending) draw(); onBusy(false); }, 0);
     });
   }
 

@@ -220,6 +220,20 @@ function shapeMesh(meshSpec, teapotData) {
   }
 }
 
+// How many triangles buildMesh(meshSpec) makes, counted without making them (the page says it is
+// building a large mesh before it blocks: meshes.js).
+export function triangleCount(meshSpec, teapotData) {
+  const n = 4 ** meshSpec.detail;                        // each level halves a grid's step / splits a triangle in 4
+  switch (meshSpec.shape) {
+    case "sphere": return 20 * n;
+    case "plane": return 2 * n;
+    case "cube": return 6 * 2 * n;
+    case "torus": return 2 * (6 * 3) * n;
+    case "teapot": return teapotData.patches.length * 2 * Math.max(meshSpec.detail, 1) ** 2;
+    default: return 0;
+  }
+}
+
 // The mesh of a validated scene's `mesh` section (teapotData from parseTeapot), with `closed`.
 export function buildMesh(meshSpec, teapotData) {
   const mesh = shapeMesh(meshSpec, teapotData);

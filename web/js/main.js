@@ -76,7 +76,8 @@ async function start() {
   let frame;
   try {
     frame = createFrame({ canvas, files, store, meshes, onError: fail,
-      onLost: () => notify({ key: "contextLost" }), onRestored: () => notify({ key: "contextRestored" }) });
+      onLost: () => notify({ key: "contextLost" }), onRestored: () => notify({ key: "contextRestored" }),
+      onBusy: (busy) => (busy ? setStatus(say(store.ui.lang, "meshBuilding")) : showStatus()) });
   } catch (e) {
     if (!(e instanceof WebGLUnavailable)) throw e;
     showNoWebGL(store.ui.lang, e);
@@ -104,7 +105,8 @@ async function start() {
     tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt") });
   const speed = createSpeedPanel({ store, frame, meshes, boxes: { table: $("#speed-table"), result: $("#speed-result"),
     machine: $("#bench-machine"), charts: $("#bench-charts"), frameTime: $("#frame-time"),
-    measureButton: $("#measure"), autoButton: $("#auto") } });
+    measureButton: $("#measure"), autoButton: $("#auto"),
+    busy: $("#measure-busy"), progress: $("#measure-progress"), step: $("#measure-step"), cancelButton: $("#measure-cancel") } });
   frame.afterDraw(speed.showFrameTime);
   createPitfalls({ store, frame, meshes, select: $("#pitfall"), line: $("#pitfall-line") });
   const size = $("#drawing-size");

@@ -1,7 +1,9 @@
 // meshes.js: the meshes in use, built once per shape and detail (geometry.js) and uploaded to
 // the renderer where it does not hold them yet (a renderer made after a lost context holds none).
 // Flat shading draws its own form of the mesh (flatMesh: no vertex shared, centroids), kept beside.
-import { buildMesh, flatMesh } from "./geometry.js";
+import { buildMesh, flatMesh, triangleCount } from "./geometry.js";
+
+const LARGE = 50000;   // triangles: a mesh this large takes long enough to build that the page says so first
 
 export function createMeshes(teapot) {
   const built = new Map();
@@ -24,6 +26,11 @@ export function createMeshes(teapot) {
       }
       if (!renderer.hasMesh(key)) renderer.setMesh(key, built.get(key));
       return key;
+    },
+    // Whether ensure() would first build a large mesh for `scene` (frame.js says so before it blocks).
+    large(scene) {
+      if (scene.mesh.file || built.has(keyOf({ ...scene, shading: "fragment" }))) return false;
+      return triangleCount(scene.mesh, teapot) >= LARGE;
     },
     get: (key) => built.get(key),
     addFile(name, mesh, hash, url = null) { files.set(name, { mesh, hash, url }); },

@@ -1,42 +1,73 @@
 // speed-panel.js: speed against accuracy, here and now (speed.js). "Measure here" times every
 // method at the study's details of the mesh in view on this device and holds each picture to
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
-// charts of build.py bench (web/bench/), and the frame time in the view's bar.
+// charts of build.py bench (web/bench/), and the frame time in the view's bar. A measurement runs
+// one point per task with its progress shown; "cancel" or Esc stops it, and nothing is applied.
 import { CONTRACT } from "./contract.js";
 import { say, valueWords } from "./i18n.js";
 import { choose, DETAILS, measure } from "./speed.js";
 import { shaderDefines } from "./transforms.js";
 import { fail } from "./messages.js";
+import { clone } from "./state.js";
 
 const METHODS = CONTRACT.shading_methods;
 
 export function createSpeedPanel({ store, frame, meshes, boxes }) {
-  const { table, result, machine, charts, frameTime, measureButton, autoButton } = boxes;
+  const { table, result, machine, charts, frameTime, measureButton, autoButton, busy, progress, step, cancelButton } = boxes;
   const words = (key, args) => say(store.ui.lang, key, args);
   const one = new Uint8Array(4);
-  let speed, auto, measured = null, bench = null, lastFrame = null;
+  let speed, auto, measured = null, bench = null, lastFrame = null, running = null;
+  // Between two points: the view as the store is (the last point drew over it), then a frame.
+  const between = () => { frame.drawNow(); return new Promise((go) => requestAnimationFrame(() => setTimeout(go, 0))); };
 
-  function runMeasure() {
+  function showBusy(done, total) {
+    busy.hidden = running === null;
+    measureButton.disabled = autoButton.disabled = running !== null;
+    if (running === null) return;
+    progress.max = total;
+    progress.value = done;
+    step.textContent = words("measureStep", { done, total });
+  }
+
+  // The measurement, to its end: the choice (speed.js choose()), or null where it was cancelled.
+  async function runMeasure() {
+    if (running) return null;                      // one at a time
     const { w, h } = frame.applyLayout();
     const renderer = frame.renderer;
-    const details = DETAILS[store.scene.mesh.shape];
-    const points = measure(store.scene, {
-      details,
-      draw: (s) => renderer.draw(s, meshes.ensure(renderer, s), [0, 0, w, h], { defines: shaderDefines(s, true) }),
-      read: () => renderer.readPixels(),
-      // gl.finish() may return before the GPU process is done; reading a pixel back cannot
-      finish: () => { const gl = renderer.gl; gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); },
-    });
+    const scene = clone(store.scene);              // the scene as it was asked for, whatever changes meanwhile
+    const details = DETAILS[scene.mesh.shape];
+    const run = running = { cancelled: false };
+    showBusy(0, CONTRACT.shading_methods.length * details.length);
+    let points;
+    try {
+      points = await measure(scene, {
+        details, between,
+        draw: (s) => renderer.draw(s, meshes.ensure(renderer, s), [0, 0, w, h], { defines: shaderDefines(s, true) }),
+        read: () => renderer.readPixels(),
+        // gl.finish() may return before the GPU process is done; reading a pixel back cannot
+        finish: () => { const gl = renderer.gl; gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); },
+        onPoint: showBusy,
+        cancelled: () => run.cancelled || renderer !== frame.renderer,
+      });
+    } finally {
+      running = null;
+      showBusy();
+      frame.drawNow();
+    }
+    if (!points) { result.textContent = words("measureCancelled"); return null; }
     const chosen = choose(points);
     speed = { points, ...chosen };
     measured = { details, points, why: chosen.why, chosen, size: `${w}x${h}` };
     showMeasured();
-    frame.drawNow();
     return chosen;
   }
 
-  function runAuto() {
-    const { best, why } = runMeasure();
+  function cancel() { if (running) running.cancelled = true; }
+
+  async function runAuto() {
+    const chosen = await runMeasure();
+    if (!chosen) return;                           // cancelled: nothing applied
+    const { best, why } = chosen;
     if (best) {
       store.editScene(["shading"], best.shading);
       store.editScene(["mesh", "detail"], best.detail);
@@ -123,22 +154,26 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     const f = lastFrame;
     const ms = f.ms === null ? words("frameWaiting") : `${f.ms.toFixed(1)} ms`;
     const how = words(f.method === "gpu" ? "frameGpu" : "frameSync");
-    frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${f.fps.toFixed(0)} ${words("fps")} (${f.panels}×, ${frame.rendererName})`;
+    const rate = f.fps > 0 ? `${f.fps.toFixed(0)} ${words("fps")}` : words("frameIdle");   // no frame drawn in the last second
+    frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${rate} (${f.panels}×, ${frame.rendererName})`;
     frameTime.dataset.ms = f.ms === null ? "" : String(f.ms);
     frameTime.dataset.method = f.method;
   }
 
-  measureButton.addEventListener("click", () => { try { runMeasure(); } catch (e) { fail(e); } });
-  autoButton.addEventListener("click", () => { try { runAuto(); } catch (e) { fail(e); } });
+  measureButton.addEventListener("click", () => { runMeasure().catch(fail); });
+  autoButton.addEventListener("click", () => { runAuto().catch(fail); });
+  cancelButton.addEventListener("click", cancel);
+  document.addEventListener("keydown", (e) => { if (e.key === "Escape") cancel(); });
   store.subscribe(["lang"], () => {
     showMeasured(); showBench(); showFrameTime();
+    if (running) step.textContent = words("measureStep", { done: progress.value, total: progress.max });
     for (const img of charts.querySelectorAll("img[data-study]")) img.alt = studyName(img.dataset.study);
   });
   setInterval(() => { if (lastFrame) showFrameTime(frame.frameTime); }, 1000);   // fps falls when nothing is drawn
   loadBench();
 
   return {
-    runMeasure, showFrameTime,
+    runMeasure, showFrameTime, cancel,
     get speed() { return speed; },
     get auto() { return auto; },
   };

@@ -45,16 +45,24 @@ function maxError(a, b, ok) {
   return worst;
 }
 
-// Time and judge every method. draw(scene) draws into the canvas; read() returns its RGBA bytes.
-export function measure(scene, { draw, read, finish, details, frames = 3 }) {
+// Time and judge every method, one point (method, detail) per task: draw(scene) draws into the
+// canvas; read() returns its RGBA bytes; between() is awaited before each point (the page answers
+// clicks and keys, and draws, meanwhile); onPoint(done, total) after each; cancelled() true stops
+// it, as does a canvas that changed size: the result is then null.
+export async function measure(scene, { draw, read, finish, details, frames = 3, between = async () => {}, onPoint = () => {}, cancelled = () => false }) {
   const variant = (shading, detail) => ({ ...scene, shading, mesh: { ...scene.mesh, detail } });
   const finest = details[details.length - 1];
+  const total = CONTRACT.shading_methods.length * details.length;
+  await between();
+  if (cancelled()) return null;
   draw(variant("fragment", finest));
   const truth = read().data.slice();
   const { width: w, height: h } = read();
   const points = [];
   for (const shading of CONTRACT.shading_methods) {
     for (const detail of details) {
+      await between();
+      if (cancelled()) return null;
       const s = variant(shading, detail);
       draw(s); finish();                                   // warm-up: compile, upload
       // Browsers round performance.now() (to 0.1 ms or coarser): time batches of finished
@@ -68,11 +76,14 @@ export function measure(scene, { draw, read, finish, details, frames = 3 }) {
         times.push((t1 - t0) / n);
       }
       times.sort((a, b) => a - b);
-      const px = read().data;
+      const picture = read();
+      if (picture.width !== w || picture.height !== h) return null;   // the view changed size: no comparison
+      const px = picture.data;
       const error = maxError(px, truth, comparable(px, truth, w, h));
       const quartile = (q) => times[Math.min(times.length - 1, Math.floor(q * times.length))];
       points.push({ shading, detail, frame_ms: times[Math.floor(times.length / 2)], frame_ms_spread: [quartile(0.25), quartile(0.75)],
         max_error: error, meets: error <= 1 });
+      onPoint(points.length, total);
     }
   }
   return points;
