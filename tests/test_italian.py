@@ -22,13 +22,12 @@ SHARED = {
     "camera",             # the lecture's "camera" (the virtual camera)
     "per",                # Italian "per" (per vertice, per fragment)
     "pow", "normalize",   # GLSL functions, named in the pitfalls' menu as code
-    "build", "bench",     # the command build.py bench, named as code
     "min", "cos",         # the formula's functions
     "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
     "GPU",                # an acronym, as RGB
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
-    "cutoff",             # params.json's Italian label "angolo di cutoff" (the lead's file; see the report)
+    "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
 }
 
 COLLECT = """() => {

@@ -223,7 +223,9 @@ export class Controls {
     }
     s.addEventListener("change", () => this.emit(path, s.value === "" ? null : s.value));
     this.syncers.push(() => { const v = getAt(this.scene, path); s.value = v === null ? "" : v; });
-    return el("div", { class: "ctl" }, this.caption(spec, id), s);
+    // The star explained where it is used: the lecture's own table of materials.
+    const note = spec.values_from === "materials" ? el("p", { class: "note star-note", text: this.strings.lectureStar }) : null;
+    return el("div", { class: "ctl" }, this.caption(spec, id), s, note);
   }
 
   checkbox(spec, path) {

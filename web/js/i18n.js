@@ -28,7 +28,7 @@ export const STRINGS = {
     noSurface: "Nessuna superficie in quel pixel.",
     pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "scegli da solo",
     speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il calcolo per fragment al dettaglio più fine; «scegli da solo» prende il più economico che tiene ogni pixel entro 1/255.",
-    benchCharts: "grafici delle misure (build.py bench)", chosen: "scelto", measuring: "misurazione…",
+    benchCharts: "grafici: velocità e accuratezza misurate in anticipo su un computer di riferimento", chosen: "scelto", measuring: "misurazione…",
     error: "Errore: {message}",
     urlNotAllowed: "URL: {key}={value} non è ammesso; ammessi: {allowed}",
     urlOutOfRange: "URL: {key}={value} è fuori intervallo; ammesso: un numero in [{lo}, {hi}]",
@@ -92,7 +92,7 @@ export const STRINGS = {
     noSurface: "No surface at that pixel.",
     pitfall: "Pitfall", pitfallNone: "none", speedTitle: "Speed vs accuracy", measure: "measure here", auto: "auto",
     speedNote: "Times every method at several details on this device against fragment shading on the finest mesh; auto picks the cheapest that keeps every pixel within 1/255.",
-    benchCharts: "charts of build.py bench", chosen: "chosen", measuring: "measuring…",
+    benchCharts: "charts: speed and accuracy measured beforehand on a reference computer", chosen: "chosen", measuring: "measuring…",
     error: "Error: {message}",
     urlNotAllowed: "URL: {key}={value} is not allowed; allowed: {allowed}",
     urlOutOfRange: "URL: {key}={value} is out of range; allowed: a number in [{lo}, {hi}]",
@@ -152,6 +152,7 @@ export const SHORTCUTS = [
   ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
   ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
   ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
+  ["Esc", { it: "annulla la misura in corso", en: "cancel the measurement under way" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);
