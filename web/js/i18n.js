@@ -28,7 +28,7 @@ export const STRINGS = {
     noSurface: "Nessuna superficie in quel pixel.",
     pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "scegli da solo",
     speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il calcolo per fragment al dettaglio più fine; «scegli da solo» prende il più economico che tiene ogni pixel entro 1/255.",
-    benchCharts: "grafici: velocità e accuratezza misurate in anticipo su un computer di riferimento", chosen: "scelto", measuring: "misurazione…",
+    benchCharts: "grafici: velocità e accuratezza misurate in anticipo su una macchina di riferimento", chosen: "scelto", measuring: "misurazione…",
     error: "Errore: {message}",
     urlNotAllowed: "URL: {key}={value} non è ammesso; ammessi: {allowed}",
     urlOutOfRange: "URL: {key}={value} è fuori intervallo; ammesso: un numero in [{lo}, {hi}]",
