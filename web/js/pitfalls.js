@@ -108,6 +108,7 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
     if (store.ui.pitfall) schedule();
   });
   store.subscribe(["lang"], show);
+  window.addEventListener("resize", () => { if (store.ui.pitfall) schedule(); });   // a new size: new numbers
   store.subscribe(["scene:new"], () => { if (store.scene !== opened) before = opened = null; });
   if (store.ui.pitfall) schedule();                   // a link with a pitfall: measured once drawn
   show();
