@@ -5,7 +5,6 @@
 import { Renderer } from "./renderer.js";
 import { createFrameTimer } from "./frametime.js";
 import { shaderDefines } from "./transforms.js";
-import { pitfallDefines } from "./contract.js";
 import { STRINGS } from "./i18n.js";
 import { canvasLayout, panels } from "./views.js";
 
@@ -31,7 +30,8 @@ function rendererName(gl) {
 
 // onError(e) for a frame that failed; onLost(), onRestored() for the WebGL context. Throws
 // WebGLUnavailable where the browser has no WebGL2.
-export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored }) {
+// onBusy(true) before a large mesh is built, onBusy(false) once it is drawn.
+export function createFrame({ canvas, files, store, meshes, onError, onLost, onRestored, onBusy = () => {} }) {
   let renderer = new Renderer(canvas, files);
   let timer = null;                // made with the first frame (createFrameTimer asks the GPU process)
   let lost = false, pending = false, restored = 0;
@@ -67,7 +67,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     if (!whole) renderer.clear(store.scene.image.background);
     for (const p of list) {
       const key = meshes.ensure(renderer, p.scene);
-      const defines = shaderDefines(p.scene, true).concat(pitfallDefines(store.ui.pitfall));
+      const defines = shaderDefines(p.scene, true).concat(p.defines);   // the pitfall's, where the panel draws it
       const values = renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
       if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
       if (list.length === 1) last.uniforms = values;
@@ -81,9 +81,13 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   function request() {
     if (pending) return;
     pending = true;
+    const draw = () => { try { drawNow(); } catch (e) { onError(e); } };
     requestAnimationFrame(() => {
       if (!pending) return;             // drawn already, on demand
-      try { drawNow(); } catch (e) { onError(e); }
+      if (!meshes.large(store.scene)) { draw(); return; }
+      // A large mesh to build: say so, and build once that is painted (a task after this frame).
+      onBusy(true);
+      setTimeout(() => { if (pending) draw(); onBusy(false); }, 0);
     });
   }
 

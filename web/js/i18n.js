@@ -28,7 +28,7 @@ export const STRINGS = {
     noSurface: "Nessuna superficie in quel pixel.",
     pitfall: "Trappola", pitfallNone: "nessuna", speedTitle: "Velocità e accuratezza", measure: "misura qui", auto: "scegli da solo",
     speedNote: "Misura, su questo dispositivo, ogni metodo a vari dettagli contro il calcolo per fragment al dettaglio più fine; «scegli da solo» prende il più economico che tiene ogni pixel entro 1/255.",
-    benchCharts: "grafici delle misure (build.py bench)", chosen: "scelto", measuring: "misurazione…",
+    benchCharts: "grafici: velocità e accuratezza misurate in anticipo su una macchina di riferimento", chosen: "scelto", measuring: "misurazione…",
     error: "Errore: {message}",
     urlNotAllowed: "URL: {key}={value} non è ammesso; ammessi: {allowed}",
     urlOutOfRange: "URL: {key}={value} è fuori intervallo; ammesso: un numero in [{lo}, {hi}]",
@@ -63,6 +63,17 @@ export const STRINGS = {
     // -- interaction: undo / redo, animation, reset scene
     undo: "annulla", redo: "ripeti", resetScene: "reimposta la scena",
     play: "anima", turnWhat: "fa girare", turnLight: "la luce", turnObject: "l'oggetto", turnSpeed: "velocità",
+    // -- pitfalls, measure progress, wording
+    pitfallCompare: "trappola | corretto", pitfallSide: "con la trappola", correctSide: "corretto",
+    pitfallMeasuring: "misura della differenza…",
+    pitfallChanges: "su questo dispositivo la trappola cambia il {share} % dei pixel, fino a {max}/255",
+    pitfallNoChange: "su questo dispositivo questa trappola non cambia nessun pixel (differenza massima 0/255): la GPU fa già ciò che fa la protezione",
+    pitfallNotInCompare: "in questo confronto nessuna delle due metà disegna la trappola: scegli «trappola | corretto» per vederla accanto all'immagine corretta",
+    pitfallEveryPanel: "la trappola è disegnata in tutta la vista; la vista divisa «trappola | corretto» la mette accanto all'immagine corretta e la misura",
+    pitfallBack: "«nessuna» riporta la scena e la vista di prima",
+    measureStep: "misura {done} di {total}", measureCancel: "annulla",
+    measureCancelled: "misura annullata: nessun risultato applicato", meshBuilding: "costruzione della mesh…",
+    frameIdle: "fermo", lectureStar: "★ = materiale della tabella della lezione",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -90,7 +101,7 @@ export const STRINGS = {
     noSurface: "No surface at that pixel.",
     pitfall: "Pitfall", pitfallNone: "none", speedTitle: "Speed vs accuracy", measure: "measure here", auto: "auto",
     speedNote: "Times every method at several details on this device against fragment shading on the finest mesh; auto picks the cheapest that keeps every pixel within 1/255.",
-    benchCharts: "charts of build.py bench", chosen: "chosen", measuring: "measuring…",
+    benchCharts: "charts: speed and accuracy measured beforehand on a reference computer", chosen: "chosen", measuring: "measuring…",
     error: "Error: {message}",
     urlNotAllowed: "URL: {key}={value} is not allowed; allowed: {allowed}",
     urlOutOfRange: "URL: {key}={value} is out of range; allowed: a number in [{lo}, {hi}]",
@@ -125,6 +136,17 @@ export const STRINGS = {
     // -- interaction: undo / redo, animation, reset scene
     undo: "undo", redo: "redo", resetScene: "reset scene",
     play: "animate", turnWhat: "turn", turnLight: "the light", turnObject: "the object", turnSpeed: "speed",
+    // -- pitfalls, measure progress, wording
+    pitfallCompare: "pitfall | correct", pitfallSide: "with the pitfall", correctSide: "correct",
+    pitfallMeasuring: "measuring the difference…",
+    pitfallChanges: "on this device the pitfall changes {share} % of pixels, by up to {max}/255",
+    pitfallNoChange: "on this device this pitfall changes no pixel (max difference 0/255): the GPU already does what the guard does",
+    pitfallNotInCompare: "in this comparison neither half draws the pitfall: choose «pitfall | correct» to see it beside the correct picture",
+    pitfallEveryPanel: "the pitfall is drawn in the whole view; the split view «pitfall | correct» puts it beside the correct picture and measures it",
+    pitfallBack: "«none» brings back the scene and view of before",
+    measureStep: "measuring {done} of {total}", measureCancel: "cancel",
+    measureCancelled: "measurement cancelled: no result applied", meshBuilding: "building the mesh…",
+    frameIdle: "idle", lectureStar: "★ = a material of the lecture's table",
   },
 };
 
@@ -145,7 +167,7 @@ export const SHORTCUTS = [
   ["g", { it: "testo grande", en: "large text" }],
   ["l", { it: "italiano / English", en: "italiano / English" }],
   ["h", { it: "questo aiuto", en: "this help" }],
-  ["Esc", { it: "chiudi l'aiuto / la sonda", en: "close help / the probe" }],
+  ["Esc", { it: "chiudi l'aiuto / la sonda; annulla la misura in corso", en: "close help / the probe; cancel the measurement under way" }],
   ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
   ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
   ["w", { it: "mostra / nascondi gli spigoli dei triangoli", en: "show / hide the triangle edges" }],
