@@ -79,26 +79,31 @@ def uniforms(scene):
     def per_light(fn, pad):
         return [fn(l) for l in lights] + [pad] * (MAX_LIGHTS - len(lights))
 
+    # A term's switch times a light's intensity times the material's coefficient, per channel:
+    # the same for every pixel, so multiplied here once rather than in the shader for each.
+    def product(term, intensity, k):
+        return (float(terms[term]) * np.asarray(intensity, float) * np.asarray(k, float)).tolist()
+
+    def unit(v):
+        v = np.asarray(v, float)
+        return (v / np.linalg.norm(v)).tolist()
+
     return {
         "u_model": model.T.ravel().tolist(),                   # column-major, as GL takes it
         "u_normalMatrix": normal_matrix(model).T.ravel().tolist(),
         "u_viewProjection": view_projection.T.ravel().tolist(),
         "u_eyeWorldPosition": list(scene["camera"]["eye"]),
-        "u_k_ambient": list(mat["ambient"]),
-        "u_k_diffuse": list(mat["diffuse"]),
-        "u_k_specular": list(mat["specular"]),
-        "u_k_emission": list(mat["emission"]),
         "u_shininess": mat["shininess"],
-        "u_globalAmbient": list(scene["global_ambient"]),
-        "u_terms": [1.0 if terms[t] else 0.0 for t in TERMS],
+        "u_emission": (float(terms["emission"]) * np.asarray(mat["emission"], float)).tolist(),
+        "u_globalAmbientProduct": product("ambient", scene["global_ambient"], mat["ambient"]),
         "u_specularModel": SPECULAR_MODELS[scene["specular_model"]],
         "u_lightCount": len(lights),
         "u_lightType": per_light(lambda l: LIGHT_TYPES[l["type"]], 0),
         "u_lightWorldPosition": per_light(lambda l: list(l["position"]), [0.0, 0.0, 0.0]),
-        "u_lightWorldDirection": per_light(lambda l: list(l["direction"]), [0.0, 0.0, -1.0]),
-        "u_I_ambient": per_light(lambda l: list(l["ambient"]), [0.0, 0.0, 0.0]),
-        "u_I_diffuse": per_light(lambda l: list(l["diffuse"]), [0.0, 0.0, 0.0]),
-        "u_I_specular": per_light(lambda l: list(l["specular"]), [0.0, 0.0, 0.0]),
+        "u_lightWorldDirection": per_light(lambda l: unit(l["direction"]), [0.0, 0.0, -1.0]),
+        "u_ambientProduct": per_light(lambda l: product("ambient", l["ambient"], mat["ambient"]), [0.0, 0.0, 0.0]),
+        "u_diffuseProduct": per_light(lambda l: product("diffuse", l["diffuse"], mat["diffuse"]), [0.0, 0.0, 0.0]),
+        "u_specularProduct": per_light(lambda l: product("specular", l["specular"], mat["specular"]), [0.0, 0.0, 0.0]),
         "u_attenuation": per_light(lambda l: list(l["attenuation"]), [1.0, 0.0, 0.0]),
         "u_spotCosCutoff": per_light(cos_cutoff, -1.0),
         "u_spotExponent": per_light(lambda l: l["exponent"], 0.0),

@@ -25,6 +25,7 @@ def params_uniforms():
     def walk(spec):
         for f in spec.get("fields", []) + ([spec["item"]] if "item" in spec else []):
             names.update(v for k, v in f.items() if k in ("uniform", "count_uniform"))
+            names.update(f.get("uniforms", []))      # a product made on the CPU (I_a k_a, ...)
             walk(f)
     walk(params["scene"])
     return names

@@ -97,26 +97,27 @@ export function uniforms(scene) {
   const viewProjection = multiply(projectionMatrix(scene.camera, width, height), viewMatrix(scene.camera));
   const lights = scene.lights, mat = scene.material, terms = scene.terms;
   const perLight = (fn, pad) => lights.map(fn).concat(Array(CONTRACT.max_lights - lights.length).fill(pad));
+  // A term's switch times a light's intensity times the material's coefficient, per channel: the
+  // same for every pixel, so multiplied here once rather than in the shader for each.
+  const on = (term) => (terms[term] ? 1.0 : 0.0);
+  const product = (term, I, k) => I.map((x, c) => on(term) * x * k[c]);
+  const unit = (v) => { const n = Math.hypot(...v); return v.map((x) => x / n); };
   return {
     u_model: columnMajor(model),
     u_normalMatrix: columnMajor(normalMatrix(model)),
     u_viewProjection: columnMajor(viewProjection),
     u_eyeWorldPosition: scene.camera.eye.slice(),
-    u_k_ambient: mat.ambient.slice(),
-    u_k_diffuse: mat.diffuse.slice(),
-    u_k_specular: mat.specular.slice(),
-    u_k_emission: mat.emission.slice(),
     u_shininess: mat.shininess,
-    u_globalAmbient: scene.global_ambient.slice(),
-    u_terms: CONTRACT.terms.map((t) => (terms[t] ? 1.0 : 0.0)),
+    u_emission: mat.emission.map((x) => on("emission") * x),
+    u_globalAmbientProduct: product("ambient", scene.global_ambient, mat.ambient),
     u_specularModel: SPECULAR_MODELS[scene.specular_model],
     u_lightCount: lights.length,
     u_lightType: perLight((l) => LIGHT_TYPES[l.type], 0),
     u_lightWorldPosition: perLight((l) => l.position.slice(), [0, 0, 0]),
-    u_lightWorldDirection: perLight((l) => l.direction.slice(), [0, 0, -1]),
-    u_I_ambient: perLight((l) => l.ambient.slice(), [0, 0, 0]),
-    u_I_diffuse: perLight((l) => l.diffuse.slice(), [0, 0, 0]),
-    u_I_specular: perLight((l) => l.specular.slice(), [0, 0, 0]),
+    u_lightWorldDirection: perLight((l) => unit(l.direction), [0, 0, -1]),
+    u_ambientProduct: perLight((l) => product("ambient", l.ambient, mat.ambient), [0, 0, 0]),
+    u_diffuseProduct: perLight((l) => product("diffuse", l.diffuse, mat.diffuse), [0, 0, 0]),
+    u_specularProduct: perLight((l) => product("specular", l.specular, mat.specular), [0, 0, 0]),
     u_attenuation: perLight((l) => l.attenuation.slice(), [1, 0, 0]),
     u_spotCosCutoff: perLight(cosCutoff, -1.0),
     u_spotExponent: perLight((l) => l.exponent, 0),

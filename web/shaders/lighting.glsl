@@ -25,17 +25,18 @@
 #define SPECULAR_MODEL u_specularModel
 #endif
 
-// Material: k_a, k_d, k_s, k_e and the shininess exponent n.
-uniform vec3 u_k_ambient;
-uniform vec3 u_k_diffuse;
-uniform vec3 u_k_specular;
-uniform vec3 u_k_emission;
-uniform float u_shininess;
+// The products of a light's intensity and the material's coefficient (I_a k_a, I_d k_d, I_s k_s),
+// times the term's switch (1 on, 0 off), are the same for every pixel: the page and the reference
+// multiply them once, on the CPU (web/js/transforms.js, reference/transforms.py), and the shader
+// receives the products, as in the classic textbooks' "ambientProduct".
 
-// Scene-wide: the global ambient light I_ga, the switches of the four terms (1 on, 0 off, in the
-// order TERM_SLOT_*), the specular model and the eye.
-uniform vec3 u_globalAmbient;
-uniform vec4 u_terms;
+// Material: the shininess exponent n; emission k_e and the global ambient I_ga k_a (each times
+// its term's switch).
+uniform float u_shininess;
+uniform vec3 u_emission;                           // k_e
+uniform vec3 u_globalAmbientProduct;               // I_ga k_a
+
+// Scene-wide: the specular model and the eye.
 uniform int u_specularModel;
 uniform vec3 u_eyeWorldPosition;
 
@@ -43,10 +44,10 @@ uniform vec3 u_eyeWorldPosition;
 uniform int u_lightCount;
 uniform int u_lightType[MAX_LIGHTS];
 uniform vec3 u_lightWorldPosition[MAX_LIGHTS];   // point and spot lights
-uniform vec3 u_lightWorldDirection[MAX_LIGHTS];  // the way the light travels (directional, spot)
-uniform vec3 u_I_ambient[MAX_LIGHTS];
-uniform vec3 u_I_diffuse[MAX_LIGHTS];
-uniform vec3 u_I_specular[MAX_LIGHTS];
+uniform vec3 u_lightWorldDirection[MAX_LIGHTS];  // unit: the way the light travels (directional, spot)
+uniform vec3 u_ambientProduct[MAX_LIGHTS];       // I_a k_a
+uniform vec3 u_diffuseProduct[MAX_LIGHTS];       // I_d k_d
+uniform vec3 u_specularProduct[MAX_LIGHTS];      // I_s k_s
 uniform vec3 u_attenuation[MAX_LIGHTS];          // c1, c2, c3
 uniform float u_spotCosCutoff[MAX_LIGHTS];       // cos(cutoff); -1 (cutoff 180) means no cone
 uniform float u_spotExponent[MAX_LIGHTS];
@@ -115,7 +116,7 @@ struct IncidentLight {
 IncidentLight incidentLight(int i, int type, vec3 P, vec3 N) {
     IncidentLight light = IncidentLight(N, 1.0, 1.0);
     if (type == LIGHT_DIRECTIONAL) {                      // the sun: the same L everywhere
-        light.L = -normalize(u_lightWorldDirection[i]);
+        light.L = -u_lightWorldDirection[i];
         return light;
     }
     vec3 toLight = u_lightWorldPosition[i] - P;           // a bulb: L varies over the surface
@@ -128,7 +129,7 @@ IncidentLight incidentLight(int i, int type, vec3 P, vec3 N) {
 #endif
     light.att = attenuation(d, u_attenuation[i]);
     if (type == LIGHT_SPOT) {                             // a spot: a bulb inside a cone
-        light.spot = spotFactor(light.L, normalize(u_lightWorldDirection[i]), u_spotCosCutoff[i], u_spotExponent[i]);
+        light.spot = spotFactor(light.L, u_lightWorldDirection[i], u_spotCosCutoff[i], u_spotExponent[i]);
     }
     return light;
 }
@@ -195,14 +196,14 @@ LightTerms shadeLight(int i, int type, vec3 P, vec3 N, vec3 V) {
     t.diffuse = diffuseFactor(t.NdotL);
     float w = t.incident.att * t.incident.spot;             // how much of light i arrives
 #ifdef TERM_AMBIENT
-    t.I_ambient = w * u_terms[TERM_SLOT_AMBIENT] * u_I_ambient[i] * u_k_ambient;                  // I_a k_a
+    t.I_ambient = w * u_ambientProduct[i];                     // I_a k_a
 #endif
 #ifdef TERM_DIFFUSE
-    t.I_diffuse = w * u_terms[TERM_SLOT_DIFFUSE] * u_I_diffuse[i] * u_k_diffuse * t.diffuse;      // I_d k_d (N.L)
+    t.I_diffuse = (w * t.diffuse) * u_diffuseProduct[i];       // I_d k_d (N.L)
 #endif
 #ifdef TERM_SPECULAR
     t.specular = specularFactor(N, t.incident.L, V, t.NdotL);
-    t.I_specular = w * u_terms[TERM_SLOT_SPECULAR] * u_I_specular[i] * u_k_specular * t.specular; // I_s k_s spec^n
+    t.I_specular = (w * t.specular) * u_specularProduct[i];    // I_s k_s spec^n
 #endif
     return t;
 }
@@ -217,10 +218,10 @@ vec3 lightSum(LightTerms t) {
 vec3 shadeBase() {
     vec3 base = vec3(0.0);
 #ifdef TERM_EMISSION
-    base += u_terms[TERM_SLOT_EMISSION] * u_k_emission;                   // k_e
+    base += u_emission;                  // k_e
 #endif
 #ifdef TERM_AMBIENT
-    base += u_terms[TERM_SLOT_AMBIENT] * u_globalAmbient * u_k_ambient;   // I_ga k_a
+    base += u_globalAmbientProduct;      // I_ga k_a
 #endif
     return base;
 }

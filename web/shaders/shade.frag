@@ -30,8 +30,8 @@ vec4 probe(vec3 P, vec3 N, vec3 V) {
     if (u_probeOutput == PROBE_OUTPUT_P) return vec4(P, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_N) return vec4(N, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_V) return vec4(V, 1.0);
-    if (u_probeOutput == PROBE_OUTPUT_EMISSION) return vec4(u_terms[TERM_SLOT_EMISSION] * u_k_emission, 1.0);
-    if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_terms[TERM_SLOT_AMBIENT] * u_globalAmbient * u_k_ambient, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_EMISSION) return vec4(u_emission, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_globalAmbientProduct, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_COLOUR) return vec4(shade(P, N, V), 1.0);
     LightTerms t = shadeLight(u_probeLight, u_lightType[u_probeLight], P, N, V);
     vec3 L = t.incident.L;
