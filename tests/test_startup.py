@@ -1,5 +1,5 @@
 """Start-up (issue 9, time to first frame): index.html asks at once for every module main.js
-imports and every file it reads, and for the WebGL2 context before all of them. These tests keep
+imports and every file it reads. These tests keep
 those lists true: a module added to the import graph, or a data file no longer read, fails here,
 and in the page each preloaded file is fetched once (the preload is used, not fetched again)."""
 import re
@@ -30,7 +30,7 @@ def links(rel):
 
 def test_every_module_main_imports_is_preloaded_and_nothing_else():
     scripts = re.findall(r'<script type="module" src="js/([^"]+)"', HEAD)
-    assert scripts == ["context.js", "main.js"]             # the context asked for first
+    assert scripts == ["main.js"]
     wanted = set(import_closure("main.js")) - set(scripts)
     preloaded = [h.removeprefix("js/") for h in links("modulepreload")]
     assert len(preloaded) == len(set(preloaded))

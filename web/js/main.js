@@ -70,8 +70,8 @@ function showNoWebGL(lang, e) {
 }
 
 async function start() {
-  // Everything the page reads, downloading at once (index.html preloads it, js/context.js has
-  // the WebGL2 context made meanwhile).
+  // Everything the page reads, downloading at once (index.html preloads it). (Asking for the WebGL2
+  // context meanwhile, to overlap its making with the downloads, measured slower: issue 9's notes.)
   const context = loadContext();
   const [ctx, files, teapotText, lesson] = await Promise.all([context, loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text()),

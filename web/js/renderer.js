@@ -5,7 +5,6 @@ import { buildProgram, setUniforms } from "./program.js";
 import { shaderDefines, uniforms } from "./transforms.js";
 import { CONTRACT, indexOf } from "./contract.js";
 import { boundingSphere, frontFaceWinding } from "./culling.js";
-import { getContext } from "./context.js";
 
 export class WebGLUnavailable extends Error {}
 
@@ -18,7 +17,8 @@ export class Renderer {
   constructor(canvas, shaderFiles) {
     this.canvas = canvas;
     this.files = shaderFiles;
-    const gl = getContext(canvas);     // made early, as the page loaded (context.js)
+    // antialias off: one sample per pixel, as the goldens; preserveDrawingBuffer: readable later.
+    const gl = canvas.getContext("webgl2", { antialias: false, preserveDrawingBuffer: true, alpha: true, premultipliedAlpha: false });
     if (!gl) throw new WebGLUnavailable("This browser offers no WebGL2, which the Lighting Explorer needs.");
     this.gl = gl;
     this.programs = new Map();
