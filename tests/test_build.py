@@ -148,3 +148,19 @@ def test_render_in_the_browser_draws_a_scene_with_a_mesh_file(tmp_path):
     # The PNG has no coverage (alpha): its colours are held to the golden's on the compared pixels.
     fig = compare(np.dstack([drawn, np.full(drawn.shape[:2], 255, np.uint8)]), golden, mask)
     assert fig["max_error"] <= TOL.max_steps and fig["share_within"] >= TOL.min_share_within, fig
+
+
+def test_the_server_is_quiet_about_a_client_that_hangs_up_and_only_that(capsys):
+    """A browser closed while its preloads download resets the connection: normal, not an error
+    (the peer benchmark's test read the printed traceback as a failure)."""
+    from reference.tools.server import BackgroundServer
+    background = BackgroundServer()
+    try:
+        for error, printed in ((ConnectionResetError(), False), (BrokenPipeError(), False), (ValueError("bad"), True)):
+            try:
+                raise error
+            except Exception:
+                background.server.handle_error(None, ("127.0.0.1", 1))
+            assert ("Traceback" in capsys.readouterr().err) == printed, error
+    finally:
+        background.server.server_close()

@@ -8,6 +8,7 @@
 """
 import functools
 import http.server
+import sys
 import threading
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
@@ -44,9 +45,19 @@ class Handler(http.server.SimpleHTTPRequestHandler):
             super().log_message(fmt, *args)
 
 
+class Server(http.server.ThreadingHTTPServer):
+    """A browser that hangs up mid-answer (a page closed, a preload it no longer needs) is normal:
+    not an error to print. Any other failure of a request is printed as before."""
+
+    def handle_error(self, request, client_address):
+        if isinstance(sys.exc_info()[1], ConnectionError):    # BrokenPipeError, ConnectionResetError
+            return
+        super().handle_error(request, client_address)
+
+
 def make_server(host="127.0.0.1", port=8000, scenes_dir=SCENES, quiet=False):
     handler = functools.partial(Handler, scenes_dir=scenes_dir, quiet=quiet)
-    return http.server.ThreadingHTTPServer((host, port), handler)
+    return Server((host, port), handler)
 
 
 class BackgroundServer:
@@ -57,7 +68,7 @@ class BackgroundServer:
         if handler is None:
             self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True)
         else:
-            self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+            self.server = Server(("127.0.0.1", 0), handler)
 
     def __enter__(self):
         threading.Thread(target=self.server.serve_forever, daemon=True).start()
