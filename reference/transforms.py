@@ -121,7 +121,7 @@ def shader_defines(scene, specialized=False):
     defines.append("SPECIALIZED")
     defines += [glsl_name("TERM", t) for t in TERMS if scene["terms"][t]]
     defines.append(f"SPECULAR_MODEL {glsl_name('SPECULAR', scene['specular_model'])}")
-    calls = "".join(f" colour += lightSum(shadeLight({i}, {glsl_name('LIGHT', l['type'])}, P, N, V));"
+    calls = "".join(f" colour += lightColour({i}, {glsl_name('LIGHT', l['type'])}, P, N, V);"
                     for i, l in enumerate(scene["lights"]))
     defines.append(f"ADD_EACH_LIGHT(colour, P, N, V){calls}")
     return defines

@@ -80,8 +80,8 @@ def test_specialized_defines_unroll_the_lights_with_constant_types():
     assert "SPECULAR_MODEL SPECULAR_PHONG" in defines and "TERM_EMISSION" not in defines
     assert "TERM_AMBIENT" in defines and "TERM_DIFFUSE" in defines and "TERM_SPECULAR" in defines
     add = next(d for d in defines if d.startswith("ADD_EACH_LIGHT("))
-    assert add == ("ADD_EACH_LIGHT(colour, P, N, V) colour += lightSum(shadeLight(0, LIGHT_POINT, P, N, V));"
-                   " colour += lightSum(shadeLight(1, LIGHT_SPOT, P, N, V));")
+    assert add == ("ADD_EACH_LIGHT(colour, P, N, V) colour += lightColour(0, LIGHT_POINT, P, N, V);"
+                   " colour += lightColour(1, LIGHT_SPOT, P, N, V);")
     assert shader_defines(parse_scene({"shading": "vertex"})) == ["SHADING_VERTEX"]
 
 

@@ -135,7 +135,7 @@ export function shaderDefines(scene, specialized = false, unrollUpTo = Infinity)
   defines.push("SPECIALIZED");
   for (const t of CONTRACT.terms) if (scene.terms[t]) defines.push(glslName("TERM", t));
   defines.push(`SPECULAR_MODEL ${glslName("SPECULAR", scene.specular_model)}`);
-  const calls = scene.lights.map((l, i) => ` colour += lightSum(shadeLight(${i}, ${glslName("LIGHT", l.type)}, P, N, V));`).join("");
+  const calls = scene.lights.map((l, i) => ` colour += lightColour(${i}, ${glslName("LIGHT", l.type)}, P, N, V);`).join("");
   if (scene.lights.length <= unrollUpTo) defines.push(`ADD_EACH_LIGHT(colour, P, N, V)${calls}`);
   return defines;
 }

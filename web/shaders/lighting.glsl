@@ -190,8 +190,9 @@ struct LightTerms {
     vec3 I_specular;    // att spot I_s k_s spec^n
 };
 
-LightTerms shadeLight(int i, int type, vec3 P, vec3 N, vec3 V) {
-    LightTerms t = LightTerms(incidentLight(i, type, P, N), 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0));
+// What the surface at P does with the light that arrives there (light i's `incident`).
+LightTerms surfaceTerms(int i, IncidentLight incident, vec3 N, vec3 V) {
+    LightTerms t = LightTerms(incident, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0));
     t.NdotL = dot(N, t.incident.L);
     t.diffuse = diffuseFactor(t.NdotL);
     float w = t.incident.att * t.incident.spot;             // how much of light i arrives
@@ -208,8 +209,20 @@ LightTerms shadeLight(int i, int type, vec3 P, vec3 N, vec3 V) {
     return t;
 }
 
+LightTerms shadeLight(int i, int type, vec3 P, vec3 N, vec3 V) {
+    return surfaceTerms(i, incidentLight(i, type, P, N), N, V);
+}
+
 vec3 lightSum(LightTerms t) {
     return t.I_ambient + t.I_diffuse + t.I_specular;
+}
+
+// Light i's share of the colour at P. Outside a spot's cone nothing of it arrives and the rest is
+// skipped: a test whole regions of pixels answer alike, so a branch that is cheap even in software.
+vec3 lightColour(int i, int type, vec3 P, vec3 N, vec3 V) {
+    IncidentLight incident = incidentLight(i, type, P, N);
+    if (type == LIGHT_SPOT && incident.spot == 0.0) return vec3(0.0);
+    return lightSum(surfaceTerms(i, incident, N, V));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -230,11 +243,11 @@ vec3 shadeBase() {
 vec3 shade(vec3 P, vec3 N, vec3 V) {
     vec3 colour = shadeBase();
 #ifdef ADD_EACH_LIGHT
-    ADD_EACH_LIGHT(colour, P, N, V)          // specialized: colour += lightSum(shadeLight(0, LIGHT_..., P, N, V)); ...
+    ADD_EACH_LIGHT(colour, P, N, V)          // specialized: colour += lightColour(0, LIGHT_..., P, N, V); ...
 #else
     for (int i = 0; i < MAX_LIGHTS; ++i) {
         if (i >= u_lightCount) break;
-        colour += lightSum(shadeLight(i, u_lightType[i], P, N, V));
+        colour += lightColour(i, u_lightType[i], P, N, V);
     }
 #endif
     return clamp(colour, 0.0, 1.0);
