@@ -43,10 +43,12 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
   // one the page scrolls, and the view takes its width and at most 60 % of the window's height.
   function applyLayout() {
-    const stage = canvas.closest(".stage");
+    const stage = canvas.closest(".stage"), wrap = canvas.parentElement;
     const box = stage.getBoundingClientRect();
     const fills = window.innerWidth > 820;
-    const roomH = fills ? box.height : Math.min(box.width * 0.75, window.innerHeight * 0.6);
+    // The room left by whatever else the stage shows (nothing now; a caption above it once cut the view).
+    const others = [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
+    const roomH = fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6);
     const layout = canvasLayout(store.ui, store.scene, box.width, roomH, window.devicePixelRatio);
     renderer.resize(layout.w, layout.h);
     canvas.style.width = `${layout.css[0]}px`;

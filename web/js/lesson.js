@@ -9,6 +9,7 @@ import { say } from "./i18n.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
+// The plots move as their live box; the step's own plot alone is shown (style.css, by data-plot).
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
   lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
 // What a step leaves as it was: the language, the text size, the resolution, the tennis balls.
@@ -55,7 +56,7 @@ export function stepSettings(lesson, n) {
 
 const typing = (target) => target.closest && target.closest("input:not([type=range]):not([type=checkbox]), textarea, select");
 
-// The lesson's bar (#lesson), its keys, and what each step opens.
+// The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
 // probeAt(x, y): the probe (probe-panel.js); canvas: the view.
 export function setupLesson({ store, lesson, probeAt, canvas }) {
   const $ = (sel) => document.querySelector(sel);
@@ -71,20 +72,23 @@ export function setupLesson({ store, lesson, probeAt, canvas }) {
     if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
   }
 
-  // The step's figures beside its caption; the last step's back where they were.
-  const away = [];   // [element, placeholder]
+  // The step's figures beside its caption, their headings in the side column hidden (nothing
+  // under them); the last step's figures back where they were, their headings shown again.
+  const away = [], headings = [];   // [element, placeholder]; the headings hidden
   function showFigures() {
     for (const [e, mark] of away.splice(0)) mark.replaceWith(e);
+    for (const h of headings.splice(0)) h.hidden = false;
     const n = step();
     const box = $("#lesson-figure");
     for (const sel of (n && PANELS[lesson.steps[n - 1].panel]) || []) {
-      const e = $(sel), mark = document.createComment(sel);
+      const e = $(sel), mark = document.createComment(sel), heading = e.previousElementSibling;
+      if (heading && heading.tagName === "H2" && !headings.includes(heading)) { heading.hidden = true; headings.push(heading); }
       e.replaceWith(mark);
       box.append(e);
       away.push([e, mark]);
     }
     box.hidden = away.length === 0;
-    $(".stage").scrollTop = 0;     // the view and its caption in sight
+    $(".side").scrollTop = 0;      // the step's title, caption and figure in sight
   }
   const step = () => store.ui.step;
 

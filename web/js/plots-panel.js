@@ -25,14 +25,16 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const lights = store.scene.lights;
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
-    if (light) figures.append(attenuationPlot(light, words), spotPlot(light, words));
-    figures.append(lobePlot(store.scene.material.shininess, words));
+    const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
+    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
+    figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
   }
 
   function showTennis() {
     raysInput.value = String(store.ui.tennis);
     tiltInput.value = String(store.ui.tilt);
     document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
+    document.querySelector("#tennis-n-value").textContent = String(store.ui.tennis);  // the rays, beside theirs
     const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, STRINGS[store.ui.lang]);
     tennisBox.replaceChildren(svg);
     tennis = { received, expected };

@@ -106,7 +106,8 @@ export function lobePlot(n, t) {
 // N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees: the patch
 // catches about N cos(tilt) of them. Returns {svg, received}.
 export function tennisBalls(n, tilt, t) {
-  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot tennis", role: "img", "aria-label": t.tennis });
+  const TH = H + 20;      // room under the patch for the readout's two lines (it fits in large text)
+  const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": t.tennis });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.
   const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
@@ -124,7 +125,9 @@ export function tennisBalls(n, tilt, t) {
   }
   root.append(svg("line", { x1: cx - half, y1: y0 + dy, x2: cx + half, y2: y0 - dy, class: "patch" }));
   const expected = n * Math.cos((tilt * Math.PI) / 180);
-  root.append(svg("text", { x: 6, y: H - 2, class: "axis-label" },
-    `θ = ${tilt}°; ${t.received}: ${received} / ${n};  N cos θ = ${expected.toFixed(2)}`));
+  const readout = svg("text", { x: 6, y: TH - 22, class: "axis-label" });
+  readout.append(svg("tspan", { x: 6 }, `θ = ${tilt}°; ${t.received}: ${received} / ${n};`),
+    svg("tspan", { x: 6, y: TH - 4 }, `N cos θ = ${expected.toFixed(2)}`));
+  root.append(readout);
   return { svg: root, received, expected };
 }
