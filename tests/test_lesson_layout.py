@@ -165,7 +165,8 @@ def test_a_heading_whose_content_moved_is_hidden_and_comes_back(browser, page):
         page.click("#lesson-prev")
     assert page.evaluate("window.lightingExplorer.step") == 7
     assert not equation.is_visible() and tennis.is_visible()
-    assert not page.locator(".side section.probe").is_visible()     # its box, all moved, not left empty
+    # its box, the equation and numbers moved, shows only what is left in it (the probe's diagram), never empty
+    assert page.locator(".side section.probe").is_visible() == page.locator("#probe-diagram").is_visible()
     page.click("#lesson-prev")                           # step 6: the equation back under its heading
     assert equation.is_visible() and page.locator(".side #equation").is_visible()
     for _ in range(5):
