@@ -463,7 +463,7 @@ def test_keyboard_shortcuts_and_help(browser, page):
     assert state(page)["terms"]["specular"] is False
     page.keyboard.press("v")
     assert state(page)["shading"] == "vertex"
-    page.keyboard.press("b")
+    page.keyboard.press("n")
     assert state(page)["specular_model"] == "phong"
     page.keyboard.press("m")
     assert state(page)["mesh"]["shape"] == "plane"

@@ -153,7 +153,7 @@ def test_the_diagram_in_the_plane_of_n_and_l(browser, page, tmp_path):
     page.keyboard.press("g")
     page.wait_for_timeout(100)
     assert size() > normal
-    page.keyboard.press("b")
+    page.keyboard.press("n")
     probe = click_pixel(page, 90, 100)
     alpha = float(re.search(r"([\d.]+)°", box.locator("[data-angle=alpha]").text_content()).group(1))
     RdotV = probe["lights"][0]["RdotV"]

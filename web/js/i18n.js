@@ -5,8 +5,8 @@ export const STRINGS = {
   it: {
     title: "Esploratore dell'illuminazione", subtitle: "modello di illuminazione locale",
     view: "Vista", single: "singola", split: "divisa", terms: "un pannello per termine", shininess: "sequenza di lucentezza",
-    compare: "Confronto", vertexFragment: "vertex | fragment", phongBlinn: "Phong | Blinn-Phong", frozen: "prima | dopo (destra bloccata)",
-    flatVertex: "piatta | vertex", flatFragment: "piatta | fragment", meshFile: "file della mesh", builtInShapes: "forme predefinite",
+    compare: "Confronto", vertexFragment: "per vertice | per fragment", phongBlinn: "Phong | Blinn-Phong", frozen: "prima | dopo (destra bloccata)",
+    flatVertex: "piatta | per vertice", flatFragment: "piatta | per fragment", meshFile: "file della mesh", builtInShapes: "forme predefinite",
     openMesh: "apri mesh", meshLoading: "lettura di {name}: {phase} {percent}%", meshLoaded: "{name}: {triangles} triangoli",
     meshMissing: "{name}: la scena nomina il file della mesh {file}, che non è stato scelto; scegli la scena e la mesh insieme (o apri prima la mesh); la scena attuale resta",
     meshLocal: "mesh da un file locale: un link non può portarla con sé",
@@ -37,14 +37,14 @@ export const STRINGS = {
     meshFetch: "{name}: impossibile caricare il file della mesh ({status})",
     meshNotLoaded: "{name}: la scena nomina il file della mesh {file}, che il link non porta con sé; si mostra la scena predefinita",
     meshDefault: "si mostra la scena predefinita",
-    speedDetail: "dettaglio", speedMs: "{method} ms", speedError: "errore massimo {method}",
+    speedDetail: "dettaglio", speedMs: "{method}: ms", speedError: "{method}: errore massimo",
     benchMachine: "{renderer}, {cpus} CPU{quick}: {studies}. L'ombreggiatura per vertice smette di convenire a: {crossovers}.",
     benchQuick: " (esecuzione rapida)", benchNever: "mai, fino alla mesh più fine", benchTriangles: "{n} triangoli",
     verdictNone: "nessuna misura tiene ogni pixel entro 1/255", verdictBest: "{method} al dettaglio {detail}: {ms} ms",
     verdictCheapest: " (il metodo più semplice tra quelli veloci quanto {method} al dettaglio {detail}, {ms} ms)",
     verdictRival: "; {method} richiederebbe il dettaglio {detail}: {ms} ms", verdictNoRival: "; {method}: nessun dettaglio misurato basta",
     "study:diffuse-sphere": "sfera diffusa", "study:narrow-spot-plane": "piano sotto uno spot stretto", "study:shiny-sphere": "sfera lucida",
-    "study:teapot": "teiera", "study:diffuse-cube": "cubo diffuso", "short:flat": "piatta", "short:vertex": "vertex", "short:fragment": "fragment", "study:scaling": "costo in funzione dei triangoli", unitDeg: "°", unitPx: "px",
+    "study:teapot": "teiera", "study:diffuse-cube": "cubo diffuso", "short:flat": "piatta", "short:vertex": "per vertice", "short:fragment": "per fragment", "study:scaling": "costo in funzione dei triangoli", unitDeg: "°", unitPx: "px",
     clampedTo: "{typed} è fuori intervallo: usato {used} (ammesso: da {lo} a {hi})", unusedBy: "non usati da una luce",
     lessonStart: "lezione", lessonPrev: "◀ indietro", lessonNext: "avanti ▶", lessonExit: "esci dalla lezione",
     statusLine: "{shape}, ombreggiatura {shading}, {model}; luci: {lights}", noLights: "nessuna",
@@ -74,6 +74,8 @@ export const STRINGS = {
     measureStep: "misura {done} di {total}", measureCancel: "annulla",
     measureCancelled: "misura annullata: nessun risultato applicato", meshBuilding: "costruzione della mesh…",
     frameIdle: "fermo", lectureStar: "★ = materiale della tabella della lezione",
+    // -- class fixes: the plots' light, the terms switched off
+    plotLight: "luce dei grafici", termsOff: "spenti: {terms}",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -147,6 +149,8 @@ export const STRINGS = {
     measureStep: "measuring {done} of {total}", measureCancel: "cancel",
     measureCancelled: "measurement cancelled: no result applied", meshBuilding: "building the mesh…",
     frameIdle: "idle", lectureStar: "★ = a material of the lecture's table",
+    // -- class fixes: the plots' light, the terms switched off
+    plotLight: "the plots' light", termsOff: "off: {terms}",
   },
 };
 
@@ -155,8 +159,8 @@ export const SHORTCUTS = [
   ["d", { it: "riflessione diffusa sì/no", en: "diffuse on/off" }],
   ["s", { it: "riflessione speculare sì/no", en: "specular on/off" }],
   ["e", { it: "emissione sì/no", en: "emission on/off" }],
-  ["v", { it: "per fragment / per vertice / flat", en: "fragment / vertex / flat shading" }],
-  ["b", { it: "Phong / Blinn-Phong", en: "Phong / Blinn-Phong" }],
+  ["v", { it: "per fragment / per vertice / piatta", en: "fragment / vertex / flat shading" }],
+  ["n", { it: "Phong / Blinn-Phong", en: "Phong / Blinn-Phong" }],
   ["m", { it: "oggetto successivo", en: "next mesh" }],
   ["1", { it: "vista singola", en: "single view" }],
   ["2", { it: "vista divisa", en: "split view" }],
@@ -174,6 +178,10 @@ export const SHORTCUTS = [
   ["Ctrl+Z", { it: "annulla", en: "undo" }],
   ["Ctrl+Shift+Z, Ctrl+Y", { it: "ripeti", en: "redo" }],
   ["p", { it: "anima / ferma la luce o l'oggetto", en: "animate / pause the light or the object" }],
+  // -- class fixes: the clicker's keys, the probe
+  ["b, .", { it: "schermo nero (un tasto qualsiasi o un clic lo toglie)", en: "black screen (any key or a click brings the page back)" }],
+  ["PageDown / PageUp", { it: "passo successivo / precedente della lezione", en: "next / previous lesson step" }],
+  [{ it: "clic sull'oggetto", en: "click the object" }, { it: "sonda il pixel", en: "probe the pixel" }],
 ];
 
 export const LANGUAGES = Object.keys(STRINGS);

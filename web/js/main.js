@@ -22,6 +22,7 @@ import { createIo, readStart, validated } from "./io.js";
 import { setupMeshOpen } from "./meshopen.js";
 import { loadLesson, setupLesson } from "./lesson.js";
 import { statusText } from "./status-line.js";
+import { setupBlackout } from "./blackout.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
 import { exposeHook } from "./testhook.js";
 import { setupDrawer } from "./drawer.js";
@@ -133,8 +134,9 @@ async function start() {
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(structuredClone(store.opened)));
+  const blackout = setupBlackout();
   setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false),
-    p: animation.toggle });
+    p: animation.toggle, b: blackout.show, ".": blackout.show });
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
   store.subscribe(["scene", "lang"], showStatus);

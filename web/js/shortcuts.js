@@ -20,7 +20,7 @@ function showHelp(list, lang) {
   list.replaceChildren();
   for (const [key, words] of SHORTCUTS) {
     const dt = document.createElement("dt"), dd = document.createElement("dd"), kbd = document.createElement("kbd");
-    kbd.textContent = key;
+    kbd.textContent = typeof key === "string" ? key : key[lang];   // a gesture has words of its own
     dt.append(kbd);
     dd.textContent = words[lang];
     list.append(dt, dd);
@@ -44,7 +44,8 @@ export function setupShortcuts(store, extra = {}) {
   const actions = {
     a: () => toggleTerm("ambient"), d: () => toggleTerm("diffuse"), s: () => toggleTerm("specular"), e: () => toggleTerm("emission"),
     v: () => store.editScene(["shading"], next(CONTRACT.shading_methods, scene().shading)),
-    b: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
+    // n: what is raised to the exponent n (R·V or N·H); b and "." are the clicker's black screen
+    n: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
     m: () => store.editScene(["mesh", "shape"], next(Object.keys(CONTRACT.shapes), scene().mesh.shape)),
     ...Object.fromEntries(CONTRACT.views.map((view, i) => [String(i + 1), () => store.set({ view })])),
     r: () => resetCamera(store), f: toggleFullscreen, g: () => store.set({ large: !store.ui.large }),
