@@ -92,12 +92,22 @@ function splitPanels(s, ui, frozen, w, h, words) {
   if (ui.split === "side") {
     const half = Math.floor(w / 2);
     const a = [0, 0, half, h], b = [half, 0, half, h];        // two halves of one size: pixel beside pixel
-    return [{ scene: left, rect: a, scissor: a, label: label(left), defines: leftDefines },
-      { scene: right, rect: b, scissor: b, label: label(right), defines: [] }];
+    const [l, r] = [left, right].map((scene) => wholeInHalf(scene, w, half));
+    return [{ scene: l, rect: a, scissor: a, label: label(left), defines: leftDefines },
+      { scene: r, rect: b, scissor: b, label: label(right), defines: [] }];
   }
   const x = Math.round(w * ui.divider);
   return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left), defines: leftDefines },
     { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [] }];
+}
+
+// A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
+// widened until its width spans the full view's, tan(fov'/2) = tan(fov/2) * fullAspect / halfAspect.
+function wholeInHalf(scene, fullW, halfW) {
+  const widen = fullW / halfW;                      // fullAspect / halfAspect (the same height)
+  if (!(widen > 1)) return scene;
+  const t = Math.tan((scene.camera.fov_y * Math.PI) / 360) * widen;
+  return variant(scene, (v) => { v.camera.fov_y = (360 / Math.PI) * Math.atan(t); });
 }
 
 // The index of the panel whose scissor holds pixel (px, py), -1 for none.
