@@ -17,8 +17,10 @@ export function textOf(message, language = lang) {
   return say(language, message.key, message.args);
 }
 
-export function notify(message, kind = "info") {
+// `tag`: a notice of that tag replaces the one on the page (one at a time, never a pile).
+export function notify(message, kind = "info", tag = "") {
   const text = textOf(message);
+  if (tag) for (const old of shown.filter((e) => e.tag === tag)) old.remove();
   log.texts.push(text);
   const item = document.createElement("div");
   item.className = `msg ${kind}`;
@@ -29,8 +31,9 @@ export function notify(message, kind = "info") {
   close.type = "button";
   close.textContent = "×";
   close.setAttribute("aria-label", say(lang, "close"));
-  const entry = { message, span, close };
+  const entry = { message, span, close, tag };
   const remove = () => { item.remove(); const i = shown.indexOf(entry); if (i >= 0) shown.splice(i, 1); };
+  entry.remove = remove;
   close.addEventListener("click", remove);
   item.append(span, close);
   box().append(item);

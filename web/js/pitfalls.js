@@ -3,7 +3,7 @@
 // the pitfall's defines, the right none), then measures on this device how far the two pictures
 // part and says it in a line. "None" goes back to the scene and view as they were before the first
 // pitfall was chosen (unless another scene was opened since: that one stays).
-import { pitfallDefines } from "./contract.js";
+import { CONTRACT, pitfallDefines } from "./contract.js";
 import { shaderDefines } from "./transforms.js";
 import { clone } from "./state.js";
 import { say } from "./i18n.js";
@@ -50,7 +50,8 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
     frame.drawNow();                                      // the frame as it was, in the same task
     result = { key, ...pictureDifference(bad.data, good.data, bad.width, panel.rect) };
     show();
-    if (announce) { announce = false; notify(line.textContent); }   // said where the drawer is closed too
+    // said where the drawer is closed too: one notice, the last pitfall's (it replaces the one before)
+    if (announce) { announce = false; notify(line.textContent, "info", "pitfall"); }
   }
 
   const schedule = () => { clearTimeout(timer); timer = setTimeout(measureNow, REMEASURE_MS); };
@@ -73,7 +74,10 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
       Object.assign(line.dataset, { changed: result.changed, total: result.total, max: result.max });
     }
     const end = /[.…]$/.test(text) ? "" : ".";
-    line.textContent = before ? `${text}${end} ${say(lang, "pitfallBack")}.` : `${text}${end}`;
+    // what the mistake is and why it is wrong (the contract's words), then what it changes here
+    const pitfall = CONTRACT.pitfalls.find((p) => p.key === key);
+    const explain = pitfall && pitfall.explain ? `${pitfall.explain[lang]} ` : "";
+    line.textContent = explain + (before ? `${text}${end} ${say(lang, "pitfallBack")}.` : `${text}${end}`);
   }
 
   // A pitfall chosen in the menu ("" for none).
@@ -86,6 +90,7 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
       before = opened = null;
       return;
     }
+    if (store.ui.step) store.set({ step: null });     // leave the lesson: no step's caption over the pitfall
     if (!before) before = { scene: clone(store.scene), ui: Object.fromEntries(KEPT_UI.map((k) => [k, store.ui[k]])) };
     const name = `pitfalls/${key}.json`;
     const response = await fetch(name);
