@@ -40,13 +40,21 @@ function math(...c) {
 }
 const BREAK = Symbol("break");   // a joint math() may break at, inside a bracket the eye keeps
 
-// The general equation, as the scene's specular model writes it.
-export function generalEquation(model) {
+// The general equation, as the scene's specular model writes it; a term switched off in `terms`
+// (scene.terms) is dimmed and struck through (class "term-off"), each term marked data-term.
+export function generalEquation(model, terms = {}) {
+  const term = (name, ...c) => {
+    const r = row(...c);
+    r.dataset.term = name;
+    if (terms[name] === false) r.setAttribute("class", "term-off");
+    return r;
+  };
   const spec = model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n"));
-  return math(mi("I"), mo("="), sub("k", "e"), BREAK, mo("+"), sub("I", "ga"), sub("k", "a"), mo("+"),
+  return math(mi("I"), mo("="), term("emission", sub("k", "e")), BREAK, mo("+"), term("ambient", sub("I", "ga"), sub("k", "a")), mo("+"),
     m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("), BREAK,
-    sub("I", "a"), sub("k", "a"), mo("+"), sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")),
-    mo("+"), sub("I", "s"), sub("k", "s"), spec, mo(")"));
+    term("ambient", sub("I", "a"), sub("k", "a")), mo("+"),
+    term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0"))),
+    mo("+"), term("specular", sub("I", "s"), sub("k", "s"), spec), mo(")"));
 }
 
 const add = (a, b) => a.map((x, i) => x + b[i]);

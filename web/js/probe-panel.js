@@ -34,10 +34,10 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     }
   }
 
-  const showEquation = () => equationBox.replaceChildren(generalEquation(store.scene.specular_model));
+  const showEquation = () => equationBox.replaceChildren(generalEquation(store.scene.specular_model, store.scene.terms));
 
   store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model"], showEquation);
+  store.subscribe(["scene.specular_model", "scene.terms"], showEquation);
   showValues();
   showEquation();
 
