@@ -55,7 +55,7 @@ def test_each_pitfall_opens_its_scene_split_and_measured_in_both_languages(brows
         assert page.evaluate("window.lightingExplorer.scene.mesh.shape") == raw["mesh"]["shape"]
         assert page.locator(".panel-label").all_text_contents() == [f"con la trappola: {spec['label']['it']}", "corretto"]
         it = page.locator(LINE).text_content()
-        assert it.startswith("su questo dispositivo "), it
+        assert it.startswith(spec["explain"]["it"] + " Su questo dispositivo "), it   # what and why, then the figures
         _, _, diff = halves(browser)
         changed = int(page.locator(LINE).get_attribute("data-changed"))
         assert changed == int((diff > 0).sum()), key
@@ -65,7 +65,7 @@ def test_each_pitfall_opens_its_scene_split_and_measured_in_both_languages(brows
             assert "non cambia nessun pixel (differenza massima 0/255)" in it
         drawer(page).select_option("#language", "en")
         en = page.locator(LINE).text_content()
-        assert en.startswith("on this device "), en
+        assert en.startswith(spec["explain"]["en"] + " On this device "), en
         assert ("changes no pixel" in en) == (changed == 0)
         assert page.locator(".panel-label").all_text_contents() == [f"with the pitfall: {spec['label']['en']}", "correct"]
 
