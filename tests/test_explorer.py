@@ -582,3 +582,17 @@ def test_a_device_without_highp_is_warned(browser):
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
     assert "no highp precision" in page.locator("#messages").text_content()
     context.close()
+
+
+def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, page):
+    """The page writes its state into the URL 50 ms after a change. A hash typed just then, with
+    that write landing between the typing and the hashchange event, was lost (the address bar
+    already held the page's state again; found by tests/test_fuzz.py on a clean clone). The write
+    is made here as the page makes it, right after the typing."""
+    page.keyboard.press("s")                                  # a change: the page's write is due
+    stale = page.evaluate("location.href")
+    typed = {"material": {"shininess": 77}}
+    page.evaluate("""([h, stale]) => { location.hash = h; history.replaceState(null, '', stale); }""",
+                  ["#s=" + json.dumps(typed).replace(" ", "") + "&lang=en", stale])
+    page.wait_for_function("window.lightingExplorer.scene.material.shininess === 77", timeout=5000)
+    assert page.evaluate("window.lightingExplorer.ui.lang") == "en"

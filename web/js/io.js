@@ -156,10 +156,14 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
   const writeUrlSoon = () => { clearTimeout(timer); if (!store.ui.playing) timer = setTimeout(writeUrl, 50); };
 
   // A hash typed or pasted into the address bar (not the one this page wrote).
-  window.addEventListener("hashchange", () => {
-    const typed = decodeHash(location.hash);
-    if ((typed.sceneText === null && typed.ui.step === undefined) || location.href === written) return;
-    const read = readHash(location.hash, store.ctx, store.scene, lesson);
+  // The hash is read from the event, not from the address bar: a write of this page's own, due
+  // just then, may already have put the state back over what was typed.
+  window.addEventListener("hashchange", (e) => {
+    if (e.newURL === written) return;
+    const hash = new URL(e.newURL).hash;
+    const typed = decodeHash(hash);
+    if (typed.sceneText === null && typed.ui.step === undefined) return;
+    const read = readHash(hash, store.ctx, store.scene, lesson);
     const named = read.scene && read.scene.mesh.file;
     if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
       notify({ key: "meshMissing", args: { name: "URL", file: named } }, "error");
