@@ -37,6 +37,5 @@ def glsl_defines():
     out = [f"MAX_LIGHTS {MAX_LIGHTS}"]
     out += [f"{glsl_name('LIGHT', n)} {i}" for n, i in LIGHT_TYPES.items()]
     out += [f"{glsl_name('SPECULAR', n)} {i}" for n, i in SPECULAR_MODELS.items()]
-    out += [f"{glsl_name('TERM_SLOT', n)} {i}" for i, n in enumerate(TERMS)]
     out += [f"{glsl_name('PROBE_OUTPUT', n)} {i}" for n, i in PROBE_OUTPUTS.items()]
     return out

@@ -3,7 +3,7 @@ uniforms the page sets from a scene (web/js/uniforms.js computes the same ones).
 import numpy as np
 
 from .contract import LIGHT_TYPES, MAX_LIGHTS, SPECULAR_MODELS, TERMS, glsl_name
-from .lighting import cos_cutoff
+from .lighting import cos_cutoff, normalize
 
 
 def rotation(axis, degrees):
@@ -84,10 +84,6 @@ def uniforms(scene):
     def product(term, intensity, k):
         return (float(terms[term]) * np.asarray(intensity, float) * np.asarray(k, float)).tolist()
 
-    def unit(v):
-        v = np.asarray(v, float)
-        return (v / np.linalg.norm(v)).tolist()
-
     return {
         "u_model": model.T.ravel().tolist(),                   # column-major, as GL takes it
         "u_normalMatrix": normal_matrix(model).T.ravel().tolist(),
@@ -100,7 +96,7 @@ def uniforms(scene):
         "u_lightCount": len(lights),
         "u_lightType": per_light(lambda l: LIGHT_TYPES[l["type"]], 0),
         "u_lightWorldPosition": per_light(lambda l: list(l["position"]), [0.0, 0.0, 0.0]),
-        "u_lightWorldDirection": per_light(lambda l: unit(l["direction"]), [0.0, 0.0, -1.0]),
+        "u_lightWorldDirection": per_light(lambda l: normalize(np.asarray([l["direction"]], float))[0].tolist(), [0.0, 0.0, -1.0]),
         "u_ambientProduct": per_light(lambda l: product("ambient", l["ambient"], mat["ambient"]), [0.0, 0.0, 0.0]),
         "u_diffuseProduct": per_light(lambda l: product("diffuse", l["diffuse"], mat["diffuse"]), [0.0, 0.0, 0.0]),
         "u_specularProduct": per_light(lambda l: product("specular", l["specular"], mat["specular"]), [0.0, 0.0, 0.0]),

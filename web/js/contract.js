@@ -21,7 +21,6 @@ export function glslDefines(contract = CONTRACT) {
     `MAX_LIGHTS ${contract.max_lights}`,
     ...contract.light_types.map((n, i) => `${glslName("LIGHT", n)} ${i}`),
     ...contract.specular_models.map((n, i) => `${glslName("SPECULAR", n)} ${i}`),
-    ...contract.terms.map((n, i) => `${glslName("TERM_SLOT", n)} ${i}`),
     ...contract.probe_outputs.map((n, i) => `${glslName("PROBE_OUTPUT", n)} ${i}`),
   ];
 }

@@ -101,7 +101,6 @@ export function uniforms(scene) {
   // same for every pixel, so multiplied here once rather than in the shader for each.
   const on = (term) => (terms[term] ? 1.0 : 0.0);
   const product = (term, I, k) => I.map((x, c) => on(term) * x * k[c]);
-  const unit = (v) => { const n = Math.hypot(...v); return v.map((x) => x / n); };
   return {
     u_model: columnMajor(model),
     u_normalMatrix: columnMajor(normalMatrix(model)),
@@ -114,7 +113,7 @@ export function uniforms(scene) {
     u_lightCount: lights.length,
     u_lightType: perLight((l) => LIGHT_TYPES[l.type], 0),
     u_lightWorldPosition: perLight((l) => l.position.slice(), [0, 0, 0]),
-    u_lightWorldDirection: perLight((l) => unit(l.direction), [0, 0, -1]),
+    u_lightWorldDirection: perLight((l) => normalize(l.direction), [0, 0, -1]),
     u_ambientProduct: perLight((l) => product("ambient", l.ambient, mat.ambient), [0, 0, 0]),
     u_diffuseProduct: perLight((l) => product("diffuse", l.diffuse, mat.diffuse), [0, 0, 0]),
     u_specularProduct: perLight((l) => product("specular", l.specular, mat.specular), [0, 0, 0]),

@@ -9,7 +9,7 @@
 // factor), 2. what the surface does with it (the ambient, diffuse and specular terms), 3. what
 // needs no light (emission and the global ambient), then the sum.
 //
-// MAX_LIGHTS, LIGHT_*, SPECULAR_*, TERM_SLOT_* and PROBE_OUTPUT_* are the contract
+// MAX_LIGHTS, LIGHT_*, SPECULAR_* and PROBE_OUTPUT_* are the contract
 // (web/data/params.json): web/js/shaders.js and reference/tools/egl_app.py write them as #defines
 // before this file. Specialized (as the page always draws; web/js/transforms.js and
 // reference/transforms.py write the defines), the shader keeps only the terms the scene uses
