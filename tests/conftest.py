@@ -65,7 +65,8 @@ def app_renderer(egl):
 @pytest.fixture(scope="session")
 def browser():
     from reference.tools.browser import Browser
-    with Browser(SCENES) as b:
+    from reference.tools.server import KEPT_BY_TESTS
+    with Browser(SCENES, keep=KEPT_BY_TESTS) as b:
         yield b
 
 

@@ -19,16 +19,19 @@ class BrowserError(RuntimeError):
 
 class Browser:
     """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors. The page
-    finds scenes_dir at scenes/, so a mesh file a scene names relative to itself is served too."""
+    finds scenes_dir at scenes/, so a mesh file a scene names relative to itself is served too.
+    keep: path prefixes the browser may keep between pages (server.KEPT_BY_TESTS in a test session,
+    where each test opens the page afresh); by default it fetches everything every time."""
 
-    def __init__(self, scenes_dir):
+    def __init__(self, scenes_dir, keep=()):
         self.scenes_dir = Path(scenes_dir)
+        self.keep = keep
         self.console_errors = []
 
     def __enter__(self):
         from playwright.sync_api import sync_playwright
         exe = shutil.which("chromium") or CHROMIUM
-        self._server = BackgroundServer(self.scenes_dir)
+        self._server = BackgroundServer(self.scenes_dir, keep=self.keep)
         self.url = self._server.__enter__()
         self._pw = sync_playwright().start()
         self._browser = self._pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)

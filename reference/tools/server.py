@@ -15,6 +15,11 @@ from urllib.parse import unquote, urlsplit
 
 from ..paths import SCENES, WEB
 
+# What a test session's browser may keep from one page to the next: the page's own code and data,
+# which nothing changes while tests run (not index.html, nor the scenes and meshes tests write).
+# `build.py serve` keeps nothing, so that a maintainer's shader edit shows at once.
+KEPT_BY_TESTS = ("/js/", "/shaders/", "/data/", "/lesson/", "/style.css", "/layout.css")
+
 
 class Handler(http.server.SimpleHTTPRequestHandler):
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
@@ -22,9 +27,10 @@ class Handler(http.server.SimpleHTTPRequestHandler):
                       ".json": "application/json", ".tsv": "text/tab-separated-values; charset=utf-8",
                       ".txt": "text/plain; charset=utf-8"}
 
-    def __init__(self, *args, scenes_dir=SCENES, quiet=False, **kwargs):
+    def __init__(self, *args, scenes_dir=SCENES, quiet=False, keep=(), **kwargs):
         self.scenes_dir = Path(scenes_dir)
         self.quiet = quiet
+        self.keep = keep     # path prefixes a browser may keep for an hour
         super().__init__(*args, directory=str(WEB), **kwargs)
 
     def translate_path(self, path):
@@ -37,7 +43,8 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         return super().translate_path(path)
 
     def end_headers(self):
-        self.send_header("Cache-Control", "no-store")   # a maintainer's shader edit shows at once
+        kept = self.keep and urlsplit(self.path).path.startswith(self.keep)
+        self.send_header("Cache-Control", "max-age=3600" if kept else "no-store")
         super().end_headers()
 
     def log_message(self, fmt, *args):
@@ -55,18 +62,19 @@ class Server(http.server.ThreadingHTTPServer):
         super().handle_error(request, client_address)
 
 
-def make_server(host="127.0.0.1", port=8000, scenes_dir=SCENES, quiet=False):
-    handler = functools.partial(Handler, scenes_dir=scenes_dir, quiet=quiet)
+def make_server(host="127.0.0.1", port=8000, scenes_dir=SCENES, quiet=False, keep=()):
+    handler = functools.partial(Handler, scenes_dir=scenes_dir, quiet=quiet, keep=keep)
     return Server((host, port), handler)
 
 
 class BackgroundServer:
     """A server on a free loopback port in a daemon thread: `with BackgroundServer() as url:`.
-    `handler` (a request handler class or partial) replaces the project's own."""
+    `handler` (a request handler class or partial) replaces the project's own; `keep`: see
+    KEPT_BY_TESTS."""
 
-    def __init__(self, scenes_dir=SCENES, handler=None):
+    def __init__(self, scenes_dir=SCENES, handler=None, keep=()):
         if handler is None:
-            self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True)
+            self.server = make_server(port=0, scenes_dir=scenes_dir, quiet=True, keep=keep)
         else:
             self.server = Server(("127.0.0.1", 0), handler)
 
