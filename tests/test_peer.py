@@ -55,7 +55,13 @@ def test_peer_json_is_complete(peer):
     for what in ("first_frame", "control_to_pixels"):
         assert b[what]["runs_ms"] and all(t > 0 for t in b[what]["runs_ms"])
         assert min(b[what]["runs_ms"]) <= b[what]["median_ms"] <= max(b[what]["runs_ms"])
-    assert "ratio" in stdout and "time to first frame" in stdout
+    ff = b["first_frame"]
+    for phases in ff["phases_ms"]:      # the page's marks in order, each phase a wait of its own
+        assert list(phases) == list(ff["phases_what"]) and all(t >= 0 for t in phases.values())
+    for run, phases in zip(ff["runs_ms"], ff["phases_ms"]):
+        assert sum(phases.values()) == pytest.approx(run)
+    assert len(ff["second_tab_runs_ms"]) == len(ff["runs_ms"]) and all(t > 0 for t in ff["second_tab_runs_ms"])
+    assert "ratio" in stdout and "time to first frame" in stdout and "second tab" in stdout
 
 
 def test_both_sides_drew_the_same_lit_sphere(peer):

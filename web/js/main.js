@@ -57,7 +57,8 @@ function setupControls(store) {
 
 // "first-frame" in the page's performance timeline once the first frame is really drawn (reading
 // a pixel back waits for the GPU; gl.finish() returns early in Chromium): the benchmark's time to
-// first frame.
+// first frame. Marked on the way, for its phases: "modules-run" (main.js starts), "files-read"
+// (the data, shaders and lesson in), "context-made" (the WebGL2 context and renderer).
 function markFirstFrame(gl) {
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   performance.mark("first-frame");
@@ -71,12 +72,14 @@ function showNoWebGL(lang, e) {
 }
 
 async function start() {
+  performance.mark("modules-run");
   // Everything the page reads, downloading at once (index.html preloads it). (Asking for the WebGL2
   // context meanwhile, to overlap its making with the downloads, measured slower: issue 9's notes.)
   const context = loadContext();
   const [ctx, files, teapotText, lesson] = await Promise.all([context, loadShaderFiles(),
     fetch("data/utah-teapot.txt").then((r) => r.text()),
     loadLesson(context.then((c) => (text, name) => validated(text, c, name)))]);
+  performance.mark("files-read");
   const meshes = createMeshes(parseTeapot(teapotText));
   const opening = await readStart(ctx, meshes, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
@@ -91,6 +94,7 @@ async function start() {
     showNoWebGL(store.ui.lang, e);
     return null;
   }
+  performance.mark("context-made");
   setMessageLanguage(store.ui.lang);
   store.subscribe(["lang"], () => setMessageLanguage(store.ui.lang));
   let overlays = null;

@@ -141,6 +141,13 @@ def markdown(results):
         if what in results:
             lines.append(f"- {label}: median {results[what]['median_ms']:.0f} ms "
                          f"(runs: {', '.join(f'{t:.0f}' for t in results[what]['runs_ms'])}); {results[what]['what']}")
+    if "phases_median_ms" in results.get("first_frame", {}):
+        ff = results["first_frame"]
+        lines.append("- its phases (medians, each from the one before): " + "; ".join(
+            f"{ff['phases_what'][k]} {v:.0f} ms" for k, v in ff["phases_median_ms"].items()))
+        lines.append(f"- the page again in a second tab of that browser (its GPU process has made a WebGL2 context before): "
+                     f"median {ff['second_tab_median_ms']:.0f} ms (runs: {', '.join(f'{t:.0f}' for t in ff['second_tab_runs_ms'])}); "
+                     + "; ".join(f"{ff['phases_what'][k]} {v:.0f} ms" for k, v in ff["second_tab_phases_median_ms"].items()))
     return "\n".join(lines) + "\n"
 
 
@@ -181,7 +188,10 @@ def peer_command(quick, out_folder, three_build, three_version, variants=(), sta
         runs = 2 if quick else 5
         results["first_frame"] = first_frame(three_build, runs)
         results["control_to_pixels"] = control_to_pixels(three_build, 2 if quick else 7)
-        print(f"time to first frame: median {results['first_frame']['median_ms']:.0f} ms of {runs} cold starts; "
+        ff = results["first_frame"]
+        print(f"time to first frame: median {ff['median_ms']:.0f} ms of {runs} cold starts ("
+              + ", ".join(f"{ff['phases_what'][k]} {v:.0f}" for k, v in ff["phases_median_ms"].items())
+              + f"), {ff['second_tab_median_ms']:.0f} ms in a second tab; "
               f"control to pixels: median {results['control_to_pixels']['median_ms']:.0f} ms", flush=True)
     results["elapsed_s"] = time.time() - t0
     out = folder / "peer.json"

@@ -16,8 +16,13 @@ WATCH = """(() => {
   };
 })();"""
 
-# The page marks "first-frame" (main.js) once its first frame is drawn and read back.
+# The page marks "first-frame" (main.js) once its first frame is drawn and read back, and on the
+# way "modules-run", "files-read" and "context-made": the phases of the wait, each from the mark
+# before it (navigation start first).
 FIRST_FRAME = "performance.getEntriesByName('first-frame').length > 0"
+PHASES = [("modules-run", "the HTML and the modules"), ("files-read", "the data, shaders and lesson"),
+          ("context-made", "the WebGL2 context made"), ("first-frame", "the panels built, the first draw, read back")]
+MARKS = "Object.fromEntries(performance.getEntriesByType('mark').map((e) => [e.name, e.startTime]))"
 
 # Toggle the diffuse term's checkbox; poll, once per animation frame after the page's own draw,
 # the pixel at the canvas's centre until it changes; milliseconds from the click.
@@ -63,20 +68,40 @@ def _open_default(browser, url):
     return page
 
 
+def _phases(marks):
+    """{phase mark: ms since the mark before it} of one page's marks."""
+    before, out = 0.0, {}
+    for name, _ in PHASES:
+        out[name] = marks[name] - before
+        before = marks[name]
+    return out
+
+
 def first_frame(three_build, runs):
-    """Each run a fresh browser (no compiled shader kept from before); ms from navigation start."""
+    """Each run a fresh browser (no compiled shader kept from before); ms from navigation start,
+    split into the page's phases; then the page again in a second tab of that browser (a browser
+    already running, whose GPU process has made a WebGL2 context before: a student's usual case)."""
     from playwright.sync_api import sync_playwright
-    times, dcl = [], []
+    times, dcl, phases, again, again_phases = [], [], [], [], []
     with PeerServer(three_build) as url, sync_playwright() as pw:
         for _ in range(runs):
             browser = _launch(pw)
             try:
                 page = _open_default(browser, url)
-                times.append(page.evaluate("performance.getEntriesByName('first-frame')[0].startTime"))
+                marks = page.evaluate(MARKS)
+                times.append(marks["first-frame"])
+                phases.append(_phases(marks))
                 dcl.append(page.evaluate("performance.getEntriesByType('navigation')[0].domContentLoadedEventEnd"))
+                marks = _open_default(browser, url).evaluate(MARKS)
+                again.append(marks["first-frame"])
+                again_phases.append(_phases(marks))
             finally:
                 browser.close()
     return {"median_ms": statistics.median(times), "runs_ms": times, "dom_content_loaded_ms": dcl,
+            "phases_median_ms": {name: statistics.median(p[name] for p in phases) for name, _ in PHASES},
+            "phases_what": dict(PHASES), "phases_ms": phases,
+            "second_tab_median_ms": statistics.median(again), "second_tab_runs_ms": again,
+            "second_tab_phases_median_ms": {name: statistics.median(p[name] for p in again_phases) for name, _ in PHASES},
             "what": "navigation start to main.js's first draw() of web/index.html, synchronised by a pixel read; "
                     "a fresh browser each run, viewport 1280x720"}
 
