@@ -24,8 +24,6 @@ INSIDE = """(sel) => { const e = document.querySelector(sel); if (!e) return nul
   return r.width > 0 && r.height > 0 && r.left >= 0 && r.top >= 0 && r.right <= innerWidth && r.bottom <= innerHeight; }"""
 
 
-TOP_INSIDE = """(sel) => { const r = document.querySelector(sel).getBoundingClientRect(); return r.top >= 0 && r.top + 40 <= innerHeight; }"""
-SCROLLED = {}     # the steps whose caption the side column's scrollbar brought in, by setting
 
 
 def open_lesson(browser, width, height, lang, large):
@@ -59,7 +57,7 @@ def step_measure(page):
 
 @pytest.mark.parametrize("width, height, large, lang", [
     (1280, 720, False, "it"), (1280, 720, False, "en"), (1280, 720, True, "it"), (1280, 720, True, "en"),
-    (1920, 1080, False, "it")])
+    (1920, 1080, False, "it"), (1920, 1080, True, "it")])
 def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large, lang):
     """Defect 1: the caption above the view pushed the canvas ~200 px below a 720-px screen.
     The title, caption and nav buttons are inside the viewport itself (atop the side column, with
@@ -77,22 +75,12 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
         assert m["overflowing"] == [], (n, m["overflowing"])
         assert m["docScroll"] == [width, height], (n, m["docScroll"])
         assert m["inSide"] and m["title"] and all(m["nav"]), (n, m)
-        if not m["caption"]:
-            # A long caption in large text runs past the screen's foot: it starts in sight and the
-            # side column's own scrollbar (the wheel over it) brings its end in; the view stays.
-            assert large, (n, "the caption is cut in normal text")
-            assert page.evaluate(TOP_INSIDE, "#lesson-caption"), n
-            side = page.locator(".side").bounding_box()
-            page.mouse.move(side["x"] + side["width"] / 2, side["y"] + side["height"] / 2)
-            page.mouse.wheel(0, 600)
-            page.wait_for_function("document.querySelector('#lesson-caption').getBoundingClientRect().bottom <= innerHeight")
-            assert page.evaluate(MEASURE)["inside"], n
-            SCROLLED.setdefault(key, []).append(n)
+        assert m["caption"], (n, "the caption runs past the foot of the screen")   # in large text too
         assert page.locator("#lesson-caption").inner_text() == STEPS[n - 1]["caption"][lang]
         page.keyboard.press("PageDown")
     assert browser.console_errors == []
     OUTPUT.mkdir(exist_ok=True)
-    (OUTPUT / "layout-shares-lesson.json").write_text(json.dumps({"shares": SHARES, "captionScrolledInto": SCROLLED}, indent=1, sort_keys=True))
+    (OUTPUT / "layout-shares-lesson.json").write_text(json.dumps({"shares": SHARES}, indent=1, sort_keys=True))
 
 
 def test_the_canvas_takes_only_the_room_left_in_the_stage(browser, page):
