@@ -258,6 +258,29 @@ def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page
     assert state(page) == edited
 
 
+def test_undo_stays_inside_a_lesson_step(browser, page):
+    """Undo gave back the step before's scene under the next step's card (the caption of one step
+    over another's scene). A step change is the clicker's, not an edit: undo and redo work within
+    a step, and a new step starts with nothing to undo (PageUp goes back)."""
+    open_at(browser, page, "#step=4&lang=en")
+    page.keyboard.press("s")                     # an edit in step 4
+    assert steps(page)["undo"] == 1
+    page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 5
+    opened = state(page)
+    assert steps(page) == {"undo": 0, "redo": 0} and page.locator("#undo").is_disabled()
+    page.keyboard.press("Control+z")             # nothing of step 4 comes back under step 5's card
+    assert state(page) == opened and page.evaluate("window.lightingExplorer.step") == 5
+    page.keyboard.press("d")                     # an edit in step 5, undone and redone within it
+    edited = state(page)
+    page.keyboard.press("Control+z")
+    assert state(page) == opened
+    page.keyboard.press("Control+Shift+z")
+    assert state(page) == edited
+    page.click("#lesson-prev")                   # the buttons step as the clicker does
+    assert page.evaluate("window.lightingExplorer.step") == 4 and steps(page) == {"undo": 0, "redo": 0}
+
+
 # ---------------------------------------------------------------------------------------------
 # Defect 5: a shape picked opens with a camera and a light that show it
 

@@ -3,6 +3,8 @@
 // while a pointer is held (a drag of the camera, a light's handle, a slider) or less than
 // COALESCE_MS apart (a slider moved by keys) join the step before them. Camera orbits are steps
 // too: undo gives back exactly the scene before, view included. At most LIMIT steps are kept.
+// A lesson step begins a history of its own (lesson.js): undo never brings back another step's
+// scene under this step's card.
 import { clone } from "./state.js";
 import { isTextBox } from "./shortcuts.js";
 
@@ -65,6 +67,8 @@ export function createHistory(store, buttons = {}) {
     quietly(fn) { quiet = true; try { fn(); } finally { quiet = false; } },
     // The scene as it is now, as a step of its own (the start of an animation).
     checkpoint() { record(null); last = { key: null, time: -Infinity }; },
+    // Nothing to undo or redo (a lesson step begun).
+    clear() { past.length = 0; future.length = 0; last = { key: null, time: -Infinity }; showButtons(); },
     get steps() { return { undo: past.length, redo: future.length }; },
   };
   return history;

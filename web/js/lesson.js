@@ -57,8 +57,9 @@ export function stepSettings(lesson, n) {
 const typing = (target) => target.closest && target.closest("input:not([type=range]):not([type=checkbox]), textarea, select");
 
 // The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
-// probeAt(x, y): the probe (probe-panel.js); canvas: the view.
-export function setupLesson({ store, lesson, probeAt, canvas }) {
+// probeAt(x, y): the probe (probe-panel.js); canvas: the view; history: undo and redo
+// (history.js), which a step begins afresh.
+export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   const $ = (sel) => document.querySelector(sel);
   const bar = $("#lesson"), count = lesson.steps.length;
 
@@ -67,6 +68,7 @@ export function setupLesson({ store, lesson, probeAt, canvas }) {
     n = Math.max(1, Math.min(count, n));
     store.loadScene(structuredClone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
+    history.clear();          // the clicker's step is not an edit to undo: this step's edits are
     store.flush();            // the controls rebuilt and the view drawn before the probe looks
     const probe = lesson.steps[n - 1].probe;
     if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));

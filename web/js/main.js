@@ -141,7 +141,7 @@ async function start() {
   const blackout = setupBlackout();
   setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false),
     p: animation.toggle, b: blackout.show, ".": blackout.show });
-  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas });
+  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
   store.subscribe(["scene", "lang"], showStatus);
 
