@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 from PIL import Image
 
-from conftest import drawer
+from conftest import drawer, open_all_groups
 from reference.tools.images import read_png
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -264,6 +264,25 @@ def test_save_image_is_opaque_and_can_hold_the_overlays(browser, page, tmp_path)
     assert changed(slide, plain) > 200
     for name in ("L", "R", "H"):
         assert colour_count(slide, VECTOR_RGB[name], 12) > 20, name
+
+
+def test_the_background_chosen_in_the_controls_shows_in_the_view(browser, page):
+    """The canvas is cleared with alpha 0 where no surface is (the goldens' coverage), and the
+    page showed its own black behind it: the background control changed nothing on screen. The
+    view on screen shows the scene's background, as the saved image does."""
+    open_all_groups(page)
+    for i, c in enumerate(BACKGROUND):
+        box = page.locator(f'input[data-path="image.background.{i}"][data-role="number"]')
+        box.fill(str(c))
+        box.press("Enter")
+    page.keyboard.press("Escape")                       # the drawer closed: the view in sight
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+    assert hook(page, "scene")["image"]["background"] == BACKGROUND
+    assert pixels(page)[2, 2, 3] == 0                   # no surface at the corner
+    view = page.locator("#view").bounding_box()
+    shot = np.asarray(Image.open(io.BytesIO(page.screenshot(clip=view))).convert("RGB"))
+    expected = [int(255 * c + 0.5) for c in BACKGROUND]
+    assert np.abs(shot[4, 4].astype(int) - expected).max() <= 1, (shot[4, 4].tolist(), expected)
 
 
 def test_save_image_with_overlays_in_the_lesson_holds_its_title(browser, page, tmp_path):

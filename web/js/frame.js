@@ -54,6 +54,10 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     canvas.style.width = `${layout.css[0]}px`;
     canvas.style.height = `${layout.css[1]}px`;
     canvas.parentElement.style.width = `${layout.css[0]}px`;
+    // Where no surface is the canvas holds alpha 0 (the goldens' coverage): what shows through
+    // is the scene's background, as in the saved image (the compared panels share the scene's).
+    const [r, g, b] = store.scene.image.background.map((c) => Math.round(255 * c));
+    canvas.style.backgroundColor = `rgb(${r}, ${g}, ${b})`;
     return layout;
   }
 
