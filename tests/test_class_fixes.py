@@ -11,6 +11,7 @@ import pytest
 
 from conftest import drawer
 from reference.contract import CONTRACT
+from reference.paths import WEB
 
 PITFALLS = {p["key"]: p for p in CONTRACT["pitfalls"]}
 
@@ -252,3 +253,71 @@ def test_a_term_off_is_said_in_the_status_line_and_dimmed_in_the_equation(page):
     page.keyboard.press("s")
     assert "off:" not in status.inner_text()
     assert page.locator("#equation .term-off").count() == 0
+
+
+# ---------------------------------------------------------------------------------------------
+# A second walkthrough (a lecturer new to the page, keys and clicks only)
+
+def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step(page):
+    """Step 9 asks to change the light's type and compare: the directional light came in along
+    the plane (D = (0, 0, -1)), leaving it black, and its type menu left the step's controls. A
+    light whose type now uses a direction is aimed at the object from where it was."""
+    open_at(page, "step=9")
+    lit_point = pixels(page)[..., :3].astype(float)
+    drawer(page)
+    step_box = page.locator("#lesson-controls")
+    step_box.locator('select[data-path="lights.0.type"]').select_option("directional")
+    light = state(page)["lights"][0]
+    assert light["type"] == "directional"
+    position = np.array(light["position"], float)
+    assert np.allclose(light["direction"], -position / np.linalg.norm(position), atol=1e-4)   # to the plane's centre
+    page.keyboard.press("Escape")
+    lit = pixels(page)
+    covered = lit[..., 3] == 255
+    assert lit[covered][:, :3].mean() > 0.5 * lit_point[covered].mean()      # lit, as under the bulb
+    assert step_box.locator('select[data-path="lights.0.type"]').count() == 1  # still among the step's controls
+    assert step_box.locator('[data-path="lights.0.position.0"]').count() >= 1
+
+
+@pytest.mark.parametrize("step, says", [(6, ["Phong | Blinn-Phong"]), (12, ["per vertice (Gouraud) | per fragment"])])
+def test_the_status_line_names_both_halves_of_a_comparison(page, step, says):
+    """In step 6 the status line said "Phong" over a Phong | Blinn-Phong split, in step 12 one
+    shading over two: it names both halves, as their labels do, and one model again outside it."""
+    open_at(page, f"step={step}")
+    status = page.locator("#status").inner_text()
+    for words in says:
+        assert words in status, status
+    page.select_option("#view-mode", "single")
+    status = page.locator("#status").inner_text()
+    assert " | " not in status, status
+
+
+def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
+    """Step 6 is titled Blinn-Phong while its scene was Phong (the equation said (R·V)^n), and it
+    offered the specular model's menu, which a Phong | Blinn-Phong split ignores; step 12 offered
+    the shading's beside vertex | fragment. Each step's controls change its picture."""
+    open_at(page, "step=6")
+    assert state(page)["specular_model"] == "blinn-phong"
+    equation = page.locator("#equation").inner_text()
+    assert "\N{MATHEMATICAL ITALIC CAPITAL H}" in equation and "\N{MATHEMATICAL ITALIC CAPITAL R}" not in equation
+    lesson = json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))
+    for n, s in enumerate(lesson["steps"], 1):
+        forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
+                  "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
+        assert forced not in s["controls"], (n, forced)
+
+
+def test_a_colour_swatch_shows_the_colour_itself(page):
+    """The swatch showed the hue at full intensity: white for a black background, pure red for
+    (0.3, 0, 0). It shows the colour in use, and picking one sets exactly that colour."""
+    open_at(page, "s=%7B%7D&lang=en")
+    drawer(page)
+    page.locator("#controls details:has([data-path='image.background.0']) > summary").first.click()
+    swatch = page.locator('input[type=color][data-path="image.background"]')
+    assert swatch.input_value() == "#000000"
+    box = page.locator('input[data-path="image.background.0"][data-role="number"]')
+    box.fill("0.3")
+    box.press("Enter")
+    assert swatch.input_value() == "#4d0000"
+    swatch.evaluate("(e) => { e.value = '#336699'; e.dispatchEvent(new Event('input', { bubbles: true })); }")   # a colour picked
+    assert state(page)["image"]["background"] == pytest.approx([0x33 / 255, 0x66 / 255, 0x99 / 255])

@@ -175,7 +175,8 @@ export class Controls {
     return wrap;
   }
 
-  // A colour: picker + intensity for a person, and the exact r, g, b for a scene file.
+  // A colour: a swatch that shows it and picks another, a slider for its intensity (its largest
+  // channel, the hue kept), and the exact r, g, b for a scene file.
   rgb(spec, path) {
     const id = `c${++uid}`;
     const key = path.join(".");
@@ -185,10 +186,7 @@ export class Controls {
     const split = () => { const c = get(); const m = Math.max(...c); return { m, hue: m > 0 ? c.map((x) => x / m) : [1, 1, 1] }; };
     const hex = (c) => "#" + c.map((x) => Math.round(255 * x).toString(16).padStart(2, "0")).join("");
     picker.addEventListener("input", () => {
-      const hue = [1, 3, 5].map((i) => parseInt(picker.value.slice(i, i + 2), 16) / 255);
-      const top = Math.max(...hue);
-      const m = split().m || 1;
-      this.emit(path, hue.map((x) => (top > 0 ? (x / top) * m : 0)));
+      this.emit(path, [1, 3, 5].map((i) => parseInt(picker.value.slice(i, i + 2), 16) / 255));
     });
     intensity.addEventListener("input", () => {
       const { hue } = split();
@@ -205,9 +203,8 @@ export class Controls {
       exact.append(el("span", { class: "axis", text: channel }), box);
     });
     this.syncers.push(() => {
-      const { m, hue } = split();
-      picker.value = hex(hue);
-      intensity.value = String(m);
+      picker.value = hex(get());
+      intensity.value = String(split().m);
     });
     return el("div", { class: "ctl rgb" }, this.caption(spec, id), el("div", { class: "row" }, picker, intensity), exact);
   }
@@ -260,6 +257,7 @@ export class Controls {
           const type = getAt(this.scene, [...path, i, "type"]);
           unused.querySelector("summary").textContent = `${this.strings.unusedBy} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
+            if (!panel.contains(c)) continue;       // put first by the lesson (lesson.js): left there
             const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
             if (applies) anchor.before(c); else unused.append(c);
           }

@@ -76,6 +76,8 @@ export const STRINGS = {
     frameIdle: "fermo", lectureStar: "★ = materiale della tabella della lezione",
     // -- class fixes: the plots' light, the terms switched off
     plotLight: "luce dei grafici", termsOff: "spenti: {terms}",
+    // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
+    pageTools: "strumenti della pagina", controlsPanel: "comandi",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -151,6 +153,8 @@ export const STRINGS = {
     frameIdle: "idle", lectureStar: "★ = a material of the lecture's table",
     // -- class fixes: the plots' light, the terms switched off
     plotLight: "the plots' light", termsOff: "off: {terms}",
+    // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
+    pageTools: "page tools", controlsPanel: "controls",
   },
 };
 

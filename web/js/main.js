@@ -142,8 +142,8 @@ async function start() {
   setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false),
     p: animation.toggle, b: blackout.show, ".": blackout.show });
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
-  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang));
-  store.subscribe(["scene", "lang"], showStatus);
+  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui));
+  store.subscribe(["scene", "lang", "view", "compare"], showStatus);
 
   reportProblems([...lesson.problems, ...opening.problems]);
   frame.drawNow();

@@ -5,7 +5,7 @@
 // scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen".
 import { clone, setAt } from "./state.js";
 import { CONTRACT } from "./contract.js";
-import { showShape } from "./shape-view.js";
+import { aimLight, showShape } from "./shape-view.js";
 
 // The settings a page starts with (a URL's hash may say otherwise: io.js).
 export const DEFAULT_UI = {
@@ -94,6 +94,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
         s.mesh.detail = CONTRACT.shapes[s.mesh.shape].default_detail;
         showShape(s);                                      // a camera and a light that show it
       }
+      if (path[0] === "lights" && path[2] === "type" && value !== "point") aimLight(s.lights[path[1]], s);
       if (path[0] !== "camera") clearProbe();              // the probed numbers no longer hold
       keepLight();
       note("scene", `scene.${path[0]}`);
