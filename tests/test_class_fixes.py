@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import drawer
+from conftest import drawer, open_all_groups
 from reference.contract import CONTRACT
 from reference.paths import WEB
 
@@ -321,3 +321,19 @@ def test_a_colour_swatch_shows_the_colour_itself(page):
     assert swatch.input_value() == "#4d0000"
     swatch.evaluate("(e) => { e.value = '#336699'; e.dispatchEvent(new Event('input', { bubbles: true })); }")   # a colour picked
     assert state(page)["image"]["background"] == pytest.approx([0x33 / 255, 0x66 / 255, 0x99 / 255])
+
+
+@pytest.mark.parametrize("large", [False, True])
+def test_each_colour_channel_name_sits_beside_its_own_box(page, large):
+    """"r [0] g / [0] b [0]": the row wrapped between a channel's name and its box, so that g
+    seemed to name b's box. A name and its box stay together, in large text too."""
+    open_at(page, "s=%7B%7D&lang=it" + ("&large=1" if large else ""))
+    open_all_groups(page)
+    for key in ("material.diffuse", "image.background", "lights.0.diffuse"):
+        for i, channel in enumerate("rgb"):
+            box = page.locator(f'input[data-path="{key}.{i}"][data-role="number"]')
+            name = box.locator("xpath=preceding-sibling::span[1]")
+            assert name.inner_text() == channel
+            a, b = name.bounding_box(), box.bounding_box()
+            assert abs((a["y"] + a["height"] / 2) - (b["y"] + b["height"] / 2)) <= 4, (key, channel, a, b)
+            assert a["x"] + a["width"] <= b["x"] + 1, (key, channel, a, b)

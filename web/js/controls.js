@@ -200,7 +200,7 @@ export class Controls {
         this.emit(path, next);
       }, ` ${channel}`);
       box.removeAttribute("id");
-      exact.append(el("span", { class: "axis", text: channel }), box);
+      exact.append(el("span", { class: "pair" }, el("span", { class: "axis", text: channel }), box));   // a name stays with its box
     });
     this.syncers.push(() => {
       picker.value = hex(get());
