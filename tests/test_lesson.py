@@ -176,3 +176,23 @@ def test_a_plain_static_server_gives_the_lesson_and_the_golden_scenes(browser, s
         assert hook(page, "error") is None
         assert_matches_golden(browser.pixels(), WEB / name, "static")
     assert browser.console_errors == []
+
+
+def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
+    """After "leave the lesson" PageDown did nothing and the drawer's "lesson" button began again
+    at step 1: the clicker and the button bring the lesson back at the step it was left at."""
+    page.keyboard.press("PageDown")
+    page.keyboard.press("PageDown")
+    page.keyboard.press("PageDown")
+    page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 5
+    page.click("#lesson-exit")
+    assert page.evaluate("window.lightingExplorer.step") is None
+    page.keyboard.press("PageDown")                      # the clicker: back at step 5, not 6
+    assert page.evaluate("window.lightingExplorer.step") == 5
+    page.click("#lesson-exit")
+    page.click("#drawer-button")
+    button = page.locator("#lesson-start")
+    assert "5" in button.inner_text() and button.inner_text() != ""
+    button.click()
+    assert page.evaluate("window.lightingExplorer.step") == 5

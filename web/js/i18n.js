@@ -77,7 +77,7 @@ export const STRINGS = {
     // -- class fixes: the plots' light, the terms switched off
     plotLight: "luce dei grafici", termsOff: "spenti: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
-    pageTools: "strumenti della pagina", controlsPanel: "comandi",
+    pageTools: "strumenti della pagina", controlsPanel: "comandi", lessonResume: "riprendi la lezione (passo {n})",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -154,7 +154,7 @@ export const STRINGS = {
     // -- class fixes: the plots' light, the terms switched off
     plotLight: "the plots' light", termsOff: "off: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
-    pageTools: "page tools", controlsPanel: "controls",
+    pageTools: "page tools", controlsPanel: "controls", lessonResume: "back to the lesson (step {n})",
   },
 };
 

@@ -62,6 +62,7 @@ const typing = (target) => target.closest && target.closest("input:not([type=ran
 export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   const $ = (sel) => document.querySelector(sel);
   const bar = $("#lesson"), count = lesson.steps.length;
+  let left = null;          // the step the lesson was left at: the clicker and the drawer's button resume there
 
   function goTo(n) {
     if (!count) return;
@@ -120,6 +121,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const n = step();
     bar.hidden = !n;
     $("#lesson-start").hidden = Boolean(n) || !count;
+    $("#lesson-start").textContent = left ? say(store.ui.lang, "lessonResume", { n: left }) : say(store.ui.lang, "lessonStart");
     document.body.dataset.lessonPanel = (n && lesson.steps[n - 1].panel) || "";
     if (!n) return;
     const s = lesson.steps[n - 1], lang = store.ui.lang;
@@ -132,11 +134,13 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
 
   $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
   $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
-  $("#lesson-start").addEventListener("click", () => goTo(1));
-  $("#lesson-exit").addEventListener("click", () => store.set({ step: null }));
+  $("#lesson-start").addEventListener("click", () => goTo(left || 1));
+  $("#lesson-exit").addEventListener("click", () => { left = step(); store.set({ step: null }); });
   document.addEventListener("keydown", (e) => {
-    if (!step() || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
     const clicker = e.key === "PageDown" || e.key === "PageUp";     // a clicker's keys work everywhere
+    if (!step() && left && clicker) { e.preventDefault(); goTo(left); return; }   // back where the lesson was left
+    if (!step()) return;
     if (!clicker && (typing(e.target) || (e.target.closest && e.target.closest("input")))) return;
     const move = { PageDown: 1, ArrowRight: 1, PageUp: -1, ArrowLeft: -1 }[e.key];
     if (move) { e.preventDefault(); goTo(step() + move); }
