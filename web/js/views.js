@@ -66,6 +66,16 @@ function viewPanels(s, ui, w, h, words) {
   }
 }
 
+// What a comparison sets apart, where its halves differ by one setting of the scene: {key, values:
+// [left, right]} ("vertex-fragment", "flat-vertex", ...: two shading methods; "phong-blinn": the
+// two specular models), else null (before | after, pitfall | correct).
+export function comparedSetting(compare) {
+  const methods = compare.split("-");
+  if (methods.length === 2 && methods.every((m) => CONTRACT.shading_methods.includes(m))) return { key: "shading", values: methods };
+  if (compare === "phong-blinn") return { key: "specular_model", values: ["phong", "blinn-phong"] };
+  return null;
+}
+
 // Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
 // scene drawn on its side of the divider ("wipe"). Each side is labelled in the page's words. Only
 // "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it.
@@ -74,15 +84,12 @@ function splitPanels(s, ui, frozen, w, h, words) {
   let left = s, right = frozen || s, label = () => "";
   const pitfall = CONTRACT.pitfalls.find((p) => p.key === ui.pitfall);
   const leftDefines = ui.compare === "pitfall" ? pitfallDefines(ui.pitfall) : [];
-  const methods = ui.compare.split("-");   // "vertex-fragment", "flat-vertex", ...: two shading methods
-  if (methods.length === 2 && methods.every((m) => CONTRACT.shading_methods.includes(m))) {
-    left = variant(s, (v) => { v.shading = methods[0]; });
-    right = variant(s, (v) => { v.shading = methods[1]; });
-    label = (scene) => valueWords(ui.lang, "shading", scene.shading, CONTRACT);
-  } else if (ui.compare === "phong-blinn") {
-    left = variant(s, (v) => { v.specular_model = "phong"; });
-    right = variant(s, (v) => { v.specular_model = "blinn-phong"; });
-    label = (scene) => valueWords(ui.lang, "specular_model", scene.specular_model, CONTRACT);
+  const setting = comparedSetting(ui.compare);
+  if (setting) {
+    const { key, values } = setting;
+    left = variant(s, (v) => { v[key] = values[0]; });
+    right = variant(s, (v) => { v[key] = values[1]; });
+    label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
     label = (scene) => (scene === left ? `${words.pitfallSide}: ${pitfall ? pitfall.label[ui.lang] : words.pitfallNone}` : words.correctSide);
