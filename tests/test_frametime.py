@@ -11,7 +11,7 @@ MEASURE = """async () => {
   const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
   const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
   const readouts = [], independent = [];
-  for (let round = 0; round < 5; round++) {
+  for (let round = 0; round < 7; round++) {       // rounds in turn: the medians of 7 outlast a moment of load
     const until = performance.now() + 1300;            // the page redraws; its timer samples
     while (performance.now() < until) { le.draw(); await nextFrame(); }
     readouts.push(Number(box.dataset.ms));
@@ -28,7 +28,9 @@ MEASURE = """async () => {
 
 def test_frame_time_readout_matches_a_synchronised_measurement(browser):
     browser.page.set_viewport_size({"width": 1280, "height": 720})
-    assert browser.open("several-lights.json") is None
+    # fitted to the window, as a class sees it: frames of about 15 ms, which a millisecond of the
+    # machine's jitter moves less than the 5 ms frames of the scene's own 256x256
+    assert browser.open("several-lights.json#res=fit") is None
     r = browser.page.evaluate(MEASURE)
     words = {"gpu": "misurato dalla GPU", "sync": "tempo reale sincronizzato"}      # the page opens in Italian
     assert words[r["method"]] in r["text"] and "fotogrammi/s" in r["text"], r["text"]
