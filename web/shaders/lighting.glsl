@@ -13,7 +13,7 @@
 // (web/data/params.json): web/js/shaders.js and reference/tools/egl_app.py write them as #defines
 // before this file. Specialized (as the page always draws; web/js/transforms.js and
 // reference/transforms.py write the defines), the shader keeps only the terms the scene uses
-// (TERM_AMBIENT, ...), fixes SPECULAR_MODEL, and ADD_EACH_LIGHT calls shadeLight once per light
+// (TERM_AMBIENT, ...), fixes SPECULAR_MODEL, and ADD_EACH_LIGHT calls lightColour once per light
 // with its index and type as constants, so the compiler drops every branch the scene never takes.
 #ifndef SPECIALIZED
 #define TERM_AMBIENT
