@@ -1,5 +1,5 @@
 """The contract: the enumerations and limits of web/data/params.json ("contract"), for Python and,
-as generated #defines, for GLSL. web/js/contract.js reads the same file the same way, and the
+as generated #defines, for GLSL. web/js/scene/contract.js reads the same file the same way, and the
 shaders get the same block of #defines from both (a test compares the two).
 """
 import json
@@ -33,7 +33,7 @@ def glsl_name(*parts):
 
 
 def glsl_defines():
-    """The contract as '#define' bodies ('NAME VALUE'), in the order web/js/contract.js writes them."""
+    """The contract as '#define' bodies ('NAME VALUE'), in the order web/js/scene/contract.js writes them."""
     out = [f"MAX_LIGHTS {MAX_LIGHTS}"]
     out += [f"{glsl_name('LIGHT', n)} {i}" for n, i in LIGHT_TYPES.items()]
     out += [f"{glsl_name('SPECULAR', n)} {i}" for n, i in SPECULAR_MODELS.items()]

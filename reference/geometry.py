@@ -1,6 +1,6 @@
 """The built-in meshes, in object space, y up.
 
-web/js/geometry.js builds the same meshes with the same arithmetic in the same order, so that the
+web/js/mesh/shapes.js builds the same meshes with the same arithmetic in the same order, so that the
 page, the EGL harness and the reference draw identical triangles (tests/test_geometry.py holds
 them to it). A mesh is a dict: positions (n, 3) float64, normals (n, 3) float64 (unit),
 faces (m, 3) int64 (indices into positions).
@@ -200,7 +200,7 @@ BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "
 
 # Shapes whose mesh is closed (each edge shared by two triangles, in opposite directions) and wound
 # counter-clockwise seen from outside, so that the page may cull their back faces when the eye is
-# outside (web/js/renderer.js). web/js/geometry.js CLOSED_SHAPES agrees (tests/test_browser.py);
+# outside (web/js/gl/renderer.js). web/js/mesh/shapes.js CLOSED_SHAPES agrees (tests/test_browser.py);
 # tests/test_geometry.py holds each to its topology.
 CLOSED_SHAPES = ("sphere", "cube", "torus")
 
@@ -226,7 +226,7 @@ def face_normals(mesh):
 
 
 def flat_mesh(mesh):
-    """The mesh as flat shading draws it (web/js/geometry.js flatMesh agrees): every triangle its
+    """The mesh as flat shading draws it (web/js/mesh/shapes.js flatMesh agrees): every triangle its
     own three vertices (no vertex shared), each carrying the triangle's geometric normal
     (face_normals) as its normal and the triangle's centroid (a + b + c) / 3 as `centroids`
     (3m, 3): the shader evaluates the equation there, the same at all three corners."""

@@ -1,5 +1,5 @@
 """The one error a bad mesh file gets: a code, the data its message needs, and that message in
-Italian and English, from the words in web/data/params.json "messages" (as web/js/mesherrors.js
+Italian and English, from the words in web/data/params.json "messages" (as web/js/mesh/errors.js
 makes it; codes listed there).
 The limits are the contract's ("mesh_file")."""
 import re
@@ -17,7 +17,7 @@ MESSAGES = {lang: {code: w[lang] for code, w in _WORDS["mesh_errors"].items() if
 
 
 def format_mesh_error(code, data, lang="en"):
-    """The one-line message of a mesh file error, as web/js/mesherrors.js formatMeshError says it:
+    """The one-line message of a mesh file error, as web/js/mesh/errors.js formatMeshError says it:
     the code's template with {placeholders} from data, {allowed_formats} and {what} from
     params.json "messages"."mesh_words"."""
     lang = lang if lang in MESSAGES else "en"

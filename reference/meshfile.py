@@ -1,5 +1,5 @@
 """Mesh files (OBJ, STL, PLY, OFF): read by trimesh, then made into a mesh by the rules of
-web/js/meshfile.js, so that the reference and the page draw the same mesh (same positions, faces
+web/js/mesh/file.js, so that the reference and the page draw the same mesh (same positions, faces
 and normals to float32 precision; tests/test_meshfiles.py holds them to it).
 
 The rules (the JavaScript file's header says the same):
@@ -17,7 +17,7 @@ The rules (the JavaScript file's header says the same):
 trimesh reads the files through its format loaders (trimesh.exchange.*.load_*), which return the
 file's arrays and do no processing (no merging, no reordering beyond its own triangulation). What
 trimesh does not check (OBJ face indices, a binary STL's length, a PLY's encoding, NaN) is checked
-here, in NumPy, with the page's error codes and words (web/js/mesherrors.js).
+here, in NumPy, with the page's error codes and words (web/js/mesh/errors.js).
 """
 import os
 

@@ -1,5 +1,5 @@
 """Each mesh format read by trimesh's loader, with the checks trimesh does not make done first
-(so that a bad file gets the page's error code, web/js/meshparse.js, and never a traceback).
+(so that a bad file gets the page's error code, web/js/mesh/parse.js, and never a traceback).
 
 READERS[ext](data: bytes, limits) -> vertices (n, 3) float64, faces (m, 3) int64 in range,
 per-vertex normals (n, 3) or None.

@@ -6,7 +6,7 @@ value is wrong and returns every mistake as an error dict
     {"path": ["lights", 0, "cutoff"], "code": "out_of_range", "value": 120,
      "allowed": {"kind": "number", "min": 0, "max": 90, "also": [180]}}
 
-which reference/wording.py words in English or Italian. web/js/scene.js walks the same file the
+which reference/wording.py words in English or Italian. web/js/scene/scene.js walks the same file the
 same way and returns the same errors; a test compares the two. reference/scenetext.py checks a
 text's size and nesting before anything else.
 """

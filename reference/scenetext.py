@@ -1,6 +1,6 @@
 """A scene's text and value before validation: its size, nesting and strings are checked first,
 without recursion (contract.input_limits), so that no input can exhaust the stack or the memory.
-web/js/scenetext.js does the same.
+web/js/scene/scene-text.js does the same.
 """
 import json
 

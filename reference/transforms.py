@@ -107,7 +107,7 @@ def uniforms(scene):
 
 
 def shader_defines(scene, specialized=False):
-    """The #defines the shaders are compiled with for this scene (web/js/transforms.js agrees).
+    """The #defines the shaders are compiled with for this scene (web/js/gl/uniforms.js agrees).
     Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
     shadeLight per light with its index and type as constants (the loop unrolled, no branch on
     the type, no uniform array indexed by a variable)."""

@@ -1,6 +1,6 @@
 """The words of a scene's mistakes: a structured error ({path, code, value, allowed}, made by
 reference/scene.py) as one line in English or Italian, with the words of params.json's "messages".
-web/js/wording.js writes the same lines (a test compares the two).
+web/js/ui/scene-wording.js writes the same lines (a test compares the two).
 """
 import json
 import math
@@ -82,7 +82,7 @@ def as_float(v):
 
 
 def number_text(v):
-    """A number in a message, as web/js/scene.js writes it: integers as such, the shortest digits
+    """A number in a message, as web/js/scene/scene.js writes it: integers as such, the shortest digits
     that read back the same, an exponent below 1e-4 and from 1e16 ('1e-6', '1.5e+20')."""
     if isinstance(v, int):
         if abs(v) < 10 ** 16:

@@ -119,12 +119,12 @@ def test_auto_takes_the_least_model_among_equal_costs():
 
 
 def test_page_auto_agrees_with_python(browser):
-    """web/js/speed.js chooses as reference/bench.py does, on the same numbers."""
+    """web/js/panels/speed-measure.js chooses as reference/bench.py does, on the same numbers."""
     pts = [point("vertex", 2, 0.2, 30), point("vertex", 6, 0.9, 1), point("fragment", 3, 0.4, 1)]
     browser.open()
-    got = browser.page.evaluate("async (pts) => (await import('./js/speed.js')).choose(pts)", pts)
+    got = browser.page.evaluate("async (pts) => (await import('./js/panels/speed-measure.js')).choose(pts)", pts)
     assert got["best"]["detail"] == 3
     assert got["why"] == choose(pts)[1].replace("fragment blinn-phong", "fragment")
     tied = [{**point("fragment", 0, 0.30, 0), "frame_ms_spread": [0.28, 0.33]}, point("flat", 0, 0.32, 0)]
-    got = browser.page.evaluate("async (pts) => (await import('./js/speed.js')).choose(pts)", tied)
+    got = browser.page.evaluate("async (pts) => (await import('./js/panels/speed-measure.js')).choose(pts)", tied)
     assert got["why"] == choose(tied)[1].replace(" blinn-phong", "")

@@ -15,7 +15,7 @@ SHAPES = [("sphere", 0), ("sphere", 3), ("plane", 2), ("cube", 1), ("torus", 2),
 def test_javascript_meshes_equal_python_meshes(browser, shape, detail):
     browser.open()
     js = browser.page.evaluate("""async ([shape, detail]) => {
-        const g = await import('./js/geometry.js');
+        const g = await import('./js/mesh/shapes.js');
         const teapot = g.parseTeapot(await (await fetch('data/utah-teapot.txt')).text());
         const m = g.buildMesh({shape, detail}, teapot);
         return {p: Array.from(m.positions), n: Array.from(m.normals), f: Array.from(m.faces), closed: m.closed};
@@ -56,7 +56,7 @@ def test_page_rejects_bad_scenes_as_the_reference_does(browser, tmp_path, raw):
     assert errors
     browser.open()
     page = browser.page.evaluate("""async (raw) => {
-        const s = await import('./js/scene.js');
+        const s = await import('./js/scene/scene.js');
         const ctx = await s.loadContext();
         const { scene, errors } = s.validate(raw, ctx);
         return { scene, errors, it: errors.map((e) => s.formatError(e, 'it')), en: errors.map((e) => s.formatError(e, 'en')) };

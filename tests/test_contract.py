@@ -8,7 +8,7 @@ import pytest
 from reference.contract import CONTRACT, glsl_defines
 from reference.paths import ROOT, WEB
 
-SOURCES = sorted([*WEB.glob("js/*.js"), *WEB.glob("shaders/*"), WEB / "index.html",
+SOURCES = sorted([*WEB.glob("js/**/*.js"), *WEB.glob("shaders/*"), WEB / "index.html",
                   *(ROOT / "reference").rglob("*.py"), ROOT / "build.py"])
 
 
@@ -70,7 +70,7 @@ def test_the_detectors_catch_a_copy():
 def test_glsl_gets_the_contract_from_both_assemblers(browser):
     """The page's and the harness's shader assembly prepend the same generated block."""
     browser.open()
-    page = browser.page.evaluate("async () => (await import('./js/contract.js')).glslDefines()")
+    page = browser.page.evaluate("async () => (await import('./js/scene/contract.js')).glslDefines()")
     assert page == glsl_defines()
     numbers = dict(d.split(" ", 1) for d in page)
     assert numbers["MAX_LIGHTS"] == str(CONTRACT["max_lights"])

@@ -58,7 +58,7 @@ def set_through_controls(page, scene):
         page.click(f'[data-action="remove-light-{lights - 1}"]')
         lights -= 1
     open_all_groups(page)
-    # the shape first: picking one places the camera and the light for it (shape-view.js), as a
+    # the shape first: picking one places the camera and the light for it (scene/shape-view.js), as a
     # person picks the object and then adjusts the view
     first = lambda leaf: leaf[0] != ["mesh", "shape"]
     for path, spec, value in sorted(leaves(scene, load_params()["scene"], []), key=first):
@@ -280,7 +280,7 @@ def test_every_control_changes_the_picture_live(browser, page):
     before = browser.pixels()
     drawer(page).select_option('select[data-path="lights.0.type"]', "spot")
     assert np.array_equal(before, browser.pixels())
-    set_number(page, "lights.0.direction.0", 0.5)     # the teapot's light aimed at it (shape-view.js): turned away
+    set_number(page, "lights.0.direction.0", 0.5)     # the teapot's light aimed at it (scene/shape-view.js): turned away
     set_number(page, "lights.0.cutoff", 15)
     assert not np.array_equal(before, browser.pixels())
     # the shininess slider is fine-grained near 0 and reaches 1000; the exact value is editable

@@ -1,4 +1,4 @@
-"""The frame-time readout tells the truth: what it shows (web/js/frametime.js: the GPU timer where
+"""The frame-time readout tells the truth: what it shows (web/js/gl/frame-time.js: the GPU timer where
 the browser offers one, else a frame's wall time synchronised by reading one pixel, sampled now and
 then) agrees within 25 % with an independent synchronised measurement of the same scene, taken in
 turn with it in the same page (a frame's wall time between two pixel reads, less the cost of a read

@@ -89,7 +89,7 @@ def test_command_line_refuses_in_one_line_and_writes_nothing(tmp_path):
 # Both validators on the same cases: the same structured answers (path, code, allowed)
 
 JS_VALIDATE = """async (items) => {
-  const m = await import('./js/scene.js');
+  const m = await import('./js/scene/scene.js');
   const ctx = await m.loadContext();
   return items.map(({text, raw, byRaw}) => {
     const read = byRaw ? {raw, errors: []} : m.parseText(text);
@@ -336,7 +336,7 @@ def test_regression_odd_key_keeps_the_message_on_one_line(browser, page, key):
     raw = {"material": {key: 1}}
     e = validate(raw)[1][0]
     assert format_error(e).startswith(f"material.{json.dumps(key, ensure_ascii=False)}: unknown key")
-    js = page.evaluate("""async (raw) => { const m = await import('./js/scene.js');
+    js = page.evaluate("""async (raw) => { const m = await import('./js/scene/scene.js');
         return m.formatError(m.validate(raw, await m.loadContext()).errors[0]); }""", raw)
     assert js == format_error(e)
     one_line(js)

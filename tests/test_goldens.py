@@ -39,7 +39,7 @@ def test_browser_matches_golden(path, browser):
     for name in ours:
         np.testing.assert_allclose(np.asarray(page[name], float), np.asarray(ours[name], float),
                                    rtol=0, atol=1e-12, err_msg=name)
-    page_defines = browser.page.evaluate("""async () => (await import('./js/transforms.js'))
+    page_defines = browser.page.evaluate("""async () => (await import('./js/gl/uniforms.js'))
         .shaderDefines(window.lightingExplorer.scene, true)""")
     assert page_defines == shader_defines(load_scene(path), True)
     assert browser.console_errors == []

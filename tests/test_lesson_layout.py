@@ -14,7 +14,7 @@ MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encodin
 STEPS = json.loads(LESSON_FILE.read_text("utf-8"))["steps"]
 OUTPUT = ROOT / "output"
 SHARES = {}
-# The plot titles as the page words them (i18n.js), written out here by hand.
+# The plot titles as the page words them (ui/i18n.js), written out here by hand.
 PLOT_TITLES = {"lobe": {"it": "lobo speculare cosⁿ", "en": "specular lobe cosⁿ"},
                "attenuation": {"it": "attenuazione in funzione della distanza", "en": "attenuation against distance"},
                "spot": {"it": "fattore dello spot in funzione dell'angolo", "en": "spot factor against angle"}}
@@ -84,7 +84,7 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
 
 
 def test_the_canvas_takes_only_the_room_left_in_the_stage(browser, page):
-    """frame.js sizes the canvas from the stage less any other visible thing in it: a note put
+    """view/frame.js sizes the canvas from the stage less any other visible thing in it: a note put
     above the view shrinks the canvas by its height, so the view stays whole on the screen."""
     before = page.locator("#view").bounding_box()
     page.evaluate("""() => { const p = document.createElement('p'); p.id = 'test-note'; p.style.height = '150px'; p.style.margin = '0';

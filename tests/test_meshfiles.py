@@ -1,4 +1,4 @@
-"""Mesh files: the page's parser (web/js/meshfile.js, in its worker, in Chromium) and the
+"""Mesh files: the page's parser (web/js/mesh/file.js, in its worker, in Chromium) and the
 reference (reference/meshfile.py, trimesh) make the same mesh of each file, and give each bad
 file the same error, in the same words, without a traceback.
 
@@ -151,8 +151,8 @@ def page_load(page, name, limits=LIMITS):
     data = base64.b64encode((MESHES / name).read_bytes()).decode()
     errors_before = len(page.console_errors)
     out = page.page.evaluate("""async ([name, limits, data]) => {
-        const { loadMeshFile } = await import('./js/meshfile.js');
-        const { formatMeshError } = await import('./js/meshwording.js');
+        const { loadMeshFile } = await import('./js/mesh/file.js');
+        const { formatMeshError } = await import('./js/ui/mesh-wording.js');
         const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0)).buffer;
         const phases = new Set();
         try {
@@ -244,7 +244,7 @@ def test_every_code_has_words_in_both_languages():
 
 
 def test_page_formats_and_limits_are_the_contracts(page):
-    page_limits = page.page.evaluate("import('./js/contract.js').then((m) => m.CONTRACT.mesh_file)")
+    page_limits = page.page.evaluate("import('./js/scene/contract.js').then((m) => m.CONTRACT.mesh_file)")
     assert page_limits == LIMITS and set(LIMITS) >= {"formats", "max_bytes", "max_triangles"}
 
 

@@ -2,25 +2,29 @@
 imports and every file it reads. These tests keep
 those lists true: a module added to the import graph, or a data file no longer read, fails here,
 and in the page each preloaded file is fetched once (the preload is used, not fetched again)."""
+import posixpath
 import re
 from pathlib import Path
 
 from reference.paths import WEB
 
 JS = WEB / "js"
-IMPORT = re.compile(r'^\s*(?:import|export)\s[^;]*?from\s+"(\./[^"]+)"|^\s*import\s+"(\./[^"]+)"', re.M)
+IMPORT = re.compile(r'^\s*(?:import|export)\s[^;]*?from\s+"(\.\.?/[^"]+)"|^\s*import\s+"(\.\.?/[^"]+)"', re.M)
 HEAD = (WEB / "index.html").read_text()
 
 
 def import_closure(entry):
-    """Every module `entry` (a file of web/js/) imports, directly or not, entry included."""
+    """Every module `entry` (a path under web/js/, e.g. "main.js" or "gl/renderer.js") imports,
+    directly or not, entry included, as paths under web/js/."""
     seen, todo = [], [entry]
     while todo:
         name = todo.pop(0)
         if name in seen:
             continue
         seen.append(name)
-        todo += [(m.group(1) or m.group(2))[2:] for m in IMPORT.finditer((JS / name).read_text())]
+        here = posixpath.dirname(name)
+        todo += [posixpath.normpath(posixpath.join(here, m.group(1) or m.group(2)))
+                 for m in IMPORT.finditer((JS / name).read_text())]
     return seen
 
 
@@ -38,7 +42,7 @@ def test_every_module_main_imports_is_preloaded_and_nothing_else():
 
 
 def test_every_preloaded_file_is_one_the_modules_fetch():
-    sources = "\n".join(p.read_text() for p in JS.glob("*.js"))
+    sources = "\n".join(p.read_text() for p in JS.rglob("*.js"))
     for href in links("preload"):
         assert (WEB / href).is_file(), href
         name = Path(href).name

@@ -19,7 +19,7 @@ def shader_source(name, defines=()):
     """The text of web/shaders/<name> as the GPU gets it: each `#include "file"` line replaced by
     that file, then right after the `#version` line the contract's generated #defines
     (web/data/params.json, reference/contract.py) and one `#define NAME` per define. The page
-    (web/js/shaders.js) assembles the source the same way."""
+    (web/js/gl/shaders.js) assembles the source the same way."""
     def expand(text):
         return _INCLUDE.sub(lambda m: expand((SHADERS / m.group(1)).read_text(encoding="utf-8")), text)
     text = expand((SHADERS / name).read_text(encoding="utf-8"))

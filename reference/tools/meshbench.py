@@ -2,8 +2,8 @@
 1M-triangle mesh file, binary STL and OBJ, here. `python -m reference.tools.meshbench [--triangles N]`.
 
 The mesh: a torus grid of 1000 x 500 quads (exactly 1,000,000 triangles, 500,000 positions),
-written by trimesh into output/meshbench/. Parse: loadMeshFile (web/js/meshfile.js in
-meshworker.js) from the file's ArrayBuffer to the mesh back on the main thread. Upload: float32
+written by trimesh into output/meshbench/. Parse: loadMeshFile (web/js/mesh/file.js in
+mesh/worker.js) from the file's ArrayBuffer to the mesh back on the main thread. Upload: float32
 positions and normals and uint32 indices into WebGL2 buffers, one draw, one pixel read back.
 """
 import argparse
@@ -17,7 +17,7 @@ from ..mesherrors import LIMITS
 from ..paths import OUTPUT
 
 PAGE_TIMING = """async ([name, limits, repeats]) => {
-    const { loadMeshFile } = await import('./js/meshfile.js');
+    const { loadMeshFile } = await import('./js/mesh/file.js');
     const bytes = await (await fetch('scenes/' + name)).arrayBuffer();
     const parse = [];
     let mesh;

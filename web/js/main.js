@@ -1,41 +1,40 @@
 // main.js: the Lighting Explorer, started. Load what the page needs; read the state it opens
 // with (a link, a scene file); make the one store of it (store.js); build the rooms that show
 // and change it, each of which follows the store on its own; draw the first frame.
-import { loadContext } from "./scene.js";
-import { parseTeapot } from "./geometry.js";
-import { loadShaderFiles } from "./shaders.js";
-import { Controls } from "./controls.js";
-import { STRINGS } from "./i18n.js";
-import { WebGLUnavailable } from "./renderer.js";
+import { loadContext } from "./scene/scene.js";
+import { parseTeapot } from "./mesh/shapes.js";
+import { loadShaderFiles } from "./gl/shaders.js";
+import { Controls } from "./ui/controls.js";
+import { STRINGS, say } from "./ui/i18n.js";
+import { WebGLUnavailable } from "./core/errors.js";
 import { createStore } from "./store.js";
-import { createMeshes } from "./meshes.js";
-import { createFrame } from "./frame.js";
-import { createOverlays } from "./overlays.js";
-import { setupOrbit } from "./orbit.js";
-import { createProbePanel } from "./probe-panel.js";
-import { createProbeDiagram } from "./probe-diagram.js";
-import { createPlotsPanel } from "./plots-panel.js";
-import { createSpeedPanel } from "./speed-panel.js";
-import { setupToolbar } from "./toolbar.js";
-import { setupShortcuts } from "./shortcuts.js";
-import { createIo, readStart, validated } from "./io.js";
-import { setupMeshOpen } from "./meshopen.js";
-import { loadLesson, setupLesson } from "./lesson.js";
-import { statusText } from "./status-line.js";
-import { setupBlackout } from "./blackout.js";
-import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./messages.js";
+import { createMeshes } from "./mesh/meshes.js";
+import { createFrame } from "./view/frame.js";
+import { createOverlays } from "./view/overlays.js";
+import { setupOrbit } from "./view/orbit.js";
+import { createProbePanel } from "./panels/probe.js";
+import { createProbeDiagram } from "./panels/probe-diagram.js";
+import { createPlotsPanel } from "./panels/plots.js";
+import { createSpeedPanel } from "./panels/speed.js";
+import { setupToolbar } from "./ui/toolbar.js";
+import { setupShortcuts } from "./ui/shortcuts.js";
+import { createIo, readStart, validated } from "./scene/io.js";
+import { setupMeshOpen } from "./mesh/open.js";
+import { loadLesson, setupLesson } from "./lesson/lesson.js";
+import { statusText } from "./ui/status-line.js";
+import { setupBlackout } from "./ui/blackout.js";
+import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./ui/messages.js";
 import { exposeHook } from "./testhook.js";
-import { setupDrawer } from "./drawer.js";
-import { boundingSphere } from "./bounds.js";
-import { say } from "./i18n.js";
-import { createHistory } from "./history.js";
-import { createAnimation, setupAnimationControls } from "./animation.js";
-import { createPitfalls } from "./pitfalls.js";
+import { setupDrawer } from "./ui/drawer.js";
+import { boundingSphere } from "./math/bounds.js";
+import { createHistory } from "./scene/history.js";
+import { createAnimation, setupAnimationControls } from "./view/animation.js";
+import { createPitfalls } from "./lesson/pitfalls.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
 
-// The control panel (controls.js), built from data/params.json: built anew for a new scene or
+// The control panel (ui/controls.js), built from data/params.json: built anew for a new scene or
 // language, its values read again after any change of the scene.
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));

@@ -3,11 +3,11 @@
 // split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
 // with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
 // scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen".
-import { clone, setAt } from "./state.js";
-import { CONTRACT } from "./contract.js";
-import { aimLight, showShape } from "./shape-view.js";
+import { clone, setAt } from "./core/values.js";
+import { CONTRACT } from "./scene/contract.js";
+import { aimLight, showShape } from "./scene/shape-view.js";
 
-// The settings a page starts with (a URL's hash may say otherwise: io.js).
+// The settings a page starts with (a URL's hash may say otherwise: scene/io.js).
 export const DEFAULT_UI = {
   view: "single",            // one of CONTRACT.views
   compare: "vertex-fragment", // one of CONTRACT.compares, for the split view
@@ -20,9 +20,9 @@ export const DEFAULT_UI = {
   pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
   handles: true,             // the lights' handles shown over the view
   wire: false,               // the mesh's triangle edges drawn over the shading
-  split: "side",             // the split view: "side" (two whole copies) or "wipe" (views.js SPLIT_LAYOUTS)
-  step: null,                // the lesson's step shown (1-based, lesson.js), null outside the lesson
-  playing: false,            // the animation turns the light or the object (animation.js)
+  split: "side",             // the split view: "side" (two whole copies) or "wipe" (view/views.js SPLIT_LAYOUTS)
+  step: null,                // the lesson's step shown (1-based, lesson/lesson.js), null outside the lesson
+  playing: false,            // the animation turns the light or the object (view/animation.js)
   turn: "light",             // what it turns: "light" (about the vertical through the target) or "object"
   speed: 30,                 // degrees per second
 };
@@ -31,12 +31,12 @@ export const DIVIDER_RANGE = [0.05, 0.95];
 // Settings whose change makes the probed numbers stale.
 const DROPS_PROBE = new Set(["view", "res", "pitfall", "split"]);
 
-// ctx: {params, materials} (scene.js loadContext); onError(e): a subscriber failed.
+// ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
   const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), opened: clone(scene),
     frozen: null, probe: null };
   const subscribers = [];
-  const watchers = [];   // fn(path) before each change of the scene (path null: the whole scene; history.js)
+  const watchers = [];   // fn(path) before each change of the scene (path null: the whole scene; scene/history.js)
   const beforeChange = (path) => { for (const fn of watchers) fn(path); };
   let changed = new Set();
   let queued = false;

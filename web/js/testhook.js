@@ -1,7 +1,7 @@
 // testhook.js: window.lightingExplorer, what the tests (and a curious student in the console) can
 // reach. This is the one module that writes it, and it holds nothing of its own: every entry
 // reads the page's rooms (the store, the frame, the panels, io) at the moment it is asked.
-import { log } from "./messages.js";
+import { log } from "./ui/messages.js";
 
 // RGBA of the canvas as the store is now, row 0 at the top, as base64 (a quarter-million
 // numbers cross to a test harness much faster as one string).

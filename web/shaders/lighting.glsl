@@ -10,8 +10,8 @@
 // needs no light (emission and the global ambient), then the sum.
 //
 // MAX_LIGHTS, LIGHT_*, SPECULAR_* and PROBE_OUTPUT_* are the contract
-// (web/data/params.json): web/js/shaders.js and reference/tools/egl_app.py write them as #defines
-// before this file. Specialized (as the page always draws; web/js/transforms.js and
+// (web/data/params.json): web/js/gl/shaders.js and reference/tools/egl_app.py write them as #defines
+// before this file. Specialized (as the page always draws; web/js/gl/uniforms.js and
 // reference/transforms.py write the defines), the shader keeps only the terms the scene uses
 // (TERM_AMBIENT, ...), fixes SPECULAR_MODEL, and ADD_EACH_LIGHT calls lightColour once per light
 // with its index and type as constants, so the compiler drops every branch the scene never takes.
@@ -27,7 +27,7 @@
 
 // The products of a light's intensity and the material's coefficient (I_a k_a, I_d k_d, I_s k_s),
 // times the term's switch (1 on, 0 off), are the same for every pixel: the page and the reference
-// multiply them once, on the CPU (web/js/transforms.js, reference/transforms.py), and the shader
+// multiply them once, on the CPU (web/js/gl/uniforms.js, reference/transforms.py), and the shader
 // receives the products, as in the classic textbooks' "ambientProduct".
 
 // Material: the shininess exponent n; emission k_e and the global ambient I_ga k_a (each times

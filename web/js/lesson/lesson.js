@@ -1,0 +1,155 @@
+// lesson/lesson.js: the lesson, the lecture's steps in its order (lesson/lesson.json). Each step is a
+// scene file of lesson/ (the usual format), a title and caption in Italian and English, the
+// settings it opens with (a view, a comparison), the panel it brings into sight and the controls
+// it puts first. Next / previous: the on-screen buttons, ArrowRight / ArrowLeft, and PageDown /
+// PageUp (what presentation clickers send). The step is a setting of the store (ui.step, 1-based,
+// null outside the lesson), so it is in the URL like the others (scene/io.js).
+import { DEFAULT_UI } from "../store.js";
+import { say } from "../ui/i18n.js";
+
+export const LESSON_FOLDER = "lesson/";
+// The figures a step shows beside its caption (moved there from their panels, and back after).
+// The plots move as their live box; the step's own plot alone is shown (style.css, by data-plot).
+const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
+  lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
+// What a step leaves as it was: the language, the text size, the resolution, the tennis balls.
+const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall", "wire"];
+
+// The lesson file and every step's scene, fetched and validated once (the steps then switch at
+// once, and a class can go on without the network): {steps: [{...step, scene}], problems}.
+// validator: a promise of validated(text, name) -> {scene, problems, unreadable} (scene/io.js); the
+// files download while it is still being made.
+export async function loadLesson(validator) {
+  const problems = [];
+  let steps = [];
+  try {
+    const response = await fetch(`${LESSON_FOLDER}lesson.json`);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    steps = (await response.json()).steps;
+  } catch (e) {
+    return { steps: [], problems: [{ key: "lessonMissing", args: { reason: e.message } }] };
+  }
+  const texts = await Promise.all(steps.map((s) => fetch(LESSON_FOLDER + s.scene)
+    .then((r) => (r.ok ? r.text() : Promise.reject(new Error(`HTTP ${r.status}`))))
+    .catch((e) => ({ failed: e.message }))));
+  const validated = await validator;
+  steps = steps.map((s, i) => {
+    if (texts[i].failed !== undefined) {
+      problems.push({ key: "sceneHttp", args: { name: LESSON_FOLDER + s.scene, status: texts[i].failed } });
+      return { ...s, scene: validated("{}", s.scene).scene };
+    }
+    const r = validated(texts[i], LESSON_FOLDER + s.scene);
+    problems.push(...r.problems);
+    return { ...s, file: s.scene, scene: r.scene };
+  });
+  return { steps, problems };
+}
+
+// The settings a step opens with: its own, and the others as a page opens.
+export function stepSettings(lesson, n) {
+  const step = lesson.steps[n - 1];
+  const ui = { step: n };
+  for (const k of STEP_RESETS) ui[k] = DEFAULT_UI[k];
+  for (const [k, v] of Object.entries(step.ui || {})) if (k in DEFAULT_UI) ui[k] = v;
+  return ui;
+}
+
+const typing = (target) => target.closest && target.closest("input:not([type=range]):not([type=checkbox]), textarea, select");
+
+// The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
+// probeAt(x, y): the probe (panels/probe.js); canvas: the view; history: undo and redo
+// (scene/history.js), which a step begins afresh.
+export function setupLesson({ store, lesson, probeAt, canvas, history }) {
+  const $ = (sel) => document.querySelector(sel);
+  const bar = $("#lesson"), count = lesson.steps.length;
+  let left = null;          // the step the lesson was left at: the clicker and the drawer's button resume there
+
+  function goTo(n) {
+    if (!count) return;
+    n = Math.max(1, Math.min(count, n));
+    store.loadScene(structuredClone(lesson.steps[n - 1].scene));
+    store.set(stepSettings(lesson, n));
+    history.clear();          // the clicker's step is not an edit to undo: this step's edits are
+    store.flush();            // the controls rebuilt and the view drawn before the probe looks
+    const probe = lesson.steps[n - 1].probe;
+    if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
+  }
+
+  // The step's figures beside its caption, their headings in the side column hidden (nothing
+  // under them); the last step's figures back where they were, their headings shown again.
+  const away = [], headings = [];   // [element, placeholder]; the headings hidden
+  function showFigures() {
+    for (const [e, mark] of away.splice(0)) mark.replaceWith(e);
+    for (const h of headings.splice(0)) h.hidden = false;
+    const n = step();
+    const box = $("#lesson-figure");
+    for (const sel of (n && PANELS[lesson.steps[n - 1].panel]) || []) {
+      const e = $(sel), mark = document.createComment(sel), heading = e.previousElementSibling;
+      if (heading && heading.tagName === "H2" && !headings.includes(heading)) { heading.hidden = true; headings.push(heading); }
+      e.replaceWith(mark);
+      box.append(e);
+      away.push([e, mark]);
+    }
+    box.hidden = away.length === 0;
+    $(".side").scrollTop = 0;      // the step's title, caption and figure in sight
+  }
+  const step = () => store.ui.step;
+
+  // The controls a step puts first: moved to the top of the panel, in the step's order.
+  function putControlsFirst() {
+    const old = $("#lesson-controls");
+    if (old) old.remove();
+    const s = step() && lesson.steps[step() - 1];
+    if (!s || !s.controls.length) return;
+    const box = document.createElement("section");
+    box.id = "lesson-controls";
+    box.className = "lesson-controls";
+    const title = document.createElement("h2");
+    title.textContent = say(store.ui.lang, "lessonControls");
+    box.append(title);
+    for (const path of s.controls) {
+      const found = document.querySelectorAll(`#controls [data-path="${path}"], #controls [data-path^="${path}."]`);
+      for (const e of found) {
+        const ctl = e.closest(".ctl");
+        if (ctl && !box.contains(ctl)) box.append(ctl);
+      }
+    }
+    $("#controls").prepend(box);
+  }
+
+  function show() {
+    const n = step();
+    bar.hidden = !n;
+    $("#lesson-start").hidden = Boolean(n) || !count;
+    $("#lesson-start").textContent = left ? say(store.ui.lang, "lessonResume", { n: left }) : say(store.ui.lang, "lessonStart");
+    document.body.dataset.lessonPanel = (n && lesson.steps[n - 1].panel) || "";
+    if (!n) return;
+    const s = lesson.steps[n - 1], lang = store.ui.lang;
+    $("#lesson-title").textContent = `${n}. ${s.title[lang]}`;
+    $("#lesson-caption").textContent = s.caption[lang];
+    $("#lesson-count").textContent = say(lang, "lessonCount", { n, count });
+    $("#lesson-prev").disabled = n <= 1;
+    $("#lesson-next").disabled = n >= count;
+  }
+
+  $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
+  $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
+  $("#lesson-start").addEventListener("click", () => goTo(left || 1));
+  $("#lesson-exit").addEventListener("click", () => { left = step(); store.set({ step: null }); });
+  document.addEventListener("keydown", (e) => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const clicker = e.key === "PageDown" || e.key === "PageUp";     // a clicker's keys work everywhere
+    if (!step() && left && clicker) { e.preventDefault(); goTo(left); return; }   // back where the lesson was left
+    if (!step()) return;
+    if (!clicker && (typing(e.target) || (e.target.closest && e.target.closest("input")))) return;
+    const move = { PageDown: 1, ArrowRight: 1, PageUp: -1, ArrowLeft: -1 }[e.key];
+    if (move) { e.preventDefault(); goTo(step() + move); }
+  });
+  store.subscribe(["step", "lang"], show);
+  store.subscribe(["step"], showFigures);
+  store.subscribe(["step", "lang", "scene:new"], putControlsFirst);
+  show();
+  showFigures();
+  putControlsFirst();
+  return { goTo, get steps() { return lesson.steps; } };
+}

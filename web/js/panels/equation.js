@@ -1,0 +1,96 @@
+// panels/equation.js: the lighting equation in MathML, and the probed pixel's numbers term by term,
+// from the shader's own values (Renderer.probe) up to the 8-bit colour. Built with the DOM:
+// nothing is ever inserted as HTML.
+const MML = "http://www.w3.org/1998/Math/MathML";
+
+function m(tag, ...children) {
+  const e = document.createElementNS(MML, tag);
+  for (const c of children) e.append(typeof c === "string" ? document.createTextNode(c) : c);
+  return e;
+}
+const mi = (s) => m("mi", s), mo = (s) => m("mo", s), mn = (s) => m("mn", s);
+const sub = (a, b) => m("msub", mi(a), mi(b));
+const sup = (a, b) => m("msup", a, b);
+const row = (...c) => m("mrow", ...c);
+const paren = (...c) => row(mo("("), ...c, mo(")"));
+const num = (x) => (Math.abs(x) < 5e-7 ? "0" : x.toFixed(4).replace(/\.?0+$/, "") || "0");
+// A vector's numbers, (x, y, z): a row whose commas are joints a line may break at (math()).
+const vec = (v) => {
+  const r = row(mo("("), ...v.flatMap((x, i) => (i ? [mo(","), mn(num(x))] : [mn(num(x))])), mo(")"));
+  r.dataset.joints = "";
+  return r;
+};
+// A line of the equation that wraps, where its column is narrow, at its own joints: before a
+// "+" or a "→", after a "," or a "="; each piece its own <math>, the line a block of them (layout.css).
+const BREAK_BEFORE = new Set(["+", "→"]), BREAK_AFTER = new Set([",", "="]);
+const isMo = (c, set) => c.localName === "mo" && set.has(c.textContent);
+function math(...c) {
+  const line = document.createElement("div");
+  line.className = "math-line";
+  let piece = [];
+  const close = () => { if (piece.length) line.append(m("math", row(...piece))); piece = []; };
+  for (const x of c.flatMap((x) => (x !== BREAK && x.dataset && "joints" in x.dataset ? [...x.children] : [x]))) {
+    if (x === BREAK) { close(); continue; }
+    if (isMo(x, BREAK_BEFORE)) close();
+    piece.push(x);
+    if (isMo(x, BREAK_AFTER)) close();
+  }
+  close();
+  return line;
+}
+const BREAK = Symbol("break");   // a joint math() may break at, inside a bracket the eye keeps
+
+// The general equation, as the scene's specular model writes it; a term switched off in `terms`
+// (scene.terms) is dimmed and struck through (class "term-off"), each term marked data-term.
+export function generalEquation(model, terms = {}) {
+  const term = (name, ...c) => {
+    const r = row(...c);
+    r.dataset.term = name;
+    if (terms[name] === false) r.setAttribute("class", "term-off");
+    return r;
+  };
+  const spec = model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n"));
+  return math(mi("I"), mo("="), term("emission", sub("k", "e")), BREAK, mo("+"), term("ambient", sub("I", "ga"), sub("k", "a")), mo("+"),
+    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("), BREAK,
+    term("ambient", sub("I", "a"), sub("k", "a")), mo("+"),
+    term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0"))),
+    mo("+"), term("specular", sub("I", "s"), sub("k", "s"), spec), mo(")"));
+}
+
+const add = (a, b) => a.map((x, i) => x + b[i]);
+
+// The probe's sum before the clamp: k_e + I_ga k_a + the sum over the lights of their three terms.
+export function probeSum(probe) {
+  let sum = add(probe.emission, probe.globalAmbient);
+  for (const l of probe.lights) sum = add(sum, add(l.I_ambient, add(l.I_diffuse, l.I_specular)));
+  return sum;
+}
+
+// The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there.
+export function probeEquation(probe, scene, t, pixel8) {
+  const box = document.createElement("div");
+  box.className = "probe-lines";
+  const line = (...c) => box.append(math(...c));
+  const note = (text) => { const p = document.createElement("p"); p.className = "note"; p.textContent = text; box.append(p); };
+  line(mi("P"), mo("="), vec(probe.P), mo(","), mi("N"), mo("="), vec(probe.N), mo(","), mi("V"), mo("="), vec(probe.V));
+  line(sub("k", "e"), mo("="), vec(probe.emission), mo(","), sub("I", "ga"), sub("k", "a"), mo("="), vec(probe.globalAmbient));
+  const sum = probeSum(probe);
+  probe.lights.forEach((l, i) => {
+    const k = String(i + 1);
+    // a fresh copy at each use: a DOM node stands in one place only
+    const dotName = () => (scene.specular_model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")]);
+    const dotValue = scene.specular_model === "phong" ? l.RdotV : l.NdotH;
+    line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
+      ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
+      mo(","), ...dotName(), mo("="), mn(num(dotValue)));
+    line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
+      mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
+      sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
+    line(mi(t.ambientT), mo("="), vec(l.I_ambient), mo(","), mi(t.diffuseT), mo("="), vec(l.I_diffuse), mo(","), mi(t.specularT), mo("="), vec(l.I_specular));
+  });
+  line(mi(t.sum), mo("="), vec(sum), mo("→"), mi(t.clamped), mo("="), vec(probe.colour), mo("→"), mi(t.eightBit), mo("="),
+    mn(`(${probe.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1))).join(", ")})`));
+  if (scene.shading === "vertex") note(`${t.vertexNote}: (${pixel8.join(", ")}).`);
+  if (scene.shading === "flat") note(`${t.flatNote}: (${pixel8.join(", ")}).`);
+  return { box, sum };
+}

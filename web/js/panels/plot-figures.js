@@ -1,0 +1,133 @@
+// plot-figures.js: small SVG figures beside the controls, redrawn live: the attenuation factor against
+// distance (next to the physical 1/d^2), the spot factor against angle, the specular lobe cos^n,
+// and the lecture's tennis balls (Lambert's cosine law).
+const NS = "http://www.w3.org/2000/svg";
+
+function svg(tag, attrs = {}, text) {
+  const e = document.createElementNS(NS, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+const W = 260, H = 150, M = { l: 34, r: 10, t: 10, b: 32 };
+
+// A plot with its title above it, as page text (it wraps in a narrow column, and grows with
+// large text): <figure class="plot-box"><figcaption class="plot-title">.
+function titled(root, text) {
+  const fig = document.createElement("figure");
+  fig.className = "plot-box";
+  const cap = document.createElement("figcaption");
+  cap.className = "plot-title";
+  cap.textContent = text;
+  fig.append(cap, root);
+  return fig;
+}
+
+// A legend at the plot area's top right: [{text, class}], a short line of each series' style.
+function legend(root, items) {
+  items.forEach((item, i) => {
+    const y = M.t + 0.3 * (H - M.t - M.b) + i * 16, x = W - M.r - 6;   // right, below the top: clear of most curves
+    root.append(svg("line", { x1: x - 22, x2: x - 4, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
+    root.append(svg("text", { x: x - 26, y, class: "legend", "text-anchor": "end" }, item.text));
+  });
+}
+
+// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr.
+function chart(name, xr, yr, xlabel, series, ticks = {}) {
+  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
+  const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
+  const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
+  root.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, class: "frame" }));
+  for (const x of ticks.x || [xr[0], (xr[0] + xr[1]) / 2, xr[1]]) {
+    root.append(svg("line", { x1: sx(x), x2: sx(x), y1: H - M.b, y2: H - M.b + 4, class: "tick" }));
+    root.append(svg("text", { x: sx(x), y: H - M.b + 14, class: "tick-label", "text-anchor": "middle" }, String(x)));
+  }
+  for (const y of ticks.y || [yr[0], (yr[0] + yr[1]) / 2, yr[1]]) {
+    root.append(svg("line", { x1: M.l - 4, x2: M.l, y1: sy(y), y2: sy(y), class: "tick" }));
+    root.append(svg("text", { x: M.l - 6, y: sy(y) + 3, class: "tick-label", "text-anchor": "end" }, String(y)));
+  }
+  root.append(svg("text", { x: (M.l + W - M.r) / 2, y: H - 3, class: "axis-label", "text-anchor": "middle" }, xlabel));
+  const clip = `clip${Math.random().toString(36).slice(2)}`;
+  const cp = svg("clipPath", { id: clip });
+  cp.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b }));
+  root.append(cp);
+  for (const s of series) {
+    const d = s.points.map(([x, y], i) => `${i ? "L" : "M"}${sx(x).toFixed(2)},${sy(Math.min(Math.max(y, yr[0] - 1), yr[1] + 1)).toFixed(2)}`).join("");
+    root.append(svg("path", { d, class: `series ${s.class}`, "clip-path": `url(#${clip})` }));
+  }
+  const named = series.filter((s) => s.legend);
+  if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
+  return titled(root, name);
+}
+
+const range = (a, b, n) => Array.from({ length: n + 1 }, (_, i) => a + ((b - a) * i) / n);
+
+export function attenuationPlot(light, t) {
+  const [c1, c2, c3] = light.attenuation;
+  const att = (d) => { const den = c1 + c2 * d + c3 * d * d; return den <= 1 ? 1 : 1 / den; };
+  const ds = range(0, 10, 200);
+  return chart(t.attenuationPlot, [0, 10], [0, 1.1], t.distance, [
+    { points: ds.map((d) => [d, att(d)]), class: "main", legend: t.legendLecture },
+    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical", legend: t.legendPhysical },
+  ], { x: [0, 2, 4, 6, 8, 10], y: [0, 0.5, 1] });
+}
+
+export function spotPlot(light, t) {
+  const cutoff = light.cutoff, e = light.exponent;
+  const max = cutoff === 180 ? 180 : 90;
+  const f = (a) => {
+    if (light.type !== "spot" || cutoff === 180) return 1;
+    const s = Math.cos((a * Math.PI) / 180);
+    if (s < Math.cos((cutoff * Math.PI) / 180)) return 0;
+    return e === 0 ? 1 : s <= 0 ? 0 : s ** e;
+  };
+  const as = range(0, max, 360);
+  return chart(t.spotPlot, [0, max], [0, 1.1], `${t.angle} (°)`, [{ points: as.map((a) => [a, f(a)]), class: "main" }],
+    { x: max === 180 ? [0, 45, 90, 135, 180] : [0, 30, 60, 90], y: [0, 0.5, 1] });
+}
+
+// The specular lobe as a polar plot: r(theta) = cos(theta)^n about the mirror direction.
+export function lobePlot(n, t) {
+  const name = `${t.lobePlot}, n = ${Number(n.toPrecision(4))}`;
+  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
+  const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
+  root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
+  root.append(svg("line", { x1: cx, x2: cx, y1: cy, y2: cy - r, class: "tick" }));
+  const pts = range(-90, 90, 360).map((deg) => {
+    const a = (deg * Math.PI) / 180, c = Math.cos(a);
+    const v = n === 0 ? 1 : c <= 0 ? 0 : c ** n;
+    return [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
+  });
+  root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: "series main" }));
+  return titled(root, name);
+}
+
+// N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees: the patch
+// catches about N cos(tilt) of them. Returns {svg, received}.
+export function tennisBalls(n, tilt, t) {
+  const TH = H + 20;      // room under the patch for the readout's two lines (it fits in large text)
+  const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": t.tennis });
+  // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
+  // at the bottom: half its width fits between the rays' start and the caption.
+  const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
+  const cx = W / 2;
+  const half = (patch / 2) * Math.cos((tilt * Math.PI) / 180);
+  const dy = (patch / 2) * Math.sin((tilt * Math.PI) / 180);
+  let received = 0;
+  for (let i = 0; i < n; i++) {
+    const x = cx - patch / 2 + (patch * (i + 0.5)) / n;        // one ray per 1/N of the untilted patch
+    const hit = Math.abs(x - cx) <= half;
+    received += hit;
+    const yHit = hit ? y0 - ((x - cx) / half) * dy : bottom + 6;
+    root.append(svg("line", { x1: x, x2: x, y1: 8, y2: yHit, class: hit ? "ray hit" : "ray miss" }));
+    root.append(svg("circle", { cx: x, cy: hit ? yHit - 3 : bottom + 6, r: 2.5, class: hit ? "ball hit" : "ball miss" }));
+  }
+  root.append(svg("line", { x1: cx - half, y1: y0 + dy, x2: cx + half, y2: y0 - dy, class: "patch" }));
+  const expected = n * Math.cos((tilt * Math.PI) / 180);
+  const readout = svg("text", { x: 6, y: TH - 22, class: "axis-label" });
+  readout.append(svg("tspan", { x: 6 }, `θ = ${tilt}°; ${t.received}: ${received} / ${n};`),
+    svg("tspan", { x: 6, y: TH - 4 }, `N cos θ = ${expected.toFixed(2)}`));
+  root.append(readout);
+  return { svg: root, received, expected };
+}

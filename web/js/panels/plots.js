@@ -1,0 +1,54 @@
+// panels/plot-figures.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
+// spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
+import { STRINGS } from "../ui/i18n.js";
+import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
+
+export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
+  let tennis = null;   // {received, expected} of the figure shown
+
+  let choiceShown = "";   // "count:lang" of the options shown
+  function showLightChoice() {
+    const words = STRINGS[store.ui.lang];
+    const shown = `${store.scene.lights.length}:${store.ui.lang}`;
+    if (shown !== choiceShown) lightSelect.replaceChildren(...store.scene.lights.map((_, i) => {
+      const o = document.createElement("option");
+      o.value = String(i);
+      o.textContent = `${words.light} ${i + 1}`;
+      return o;
+    }));
+    choiceShown = shown;
+    lightSelect.value = String(store.ui.light);
+  }
+
+  function showPlots() {
+    const words = STRINGS[store.ui.lang];
+    const lights = store.scene.lights;
+    const light = lights[Math.min(store.ui.light, lights.length - 1)];
+    figures.replaceChildren();
+    const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
+    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
+    figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
+  }
+
+  function showTennis() {
+    raysInput.value = String(store.ui.tennis);
+    tiltInput.value = String(store.ui.tilt);
+    document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
+    document.querySelector("#tennis-n-value").textContent = String(store.ui.tennis);  // the rays, beside theirs
+    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, STRINGS[store.ui.lang]);
+    tennisBox.replaceChildren(svg);
+    tennis = { received, expected };
+  }
+
+  lightSelect.addEventListener("change", () => store.set({ light: Number(lightSelect.value) || 0 }));
+  raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
+  tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
+  store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
+  store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
+  store.subscribe(["tennis", "tilt", "lang"], showTennis);
+  showLightChoice();
+  showPlots();
+  showTennis();
+
+  return { get tennis() { return tennis; } };
+}

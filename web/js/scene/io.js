@@ -1,0 +1,211 @@
+// scene/io.js: the state in and out of the page. The URL holds the whole state in its hash (a link
+// reproduces the view); ?scene=FILE opens a scene file at its own size; scene files are imported
+// and exported in the format of web/scenes/; the picture is saved as PNG. What comes in is
+// validated (scene/url-state.js, scene/scene.js): the valid rest is kept, and what was wrong is said.
+import { decodeHash, encodeHash, sceneToFile } from "./url-state.js";
+import { validate } from "./scene.js";
+import { parseText } from "./scene-text.js";
+import { formatError } from "../ui/scene-wording.js";
+import { CONTRACT } from "./contract.js";
+import { LANGUAGES, say } from "../ui/i18n.js";
+import { DIVIDER_RANGE } from "../store.js";
+import { RESOLUTIONS } from "../view/views.js";
+import { notify, textOf } from "../ui/messages.js";
+import { stepSettings } from "../lesson/lesson.js";
+import { isMeshName, readMesh, fetchMesh } from "../mesh/open.js";
+import { snapshot } from "../view/snapshot.js";
+import { download } from "../ui/download.js";
+
+// The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
+// a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
+// could be used, and a message per structured error, worded in whatever language the page is in.
+export function validated(text, ctx, name) {
+  const read = parseText(text);
+  const { scene, errors } = validate(read.errors.length ? {} : read.raw, ctx);
+  const problems = [...read.errors, ...errors].map((e) => (lang) => `${name}: ${formatError(e, lang)}`);
+  return { scene, problems, unreadable: read.errors.length > 0 };
+}
+
+// The hash's settings with a list of allowed values: name in the URL -> [ui key, allowed].
+const CHOICES = {
+  view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
+  res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
+};
+const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe", "wire"];
+
+// A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
+// lesson: {steps} (lesson/lesson.js): step=N opens step N's scene and settings, unless the hash holds a
+// scene of its own (a link made in the lesson: the step's caption over the scene as it was).
+export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
+  const { sceneText, ui: given } = decodeHash(hash);
+  const problems = [];
+  let found = null, ui = {};
+  if (given.step !== undefined) {
+    const n = Number(given.step);
+    if (Number.isInteger(n) && n >= 1 && n <= lesson.steps.length) {
+      ui = stepSettings(lesson, n);
+      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[n - 1].scene));
+    } else {
+      problems.push({ key: "urlOutOfRange", args: { key: "step", value: given.step, lo: 1, hi: lesson.steps.length } });
+    }
+  }
+  if (sceneText !== null) {
+    const r = validated(sceneText, ctx, "URL");
+    found = r.scene;
+    problems.push(...r.problems);
+  }
+  for (const [name, [key, allowed]] of Object.entries(CHOICES)) {
+    if (given[name] === undefined) continue;
+    if (allowed.includes(given[name])) ui[key] = given[name];
+    else problems.push({ key: "urlNotAllowed", args: { key: name, value: given[name], allowed: allowed.join(", ") } });
+  }
+  if (given.div !== undefined) {
+    const d = Number(given.div), [lo, hi] = DIVIDER_RANGE;
+    if (d >= lo && d <= hi) ui.divider = d;
+    else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
+  }
+  if (given.large !== undefined) ui.large = given.large === "1";
+  if (given.wire !== undefined) ui.wire = given.wire === "1";
+  if (given.probe !== undefined && !/^\d+,\d+$/.test(given.probe)) {
+    problems.push({ key: "urlNotAllowed", args: { key: "probe", value: given.probe, allowed: "x,y" } });
+  }
+  if (given.light !== undefined) {
+    const l = Number(given.light), n = (found || scene).lights.length;
+    if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
+    else problems.push({ key: "urlNoSuchLight", args: { key: "light", value: given.light } });
+  }
+  return { scene: found, ui, probe: given.probe, meshUrl: given.mesh, problems };
+}
+
+// A mesh problem at start-up, said once with what the page does about it.
+const withDefault = (problem) => (lang) => `${textOf(problem, lang)}; ${say(lang, "meshDefault")}`;
+
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. With neither a
+// scene file nor a hash, the lesson's first step (a class starts there; lesson/lesson.js). A scene that
+// names a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh=
+// setting) into `meshes`; where it cannot be, one message says why and the page opens the default.
+export async function readStart(ctx, meshes, lesson = { steps: [] }) {
+  const problems = [], ui = {};
+  const fallback = validate({}, ctx).scene;
+  let scene = fallback;
+  const lang = () => (LANGUAGES.includes(decodeHash(location.hash).ui.lang) ? decodeHash(location.hash).ui.lang : "it");
+  const file = new URLSearchParams(location.search).get("scene");
+  if (!file && !location.hash && lesson.steps.length) {
+    return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
+  }
+  if (file) {
+    ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
+    const response = await fetch(file);
+    if (response.ok) {
+      const r = validated(await response.text(), ctx, file);
+      scene = r.scene;
+      problems.push(...r.problems);
+      const named = scene.mesh.file;
+      if (named) {
+        const got = await fetchMesh(meshes, new URL(named, new URL(file, location.href)), named, lang);
+        if (got.problem) { problems.push(withDefault(got.problem)); scene = fallback; }
+        else scene.mesh.hash = got.hash;
+      }
+    } else {
+      problems.push({ key: "sceneHttp", args: { name: file, status: response.status } });
+    }
+  }
+  if (!location.hash) return { scene, ui, problems };
+  const hash = readHash(location.hash, ctx, scene, lesson);
+  problems.push(...hash.problems);
+  let found = hash.scene;
+  const named = found && found.mesh.file;
+  if (named && !meshes.file(named)) {
+    if (!hash.meshUrl) {
+      problems.push({ key: "meshNotLoaded", args: { name: "URL", file: named } });
+      found = fallback;
+    } else {
+      const got = await fetchMesh(meshes, new URL(hash.meshUrl, location.href), named, lang);
+      if (got.problem) { problems.push(withDefault(got.problem)); found = fallback; }
+    }
+  }
+  return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems };
+}
+
+// marks(): what the overlays placed over the view (view/overlays.js), for an image that includes them.
+export function createIo({ store, frame, canvas, meshes, lesson, marks = () => null }) {
+  let written = null, exported, timer = null;
+
+  function writeUrl() {
+    clearTimeout(timer);
+    const ui = store.ui;
+    const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
+      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
+      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null,
+      step: ui.step || null, probe: ui.probe || null, wire: ui.wire ? 1 : null };
+    history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
+    written = location.href;
+  }
+  // While the animation plays the URL waits: it is written once, when it pauses (view/animation.js).
+  const writeUrlSoon = () => { clearTimeout(timer); if (!store.ui.playing) timer = setTimeout(writeUrl, 50); };
+
+  // A hash typed or pasted into the address bar (not the one this page wrote).
+  // The hash is read from the event, not from the address bar: a write of this page's own, due
+  // just then, may already have put the state back over what was typed.
+  window.addEventListener("hashchange", (e) => {
+    if (e.newURL === written) return;
+    const hash = new URL(e.newURL).hash;
+    const typed = decodeHash(hash);
+    if (typed.sceneText === null && typed.ui.step === undefined) return;
+    const read = readHash(hash, store.ctx, store.scene, lesson);
+    const named = read.scene && read.scene.mesh.file;
+    if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
+      notify({ key: "meshMissing", args: { name: "URL", file: named } }, "error");
+      return;
+    }
+    if (read.scene) store.loadScene(read.scene);
+    store.set(read.ui);
+    for (const p of read.problems) notify(p, "error");
+  });
+  store.subscribe([...URL_SETTINGS, "playing"], writeUrlSoon);
+  writeUrlSoon();
+
+  return {
+    get url() { return written; },            // the URL last written
+    get exported() { return exported; },      // the text of the scene file last exported
+    copyLink() {
+      writeUrl();
+      const copied = navigator.clipboard ? navigator.clipboard.writeText(location.href) : Promise.reject();
+      copied.then(() => notify({ key: "linkCopied" }), () => notify(location.href));
+    },
+    exportScene() {
+      exported = JSON.stringify(sceneToFile(store.scene, store.ctx), null, 2) + "\n";
+      download("scene.json", new Blob([exported], { type: "application/json" }));
+    },
+    // files: the scene file, and the mesh file it names where it names one (chosen together).
+    async importScene(files) {
+      files = [files].flat();
+      const file = files.find((f) => !isMeshName(f.name)) || files[0];
+      const r = validated(await file.text(), store.ctx, file.name);
+      for (const p of r.problems) notify(p, "error");
+      if (r.unreadable) return;                       // nothing imported, the state kept
+      const named = r.scene.mesh.file;
+      if (named) {
+        const mesh = files.find((f) => f.name === named.split("/").pop());
+        const held = meshes && meshes.file(named);
+        if (!mesh && !held) { notify({ key: "meshMissing", args: { name: file.name, file: named } }, "error"); return; }
+        if (mesh) {
+          const hash = await readMesh(store, meshes, await mesh.arrayBuffer(), named);
+          if (hash === null) return;                  // said why; the scene as it was
+          r.scene.mesh.hash = hash;
+        }
+      }
+      store.loadScene(r.scene);
+    },
+    // The picture as an opaque PNG; with `overlays`, the arrows, the labels and the lesson's words too.
+    saveImage({ overlays = false } = {}) {
+      frame.drawNow();
+      const inLesson = overlays && store.ui.step && !document.querySelector("#lesson").hidden;
+      const image = snapshot({ canvas, background: store.scene.image.background, marks: overlays ? marks() : null,
+        fontPx: parseFloat(getComputedStyle(document.querySelector("#overlay")).fontSize), large: store.ui.large,
+        lesson: inLesson ? { title: document.querySelector("#lesson-title").textContent,
+          caption: document.querySelector("#lesson-caption").textContent } : null });
+      image.toBlob((b) => download("lighting-explorer.png", b), "image/png");
+    },
+  };
+}

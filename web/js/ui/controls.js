@@ -1,0 +1,281 @@
+// ui/controls.js: the control panel, built from data/params.json. Every parameter gets the control
+// its type asks for; each element carries data-path (e.g. "lights.0.cutoff") so that a test, a
+// shortcut or a script can find it, and the Python reference validates the same keys.
+import { getAt } from "../core/values.js";
+import { CONTRACT } from "../scene/contract.js";
+import { enumValues } from "../scene/scene.js";
+import { say, valueWords } from "./i18n.js";
+
+const el = (tag, attrs = {}, ...children) => {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === "class") e.className = v;
+    else if (k === "text") e.textContent = v;
+    else if (v !== undefined && v !== null && v !== false) e.setAttribute(k, v === true ? "" : v);
+  }
+  for (const c of children) if (c) e.append(c);
+  return e;
+};
+
+let uid = 0;
+// The light's fields each light type uses (the lighting model's: a directional light has no
+// position nor attenuation, only a spot has a cone); a field not named here applies to all.
+const APPLIES_TO = { position: ["point", "spot"], direction: ["directional", "spot"], attenuation: ["point", "spot"],
+  cutoff: ["spot"], exponent: ["spot"] };
+// The components' names of a vec3 field (x, y, z unless named here).
+const COMPONENTS = { attenuation: ["c1", "c2", "c3"] };
+const UNIT_WORDS = { deg: "unitDeg", px: "unitPx" };   // a unit's words in ui/i18n.js
+const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
+
+// Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
+function sliderMap(spec) {
+  const [lo, hi] = spec.slider || [spec.min, spec.max];
+  if (spec.scale === "cubic") {
+    return { lo: 0, hi: 1000, step: 1, toValue: (t) => hi * (t / 1000) ** 3, toSlider: (v) => 1000 * Math.cbrt(Math.max(v, 0) / hi) };
+  }
+  return { lo, hi, step: spec.step || (spec.type === "int" ? 1 : (hi - lo) / 1000), toValue: Number, toSlider: Number };
+}
+
+export class Controls {
+  // root: the panel; ctx: {params, materials}; lang: "it" | "en"; onChange(path, value)
+  constructor(root, ctx, strings, onChange) {
+    this.root = root;
+    this.ctx = ctx;
+    this.strings = strings;
+    this.onChange = onChange;
+    this.syncers = [];
+    this.onClamp = () => {};   // (text): a number typed was out of range, and was clamped
+  }
+
+  label(spec) { return spec.label[this.lang] || spec.label.en; }
+
+  build(scene, lang) {
+    this.lang = lang;
+    this.scene = scene;
+    this.syncers = [];
+    this.root.replaceChildren();
+    const groups = new Map();
+    for (const field of this.ctx.params.scene.fields) {
+      if (!groups.has(field.group)) groups.set(field.group, []);
+      groups.get(field.group).push(field);
+    }
+    for (const [group, fields] of groups) {
+      const box = el("details", { class: `group group-${group}`, open: group !== "view" }, el("summary", { text: this.groupTitle(group, fields) }));
+      for (const field of fields) { const c = this.field(field, [field.key]); if (c) box.append(c); }
+      this.root.append(box);
+    }
+    this.sync();
+  }
+
+  groupTitle(group, fields) {
+    const names = { view: { it: "vista e camera", en: "view and camera" }, object: { it: "oggetto", en: "object" },
+      material: { it: "materiale", en: "material" }, lights: { it: "luci", en: "lights" }, model: { it: "modello", en: "model" } };
+    return (names[group] || {})[this.lang] || fields.map((f) => this.label(f)).join(", ");
+  }
+
+  // Re-read every control's value from the scene (after a preset, an import, an orbit...).
+  sync() { for (const s of this.syncers) s(); }
+
+  emit(path, value) { this.onChange(path, value); this.sync(); }
+
+  field(spec, path) {
+    // A mesh from a file: its name and a way back to the built-in shapes, no shape or detail.
+    const key = path.join(".");
+    if (this.scene.mesh.file && (key === "mesh.shape" || key === "mesh.detail")) {
+      if (key === "mesh.detail") return null;
+      const back = el("button", { type: "button", "data-path": key, text: this.strings.builtInShapes });
+      back.addEventListener("click", () => this.emit(["mesh"], { shape: spec.default, detail: CONTRACT.shapes[spec.default].default_detail, file: null }));
+      return el("div", { class: "ctl" }, el("span", { text: `${this.strings.meshFile}: ${this.scene.mesh.file}` }), back);
+    }
+    switch (spec.type) {
+      case "object": {
+        const box = el("fieldset", { class: "object" }, el("legend", { text: this.label(spec) }));
+        for (const f of spec.fields) { const c = this.field(f, [...path, f.key]); if (c) box.append(c); }
+        return box;
+      }
+      case "list": return this.lights(spec, path);
+      case "number": case "int": return this.number(spec, path);
+      case "vec3": return this.vec3(spec, path);
+      case "rgb": return this.rgb(spec, path);
+      case "enum": return this.select(spec, path);
+      case "bool": return this.checkbox(spec, path);
+      default: return null;   // mesh.file: scene files only (build.py draws those)
+    }
+  }
+
+  caption(spec, id) {
+    return el("label", { for: id }, this.label(spec), spec.symbol ? el("span", { class: "symbol", text: ` ${spec.symbol}` }) : null,
+      spec.unit ? el("span", { class: "unit", text: ` (${this.strings[UNIT_WORDS[spec.unit]] || spec.unit})` }) : null);
+  }
+
+  // A slider (where there is a range) and a number box for the exact value.
+  // suffix: what tells this box from its row's others (" x", " r"), for its name to a screen reader.
+  numberPair(spec, path, index, get, set, suffix = "") {
+    // mesh.detail: its range is the current shape's (data/params.json, contract.shapes)
+    if (spec.max_from === "shapes") spec = { ...spec, max: CONTRACT.shapes[this.scene.mesh.shape].max_detail };
+    const id = `c${++uid}`;
+    const key = path.join(".") + (index === undefined ? "" : `.${index}`);
+    const map = sliderMap(spec);
+    const hasSlider = Number.isFinite(map.lo) && Number.isFinite(map.hi);
+    const name = spec.label ? `${this.label(spec)}${suffix}` : key;
+    const slider = hasSlider ? el("input", { type: "range", min: map.lo, max: map.hi, step: map.step, "data-path": key, "data-role": "slider", "aria-label": name }) : null;
+    const box = el("input", { type: "number", id, step: spec.type === "int" ? 1 : "any", min: spec.min, max: spec.max, "data-path": key, "data-role": "number", "aria-label": name });
+    const clampToSpec = (v) => {
+      if (spec.also && spec.also.includes(v)) return v;
+      if (spec.min !== undefined) v = Math.max(spec.min, v);
+      if (spec.max !== undefined) v = Math.min(spec.max, v);
+      return spec.type === "int" ? Math.round(v) : v;
+    };
+    if (slider) slider.addEventListener("input", () => { set(clampToSpec(map.toValue(Number(slider.value)))); });
+    box.addEventListener("change", () => {
+      const v = Number(box.value);
+      if (box.value === "" || !Number.isFinite(v)) { box.value = fmtNum(get()); return; }
+      const used = clampToSpec(v);
+      set(used);
+      box.value = fmtNum(get());             // what is in use, even while the box has the focus
+      const clamped = used !== v;
+      box.classList.toggle("clamped", clamped);
+      box.title = clamped ? say(this.lang, "clampedTo", { typed: String(v), used: fmtNum(used),
+        lo: spec.min ?? "-∞", hi: spec.max ?? "∞" }) : "";
+      if (clamped) this.onClamp(box.title);
+    });
+    this.syncers.push(() => {
+      const v = get();
+      if (slider) slider.value = String(map.toSlider(v));
+      if (document.activeElement !== box) box.value = fmtNum(v);
+      if (box.classList.contains("clamped") && Number(box.value) !== v) { box.classList.remove("clamped"); box.title = ""; }
+      if (spec.key === "detail" && slider) {
+        const cap = CONTRACT.shapes[this.scene.mesh.shape].max_detail;
+        slider.max = box.max = cap;
+      }
+    });
+    return { slider, box, id };
+  }
+
+  number(spec, path) {
+    const { slider, box, id } = this.numberPair(spec, path, undefined, () => getAt(this.scene, path), (v) => this.emit(path, v));
+    return el("div", { class: "ctl" }, this.caption(spec, id), el("div", { class: "row" }, slider, box));
+  }
+
+  vec3(spec, path) {
+    const wrap = el("div", { class: "ctl vec3" });
+    const id = `c${++uid}`;
+    wrap.append(this.caption(spec, id));
+    (COMPONENTS[spec.key] || ["x", "y", "z"]).forEach((axis, i) => {
+      const comp = { ...spec, type: "number", min: spec.min, max: spec.max };
+      const { slider, box } = this.numberPair(comp, path, i, () => getAt(this.scene, path)[i], (v) => {
+        const next = getAt(this.scene, path).slice();
+        next[i] = v;
+        if (spec.nonzero && next.every((c) => c === 0)) return;          // never a zero direction
+        if (spec.nonzero_components && next[i] === 0) return;
+        this.emit(path, next);
+      }, ` ${axis}`);
+      wrap.append(el("div", { class: "row" }, el("span", { class: "axis", text: axis }), slider, box));
+    });
+    return wrap;
+  }
+
+  // A colour: a swatch that shows it and picks another, a slider for its intensity (its largest
+  // channel, the hue kept), and the exact r, g, b for a scene file.
+  rgb(spec, path) {
+    const id = `c${++uid}`;
+    const key = path.join(".");
+    const picker = el("input", { type: "color", id, "data-path": key, "data-role": "colour" });
+    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(spec)} ${this.strings.intensity}` });
+    const get = () => getAt(this.scene, path);
+    const split = () => { const c = get(); const m = Math.max(...c); return { m, hue: m > 0 ? c.map((x) => x / m) : [1, 1, 1] }; };
+    const hex = (c) => "#" + c.map((x) => Math.round(255 * x).toString(16).padStart(2, "0")).join("");
+    picker.addEventListener("input", () => {
+      this.emit(path, [1, 3, 5].map((i) => parseInt(picker.value.slice(i, i + 2), 16) / 255));
+    });
+    intensity.addEventListener("input", () => {
+      const { hue } = split();
+      this.emit(path, hue.map((x) => x * Number(intensity.value)));
+    });
+    const exact = el("div", { class: "row exact" });
+    ["r", "g", "b"].forEach((channel, i) => {
+      const { box } = this.numberPair({ type: "number", min: 0, max: 1, label: spec.label }, path, i, () => get()[i], (v) => {
+        const next = get().slice();
+        next[i] = v;
+        this.emit(path, next);
+      }, ` ${channel}`);
+      box.removeAttribute("id");
+      exact.append(el("span", { class: "pair" }, el("span", { class: "axis", text: channel }), box));   // a name stays with its box
+    });
+    this.syncers.push(() => {
+      picker.value = hex(get());
+      intensity.value = String(split().m);
+    });
+    return el("div", { class: "ctl rgb" }, this.caption(spec, id), el("div", { class: "row" }, picker, intensity), exact);
+  }
+
+  select(spec, path) {
+    const id = `c${++uid}`;
+    const values = enumValues(spec, this.ctx);
+    const s = el("select", { id, "data-path": path.join(".") });
+    if (spec.default === null) s.append(el("option", { value: "", text: this.strings.none }));
+    for (const v of values) {
+      const star = spec.values_from === "materials" && this.ctx.materials[v].lecture ? " ★" : "";
+      s.append(el("option", { value: v, text: valueWords(this.lang, spec.key, v, CONTRACT) + star }));
+    }
+    s.addEventListener("change", () => this.emit(path, s.value === "" ? null : s.value));
+    this.syncers.push(() => { const v = getAt(this.scene, path); s.value = v === null ? "" : v; });
+    // The star explained where it is used: the lecture's own table of materials.
+    const note = spec.values_from === "materials" ? el("p", { class: "note star-note", text: this.strings.lectureStar }) : null;
+    return el("div", { class: "ctl" }, this.caption(spec, id), s, note);
+  }
+
+  checkbox(spec, path) {
+    const id = `c${++uid}`;
+    const c = el("input", { type: "checkbox", id, "data-path": path.join(".") });
+    c.addEventListener("change", () => this.emit(path, c.checked));
+    this.syncers.push(() => { c.checked = getAt(this.scene, path); });
+    return el("div", { class: "ctl check" }, c, this.caption(spec, id));
+  }
+
+  // The lights: one panel each, added and removed (at most max_items).
+  lights(spec, path) {
+    const box = el("div", { class: "lights" });
+    const render = () => {
+      box.replaceChildren();
+      const lights = getAt(this.scene, path);
+      lights.forEach((light, i) => {
+        const panel = el("details", { class: "light", open: i === 0, "data-light": i },
+          el("summary", { text: `${this.strings.light} ${i + 1}` }));
+        const remove = el("button", { type: "button", class: "remove", "data-action": `remove-light-${i}`, text: this.strings.removeLight });
+        remove.addEventListener("click", () => { lights.splice(i, 1); this.onChange(path, lights); this.build(this.scene, this.lang); });
+        panel.append(remove);
+        const unused = el("details", { class: "unused" }, el("summary")), fields = [];
+        for (const f of spec.item.fields) {
+          const c = this.field(f, [...path, i, f.key]);
+          if (c) { c.dataset.field = f.key; panel.append(c); fields.push(c); }
+        }
+        const anchor = document.createComment("fields the type does not use");
+        panel.append(anchor);
+        // What the light's type does not use waits, closed, at the end of its panel.
+        this.syncers.push(() => {
+          const type = getAt(this.scene, [...path, i, "type"]);
+          unused.querySelector("summary").textContent = `${this.strings.unusedBy} ${valueWords(this.lang, "type", type, CONTRACT)}`;
+          for (const c of fields) {                 // in params.json's order, each where it belongs
+            if (!panel.contains(c)) continue;       // put first by the lesson (lesson/lesson.js): left there
+            const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
+            if (applies) anchor.before(c); else unused.append(c);
+          }
+          if (unused.children.length > 1) anchor.after(unused); else unused.remove();
+        });
+        box.append(panel);
+      });
+      const add = el("button", { type: "button", "data-action": "add-light", text: this.strings.addLight, disabled: lights.length >= CONTRACT.max_lights });
+      add.addEventListener("click", () => {
+        const fresh = {};
+        for (const f of spec.item.fields) fresh[f.key] = Array.isArray(f.default) ? f.default.slice() : f.default;
+        lights.push(fresh);
+        this.onChange(path, lights);
+        this.build(this.scene, this.lang);
+      });
+      box.append(add);
+    };
+    render();
+    return box;
+  }
+}

@@ -1,0 +1,50 @@
+// ui/toolbar.js: the page's own controls in the header and the view's bar (language, link, files,
+// image, large text, full screen, help; view, compare, freeze, resolution, pitfall, camera). Each
+// is a change of the store, and each shows the store's value, however it was changed.
+import { resetCamera } from "../view/orbit.js";
+import { toggleFullscreen, toggleHelp } from "./shortcuts.js";
+import { showPageText } from "./page-text.js";
+
+export function setupToolbar({ store, io }) {
+  const $ = (sel) => document.querySelector(sel);
+  const on = (sel, type, fn) => $(sel).addEventListener(type, fn);
+  on("#language", "change", (e) => store.set({ lang: e.target.value }));
+  on("#view-mode", "change", (e) => store.set({ view: e.target.value }));
+  on("#compare", "change", (e) => (e.target.value === "frozen" ? store.freeze() : store.set({ compare: e.target.value })));
+  on("#freeze", "click", () => store.freeze());
+  on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
+  on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
+  on("#show-wire", "change", (e) => store.set({ wire: e.target.checked }));
+  on("#resolution", "change", (e) => store.set({ res: e.target.value }));
+  // #pitfall: lesson/pitfalls.js (a pitfall opens its own scene and comparison)
+  on("#reset-camera", "click", () => resetCamera(store));
+  on("#copy-link", "click", () => io.copyLink());
+  on("#export-scene", "click", () => io.exportScene());
+  on("#import-scene", "change", (e) => { if (e.target.files[0]) io.importScene([...e.target.files]); e.target.value = ""; });
+  on("#save-image", "click", () => io.saveImage({ overlays: $("#save-overlays").checked }));
+  on("#large-text", "click", () => store.set({ large: !store.ui.large }));
+  on("#fullscreen", "click", toggleFullscreen);
+  on("#help-button", "click", () => toggleHelp());
+  on("#help-close", "click", () => toggleHelp(false));
+
+  const show = () => {
+    const ui = store.ui;
+    $("#language").value = ui.lang;
+    $("#view-mode").value = ui.view;
+    $("#compare").value = ui.compare;
+    $("#compare-box").hidden = ui.view !== "split";
+    $("#split-layout").value = ui.split;
+    $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
+    $("#show-handles").checked = ui.handles;
+    $("#show-wire").checked = ui.wire;
+    $("#large-text").setAttribute("aria-pressed", String(ui.large));
+    $("#resolution").value = ui.res;
+    $("#pitfall").value = ui.pitfall;
+    document.body.classList.toggle("large", ui.large);
+  };
+  // Set up before the overlays: the page's words and text size settle before anything is placed.
+  store.subscribe(["lang"], () => showPageText(store.ui.lang));
+  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles", "frozen", "wire"], show);
+  showPageText(store.ui.lang);
+  show();
+}

@@ -1,0 +1,132 @@
+// view/views.js: what the canvas shows, as data. The canvas's size; the views (single, split, one
+// panel per term, the shininess row), each a list of panels: a scene drawn into a rectangle of
+// the canvas; and the probe's vectors. Pure functions of the store's state: the frame draws
+// them (view/frame.js), the overlays name them (view/overlays.js), the probe finds its panel in them.
+import { clone } from "../core/values.js";
+import { CONTRACT, pitfallDefines } from "../scene/contract.js";
+import { valueWords } from "../ui/i18n.js";
+import { VECTOR_COLOURS } from "./arrows.js";
+
+export const RESOLUTIONS = ["fit", "scene"];
+const VECTOR_LENGTH = 0.5;
+
+// The drawing buffer's size w x h, and the canvas's size on the page, css [width, height] (no
+// letterbox: a pixel on the page is a pixel of the image, for the probe and the handles).
+// roomW x roomH: the room the page gives the view (view/frame.js measures it).
+export function canvasLayout(ui, scene, roomW, roomH, dpr) {
+  roomW = Math.max(64, roomW);
+  roomH = Math.max(64, roomH);
+  if (ui.res === "scene") {
+    const { width, height } = scene.image;
+    const k = Math.min(roomW / width, roomH / height);
+    return { w: width, h: height, css: [width * k, height * k] };
+  }
+  dpr = Math.min(dpr || 1, 2);
+  const clamp = (n) => Math.max(64, Math.min(2048, Math.round(n * dpr)));
+  const w = clamp(roomW), h = clamp(roomH);
+  return { w, h, css: [w / dpr, h / dpr] };
+}
+
+function variant(scene, change) { const s = clone(scene); change(s); return s; }
+
+// The panels of the view in a w x h canvas: [{scene, rect, scissor, label, defines}], rect and
+// scissor [x, y, w, h] in pixels from the top left; `words` the page's words (ui/i18n.js); defines:
+// the pitfall's (contract.pitfalls) where the panel draws it.
+export function panels(state, w, h, words) {
+  const { ui } = state;
+  if (ui.view === "split") return splitPanels(state.scene, ui, state.frozen, w, h, words);
+  // Outside the split view every panel draws the pitfall (there is nothing beside it to mislead).
+  const defines = pitfallDefines(ui.pitfall);
+  return viewPanels(state.scene, ui, w, h, words).map((p) => ({ ...p, defines }));
+}
+
+function viewPanels(s, ui, w, h, words) {
+  switch (ui.view) {
+    case "terms": {
+      const names = CONTRACT.terms;
+      const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
+      const list = names.map((n, i) => ({
+        scene: variant(s, (v) => { for (const m of names) v.terms[m] = m === n && s.terms[m]; }),
+        label: words[`${n}T`],
+        rect: [(i % 3) * cw, Math.floor(i / 3) * ch, cw, ch],
+      }));
+      list.push({ scene: s, label: words.sum, rect: [cw, ch, cw, ch] });
+      return list.map((p) => ({ ...p, scissor: p.rect }));
+    }
+    case "shininess": {
+      const row = CONTRACT.shininess_row;
+      const cw = Math.floor(w / row.length);
+      return row.map((n, i) => {
+        const rect = [i * cw, Math.floor((h - cw) / 2), cw, Math.min(cw, h)];
+        return { scene: variant(s, (v) => { v.material.shininess = n; }), label: `n = ${n}`, rect, scissor: rect };
+      });
+    }
+    default:
+      return [{ scene: s, rect: [0, 0, w, h], scissor: [0, 0, w, h], label: "" }];
+  }
+}
+
+// What a comparison sets apart, where its halves differ by one setting of the scene: {key, values:
+// [left, right]} ("vertex-fragment", "flat-vertex", ...: two shading methods; "phong-blinn": the
+// two specular models), else null (before | after, pitfall | correct).
+export function comparedSetting(compare) {
+  const methods = compare.split("-");
+  if (methods.length === 2 && methods.every((m) => CONTRACT.shading_methods.includes(m))) return { key: "shading", values: methods };
+  if (compare === "phong-blinn") return { key: "specular_model", values: ["phong", "blinn-phong"] };
+  return null;
+}
+
+// Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
+// scene drawn on its side of the divider ("wipe"). Each side is labelled in the page's words. Only
+// "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it.
+export const SPLIT_LAYOUTS = ["side", "wipe"];
+function splitPanels(s, ui, frozen, w, h, words) {
+  let left = s, right = frozen || s, label = () => "";
+  const pitfall = CONTRACT.pitfalls.find((p) => p.key === ui.pitfall);
+  const leftDefines = ui.compare === "pitfall" ? pitfallDefines(ui.pitfall) : [];
+  const setting = comparedSetting(ui.compare);
+  if (setting) {
+    const { key, values } = setting;
+    left = variant(s, (v) => { v[key] = values[0]; });
+    right = variant(s, (v) => { v[key] = values[1]; });
+    label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
+  } else if (ui.compare === "pitfall") {
+    right = variant(s, () => {});                // the same scene, drawn without the pitfall
+    label = (scene) => (scene === left ? `${words.pitfallSide}: ${pitfall ? pitfall.label[ui.lang] : words.pitfallNone}` : words.correctSide);
+  } else {
+    label = (scene) => (scene === left ? words.after : words.before);
+  }
+  if (ui.split === "side") {
+    const half = Math.floor(w / 2);
+    const a = [0, 0, half, h], b = [half, 0, half, h];        // two halves of one size: pixel beside pixel
+    const [l, r] = [left, right].map((scene) => wholeInHalf(scene, w, half));
+    return [{ scene: l, rect: a, scissor: a, label: label(left), defines: leftDefines },
+      { scene: r, rect: b, scissor: b, label: label(right), defines: [] }];
+  }
+  const x = Math.round(w * ui.divider);
+  return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left), defines: leftDefines },
+    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [] }];
+}
+
+// A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
+// widened until its width spans the full view's, tan(fov'/2) = tan(fov/2) * fullAspect / halfAspect.
+function wholeInHalf(scene, fullW, halfW) {
+  const widen = fullW / halfW;                      // fullAspect / halfAspect (the same height)
+  if (!(widen > 1)) return scene;
+  const t = Math.tan((scene.camera.fov_y * Math.PI) / 360) * widen;
+  return variant(scene, (v) => { v.camera.fov_y = (360 / Math.PI) * Math.atan(t); });
+}
+
+// The index of the panel whose scissor holds pixel (px, py), -1 for none.
+export function panelAt(list, px, py) {
+  return list.findIndex(({ scissor: [x, y, w, h] }) => px >= x && px < x + w && py >= y && py < y + h);
+}
+
+// The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`.
+export function probeSegments(values, light) {
+  const seg = (name, dir) => ({ from: values.P, to: values.P.map((x, i) => x + VECTOR_LENGTH * dir[i]), colour: VECTOR_COLOURS[name], name });
+  const l = values.lights[Math.min(light, values.lights.length - 1)];
+  const segments = [seg("N", values.N), seg("V", values.V)];
+  if (l) segments.push(seg("L", l.L), seg("R", l.R), seg("H", l.H));
+  return segments;
+}
