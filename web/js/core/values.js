@@ -1,4 +1,4 @@
-// values.js: plain values of the page's state: a deep copy, and one value read or written at a
+// core/values.js: plain values of the page's state: a deep copy, and one value read or written at a
 // path of keys (["lights", 0, "cutoff"]).
 
 export const clone = (x) => JSON.parse(JSON.stringify(x));

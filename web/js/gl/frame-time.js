@@ -1,4 +1,4 @@
-// frame-time.js: how long a frame really takes. gl.finish() returns before Chromium's GPU process
+// gl/frame-time.js: how long a frame really takes. gl.finish() returns before Chromium's GPU process
 // has drawn, so timing it says almost nothing. Instead:
 //   "gpu":  the GPU's own time for the frame's commands (EXT_disjoint_timer_query_webgl2), read a
 //           frame or two later when the query's answer is available, where the browser offers it;

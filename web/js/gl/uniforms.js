@@ -1,4 +1,4 @@
-// uniforms.js: what the shaders receive for a scene: every uniform, and the #defines they are
+// gl/uniforms.js: what the shaders receive for a scene: every uniform, and the #defines they are
 // compiled with. reference/transforms.py computes the same ones; tests compare the two.
 
 import { CONTRACT, glslName, indexOf } from "../scene/contract.js";

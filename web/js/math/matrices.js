@@ -1,4 +1,4 @@
-// matrices.js: model, view and projection matrices (float64, row-major 4x4 arrays of rows,
+// math/matrices.js: model, view and projection matrices (float64, row-major 4x4 arrays of rows,
 // OpenGL conventions), their inverse and a point projected through them. reference/transforms.py
 // computes the same ones; tests compare the two.
 

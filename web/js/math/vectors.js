@@ -1,4 +1,4 @@
-// vectors.js: 3-vectors as arrays [x, y, z] (float64), and the one ray-plane intersection the
+// math/vectors.js: 3-vectors as arrays [x, y, z] (float64), and the one ray-plane intersection the
 // handles need. Matrices are in math/matrices.js.
 
 export const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];

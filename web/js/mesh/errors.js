@@ -1,4 +1,4 @@
-// errors.js: the one error a bad mesh file gets, as a code plus the data its message needs,
+// mesh/errors.js: the one error a bad mesh file gets, as a code plus the data its message needs,
 // as the worker raises it (this module imports nothing: mesh/worker.js loads it). Its message, in
 // Italian or English, is ui/mesh-wording.js's.
 //

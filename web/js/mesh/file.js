@@ -1,4 +1,4 @@
-// file.js: a mesh file (OBJ, STL, PLY, OFF) -> the mesh mesh/shapes.js's builders give
+// mesh/file.js: a mesh file (OBJ, STL, PLY, OFF) -> the mesh mesh/shapes.js's builders give
 // ({positions: Float64Array (3n), normals: Float64Array (3n), faces: Uint32Array (3m)}), by rules
 // that reference/meshfile.py applies to what trimesh reads, so both sides draw the same mesh:
 //

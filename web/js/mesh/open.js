@@ -1,4 +1,4 @@
-// open.js: mesh files into the page. The open-mesh button and a file dropped on the view
+// mesh/open.js: mesh files into the page. The open-mesh button and a file dropped on the view
 // read a mesh (mesh/file.js, in a worker, with progress); a scene that names a mesh file brings
 // it along (chosen with it in the import dialog, or fetched beside a ?scene= file). A bad file
 // gets one message in the page's language and the scene stays as it was.

@@ -1,4 +1,4 @@
-// parse.js: OBJ, STL, PLY and OFF read into one raw form, before the rules of mesh/file.js:
+// mesh/parse.js: OBJ, STL, PLY and OFF read into one raw form, before the rules of mesh/file.js:
 //   {format, vertices: Float64Array (3n), corners: Uint32Array (3m, 0-based, in range),
 //    normals: Float64Array (3k) | null, cornerNormals: Uint32Array (3m) | null}
 // Polygons become fans (v0, vi, vi+1). Normals are the file's: OBJ `vn` when every face corner

@@ -1,4 +1,4 @@
-// ply.js: PLY, ASCII or binary little-endian, into mesh/parse.js's raw form. The vertex
+// mesh/ply.js: PLY, ASCII or binary little-endian, into mesh/parse.js's raw form. The vertex
 // element gives x y z (and nx ny nz when all three are there), the face element its list
 // vertex_indices (or vertex_index); every other element and property is read past.
 import { MeshFileError } from "./errors.js";

@@ -1,4 +1,4 @@
-// shapes.js: the built-in meshes in object space, y up, exactly as reference/geometry.py
+// mesh/shapes.js: the built-in meshes in object space, y up, exactly as reference/geometry.py
 // builds them (same arithmetic, same order; tests/test_browser.py holds the two together).
 // A mesh: {positions: Float64Array (3n), normals: Float64Array (3n), faces: Uint32Array (3m)}.
 

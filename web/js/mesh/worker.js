@@ -1,4 +1,4 @@
-// worker.js: parses a mesh file off the main thread (a module worker:
+// mesh/worker.js: parses a mesh file off the main thread (a module worker:
 // new Worker(new URL("./worker.js", import.meta.url), {type: "module"})).
 // In:  {bytes: ArrayBuffer (transferred), name, limits: {max_bytes, max_triangles}}.
 // Out: {type: "progress", phase: "parse" | "build", fraction} now and then, then either

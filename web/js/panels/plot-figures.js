@@ -1,4 +1,4 @@
-// plot-figures.js: small SVG figures beside the controls, redrawn live: the attenuation factor against
+// panels/plot-figures.js: small SVG figures beside the controls, redrawn live: the attenuation factor against
 // distance (next to the physical 1/d^2), the spot factor against angle, the specular lobe cos^n,
 // and the lecture's tennis balls (Lambert's cosine law).
 const NS = "http://www.w3.org/2000/svg";

@@ -1,4 +1,4 @@
-// panels/plot-figures.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
+// panels/plots.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
 // spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
 import { STRINGS } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";

@@ -1,4 +1,4 @@
-// probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
+// panels/probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
 // the panel beside the view: the general equation of the scene's specular model, then the
 // probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js).
 import { STRINGS } from "../ui/i18n.js";

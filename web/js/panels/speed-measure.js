@@ -1,4 +1,4 @@
-// speed-measure.js: speed against accuracy, live, in the user's own browser on the user's own GPU.
+// panels/speed-measure.js: speed against accuracy, live, in the user's own browser on the user's own GPU.
 // For the scene in view, every method (fragment, vertex or flat shading) at a range of mesh details is
 // drawn and timed (median of batches of frames, each frame waited for), and its picture held
 // to fragment shading on the finest mesh (the stand-in for the truth here; build.py bench holds

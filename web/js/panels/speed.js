@@ -1,4 +1,4 @@
-// panels/speed-measure.js: speed against accuracy, here and now (panels/speed-measure.js). "Measure here" times every
+// panels/speed.js: speed against accuracy, here and now (panels/speed-measure.js). "Measure here" times every
 // method at the study's details of the mesh in view on this device and holds each picture to
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar. A measurement runs

@@ -1,4 +1,4 @@
-// scene-text.js: a scene's text and value before validation: its size, nesting and strings are
+// scene/scene-text.js: a scene's text and value before validation: its size, nesting and strings are
 // checked first, without recursion (contract.input_limits), so that no input can exhaust the stack
 // or the memory. reference/scenetext.py does the same.
 import { CONTRACT } from "./contract.js";

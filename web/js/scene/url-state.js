@@ -1,4 +1,4 @@
-// url-state.js: the explorer's state in a URL and in scene files: a link reproduces the view exactly
+// scene/url-state.js: the explorer's state in a URL and in scene files: a link reproduces the view exactly
 // (scene/io.js reads and writes it; scene/scene.js validates what comes in).
 
 // The scene without what equals its default: what a scene file or a link needs to say.

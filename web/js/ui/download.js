@@ -1,4 +1,4 @@
-// download.js: a file handed to the browser to download (a scene, a picture, an SVG figure).
+// ui/download.js: a file handed to the browser to download (a scene, a picture, an SVG figure).
 
 // A file for the browser to download: `name`, of `blob`'s bytes.
 export function download(name, blob) {

@@ -1,4 +1,4 @@
-// mesh-wording.js: a bad mesh file's one message in Italian or English, from the words in
+// ui/mesh-wording.js: a bad mesh file's one message in Italian or English, from the words in
 // params.json "messages" (reference/mesherrors.py formats the same codes from the same words;
 // tests/test_meshfiles.py compares the two sides). Kept apart from mesh/errors.js, which the worker
 // loads without the contract.

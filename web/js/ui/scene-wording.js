@@ -1,4 +1,4 @@
-// scene-wording.js: the words of a scene's mistakes: a structured error ({path, code, value, allowed},
+// ui/scene-wording.js: the words of a scene's mistakes: a structured error ({path, code, value, allowed},
 // made by scene/scene.js) as one line in Italian or English, with the words of params.json's
 // "messages". reference/wording.py writes the same lines (a test compares the two).
 import { CONTRACT, PARAMS } from "../scene/contract.js";

@@ -1,4 +1,4 @@
-// text-box.js: whether a key press lands in a box that takes typed text.
+// ui/text-box.js: whether a key press lands in a box that takes typed text.
 
 // A box that takes typed text: there a letter is a letter, not a shortcut. A slider, a menu, a
 // check box or a button is not one (a shortcut still works after using one).

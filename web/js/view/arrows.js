@@ -1,4 +1,4 @@
-// arrows.js: the probe's vectors as drawn, over the view and in the diagram: their colours, the
+// view/arrows.js: the probe's vectors as drawn, over the view and in the diagram: their colours, the
 // arrows' sizes and shape, and their labels kept apart.
 
 // The probe's arrows in CSS pixels: the shaft's width, the head's length and width (large text: thicker).
