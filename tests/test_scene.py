@@ -112,10 +112,11 @@ def test_every_parameter_has_labels_in_both_languages():
 
 
 def readme_table(heading, first_column):
-    """{key: text} of the README table under `heading` whose first column is `first_column`."""
+    """{key: text} of the table in docs/scene-format.md (linked from the README) under `heading`
+    whose first column is `first_column`."""
     import re
     from reference.paths import ROOT
-    text = (ROOT / "README.md").read_text(encoding="utf-8").split(heading, 1)[1]
+    text = (ROOT / "docs" / "scene-format.md").read_text(encoding="utf-8").split(heading, 1)[1]
     table = text.split(f"| {first_column} |", 1)[1].split("\n\n", 1)[0]
     return {m[1]: m[2] for m in re.finditer(r"^\| `([^`]+)` \| (.*) \|$", table, re.M)}
 
@@ -146,11 +147,11 @@ def test_readme_states_every_range_and_limit_as_params_json_does():
                 expected[key] = ([f["min"], f["max"]] + f.get("also", []) + ([f["min_abs"]] if "min_abs" in f else [])
                                  + ([contract["geometry_limits"]["min_length"]] if f.get("nonzero") else []))
     walk(params["scene"], "")
-    stated = readme_table("### Ranges and limits", "key")
+    stated = readme_table("## Ranges and limits", "key")
     assert set(stated) == set(expected)
     for key, text in stated.items():
         assert numbers_in(text) == expected[key], (key, text)
-    limits = readme_table("### Ranges and limits", "limit")
+    limits = readme_table("## Ranges and limits", "limit")
     given = {**contract["input_limits"], **contract["geometry_limits"]}
     assert set(limits) == {k for k in given if k != "about"}
     for key, text in limits.items():
