@@ -88,3 +88,13 @@ def test_the_drawing_and_the_maths_never_reach_the_interface(low):
     wrong = sorted((m, t) for m in GRAPH if folder(m) == low for t in reach(m)
                    if folder(t) not in allowed and t not in allowed)
     assert wrong == []
+
+
+def test_the_benchmark_pages_import_modules_that_exist():
+    """The peer benchmark's pages (reference/tools/peer/pages/) draw with the page's own modules,
+    served at /js/: a module moved or renamed must not leave them pointing at nothing."""
+    from reference.paths import ROOT
+    pages = sorted((ROOT / "reference" / "tools" / "peer" / "pages").glob("*.js"))
+    named = [(p.name, m.group(1)) for p in pages
+             for m in re.finditer(r'from\s+"/js/([^"]+)"', p.read_text(encoding="utf-8"))]
+    assert named and [(p, m) for p, m in named if m not in GRAPH] == []
