@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 from . import meshfile
+from .contract import CONTRACT
 from .paths import TEAPOT_FILE
 from .scene import SceneError
 
@@ -198,11 +199,10 @@ def teapot(detail):
 
 BUILDERS = {"sphere": icosphere, "plane": plane, "cube": cube, "torus": torus, "teapot": teapot}
 
-# Shapes whose mesh is closed (each edge shared by two triangles, in opposite directions) and wound
-# counter-clockwise seen from outside, so that the page may cull their back faces when the eye is
-# outside (web/js/gl/renderer.js). web/js/mesh/shapes.js CLOSED_SHAPES agrees (tests/test_browser.py);
-# tests/test_geometry.py holds each to its topology.
-CLOSED_SHAPES = ("sphere", "cube", "torus")
+# Shapes whose mesh is closed and wound counter-clockwise seen from outside, which the renderer
+# may cull (web/js/gl/culling.js): the contract's closed_shapes, as web/js/mesh/shapes.js reads
+# them (tests/test_geometry.py checks each shape's topology against it).
+CLOSED_SHAPES = tuple(CONTRACT["closed_shapes"]["shapes"])
 
 
 def face_normals(mesh):

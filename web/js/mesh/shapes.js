@@ -1,6 +1,7 @@
 // mesh/shapes.js: the built-in meshes in object space, y up, exactly as reference/geometry.py
 // builds them (same arithmetic, same order; tests/test_browser.py holds the two together).
 // A mesh: {positions: Float64Array (3n), normals: Float64Array (3n), faces: Uint32Array (3m)}.
+import { CONTRACT } from "../scene/contract.js";
 
 function normalize3(x, y, z) {
   const length = Math.sqrt(x * x + y * y + z * z);
@@ -202,36 +203,33 @@ export function teapot(detail, teapotData) {
   return merge(parts);
 }
 
-// The shapes whose mesh is closed (every edge shared by two triangles, with opposite directions)
-// and wound counter-clockwise seen from outside: seen from outside, no back face of these can show,
-// so the renderer may cull them (gl/renderer.js). Not the plane (open), not the teapot (open at the
-// spout and under the lid), not a mesh file. reference/geometry.py CLOSED_SHAPES agrees (tested,
-// with each shape's topology).
-export const CLOSED_SHAPES = ["sphere", "cube", "torus"];
+// Each shape of the contract: how to build its mesh, and how many triangles that makes, counted
+// without making them (each level halves a grid's step or splits a triangle in four).
+export const SHAPES = {
+  sphere: { build: (detail) => icosphere(detail), triangles: (detail) => 20 * 4 ** detail },
+  plane: { build: (detail) => plane(detail), triangles: (detail) => 2 * 4 ** detail },
+  cube: { build: (detail) => cube(detail), triangles: (detail) => 6 * 2 * 4 ** detail },
+  torus: { build: (detail) => torus(detail), triangles: (detail) => 2 * (6 * 3) * 4 ** detail },
+  teapot: { build: (detail, teapotData) => teapot(detail, teapotData),
+    triangles: (detail, teapotData) => teapotData.patches.length * 2 * Math.max(detail, 1) ** 2 },
+};
+// (Its shapes are the contract's, in its order: tests/test_contract.py holds them to it.)
+
+// The shapes whose mesh is closed and wound counter-clockwise seen from outside, which the
+// renderer may cull (gl/culling.js): the contract's closed_shapes, tested with each shape's topology.
+export const CLOSED_SHAPES = CONTRACT.closed_shapes.shapes;
 
 function shapeMesh(meshSpec, teapotData) {
-  switch (meshSpec.shape) {
-    case "sphere": return icosphere(meshSpec.detail);
-    case "plane": return plane(meshSpec.detail);
-    case "cube": return cube(meshSpec.detail);
-    case "torus": return torus(meshSpec.detail);
-    case "teapot": return teapot(meshSpec.detail, teapotData);
-    default: throw new Error("mesh files are drawn by build.py (render --engine reference|app); the page draws the built-in shapes");
-  }
+  const shape = Object.hasOwn(SHAPES, meshSpec.shape) ? SHAPES[meshSpec.shape] : null;
+  if (!shape) throw new Error("mesh files are drawn by build.py (render --engine reference|app); the page draws the built-in shapes");
+  return shape.build(meshSpec.detail, teapotData);
 }
 
 // How many triangles buildMesh(meshSpec) makes, counted without making them (the page says it is
-// building a large mesh before it blocks: mesh/meshes.js).
+// building a large mesh before it blocks: mesh/meshes.js); 0 for a mesh file.
 export function triangleCount(meshSpec, teapotData) {
-  const n = 4 ** meshSpec.detail;                        // each level halves a grid's step / splits a triangle in 4
-  switch (meshSpec.shape) {
-    case "sphere": return 20 * n;
-    case "plane": return 2 * n;
-    case "cube": return 6 * 2 * n;
-    case "torus": return 2 * (6 * 3) * n;
-    case "teapot": return teapotData.patches.length * 2 * Math.max(meshSpec.detail, 1) ** 2;
-    default: return 0;
-  }
+  const shape = Object.hasOwn(SHAPES, meshSpec.shape) ? SHAPES[meshSpec.shape] : null;
+  return shape ? shape.triangles(meshSpec.detail, teapotData) : 0;
 }
 
 // The mesh of a validated scene's `mesh` section (teapotData from parseTeapot), with `closed`.
