@@ -18,10 +18,8 @@ const el = (tag, attrs = {}, ...children) => {
 };
 
 let uid = 0;
-// The light's fields each light type uses (the lighting model's: a directional light has no
-// position nor attenuation, only a spot has a cone); a field not named here applies to all.
-const APPLIES_TO = { position: ["point", "spot"], direction: ["directional", "spot"], attenuation: ["point", "spot"],
-  cutoff: ["spot"], exponent: ["spot"] };
+// The light's fields each light type uses (the contract's light_fields); a field not named there applies to all.
+const APPLIES_TO = CONTRACT.light_fields.applies_to;
 // The components' names of a vec3 field (x, y, z unless named here).
 const COMPONENTS = { attenuation: ["c1", "c2", "c3"] };
 const UNIT_WORDS = { deg: "unitDeg", px: "unitPx" };   // a unit's words in ui/i18n.js
