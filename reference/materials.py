@@ -1,6 +1,7 @@
 """The classic OpenGL material table (web/data/materials.tsv, copied from McReynolds & Blythe)."""
 from functools import lru_cache
 
+from .contract import CONTRACT
 from .paths import MATERIALS_FILE
 
 
@@ -15,12 +16,8 @@ def load_materials(path=MATERIALS_FILE):
     for row in body:
         rec = dict(zip(header, row))
         f = lambda k: float(rec[k])
-        materials[rec["name"]] = {
-            "ambient": [f("ambient_r"), f("ambient_g"), f("ambient_b")],
-            "diffuse": [f("diffuse_r"), f("diffuse_g"), f("diffuse_b")],
-            "specular": [f("specular_r"), f("specular_g"), f("specular_b")],
-            "shininess": f("shininess"),
-            "alpha": f("alpha"),
-            "lecture": rec["seed"] == "yes",
-        }
+        # each of the contract's preset keys: a colour in columns key_r, key_g, key_b, or a number in key
+        value = lambda k: [f(f"{k}_r"), f(f"{k}_g"), f(f"{k}_b")] if f"{k}_r" in header else f(k)
+        materials[rec["name"]] = {**{k: value(k) for k in CONTRACT["material_table"]["preset_keys"]},
+                                  "alpha": f("alpha"), "lecture": rec["seed"] == "yes"}
     return materials

@@ -190,7 +190,7 @@ def _cross_checks(scene, raw, errors):
     mat = scene["material"]
     if mat["preset"] is not None:
         preset = load_materials()[mat["preset"]]
-        for key in ("ambient", "diffuse", "specular", "shininess"):
+        for key in CONTRACT["material_table"]["preset_keys"]:
             if key not in raw_mat or any(e["path"] == ["material", key] for e in errors):
                 mat[key] = list(preset[key]) if isinstance(preset[key], list) else preset[key]
 

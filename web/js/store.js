@@ -88,7 +88,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
       const s = state.scene;
       if (path[0] === "material" && path[1] === "preset" && s.material.preset) {
         const preset = ctx.materials[s.material.preset];   // a preset brings its values
-        for (const k of ["ambient", "diffuse", "specular", "shininess"]) s.material[k] = clone(preset[k]);
+        for (const k of CONTRACT.material_table.preset_keys) s.material[k] = clone(preset[k]);
       }
       if (path[0] === "mesh" && path[1] === "shape") {
         s.mesh.detail = CONTRACT.shapes[s.mesh.shape].default_detail;

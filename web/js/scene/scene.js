@@ -168,7 +168,7 @@ function crossChecks(scene, raw, errors, ctx) {
   const mat = scene.material;
   if (mat.preset !== null) {
     const preset = ctx.materials[mat.preset];
-    for (const key of ["ambient", "diffuse", "specular", "shininess"]) {
+    for (const key of CONTRACT.material_table.preset_keys) {
       if (!has(rawMat, key) || errors.some((e) => e.path.length === 2 && e.path[0] === "material" && e.path[1] === key)) {
         mat[key] = Array.isArray(preset[key]) ? preset[key].slice() : preset[key];
       }
@@ -205,7 +205,9 @@ export function parseScene(raw, ctx, name = "scene", lang = "en") {
   return scene;
 }
 
-// The classic OpenGL material table (data/materials.tsv), as reference/materials.py reads it.
+// The classic OpenGL material table (data/materials.tsv), as reference/materials.py reads it:
+// each of the contract's material_table.preset_keys from its columns key_r, key_g, key_b (a
+// colour) or key (a number), then alpha and whether the lecture's table has it (seed).
 export function parseMaterials(text) {
   const rows = text.split("\n").filter((l) => l.trim() && !l.startsWith("#")).map((l) => l.replace(/\r$/, "").split("\t"));
   const header = rows[0];
@@ -213,11 +215,9 @@ export function parseMaterials(text) {
   for (const row of rows.slice(1)) {
     const rec = Object.fromEntries(header.map((h, i) => [h, row[i]]));
     const f = (k) => parseFloat(rec[k]);
+    const value = (k) => (header.includes(`${k}_r`) ? [f(`${k}_r`), f(`${k}_g`), f(`${k}_b`)] : f(k));
     out[rec.name] = {
-      ambient: [f("ambient_r"), f("ambient_g"), f("ambient_b")],
-      diffuse: [f("diffuse_r"), f("diffuse_g"), f("diffuse_b")],
-      specular: [f("specular_r"), f("specular_g"), f("specular_b")],
-      shininess: f("shininess"),
+      ...Object.fromEntries(CONTRACT.material_table.preset_keys.map((k) => [k, value(k)])),
       alpha: f("alpha"),
       lecture: rec.seed === "yes",
     };
