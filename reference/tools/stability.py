@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from .. import lighting
-from ..contract import PITFALLS
+from ..contract import PITFALLS, SHAPES
 from ..geometry import build_mesh, patch_eval, teapot, teapot_control_points
 from ..paths import ROOT
 from ..render import COVERED, render
@@ -80,16 +80,17 @@ def halfway_case(app, size):
     return case
 
 
-def gouraud_against_detail(app, size, details):
+def gouraud_against_detail(app, size, quick=False):
     """Vertex shading misses a highlight and a narrow spot pool inside large triangles: its error
-    against the truth falls with detail, fragment shading's does not need the detail."""
+    against the truth falls with detail, fragment shading's does not need the detail. Each study
+    runs its shape's details of the contract (quick_details, or study_details as the bench)."""
     out = {}
     for name in ("shiny-sphere", "narrow-spot-plane"):
         s = load_scene(ROOT / "tests" / "studies" / f"{name}.json")
         s["image"].update(width=size, height=size)
         ref = truth(s)
         rows = []
-        for d in details[s["mesh"]["shape"]]:
+        for d in SHAPES[s["mesh"]["shape"]]["quick_details" if quick else "study_details"]:
             mesh = build_mesh({**s["mesh"], "detail": d})
             row = {"detail": d, "triangles": len(mesh["faces"])}
             for shading in ("vertex", "fragment"):
@@ -259,7 +260,6 @@ def uncapped(app, size):
 
 def all_cases(app, quick=False):
     size = 96 if quick else 192
-    details = {"sphere": [1, 3] if quick else [0, 1, 2, 3, 4, 5, 6], "plane": [0, 4] if quick else [0, 1, 2, 3, 4, 5, 6, 7, 8]}
     return [
         _pitfall_case(app, "no-gate", PITFALLS["no-gate"], size, "specular on the unlit side without the N.L gate"),
         _pitfall_case(app, "pow-zero", PITFALLS["raw-pow"], size, "pow(0, 0) at shininess 0, and pow of a negative base"),
@@ -267,7 +267,7 @@ def all_cases(app, quick=False):
         _pitfall_case(app, "light-at-point", PITFALLS["no-zero-check"], size,
                       "a light exactly at the surface point: d = 0, L = normalize(0)"),
         {"case": "gouraud", "what": "Gouraud missing a highlight and a narrow spot pool: error against detail",
-         "studies": gouraud_against_detail(app, size, details)},
+         "studies": gouraud_against_detail(app, size, quick)},
         blinn_factor(size),
         mediump(64 if quick else 128, quick),
         _pitfall_case(app, "model-normals", PITFALLS["model-normals"], size, "non-uniform scale: normals through the model matrix"),
