@@ -7,28 +7,14 @@
 // plane, the teapot (open at the spout and under the lid) or a mesh file.
 import { modelMatrix } from "../math/matrices.js";
 
-// The bounding sphere of positions (flat xyz): {centre, radius} about the bounding box's centre.
-export function boundingSphere(positions) {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < positions.length; i += 3) {
-    for (let c = 0; c < 3; c++) {
-      const x = positions[i + c];
-      if (x < lo[c]) lo[c] = x;
-      if (x > hi[c]) hi[c] = x;
-    }
-  }
-  const centre = [0, 1, 2].map((c) => (lo[c] + hi[c]) / 2);
-  let r2 = 0;
-  for (let i = 0; i < positions.length; i += 3) {
-    const dx = positions[i] - centre[0], dy = positions[i + 1] - centre[1], dz = positions[i + 2] - centre[2];
-    r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
-  }
-  return { centre, radius: Math.sqrt(r2) * (1 + 1e-6) };
-}
+// The sphere grown by a millionth: it is found on the float64 positions, the GPU draws them
+// rounded to float32 (a relative change below 1e-7), so it holds what is drawn.
+const PAD = 1 + 1e-6;
 
-// How to cull `scene`'s mesh (closed: its shape is closed; bounds: boundingSphere of it): null
-// where back faces must be drawn, else "CCW" or "CW", the winding of a front face on screen (a
-// model matrix with a negative determinant, a mirror, turns the winding over).
+// How to cull `scene`'s mesh (closed: its shape is closed; bounds: math/bounds.js boundingSphere
+// of its object-space positions): null where back faces must be drawn, else "CCW" or "CW", the
+// winding of a front face on screen (a model matrix with a negative determinant, a mirror, turns
+// the winding over).
 export function frontFaceWinding(scene, closed, bounds) {
   if (!closed) return null;
   const { scale } = scene.transform;
@@ -37,7 +23,7 @@ export function frontFaceWinding(scene, closed, bounds) {
   // The centre through the model matrix; T R S stretches a radius at most by max |scale|.
   const m = modelMatrix(scene.transform), c = bounds.centre;
   const centre = [0, 1, 2].map((i) => m[i][0] * c[0] + m[i][1] * c[1] + m[i][2] * c[2] + m[i][3]);
-  const radius = bounds.radius * Math.max(...scale.map(Math.abs));
+  const radius = bounds.radius * PAD * Math.max(...scale.map(Math.abs));
   const { eye, target, near } = scene.camera;
   const f = [0, 1, 2].map((k) => target[k] - eye[k]);
   const length = Math.hypot(...f);

@@ -4,7 +4,8 @@
 import { buildProgram, setUniforms } from "./program.js";
 import { shaderDefines, uniforms } from "./uniforms.js";
 import { CONTRACT, indexOf } from "../scene/contract.js";
-import { boundingSphere, frontFaceWinding } from "./culling.js";
+import { frontFaceWinding } from "./culling.js";
+import { boundingSphere } from "../math/bounds.js";
 import { WebGLUnavailable } from "../core/errors.js";
 
 // What a probe pass can write (u_probeOutput in shade.frag): name -> number.

@@ -18,6 +18,7 @@
 //    every position becomes (p - c) * s with s = 1 / max |p - c|: the farthest vertex lies on
 //    the unit sphere, like the built-in shapes. Normals are unchanged.
 // Formats and limits (bytes and triangles) come from the caller (the contract's mesh_file); see mesh/errors.js for errors.
+import { boundingSphere } from "../math/bounds.js";
 import { MeshFileError } from "./errors.js";
 import { parseObj, parseOff, parseStl } from "./parse.js";
 import { parsePly } from "./ply.js";
@@ -220,19 +221,11 @@ export function buildMesh(raw, limits, progress = () => {}) {
   return { positions, normals, faces, info: { format: raw.format, fileNormals: Boolean(cornerNormals), dropped: m - t } };
 }
 
-// 5. (p - c) * s, c the bounding box centre, s = 1 / (largest |p - c|), in place.
+// 5. (p - c) * s, c the bounding box centre, s = 1 / (largest |p - c|), in place: c and that
+// largest distance are the bounding sphere's (math/bounds.js).
 function centreAndScale(p) {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < p.length; i += 3) {
-    for (let c = 0; c < 3; c++) { lo[c] = Math.min(lo[c], p[i + c]); hi[c] = Math.max(hi[c], p[i + c]); }
-  }
-  const centre = [0, 1, 2].map((c) => (lo[c] + hi[c]) / 2.0);
-  let r2 = 0;
-  for (let i = 0; i < p.length; i += 3) {
-    const dx = p[i] - centre[0], dy = p[i + 1] - centre[1], dz = p[i + 2] - centre[2];
-    r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
-  }
-  const scale = 1.0 / Math.sqrt(r2);
+  const { centre, radius } = boundingSphere(p);
+  const scale = 1.0 / radius;
   for (let i = 0; i < p.length; i += 3) for (let c = 0; c < 3; c++) p[i + c] = (p[i + c] - centre[c]) * scale;
 }
 

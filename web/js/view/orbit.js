@@ -15,7 +15,7 @@ const ZOOM_PER_WHEEL = 0.001;  // the distance is multiplied by exp(this * delta
 const MAX_ELEVATION = 1.55;    // radians: just short of the pole, where "up" would be lost
 
 // The eye turned by dAzimuth about the vertical, tilted by dElevation, its distance times zoom
-// (kept within the near and far planes' reach, and out of `sphere`, {center, radius}, if given).
+// (kept within the near and far planes' reach, and out of `sphere`, {centre, radius}, if given).
 export function orbitEye(camera, dAzimuth, dElevation, zoom, sphere = null) {
   const v = camera.eye.map((c, i) => c - camera.target[i]);
   let r = Math.hypot(...v);
