@@ -12,6 +12,8 @@ from ..paths import SHADERS
 from ..transforms import shader_defines, uniforms
 from ..visibility import offscreen
 
+# Each vertex attribute of shade.vert and the mesh's array that feeds it (web/js/gl/renderer.js the same).
+_MESH_ATTRIBUTES = {"a_position": "positions", "a_normal": "normals", "a_centroid": "centroids"}
 _INCLUDE = re.compile(r'^[ \t]*#include[ \t]+"([^"]+)"[ \t]*$', re.M)
 
 
@@ -25,6 +27,15 @@ def shader_source(name, defines=()):
     text = expand((SHADERS / name).read_text(encoding="utf-8"))
     first, rest = text.split("\n", 1)
     return "\n".join([first] + [f"#define {d}" for d in [*glsl_defines(), *defines]] + [rest])
+
+
+_LOCATION = re.compile(r"^[ \t]*layout\s*\(\s*location\s*=\s*(\d+)\s*\)\s*in\s+\w+\s+(\w+)\s*;", re.M)
+
+
+def attribute_locations(name):
+    """{attribute: location} of web/shaders/<name>, as its `layout(location = N) in` lines say:
+    the one place that numbers them (web/js/gl/shaders.js attributeLocations reads them too)."""
+    return {attr: int(loc) for loc, attr in _LOCATION.findall((SHADERS / name).read_text(encoding="utf-8"))}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -57,9 +68,7 @@ def program(defines=()):
     prog = GL.glCreateProgram()
     GL.glAttachShader(prog, vs)
     GL.glAttachShader(prog, fs)
-    GL.glBindAttribLocation(prog, 0, "a_position")
-    GL.glBindAttribLocation(prog, 1, "a_normal")
-    GL.glBindAttribLocation(prog, 2, "a_centroid")   # flat shading only
+    # the attributes' locations are shade.vert's own layout(location = N)
     GL.glLinkProgram(prog)
     if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
         raise RuntimeError("shade.vert + shade.frag do not link:\n" + str(GL.glGetProgramInfoLog(prog)))
@@ -165,14 +174,14 @@ class AppRenderer:
         if scene["shading"] == "flat":        # every triangle its own corners, centroid, normal
             mesh = flat_mesh(mesh)
         buffers = GL.glGenBuffers(4)
-        attributes = [(0, mesh["positions"]), (1, mesh["normals"])]
-        if "centroids" in mesh:
-            attributes.append((2, mesh["centroids"]))
-        for loc, data in attributes:
-            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffers[loc])
+        # each attribute at shade.vert's location for it; a_centroid for a flat mesh only
+        locations = attribute_locations("shade.vert")
+        attributes = [(a, mesh[key]) for a, key in _MESH_ATTRIBUTES.items() if key in mesh]
+        for buffer, (name, data) in zip(buffers, attributes):
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffer)
             GL.glBufferData(GL.GL_ARRAY_BUFFER, np.ascontiguousarray(data, np.float32), GL.GL_STATIC_DRAW)
-            GL.glEnableVertexAttribArray(loc)
-            GL.glVertexAttribPointer(loc, 3, GL.GL_FLOAT, GL.GL_FALSE, 0, None)
+            GL.glEnableVertexAttribArray(locations[name])
+            GL.glVertexAttribPointer(locations[name], 3, GL.GL_FLOAT, GL.GL_FALSE, 0, None)
         indices = np.ascontiguousarray(mesh["faces"], np.uint32)
         GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, buffers[3])
         GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, indices, GL.GL_STATIC_DRAW)

@@ -3,7 +3,7 @@
 // pulled a hair toward the eye so that the surface they lie on does not hide them.
 precision highp float;
 
-in vec3 a_position;              // object space
+layout(location = 0) in vec3 a_position;   // object space (the same location as in shade.vert)
 uniform mat4 u_model;            // object -> world
 uniform mat4 u_viewProjection;   // world -> clip
 

@@ -6,10 +6,11 @@
 precision highp float;
 precision highp int;
 
-in vec3 a_position;        // object space
-in vec3 a_normal;          // object space (flat: the triangle's geometric normal)
+// Each attribute's location is written here once; the page and the harness read it from here.
+layout(location = 0) in vec3 a_position;   // object space
+layout(location = 1) in vec3 a_normal;     // object space (flat: the triangle's geometric normal)
 #ifdef SHADING_FLAT
-in vec3 a_centroid;        // object space: the triangle's centroid (a + b + c) / 3
+layout(location = 2) in vec3 a_centroid;   // object space: the triangle's centroid (a + b + c) / 3
 #endif
 
 uniform mat4 u_model;          // object -> world

@@ -26,9 +26,7 @@ export function buildProgram(gl, files, vert, frag, defines) {
   const program = gl.createProgram();
   gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, vert, assemble(files, vert, defines)));
   gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, frag, assemble(files, frag, defines)));
-  gl.bindAttribLocation(program, 0, "a_position");
-  gl.bindAttribLocation(program, 1, "a_normal");
-  gl.bindAttribLocation(program, 2, "a_centroid");   // flat shading only
+  // The attributes' locations are the vertex shader's own layout(location = N).
   gl.linkProgram(program);
   if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`${vert} + ${frag} do not link: ${gl.getProgramInfoLog(program)}`);
   const uniforms = [];

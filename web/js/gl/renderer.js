@@ -2,6 +2,7 @@
 // One canvas may hold several views (split screen, one panel per term): each draw names its
 // rectangle, and the camera's aspect follows that rectangle.
 import { buildProgram, setUniforms } from "./program.js";
+import { attributeLocations } from "./shaders.js";
 import { shaderDefines, uniforms } from "./uniforms.js";
 import { CONTRACT, indexOf } from "../scene/contract.js";
 import { frontFaceWinding } from "./culling.js";
@@ -12,6 +13,8 @@ import { WebGLUnavailable } from "../core/errors.js";
 const PROBE_OUTPUTS = indexOf(CONTRACT.probe_outputs);
 // The wireframe's edges: RGB and how much of it covers the shading (the rest shows through).
 export const WIRE_COLOUR = [1, 0.35, 1, 0.55];
+// Each vertex attribute of shade.vert and the mesh's array that feeds it (its location: shade.vert's layout).
+const MESH_ATTRIBUTES = { a_position: "positions", a_normal: "normals", a_centroid: "centroids" };
 
 export class Renderer {
   constructor(canvas, shaderFiles) {
@@ -57,16 +60,19 @@ export class Renderer {
     const gl = this.gl;
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
-    const buffers = [gl.createBuffer(), gl.createBuffer(), gl.createBuffer(), gl.createBuffer()];
-    // a_position 0, a_normal 1, and a_centroid 2 for a flat mesh (mesh/shapes.js flatMesh).
-    [mesh.positions, mesh.normals, mesh.centroids].forEach((data, loc) => {
-      if (!data) return;
-      gl.bindBuffer(gl.ARRAY_BUFFER, buffers[loc]);
-      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(data), gl.STATIC_DRAW);
-      gl.enableVertexAttribArray(loc);
-      gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
-    });
-    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers[3]);
+    // Each attribute at shade.vert's location for it; a_centroid for a flat mesh only (mesh/shapes.js flatMesh).
+    const locations = attributeLocations(this.files["shade.vert"]);
+    const buffers = {};
+    for (const [name, key] of Object.entries(MESH_ATTRIBUTES)) {
+      if (!mesh[key]) continue;
+      buffers[name] = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, buffers[name]);
+      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(mesh[key]), gl.STATIC_DRAW);
+      gl.enableVertexAttribArray(locations[name]);
+      gl.vertexAttribPointer(locations[name], 3, gl.FLOAT, false, 0, 0);
+    }
+    buffers.faces = gl.createBuffer();
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers.faces);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(mesh.faces), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
     this.meshes.set(key, { vao, buffers, faces: mesh.faces, count: mesh.faces.length, closed: !!mesh.closed, bounds: boundingSphere(mesh.positions) });
@@ -174,14 +180,15 @@ export class Renderer {
     }
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, mesh.buffers[0]);
-    gl.enableVertexAttribArray(0);
-    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+    const at = attributeLocations(this.files["lines.vert"]).a_position;   // the mesh's own positions
+    gl.bindBuffer(gl.ARRAY_BUFFER, mesh.buffers.a_position);
+    gl.enableVertexAttribArray(at);
+    gl.vertexAttribPointer(at, 3, gl.FLOAT, false, 0, 0);
     const edges = gl.createBuffer();
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, edges);
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(pairs), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    mesh.buffers.push(edges);
+    mesh.buffers.edges = edges;
     return { vao, count: pairs.length };
   }
 

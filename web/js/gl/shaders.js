@@ -15,6 +15,13 @@ export async function loadShaderFiles(base = "shaders/") {
   return Object.fromEntries(SHADER_FILES.map((f, i) => [f, texts[i]]));
 }
 
+// {name: location} of a vertex shader's attributes, as its `layout(location = N) in` lines say
+// (the one place that numbers them; reference/tools/egl_app.py attribute_locations reads them too).
+export function attributeLocations(source) {
+  const found = source.matchAll(/^[ \t]*layout\s*\(\s*location\s*=\s*(\d+)\s*\)\s*in\s+\w+\s+(\w+)\s*;/gm);
+  return Object.fromEntries(Array.from(found, (m) => [m[2], Number(m[1])]));
+}
+
 export function assemble(files, name, defines = []) {
   const expand = (text) => {
     let m;

@@ -77,8 +77,7 @@ function patchPrepass(gl) {
       const p = gl.createProgram();
       attachShader(p, compile(gl.VERTEX_SHADER, vsrc));
       attachShader(p, compile(gl.FRAGMENT_SHADER, "#version 300 es\nprecision highp float;\nout vec4 o_colour;\nvoid main() { o_colour = vec4(0.0); }\n"));
-      gl.bindAttribLocation(p, 0, "a_position");
-      gl.bindAttribLocation(p, 1, "a_normal");
+      // (vsrc is the page's vertex shader: its layout(location = N) places the attributes)
       gl.linkProgram(p);
       if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new Error(`prepass: ${gl.getProgramInfoLog(p)}`);
       depthPrograms.set(vsrc, { p, model: getUniformLocation(p, "u_model"), vp: getUniformLocation(p, "u_viewProjection"), nm: getUniformLocation(p, "u_normalMatrix") });
