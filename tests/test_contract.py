@@ -73,8 +73,8 @@ PARTS = {
     "part of the shapes": (any_two(CONTRACT["shapes"]), "contract.closed_shapes"),
     "a switch over the shapes": (re.compile(rf"case\s+[\"']({SHAPE_NAMES})[\"']"), "one table keyed by the contract's shapes"),
     "numbers per shape": (re.compile(rf"[\"']?\b({SHAPE_NAMES})\b[\"']?\s*:\s*[\[(]\s*-?\d"), "contract.shapes"),
-    "light types per light field": (re.compile(rf"\b({'|'.join(CONTRACT['light_fields']['applies_to'])})[\"']?\s*:\s*\[\s*[\"']"),
-                                    "contract.light_fields"),
+    "light types per light field": (re.compile(rf"\b({'|'.join(CONTRACT['light_fields']['applies_to'])})[\"']?\s*:\s*\[\s*"
+                                               rf"[\"']({'|'.join(CONTRACT['light_types'])})[\"']"), "contract.light_fields"),
 }
 
 
