@@ -103,9 +103,13 @@ def test_attribute_locations_are_written_once_in_the_vertex_shaders():
     numbered = re.compile(r"(?i)bindAttribLocation|(?:enableVertexAttribArray|vertexAttribPointer)\(\s*\d")
     assert [(f, m.group(0)) for f, text in users.items() for m in numbered.finditer(text)
             if not f.endswith("meshbench.py")] == []       # meshbench: its own one-attribute shader
-    feeding = [f for f, text in users.items() if re.search(r"(?i)enableVertexAttribArray", text)
-               and not f.endswith("meshbench.py")]
-    assert feeding and all(re.search(r"attributeLocations\(|attribute_locations\(", users[f]) for f in feeding), feeding
+    # each attribute enabled is at a location read from the shader: `name = attributeLocations(...)`
+    # (or attribute_locations) in the same file, the call's argument starting with that name
+    calls = [(f, m.group(1)) for f, text in users.items() if not f.endswith("meshbench.py")
+             for m in re.finditer(r"(?:enableVertexAttribArray|vertexAttribPointer)\(\s*(\w+)", text, re.I)]
+    read = [(f, name) for f, name in calls
+            if re.search(rf"\b{name}\s*=\s*(?:attributeLocations|attribute_locations)\(", users[f])]
+    assert calls and read == calls, sorted(set(calls) - set(read))
 
 
 def test_one_bounding_sphere():
