@@ -6,30 +6,14 @@
 import { clone, setAt } from "./core/values.js";
 import { CONTRACT } from "./scene/contract.js";
 import { aimLight, showShape } from "./scene/shape-view.js";
+import { DEFAULT_UI, SETTING, keysWhere } from "./scene/settings.js";
 
-// The settings a page starts with (a URL's hash may say otherwise: scene/io.js).
-export const DEFAULT_UI = {
-  view: "single",            // one of CONTRACT.views
-  compare: "vertex-fragment", // one of CONTRACT.compares, for the split view
-  divider: 0.5,              // where the split view divides, as a share of the width
-  lang: "it", large: false,  // the page's language; large text for a projector
-  res: "fit",                // "fit": the canvas fills its room; "scene": the scene's image size
-  probe: null,               // "x,y": the pixel last clicked, null for none
-  light: 0,                  // the light the plots and the probe's vectors show
-  tennis: 12, tilt: 30,      // the tennis balls: rays, and the patch's tilt in degrees
-  pitfall: "",               // a key of CONTRACT.pitfalls, "" for none
-  handles: true,             // the lights' handles shown over the view
-  wire: false,               // the mesh's triangle edges drawn over the shading
-  split: "side",             // the split view: "side" (two whole copies) or "wipe" (view/views.js SPLIT_LAYOUTS)
-  step: null,                // the lesson's step shown (1-based, lesson/lesson.js), null outside the lesson
-  playing: false,            // the animation turns the light or the object (view/animation.js)
-  turn: "light",             // what it turns: "light" (about the vertical through the target) or "object"
-  speed: 30,                 // degrees per second
-};
-export const DIVIDER_RANGE = [0.05, 0.95];
+// The settings a page starts with (a URL's hash may say otherwise: scene/io.js): scene/settings.js.
+export { DEFAULT_UI };
+export const DIVIDER_RANGE = SETTING.divider.range;
 
 // Settings whose change makes the probed numbers stale.
-const DROPS_PROBE = new Set(["view", "res", "pitfall", "split"]);
+const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
 
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {

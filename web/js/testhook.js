@@ -2,6 +2,7 @@
 // reach. This is the one module that writes it, and it holds nothing of its own: every entry
 // reads the page's rooms (the store, the frame, the panels, io) at the moment it is asked.
 import { log } from "./ui/messages.js";
+import { SETTINGS } from "./scene/settings.js";
 
 // RGBA of the canvas as the store is now, row 0 at the top, as base64 (a quarter-million
 // numbers cross to a test harness much faster as one string).
@@ -16,7 +17,7 @@ function readPixels(frame) {
 // rooms: {store, frame, meshes, probe, plots, speed, io} once the page is built, else null;
 // ready: the page has drawn (or given up).
 export function exposeHook(rooms = null, ready = false) {
-  const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts };
+  const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts, settings: () => SETTINGS };
   if (rooms) {
     const { store, frame, meshes, probe, plots, speed, io, lesson, history } = rooms;
     Object.assign(entries, {

@@ -4,7 +4,7 @@
 // it puts first. Next / previous: the on-screen buttons, ArrowRight / ArrowLeft, and PageDown /
 // PageUp (what presentation clickers send). The step is a setting of the store (ui.step, 1-based,
 // null outside the lesson), so it is in the URL like the others (scene/io.js).
-import { DEFAULT_UI } from "../store.js";
+import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
 import { say } from "../ui/i18n.js";
 
 export const LESSON_FOLDER = "lesson/";
@@ -12,8 +12,9 @@ export const LESSON_FOLDER = "lesson/";
 // The plots move as their live box; the step's own plot alone is shown (style.css, by data-plot).
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
   lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
-// What a step leaves as it was: the language, the text size, the resolution, the tennis balls.
-const STEP_RESETS = ["view", "compare", "divider", "light", "pitfall", "wire"];
+// What a step sets (to its own value or the default); it leaves the rest (the language, the text size,
+// the resolution, the tennis balls) as they were.
+const STEP_RESETS = keysWhere((s) => s.stepResets);
 
 // The lesson file and every step's scene, fetched and validated once (the steps then switch at
 // once, and a class can go on without the network): {steps: [{...step, scene}], problems}.

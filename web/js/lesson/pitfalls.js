@@ -9,6 +9,7 @@ import { clone } from "../core/values.js";
 import { say } from "../ui/i18n.js";
 import { validated } from "../scene/io.js";
 import { notify } from "../ui/messages.js";
+import { redrawnBy } from "../scene/settings.js";
 
 const KEPT_UI = ["view", "compare", "split"];   // the settings a pitfall changes, and "none" gives back
 const REMEASURE_MS = 250;                       // after the last change of the scene, measure again
@@ -108,7 +109,7 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
   }
 
   select.addEventListener("change", () => choose(select.value));
-  store.subscribe(["scene", "pitfall", "view", "compare", "split", "res", "frozen"], () => {
+  store.subscribe(["scene", "frozen", ...redrawnBy("pitfall")], () => {
     result = null;                                    // stale: measured again once the changes settle
     show();
     if (store.ui.pitfall) schedule();

@@ -2,6 +2,7 @@
 // spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
 import { STRINGS } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
+import { rangeOf } from "../scene/settings.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
   let tennis = null;   // {received, expected} of the figure shown
@@ -40,6 +41,8 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     tennis = { received, expected };
   }
 
+  rangeOf(raysInput, "tennis");            // the sliders' ranges: the settings table's
+  rangeOf(tiltInput, "tilt");
   lightSelect.addEventListener("change", () => store.set({ light: Number(lightSelect.value) || 0 }));
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));

@@ -6,10 +6,8 @@ import { decodeHash, encodeHash, sceneToFile } from "./url-state.js";
 import { validate } from "./scene.js";
 import { parseText } from "./scene-text.js";
 import { formatError } from "../ui/scene-wording.js";
-import { CONTRACT } from "./contract.js";
-import { LANGUAGES, say } from "../ui/i18n.js";
-import { DIVIDER_RANGE } from "../store.js";
-import { RESOLUTIONS } from "../view/views.js";
+import { say } from "../ui/i18n.js";
+import { SETTING, SETTINGS, keysWhere, readSetting, writeSettings } from "./settings.js";
 import { notify, textOf } from "../ui/messages.js";
 import { stepSettings } from "../lesson/lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "../mesh/open.js";
@@ -26,27 +24,24 @@ export function validated(text, ctx, name) {
   return { scene, problems, unreadable: read.errors.length > 0 };
 }
 
-// The hash's settings with a list of allowed values: name in the URL -> [ui key, allowed].
-const CHOICES = {
-  view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares], lang: ["lang", LANGUAGES],
-  res: ["res", RESOLUTIONS], pit: ["pitfall", CONTRACT.pitfalls.map((p) => p.key)],
-};
-const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res", "light", "pitfall", "step", "probe", "wire"];
-
-// A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}.
+// A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}; each
+// setting read as the settings table says (scene/settings.js).
 // lesson: {steps} (lesson/lesson.js): step=N opens step N's scene and settings, unless the hash holds a
 // scene of its own (a link made in the lesson: the step's caption over the scene as it was).
 export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
   const { sceneText, ui: given } = decodeHash(hash);
   const problems = [];
   let found = null, ui = {};
-  if (given.step !== undefined) {
-    const n = Number(given.step);
-    if (Number.isInteger(n) && n >= 1 && n <= lesson.steps.length) {
-      ui = stepSettings(lesson, n);
-      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[n - 1].scene));
-    } else {
-      problems.push({ key: "urlOutOfRange", args: { key: "step", value: given.step, lo: 1, hi: lesson.steps.length } });
+  const read = (s, where) => {
+    const r = readSetting(s, given[s.url], where);
+    if (r.problem) problems.push(r.problem);
+    return r;
+  };
+  if (given[SETTING.step.url] !== undefined) {
+    const r = read(SETTING.step, { steps: lesson.steps.length });
+    if (!r.problem) {
+      ui = stepSettings(lesson, r.value);
+      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[r.value - 1].scene));
     }
   }
   if (sceneText !== null) {
@@ -54,27 +49,13 @@ export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
     found = r.scene;
     problems.push(...r.problems);
   }
-  for (const [name, [key, allowed]] of Object.entries(CHOICES)) {
-    if (given[name] === undefined) continue;
-    if (allowed.includes(given[name])) ui[key] = given[name];
-    else problems.push({ key: "urlNotAllowed", args: { key: name, value: given[name], allowed: allowed.join(", ") } });
+  // the probe is taken once the page has drawn (main.js), not set: a pixel is probed anew
+  for (const s of SETTINGS) {
+    if (!s.url || s === SETTING.step || given[s.url] === undefined) continue;
+    const r = read(s, { lights: (found || scene).lights.length });
+    if (!r.problem && s.format !== "pixel") ui[s.key] = r.value;
   }
-  if (given.div !== undefined) {
-    const d = Number(given.div), [lo, hi] = DIVIDER_RANGE;
-    if (d >= lo && d <= hi) ui.divider = d;
-    else problems.push({ key: "urlOutOfRange", args: { key: "div", value: given.div, lo, hi } });
-  }
-  if (given.large !== undefined) ui.large = given.large === "1";
-  if (given.wire !== undefined) ui.wire = given.wire === "1";
-  if (given.probe !== undefined && !/^\d+,\d+$/.test(given.probe)) {
-    problems.push({ key: "urlNotAllowed", args: { key: "probe", value: given.probe, allowed: "x,y" } });
-  }
-  if (given.light !== undefined) {
-    const l = Number(given.light), n = (found || scene).lights.length;
-    if (Number.isInteger(l) && l >= 0 && l < Math.max(n, 1)) ui.light = l;
-    else problems.push({ key: "urlNoSuchLight", args: { key: "light", value: given.light } });
-  }
-  return { scene: found, ui, probe: given.probe, meshUrl: given.mesh, problems };
+  return { scene: found, ui, probe: given[SETTING.probe.url], meshUrl: given.mesh, problems };
 }
 
 // A mesh problem at start-up, said once with what the page does about it.
@@ -88,7 +69,7 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const problems = [], ui = {};
   const fallback = validate({}, ctx).scene;
   let scene = fallback;
-  const lang = () => (LANGUAGES.includes(decodeHash(location.hash).ui.lang) ? decodeHash(location.hash).ui.lang : "it");
+  const lang = () => readSetting(SETTING.lang, decodeHash(location.hash).ui[SETTING.lang.url]).value ?? SETTING.lang.default;
   const file = new URLSearchParams(location.search).get("scene");
   if (!file && !location.hash && lesson.steps.length) {
     return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
@@ -133,11 +114,8 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
 
   function writeUrl() {
     clearTimeout(timer);
-    const ui = store.ui;
-    const settings = { view: ui.view, cmp: ui.compare, div: ui.divider.toFixed(3), lang: ui.lang,
-      large: ui.large ? 1 : null, res: ui.res, light: ui.light || null, pit: ui.pitfall || null,
-      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null,
-      step: ui.step || null, probe: ui.probe || null, wire: ui.wire ? 1 : null };
+    const settings = { ...writeSettings(store.ui),
+      mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
@@ -151,7 +129,7 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
     if (e.newURL === written) return;
     const hash = new URL(e.newURL).hash;
     const typed = decodeHash(hash);
-    if (typed.sceneText === null && typed.ui.step === undefined) return;
+    if (typed.sceneText === null && typed.ui[SETTING.step.url] === undefined) return;
     const read = readHash(hash, store.ctx, store.scene, lesson);
     const named = read.scene && read.scene.mesh.file;
     if (named && !(meshes && meshes.file(named))) {      // a mesh the page does not hold: the scene stays
@@ -162,7 +140,7 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
     store.set(read.ui);
     for (const p of read.problems) notify(p, "error");
   });
-  store.subscribe([...URL_SETTINGS, "playing"], writeUrlSoon);
+  store.subscribe(["scene", ...keysWhere((s) => s.url), "playing"], writeUrlSoon);
   writeUrlSoon();
 
   return {

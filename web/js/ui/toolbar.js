@@ -4,6 +4,7 @@
 import { resetCamera } from "../view/orbit.js";
 import { toggleFullscreen, toggleHelp } from "./shortcuts.js";
 import { showPageText } from "./page-text.js";
+import { redrawnBy } from "../scene/settings.js";
 
 export function setupToolbar({ store, io }) {
   const $ = (sel) => document.querySelector(sel);
@@ -44,7 +45,7 @@ export function setupToolbar({ store, io }) {
   };
   // Set up before the overlays: the page's words and text size settle before anything is placed.
   store.subscribe(["lang"], () => showPageText(store.ui.lang));
-  store.subscribe(["lang", "view", "compare", "res", "pitfall", "large", "split", "handles", "frozen", "wire"], show);
+  store.subscribe(["frozen", ...redrawnBy("toolbar")], show);
   showPageText(store.ui.lang);
   show();
 }

@@ -4,6 +4,7 @@
 // turns about its vertical axis (transform.rotate[1]). One frame per animation frame, drawn in it;
 // the whole run is one step of the history; a lesson step or a scene loaded stops it.
 import { clone } from "../core/values.js";
+import { rangeOf } from "../scene/settings.js";
 
 const MAX_STEP_S = 1;   // seconds: a frame after a long pause (a hidden tab) turns at most this much
 
@@ -70,6 +71,7 @@ export function createAnimation({ store, history, frame }) {
 // The drawer's animation controls: play / pause, what turns, how fast (degrees per second).
 export function setupAnimationControls(store, { play, turn, speed, speedValue }) {
   play.addEventListener("click", () => store.set({ playing: !store.ui.playing }));
+  rangeOf(speed, "speed");               // the slider's range: the settings table's
   turn.addEventListener("change", () => store.set({ turn: turn.value }));
   speed.addEventListener("input", () => store.set({ speed: Number(speed.value) }));
   const show = () => {

@@ -7,9 +7,10 @@ import { createFrameTimer } from "../gl/frame-time.js";
 import { shaderDefines } from "../gl/uniforms.js";
 import { STRINGS } from "../ui/i18n.js";
 import { canvasLayout, panels } from "./views.js";
+import { redrawnBy } from "../scene/settings.js";
 
 // The store's topics that change the picture.
-const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large", "split", "wire"];
+const DRAWN = ["scene", "frozen", ...redrawnBy("frame")];
 
 // The GPU's name as WebGL tells it, shortened: "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device
 // (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)".

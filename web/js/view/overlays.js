@@ -13,9 +13,10 @@ import { invert4, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
 import { ARROW_SIZES, arrowGeometry, spreadLabels } from "./arrows.js";
+import { redrawnBy } from "../scene/settings.js";
 
 // The store's topics the overlays show.
-const SHOWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "lang", "large", "frozen", "split", "handles"];
+const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
 const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 const SVG_NS = "http://www.w3.org/2000/svg";
