@@ -110,8 +110,10 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
 
     // Page settings: {view: "split", ...}.
     set(changes) {
-      for (const [key, value] of Object.entries(changes)) {
+      for (let [key, value] of Object.entries(changes)) {
         if (!(key in DEFAULT_UI)) throw new Error(`no such setting: ${key}`);
+        const { digits } = SETTING[key];
+        if (digits !== undefined) value = Number(value.toFixed(digits));   // as a link holds it: a link reproduces the view
         if (state.ui[key] === value) continue;
         state.ui[key] = value;
         if (DROPS_PROBE.has(key)) clearProbe();
