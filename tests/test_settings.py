@@ -171,3 +171,48 @@ def test_every_setting_set_through_the_controls_comes_back_through_a_copied_link
             assert errors == []
         finally:
             context.close()
+
+
+TABLE = "js/scene/settings.js"
+STRING = re.compile(r"""["'`]([\w-]+)["'`]""")
+LITERAL_PROPERTY = re.compile(r"""(?<![\w.])(\w+)\s*:\s*(?:"[^"]*"|'[^']*'|-?[\d.]+|true|false|null)\s*(?=[,}]|$)""")
+MOST = 5   # a list of this many settings' names is a copy of the table (a module following a few is not)
+
+
+def copies(text, settings):
+    """What in a module's text copies the settings table: a list of MOST or more of its keys (a
+    subscription list, a URL list), an object giving MOST or more of them literal values (a copy
+    of the defaults), or a URL key that is not a setting's name (cmp, div, pit) used as a
+    property, a quoted name or `key=` (a copy of the URL mapping)."""
+    keys = {s["key"] for s in settings}
+    found = []
+    for m in re.finditer(r"\[([^\[\]]*)\]", text):
+        named = [n for n in STRING.findall(m.group(1)) if n in keys]
+        if len(named) >= MOST:
+            found.append(f"list {named}")
+    for m in re.finditer(r"\{([^{}]*)\}", text):
+        named = [n for n in LITERAL_PROPERTY.findall(m.group(1)) if n in keys]
+        if len(named) >= MOST:
+            found.append(f"values of {named}")
+    for u in sorted({s["url"] for s in settings if s["url"]} - keys):
+        # a quoted name right after "(" is an argument (createElement("div")), not a URL key
+        for m in re.finditer(rf"""(?<![\w-]){u}\s*:|\.{u}\b|(?<![\w-]){u}=|(?<!\()["'`]{u}["'`]""", text):
+            found.append(f"URL key {u!r}: {text[max(0, m.start() - 30):m.end() + 10]!r}")
+    return found
+
+
+def test_no_module_holds_a_copy_of_the_settings_table(page):
+    settings = table(page)
+    assert len({s["url"] for s in settings if s["url"]}) == len([s for s in settings if s["url"]])   # one key each
+    assert {r for s in settings for r in s["redraws"]} <= {"frame", "overlays", "toolbar", "pitfall"}
+    # the check sees a copy: the URL reader and the defaults as they were before the table
+    assert copies("""const CHOICES = { view: ["view", CONTRACT.views], cmp: ["compare", CONTRACT.compares] };
+        const URL_SETTINGS = ["scene", "view", "compare", "divider", "lang", "large", "res"];""", settings)
+    assert copies('export const DEFAULT_UI = { view: "single", lang: "it", large: false, res: "fit", probe: null };', settings)
+    sources = {p.relative_to(WEB).as_posix(): p.read_text(encoding="utf-8") for p in WEB.glob("js/**/*.js")}
+    assert TABLE in sources and "js/scene/io.js" in sources      # the folders are scanned
+    found = {name: copies(text, settings) for name, text in sources.items() if name != TABLE}
+    assert {n: f for n, f in found.items() if f} == {}
+    html = (WEB / "index.html").read_text(encoding="utf-8")
+    # the sliders' ranges (the tennis balls, the animation's speed) are the table's, set by the page
+    assert not re.search(r'<input type="range"[^>]*\b(?:min|max|step)=', html), "a slider's range typed in index.html"
