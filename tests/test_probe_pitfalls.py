@@ -1,0 +1,76 @@
+"""The probe with a pitfall on (issue 16, section 2): in the split "pitfall | correct", a click on
+either half asks the shader that half draws with, so the probe panel's 8-bit colour is that half's
+canvas pixel at the clicked point, read back from the canvas. Before, the probe always asked the
+correct shader, and beside the pitfall's pixel it showed the correct pixel's numbers."""
+import re
+
+import numpy as np
+
+from conftest import drawer
+from reference.contract import CONTRACT
+
+PITFALLS = [p["key"] for p in CONTRACT["pitfalls"]]
+LINE = "#pitfall-line"
+# The panel's last line ends "... → 8 bit = (r, g, b)"; a vertex-shaded scene adds a note whose
+# colour is the pixel's (Gouraud interpolates the vertices' colours, the probe shows the equation).
+EIGHT_BIT = re.compile(r"8 bits?=\((\d+), (\d+), (\d+)\)")
+NOTE = re.compile(r": \((\d+), (\d+), (\d+)\)\.$")
+
+
+def choose(page, key):
+    """The pitfall through the page's menu, which opens the split "pitfall | correct"."""
+    drawer(page).select_option("#pitfall", key)
+    page.wait_for_function(f"document.querySelector('{LINE}').dataset.changed !== undefined", timeout=30000)
+    page.click("#drawer-button")                        # closed again: the whole canvas is in view
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+
+
+def click(page, x, y):
+    """A real click on pixel (x, y) of the canvas's drawing buffer, once the probe has answered."""
+    box = page.locator("#view").bounding_box()
+    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
+    page.wait_for_function(f"window.lightingExplorer.ui.probe === '{x},{y}' && window.lightingExplorer.probe !== null")
+    page.wait_for_timeout(100)                          # the panel follows the store's change
+
+
+def shown_colour(page):
+    """The 8-bit colour the probe panel gives, as the user reads it: the equation's, or, for a
+    vertex-shaded scene, the note's (the probe evaluates the equation where the pixel does not)."""
+    lines = page.locator("#probe-values .probe-lines")
+    if page.evaluate("window.lightingExplorer.scene.shading") == "vertex":
+        m = NOTE.search(lines.locator("p.note").text_content())
+    else:
+        m = EIGHT_BIT.search(lines.text_content())
+    assert m, lines.text_content()
+    return [int(v) for v in m.groups()]
+
+
+def probe_points(px, half):
+    """Points (x, y) of the left half where both halves show the surface: where the halves part
+    most, and the middle one of the surface's pixels."""
+    left, right = px[:, :half], px[:, half:2 * half]
+    both = (left[..., 3] == 255) & (right[..., 3] == 255)
+    both[:, :8] = both[:, -8:] = False                  # clear of the divider and the edges
+    ys, xs = np.nonzero(both)
+    assert len(ys), "no surface in both halves"
+    diff = np.where(both, np.abs(left[..., :3].astype(int) - right[..., :3]).max(-1), -1)
+    worst = np.unravel_index(diff.argmax(), diff.shape)
+    points = [(int(worst[1]), int(worst[0])), (int(xs[len(xs) // 2]), int(ys[len(ys) // 2]))]
+    return list(dict.fromkeys(points))
+
+
+def test_the_probe_on_each_half_gives_that_halfs_pixel(browser, page):
+    wrong = []
+    for key in PITFALLS:
+        choose(page, key)
+        px = browser.pixels()
+        half = px.shape[1] // 2
+        for x, y in probe_points(px, half):
+            for name, cx in (("pitfall", x), ("correct", x + half)):
+                click(page, cx, y)
+                canvas = px[y, cx, :3].tolist()
+                shown = shown_colour(page)
+                if shown != canvas:
+                    wrong.append(f"{key}, {name} half at ({cx}, {y}): the probe says {shown}, the canvas {canvas}")
+    assert wrong == []
