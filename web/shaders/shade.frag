@@ -51,10 +51,6 @@ void main() {
     o_colour = probe(v_worldPosition, v_worldNormal, normalize(u_eyeWorldPosition - v_worldPosition));
 #elif defined(SHADING_VERTEX) || defined(SHADING_FLAT)
     o_colour = vec4(v_colour, 1.0);
-#elif defined(PROBE)
-    vec3 N = normalize(v_worldNormal);
-    vec3 V = normalize(u_eyeWorldPosition - v_worldPosition);
-    o_colour = probe(v_worldPosition, N, V);
 #else
 #ifdef PITFALL_UNNORMALIZED
     vec3 N = v_worldNormal;                                     // shorter than 1 inside triangles
@@ -62,6 +58,10 @@ void main() {
     vec3 N = normalize(v_worldNormal);                          // interpolation shortens it
 #endif
     vec3 V = normalize(u_eyeWorldPosition - v_worldPosition);   // towards the eye
+#ifdef PROBE
+    o_colour = probe(v_worldPosition, N, V);                    // the same N and V as the pixel's
+#else
     o_colour = vec4(shade(v_worldPosition, N, V), 1.0);
+#endif
 #endif
 }

@@ -186,7 +186,10 @@ export class Renderer {
 
   // Ask the shader itself what it computed at pixel (px, py) of a w x h view (y from the top):
   // one pass per quantity into a 1x1 float target. Returns null where no surface is.
-  probe(scene, meshKey, w, h, px, py) {
+  // `defines`: the pitfall's (contract.pitfalls) where the probed panel draws it, so the numbers
+  // are those of the shader that drew the pixel. The probe is not specialized: it reads every term,
+  // a switched-off one too (the specialized shader computes the same numbers for the terms it keeps).
+  probe(scene, meshKey, w, h, px, py, defines = []) {
     if (!this.floatTargets) throw new Error("the probe needs float framebuffers (EXT_color_buffer_float)");
     const gl = this.gl;
     const fbo = gl.createFramebuffer();
@@ -199,7 +202,8 @@ export class Renderer {
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     // Per pixel, except flat: there the values the triangle's one colour was computed from.
-    const prog = this.program("shade.vert", "shade.frag", scene.shading === "flat" ? ["SHADING_FLAT", "PROBE"] : ["PROBE"]);
+    const shading = scene.shading === "flat" ? ["SHADING_FLAT"] : [];
+    const prog = this.program("shade.vert", "shade.frag", [...shading, ...defines, "PROBE"]);
     const base = this.uniformsFor(scene, w, h);
     const mesh = this.meshes.get(meshKey);
     const glY = h - 1 - py;

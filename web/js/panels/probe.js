@@ -15,7 +15,8 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     const panel = list[index];
     const renderer = frame.renderer;
     const key = meshes.ensure(renderer, panel.scene);
-    const values = renderer.probe(panel.scene, key, panel.rect[2], panel.rect[3], px - panel.rect[0], py - panel.rect[1]);
+    // with the panel's own defines: the pitfall's where that panel draws it
+    const values = renderer.probe(panel.scene, key, panel.rect[2], panel.rect[3], px - panel.rect[0], py - panel.rect[1], panel.defines);
     const pixels = renderer.readPixels();
     const k = 4 * (py * pixels.width + px);
     const pixel8 = [pixels.data[k], pixels.data[k + 1], pixels.data[k + 2]];
