@@ -108,9 +108,10 @@ def uniforms(scene):
 
 def shader_defines(scene, specialized=False):
     """The #defines the shaders are compiled with for this scene (web/js/gl/uniforms.js agrees).
-    Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
-    shadeLight per light with its index and type as constants (the loop unrolled, no branch on
-    the type, no uniform array indexed by a variable)."""
+    Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, which
+    expands to `colour += lightColour(i, LIGHT_<TYPE>, P, N, V);` once per light, its index and
+    type as constants (the loop unrolled, no branch on the type, no uniform array indexed by a
+    variable)."""
     defines = [] if scene["shading"] == "fragment" else [glsl_name("SHADING", scene["shading"])]
     if not specialized:
         return defines

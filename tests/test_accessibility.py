@@ -71,3 +71,13 @@ def test_every_control_is_reached_by_tab_with_a_visible_focus(browser, page):
         styles.append((key, style))
     assert len(seen) >= controls * 0.95, (len(seen), controls)
     assert [k for k, visible in styles if not visible] == []
+
+
+@pytest.mark.parametrize("lang", ["it", "en"])
+def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_source, lang):
+    page = open_lang(browser, lang)
+    page.click("#drawer-button")
+    page.click("#shader-button")
+    page.wait_for_selector("#shader-source:not([hidden])")
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)

@@ -74,3 +74,61 @@ def test_the_probe_on_each_half_gives_that_halfs_pixel(browser, page):
                 if shown != canvas:
                     wrong.append(f"{key}, {name} half at ({cx}, {y}): the probe says {shown}, the canvas {canvas}")
     assert wrong == []
+
+
+# ---------------------------------------------------------------------------------------------
+# The specialized shader, shown: the "shader" button opens the source the page draws with, as the
+# GPU gets it (the includes expanded, the contract's #defines, the scene's), with line numbers.
+
+SOURCES = ("shade.vert", "shade.frag")
+
+
+def numbered(source):
+    """The source with line numbers as the GLSL compiler counts them, right-aligned."""
+    lines = source.split("\n")
+    width = len(str(len(lines)))
+    return "\n".join(f"{i + 1:>{width}}: {line}" for i, line in enumerate(lines))
+
+
+def shown_sources(page):
+    """The dialog's programs, opened from the drawer through the keyboard: [{file: text}], one per
+    program the view draws with."""
+    drawer(page).locator("#shader-button").focus()
+    page.keyboard.press("Enter")
+    page.wait_for_selector("#shader-source:not([hidden])")
+    programs = page.locator("#shader-source [data-program]")
+    return [{f: programs.nth(i).locator(f'pre[data-file="{f}"]').text_content() for f in SOURCES}
+            for i in range(programs.count())]
+
+
+def close_sources(page):
+    page.keyboard.press("Escape")
+    page.wait_for_selector("#shader-source", state="hidden")
+    assert page.evaluate("document.activeElement.id") == "shader-button"   # back where it was opened
+
+
+def test_the_shader_button_shows_the_specialized_source_the_page_draws_with(page):
+    from reference.tools.egl_app import shader_source
+    from reference.transforms import shader_defines
+    for added in (0, 1):
+        if added:
+            drawer(page).click('[data-action="add-light"]')
+        [program] = shown_sources(page)
+        scene = page.evaluate("window.lightingExplorer.scene")
+        n = len(scene["lights"])
+        for name in SOURCES:
+            assert program[name] == numbered(shader_source(name, shader_defines(scene, specialized=True))), name
+        # ADD_EACH_LIGHT's expansion: one call of lightColour per light, its index and type constants
+        calls = re.findall(r"lightColour\((\d+), LIGHT_[A-Z]+, P, N, V\);", program["shade.frag"])
+        assert calls == [str(i) for i in range(n)] and n == 1 + added
+        close_sources(page)
+
+
+def test_in_pitfall_and_correct_the_dialog_shows_each_halfs_program(page):
+    choose(page, "no-gate")
+    programs = shown_sources(page)
+    assert len(programs) == 2
+    for name in SOURCES:                                # the left half draws the pitfall, the right not
+        assert ": #define PITFALL_NO_GATE\n" in programs[0][name]
+        assert ": #define PITFALL_NO_GATE\n" not in programs[1][name]
+    close_sources(page)

@@ -16,6 +16,7 @@ import { createProbePanel } from "./panels/probe.js";
 import { createProbeDiagram } from "./panels/probe-diagram.js";
 import { createPlotsPanel } from "./panels/plots.js";
 import { createSpeedPanel } from "./panels/speed.js";
+import { createShaderSource } from "./panels/shader-source.js";
 import { setupToolbar } from "./ui/toolbar.js";
 import { setupShortcuts } from "./ui/shortcuts.js";
 import { createIo, readStart, validated } from "./scene/io.js";
@@ -122,6 +123,7 @@ async function start() {
     busy: $("#measure-busy"), progress: $("#measure-progress"), step: $("#measure-step"), cancelButton: $("#measure-cancel") } });
   frame.afterDraw(speed.showFrameTime);
   createPitfalls({ store, frame, meshes, select: $("#pitfall"), line: $("#pitfall-line") });
+  createShaderSource({ store, frame, dialog: $("#shader-source"), files: $("#shader-files"), button: $("#shader-button"), closeButton: $("#shader-close") });
   const size = $("#drawing-size");
   let drawn = null;
   const showSize = (stats) => {

@@ -1,6 +1,7 @@
-// gl/shaders.js: fetch web/shaders/*.glsl once, then assemble them as reference/gl.py
+// gl/shaders.js: fetch web/shaders/*.glsl once, then assemble them as reference/tools/egl_app.py
 // (shader_source) does: each `#include "file"` line replaced by that file, then right after the
-// `#version` line the contract's generated #defines (data/params.json) and the scene's own.
+// `#version` line the contract's generated #defines (data/params.json) and the scene's own
+// (gl/uniforms.js shaderDefines: the specialized terms, SPECULAR_MODEL, ADD_EACH_LIGHT).
 import { glslDefines } from "../scene/contract.js";
 
 export const SHADER_FILES = ["lighting.glsl", "shade.vert", "shade.frag", "lines.vert", "lines.frag"];

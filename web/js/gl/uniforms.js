@@ -50,10 +50,11 @@ export function uniforms(scene) {
 }
 
 // The #defines the shaders are compiled with for this scene (reference/transforms.py agrees).
-// Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, one call of
-// shadeLight per light with its index and type as constants (the loop unrolled, no branch on the
-// type, no uniform array indexed by a variable). With more lights than unrollUpTo (the peer
-// benchmark's "loop" lever), the shader's own loop over the lights instead.
+// Specialized: only the terms in use, the specular model fixed, and ADD_EACH_LIGHT, which expands
+// to `colour += lightColour(i, LIGHT_<TYPE>, P, N, V);` once per light, its index and type as
+// constants (the loop unrolled, no branch on the type, no uniform array indexed by a variable;
+// the page shows the assembled source behind its "shader" button). With more lights than
+// unrollUpTo (the peer benchmark's "loop" lever), the shader's own loop over the lights instead.
 export function shaderDefines(scene, specialized = false, unrollUpTo = Infinity) {
   const defines = scene.shading === "fragment" ? [] : [glslName("SHADING", scene.shading)];   // SHADING_VERTEX, SHADING_FLAT
   if (!specialized) return defines;

@@ -78,6 +78,10 @@ export const STRINGS = {
     plotLight: "luce dei grafici", termsOff: "spenti: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
     pageTools: "strumenti della pagina", controlsPanel: "comandi", lessonResume: "riprendi la lezione (passo {n})",
+    // -- shader source
+    shaderButton: "shader", shaderTitle: "Lo shader che disegna la vista", shaderVertex: "vertex shader",
+    shaderFragment: "fragment shader",
+    shaderNote: "Il sorgente come lo riceve la GPU: i file di web/shaders/ con gli #include espansi, poi le #define del contratto e quelle della scena (solo i termini accesi, il modello speculare, ADD_EACH_LIGHT: una chiamata di lightColour per luce). I numeri di riga sono quelli dei messaggi del compilatore.",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -155,6 +159,10 @@ export const STRINGS = {
     plotLight: "the plots' light", termsOff: "off: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
     pageTools: "page tools", controlsPanel: "controls", lessonResume: "back to the lesson (step {n})",
+    // -- shader source
+    shaderButton: "shader", shaderTitle: "The shader that draws the view", shaderVertex: "vertex shader",
+    shaderFragment: "fragment shader",
+    shaderNote: "The source as the GPU receives it: web/shaders/'s files with the #includes expanded, then the contract's #defines and the scene's own (only the terms switched on, the specular model, ADD_EACH_LIGHT: one call of lightColour per light). The line numbers are those of the compiler's messages.",
   },
 };
 

@@ -11,6 +11,10 @@ import { canvasLayout, panels } from "./views.js";
 // The store's topics that change the picture.
 const DRAWN = ["scene", "view", "compare", "divider", "res", "probe", "light", "pitfall", "frozen", "large", "split", "wire"];
 
+// The #defines a panel is drawn with: the scene's, specialized (gl/uniforms.js), and the pitfall's
+// where the panel draws it (view/views.js panels).
+export const panelDefines = (p) => shaderDefines(p.scene, true).concat(p.defines);
+
 // The GPU's name as WebGL tells it, shortened: "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device
 // (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)".
 export function shortRendererName(full) {
@@ -73,8 +77,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     if (!whole) renderer.clear(store.scene.image.background);
     for (const p of list) {
       const key = meshes.ensure(renderer, p.scene);
-      const defines = shaderDefines(p.scene, true).concat(p.defines);   // the pitfall's, where the panel draws it
-      const values = renderer.draw(p.scene, key, p.rect, { defines, background: p.scene.image.background, scissor: p.scissor });
+      const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
       if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
       if (list.length === 1) last.uniforms = values;
     }
