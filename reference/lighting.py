@@ -7,8 +7,13 @@ every operation rounded to half precision (numpy rounds each result; reference/t
 measures where that breaks). The float64 results do not depend on this.
 
     colour = k_e + I_ga * k_a
-           + sum_i att_i * spot_i * (I_a,i * k_a + I_d,i * k_d * max(N.L, 0) + I_s,i * k_s * spec^n)
-    clamped to [0, 1]
+           + sum_i att_i * spot_i * (I_a,i * k_a + I_d,i * k_d * max(N.L, 0) + I_s,i * k_s * max(R.V, 0)^n)
+    clamped to [0, 1]          (Blinn-Phong: max(N.H, 0)^n in place of max(R.V, 0)^n)
+
+One name per quantity, as in the shader: I_a, I_d, I_s are what a light emits (the scene's
+intensities); L, att and spot what arrives at P (the shader's incidentLight); the parts
+"ambient", "diffuse", "specular" of shade() what P reflects, att * spot * I * k (reflectedLight);
+diffuse() and specular() the factors max(N.L, 0) and max(R.V, 0)^n, already raised to n.
 """
 import numpy as np
 
@@ -81,9 +86,9 @@ def specular(N, L, V, NdotL, shininess, model, dtype=F64):
     return np.where(NdotL > 0, factor, 0.0)
 
 
-def ambient(k_ambient, I_ambient, dtype=F64):
-    """The ambient term's colour, I_a * k_a: (3,)."""
-    return np.asarray(I_ambient, dtype) * np.asarray(k_ambient, dtype)
+def ambient(k_a, I_a, dtype=F64):
+    """The ambient term's colour, I_a * k_a (a light's or the global ambient intensity): (3,)."""
+    return np.asarray(I_a, dtype) * np.asarray(k_a, dtype)
 
 
 def light_vector(light, P, N, dtype=F64):
@@ -110,9 +115,10 @@ def shade(scene, P, N, V, terms_out=None, dtype=F64):
     """The clamped colour (k, 3) at world points P with unit normals N seen along unit V, in
     dtype (P, N and V are taken in it; the scene's numbers are rounded to it).
 
-    With terms_out (a dict), also fills it per point with the unclamped parts:
-    "emission", "ambient", "diffuse", "specular" (k, 3) each, and per light "NdotL", "spot_s"
-    and "halfway" (|L + V|, Blinn-Phong) for the discontinuity marks (lists of (k,) arrays)."""
+    With terms_out (a dict), also fills it per point with the unclamped parts, what P emits and
+    reflects summed over the lights: "emission", "ambient", "diffuse", "specular" (k, 3) each,
+    and per light "NdotL", "spot_s" and "halfway" (|L + V|, Blinn-Phong) for the discontinuity
+    marks (lists of (k,) arrays)."""
     mat, terms = scene["material"], scene["terms"]
     P, N, V = (np.asarray(a, dtype) for a in (P, N, V))
     on = {t: 1.0 if terms[t] else 0.0 for t in TERMS}
@@ -144,7 +150,7 @@ def shade(scene, P, N, V, terms_out=None, dtype=F64):
         if use_diffuse and any(light["diffuse"]):
             parts["diffuse"] += w * np.asarray(light["diffuse"], dtype) * k_d * diffuse(NdotL)[:, None]
         if use_specular and any(light["specular"]):
-            spec = specular(N, L, V, NdotL, mat["shininess"], scene["specular_model"], dtype)
+            spec = specular(N, L, V, NdotL, mat["shininess"], scene["specular_model"], dtype)   # raised to n
             parts["specular"] += w * np.asarray(light["specular"], dtype) * k_s * spec[:, None]
         LV = L + V
         halfway.append(np.sqrt(dot(LV, LV)) if use_specular and any(light["specular"])

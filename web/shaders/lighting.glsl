@@ -2,8 +2,13 @@
 // shade.vert calls it per vertex (Gouraud), shade.frag per pixel; everything is in world space.
 //
 //   colour = k_e + I_ga k_a
-//          + sum_i att_i spot_i (I_a,i k_a + I_d,i k_d max(N.L, 0) + I_s,i k_s spec_i^n)
-//   clamped to [0, 1]
+//          + sum_i att_i spot_i (I_a,i k_a + I_d,i k_d max(N.L, 0) + I_s,i k_s max(R.V, 0)^n)
+//   clamped to [0, 1]          (Blinn-Phong: max(N.H, 0)^n in place of max(R.V, 0)^n)
+//
+// One name per quantity, what arrives apart from what is reflected:
+//   I_a,i  I_d,i  I_s,i     light i's intensities (the scene's; times k, the u_*Product uniforms)
+//   incidentLight           what arrives at P from light i: L, att_i, spot_i
+//   reflectedLight          what P reflects of it: att_i spot_i I_a,i k_a, ... (.ambient, .diffuse, .specular)
 //
 // It reads in the lecture's order: 1. what arrives at P from light i (L, the attenuation, the spot
 // factor), 2. what the surface does with it (the ambient, diffuse and specular terms), 3. what
@@ -77,12 +82,17 @@ float powSafe(float x, float n) {
 #endif
 }
 
-// max(cos, 0): past 90 degrees nothing is reflected (the raw-pow pitfall keeps the negative cosine).
+// max(cos, 0): past 90 degrees nothing is reflected (Lambert's max(N.L, 0), the specular cosines).
 float positive(float cosine) {
-#ifdef PITFALL_RAW_POW
-    return cosine;
-#else
     return max(cosine, 0.0);
+}
+
+// max(cos, 0)^n, the specular factor's power (the raw-pow pitfall: pow(cos, n) as it is).
+float positivePow(float cosine, float n) {
+#ifdef PITFALL_RAW_POW
+    return pow(cosine, n);
+#else
+    return powSafe(positive(cosine), n);
 #endif
 }
 
@@ -107,6 +117,7 @@ float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {
     return s >= cosCutoff ? inside : 0.0;  // 0 outside the cone
 }
 
+// What arrives at P from light i: its direction and how much of it.
 struct IncidentLight {
     vec3 L;         // unit, from P towards the light
     float att;      // distance attenuation (1 for a directional light)
@@ -137,11 +148,6 @@ IncidentLight incidentLight(int i, int type, vec3 P, vec3 N) {
 // ---------------------------------------------------------------------------------------------
 // 2. What the surface does with it
 
-// Lambert's cosine law: the diffuse factor max(N.L, 0).
-float diffuseFactor(float NdotL) {
-    return max(NdotL, 0.0);
-}
-
 // R: L mirrored about N (Phong).
 vec3 reflected(vec3 N, vec3 L, float NdotL) {
     return 2.0 * NdotL * N - L;
@@ -159,18 +165,18 @@ vec3 halfway(vec3 L, vec3 V) {
 #endif
 }
 
-// The specular factor: Phong (R.V)^n or Blinn-Phong (N.H)^n; never a highlight on the unlit side.
+// The specular factor: Phong max(R.V, 0)^n or Blinn-Phong max(N.H, 0)^n; no highlight on the unlit side.
 float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {
     bool lit = true;
 #ifndef PITFALL_NO_GATE
     lit = NdotL > 0.0;                     // the unlit side has no highlight
 #endif
-    float spec;
+    float spec;                            // the cosine raised to n
     if (SPECULAR_MODEL == SPECULAR_PHONG) {
-        spec = powSafe(positive(dot(reflected(N, L, NdotL), V)), u_shininess);
+        spec = positivePow(dot(reflected(N, L, NdotL), V), u_shininess);
     } else {
         vec3 H = halfway(L, V);
-        spec = powSafe(positive(dot(N, H)), u_shininess);
+        spec = positivePow(dot(N, H), u_shininess);
 #ifndef PITFALL_NO_ZERO_CHECK
         bool hasH = H != vec3(0.0);        // L = -V: no halfway vector, no highlight
         lit = lit && hasH;
@@ -179,42 +185,50 @@ float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {
     return lit ? spec : 0.0;
 }
 
-// Everything light i does at P, term by term (the probe reads each part).
-struct LightTerms {
-    IncidentLight incident;
-    float NdotL;
-    float diffuse;      // max(N.L, 0)
-    float specular;     // (R.V)^n or (N.H)^n, 0 where N.L <= 0
-    vec3 I_ambient;     // att spot I_a k_a
-    vec3 I_diffuse;     // att spot I_d k_d max(N.L, 0)
-    vec3 I_specular;    // att spot I_s k_s spec^n
+// What P reflects of light i, term by term.
+struct ReflectedLight {
+    vec3 ambient;       // att spot I_a k_a
+    vec3 diffuse;       // att spot I_d k_d max(N.L, 0)
+    vec3 specular;      // att spot I_s k_s specularFactor
 };
 
-// What the surface at P does with the light that arrives there (light i's `incident`).
+// Everything light i does at P, step by step (the probe reads each part).
+struct LightTerms {
+    IncidentLight incidentLight;     // what arrives: L, att, spot
+    float NdotL;                     // N.L
+    float diffuseFactor;             // max(N.L, 0)
+    float specularFactor;            // max(R.V, 0)^n or max(N.H, 0)^n (raised to n), 0 where N.L <= 0
+    ReflectedLight reflectedLight;   // what P reflects of it
+};
+
+// What the surface at P reflects of the light that arrives there (light i's `incidentLight`).
 LightTerms surfaceTerms(int i, IncidentLight incident, vec3 N, vec3 V) {
-    LightTerms t = LightTerms(incident, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0));
-    t.NdotL = dot(N, t.incident.L);
-    t.diffuse = diffuseFactor(t.NdotL);
-    float w = t.incident.att * t.incident.spot;             // how much of light i arrives
+    ReflectedLight none = ReflectedLight(vec3(0.0), vec3(0.0), vec3(0.0));
+    LightTerms t = LightTerms(incident, 0.0, 0.0, 0.0, none);
+    t.NdotL = dot(N, t.incidentLight.L);
+    t.diffuseFactor = positive(t.NdotL);                                    // Lambert: max(N.L, 0)
+    float w = t.incidentLight.att * t.incidentLight.spot;                   // how much of light i arrives
 #ifdef TERM_AMBIENT
-    t.I_ambient = w * u_ambientProduct[i];                     // I_a k_a
+    t.reflectedLight.ambient = w * u_ambientProduct[i];                     // att spot I_a k_a
 #endif
 #ifdef TERM_DIFFUSE
-    t.I_diffuse = (w * t.diffuse) * u_diffuseProduct[i];       // I_d k_d (N.L)
+    t.reflectedLight.diffuse = (w * t.diffuseFactor) * u_diffuseProduct[i]; // att spot I_d k_d max(N.L, 0)
 #endif
 #ifdef TERM_SPECULAR
-    t.specular = specularFactor(N, t.incident.L, V, t.NdotL);
-    t.I_specular = (w * t.specular) * u_specularProduct[i];    // I_s k_s spec^n
+    t.specularFactor = specularFactor(N, t.incidentLight.L, V, t.NdotL);
+    t.reflectedLight.specular = (w * t.specularFactor) * u_specularProduct[i];   // att spot I_s k_s max(R.V, 0)^n
 #endif
     return t;
 }
 
+// Light i at P, everything the probe reads (the picture adds lightColour, which skips what it can).
 LightTerms shadeLight(int i, int type, vec3 P, vec3 N, vec3 V) {
     return surfaceTerms(i, incidentLight(i, type, P, N), N, V);
 }
 
+// The three reflected terms added.
 vec3 lightSum(LightTerms t) {
-    return t.I_ambient + t.I_diffuse + t.I_specular;
+    return t.reflectedLight.ambient + t.reflectedLight.diffuse + t.reflectedLight.specular;
 }
 
 // Light i's share of the colour at P. Outside a spot's cone nothing of it arrives and the rest is

@@ -34,15 +34,17 @@ vec4 probe(vec3 P, vec3 N, vec3 V) {
     if (u_probeOutput == PROBE_OUTPUT_GLOBAL_AMBIENT) return vec4(u_globalAmbientProduct, 1.0);
     if (u_probeOutput == PROBE_OUTPUT_COLOUR) return vec4(shade(P, N, V), 1.0);
     LightTerms t = shadeLight(u_probeLight, u_lightType[u_probeLight], P, N, V);
-    vec3 L = t.incident.L;
+    vec3 L = t.incidentLight.L;
     if (u_probeOutput == PROBE_OUTPUT_L) return vec4(L, t.NdotL);
     vec3 R = reflected(N, L, t.NdotL), H = halfway(L, V);   // both, whichever the model uses
     if (u_probeOutput == PROBE_OUTPUT_R) return vec4(R, dot(R, V));
     if (u_probeOutput == PROBE_OUTPUT_H) return vec4(H, dot(N, H));
-    if (u_probeOutput == PROBE_OUTPUT_FACTORS) return vec4(t.incident.att, t.incident.spot, t.diffuse, t.specular);
-    if (u_probeOutput == PROBE_OUTPUT_I_AMBIENT) return vec4(t.I_ambient, 1.0);
-    if (u_probeOutput == PROBE_OUTPUT_I_DIFFUSE) return vec4(t.I_diffuse, 1.0);
-    return vec4(t.I_specular, 1.0);                          // PROBE_OUTPUT_I_SPECULAR
+    IncidentLight incident = t.incidentLight;
+    if (u_probeOutput == PROBE_OUTPUT_FACTORS) return vec4(incident.att, incident.spot, t.diffuseFactor, t.specularFactor);
+    // what P reflects of light i (the contract's I_ambient, I_diffuse, I_specular)
+    if (u_probeOutput == PROBE_OUTPUT_I_AMBIENT) return vec4(t.reflectedLight.ambient, 1.0);
+    if (u_probeOutput == PROBE_OUTPUT_I_DIFFUSE) return vec4(t.reflectedLight.diffuse, 1.0);
+    return vec4(t.reflectedLight.specular, 1.0);             // PROBE_OUTPUT_I_SPECULAR
 }
 #endif
 
