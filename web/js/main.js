@@ -138,9 +138,15 @@ async function start() {
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(structuredClone(store.opened)));
   const blackout = setupBlackout();
-  setupShortcuts(store, { c: () => drawer.toggle(), k: () => store.set({ handles: !store.ui.handles }), escape: () => drawer.toggle(false),
-    p: animation.toggle, b: blackout.show, ".": blackout.show });
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
+  // The key table's actions and places that are not the store's own (ui/keys.js).
+  setupShortcuts(store, {
+    actions: { drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },
+      animate: animation.toggle, blackout: blackout.show, unblack: blackout.hide, undo: history.undo, redo: history.redo,
+      nextStep: lessonBar.next, previousStep: lessonBar.previous },
+    states: { black: () => blackout.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown,
+      lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
+  });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui));
   store.subscribe(["scene", "lang", "view", "compare"], showStatus);
 

@@ -2,7 +2,7 @@
 // scene file of lesson/ (the usual format), a title and caption in Italian and English, the
 // settings it opens with (a view, a comparison), the panel it brings into sight and the controls
 // it puts first. Next / previous: the on-screen buttons, ArrowRight / ArrowLeft, and PageDown /
-// PageUp (what presentation clickers send). The step is a setting of the store (ui.step, 1-based,
+// PageUp (what presentation clickers send; the keys in ui/keys.js). The step is a setting of the store (ui.step, 1-based,
 // null outside the lesson), so it is in the URL like the others (scene/io.js).
 import { DEFAULT_UI } from "../store.js";
 import { say } from "../ui/i18n.js";
@@ -53,8 +53,6 @@ export function stepSettings(lesson, n) {
   for (const [k, v] of Object.entries(step.ui || {})) if (k in DEFAULT_UI) ui[k] = v;
   return ui;
 }
-
-const typing = (target) => target.closest && target.closest("input:not([type=range]):not([type=checkbox]), textarea, select");
 
 // The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
 // probeAt(x, y): the probe (panels/probe.js); canvas: the view; history: undo and redo
@@ -136,20 +134,16 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
   $("#lesson-start").addEventListener("click", () => goTo(left || 1));
   $("#lesson-exit").addEventListener("click", () => { left = step(); store.set({ step: null }); });
-  document.addEventListener("keydown", (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const clicker = e.key === "PageDown" || e.key === "PageUp";     // a clicker's keys work everywhere
-    if (!step() && left && clicker) { e.preventDefault(); goTo(left); return; }   // back where the lesson was left
-    if (!step()) return;
-    if (!clicker && (typing(e.target) || (e.target.closest && e.target.closest("input")))) return;
-    const move = { PageDown: 1, ArrowRight: 1, PageUp: -1, ArrowLeft: -1 }[e.key];
-    if (move) { e.preventDefault(); goTo(step() + move); }
-  });
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
   store.subscribe(["step", "lang", "scene:new"], putControlsFirst);
   show();
   showFigures();
   putControlsFirst();
-  return { goTo, get steps() { return lesson.steps; } };
+  // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
+  const move = (by) => goTo(step() ? step() + by : left);
+  return {
+    goTo, next: () => move(1), previous: () => move(-1),
+    get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; },
+  };
 }

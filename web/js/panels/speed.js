@@ -2,7 +2,7 @@
 // method at the study's details of the mesh in view on this device and holds each picture to
 // fragment shading on the finest mesh; "auto" applies the cheapest within 1/255. Beside it the
 // charts of build.py bench (web/bench/), and the frame time in the view's bar. A measurement runs
-// one point per task with its progress shown; "cancel" or Esc stops it, and nothing is applied.
+// one point per task with its progress shown; "cancel" or Esc (ui/keys.js) stops it, and nothing is applied.
 import { CONTRACT } from "../scene/contract.js";
 import { say, valueWords } from "../ui/i18n.js";
 import { choose, DETAILS, measure } from "./speed-measure.js";
@@ -163,7 +163,6 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
   measureButton.addEventListener("click", () => { runMeasure().catch(fail); });
   autoButton.addEventListener("click", () => { runAuto().catch(fail); });
   cancelButton.addEventListener("click", cancel);
-  document.addEventListener("keydown", (e) => { if (e.key === "Escape") cancel(); });
   store.subscribe(["lang"], () => {
     showMeasured(); showBench(); showFrameTime();
     if (running) step.textContent = words("measureStep", { done: progress.value, total: progress.max });

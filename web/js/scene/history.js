@@ -1,4 +1,4 @@
-// scene/history.js: undo and redo of the scene (Ctrl+Z; Ctrl+Shift+Z or Ctrl+Y; the bar's two buttons).
+// scene/history.js: undo and redo of the scene (Ctrl+Z; Ctrl+Shift+Z or Ctrl+Y, in ui/keys.js; the bar's two buttons).
 // A step is the scene as it was before a change; one gesture is one step: the edits of one path
 // while a pointer is held (a drag of the camera, a light's handle, a slider) or less than
 // COALESCE_MS apart (a slider moved by keys) join the step before them. Camera orbits are steps
@@ -6,7 +6,6 @@
 // A lesson step begins a history of its own (lesson/lesson.js): undo never brings back another step's
 // scene under this step's card.
 import { clone } from "../core/values.js";
-import { isTextBox } from "../ui/text-box.js";
 
 export const LIMIT = 100;
 export const COALESCE_MS = 500;
@@ -48,14 +47,6 @@ export function createHistory(store, buttons = {}) {
   // A new press starts a new gesture; while it is held, its edits are one step.
   window.addEventListener("pointerdown", () => { held = true; last = { key: null, time: -Infinity }; }, true);
   for (const type of ["pointerup", "pointercancel"]) window.addEventListener(type, () => { held = false; }, true);
-  document.addEventListener("keydown", (e) => {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey || isTextBox(e.target)) return;   // a text box keeps its own undo
-    const key = e.key.toLowerCase();
-    const action = key === "z" ? (e.shiftKey ? "redo" : "undo") : key === "y" ? "redo" : null;
-    if (!action) return;
-    e.preventDefault();
-    history[action]();
-  });
   if (buttons.undo) buttons.undo.addEventListener("click", () => history.undo());
   if (buttons.redo) buttons.redo.addEventListener("click", () => history.redo());
   showButtons();

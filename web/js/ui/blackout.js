@@ -1,6 +1,7 @@
 // ui/blackout.js: the black screen of presentation software (what a clicker's "b" or "." asks for):
-// a black layer over the whole page. The next key (any), or a click, takes it away, and does
-// nothing else: no shortcut, no lesson step. The scene and the page under it stay as they were.
+// a black layer over the whole page. The next key (any: the key table's first row, ui/keys.js), or
+// a click, takes it away, and does nothing else: no shortcut, no lesson step. The scene and the
+// page under it stay as they were.
 export function setupBlackout() {
   const layer = document.createElement("div");
   layer.id = "blackout";
@@ -8,13 +9,6 @@ export function setupBlackout() {
   layer.setAttribute("aria-hidden", "true");
   document.body.append(layer);
   const hide = () => { layer.hidden = true; };
-  // While black, a key is caught before every other listener (capture, on window) and only un-blanks.
-  window.addEventListener("keydown", (e) => {
-    if (layer.hidden) return;
-    e.preventDefault();
-    e.stopImmediatePropagation();
-    if (!e.repeat) hide();
-  }, true);
   // A click on the layer: the page under it never sees the press (no probe, no orbit).
   for (const type of ["pointerdown", "pointerup", "mousedown"]) layer.addEventListener(type, (e) => e.stopPropagation());
   layer.addEventListener("click", (e) => { e.stopPropagation(); hide(); });

@@ -1,7 +1,7 @@
 // ui/drawer.js: the controls in a drawer that slides over the column beside the view. The bar's
 // button or the key c opens and closes it; opened, the focus moves into it; Esc (anywhere in it)
-// closes it and gives the focus back to the button. Closed, it is inert: not reached by Tab nor
-// by a screen reader.
+// closes it and gives the focus back to the button (both keys: ui/keys.js). Closed, it is inert:
+// not reached by Tab nor by a screen reader.
 export function setupDrawer({ drawer, button, closeButton, onChange = () => {} }) {
   const isOpen = () => drawer.classList.contains("open");
 
@@ -21,9 +21,6 @@ export function setupDrawer({ drawer, button, closeButton, onChange = () => {} }
 
   button.addEventListener("click", () => toggle());
   closeButton.addEventListener("click", () => toggle(false));
-  drawer.addEventListener("keydown", (e) => {
-    if (e.key === "Escape") { e.preventDefault(); e.stopPropagation(); toggle(false); }
-  });
   drawer.inert = true;
-  return { toggle, get open() { return isOpen(); } };
+  return { toggle, get open() { return isOpen(); }, holds: (target) => drawer.contains(target) };
 }

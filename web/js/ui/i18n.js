@@ -78,6 +78,21 @@ export const STRINGS = {
     plotLight: "luce dei grafici", termsOff: "spenti: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
     pageTools: "strumenti della pagina", controlsPanel: "comandi", lessonResume: "riprendi la lezione (passo {n})",
+    // -- keys (ui/keys.js)
+    keyAnyKey: "un tasto qualsiasi", keyUnblack: "a schermo nero: riporta la pagina (anche un clic)",
+    keyAmbient: "ambiente sì/no", keyDiffuse: "riflessione diffusa sì/no", keySpecular: "riflessione speculare sì/no",
+    keyEmission: "emissione sì/no", keyShading: "per fragment / per vertice / piatta", keySpecularModel: "Phong / Blinn-Phong",
+    keyMesh: "oggetto successivo", keyViewSingle: "vista singola", keyViewSplit: "vista divisa",
+    keyViewTerms: "un pannello per termine", keyViewShininess: "sequenza di lucentezza", keyResetCamera: "reimposta la camera",
+    keyFullscreen: "schermo intero", keyLarge: "testo grande", keyLanguage: "italiano / English", keyHelp: "questo aiuto",
+    keyCloseDrawer: "nei controlli: chiudili (anche in una casella)",
+    keyEscape: "chiudi l'aiuto / la sonda / i controlli; annulla la misura in corso",
+    keyDrawer: "apri / chiudi i controlli", keyHandles: "mostra / nascondi le maniglie delle luci",
+    keyWire: "mostra / nascondi gli spigoli dei triangoli", keyUndo: "annulla", keyRedo: "ripeti",
+    keyAnimate: "anima / ferma la luce o l'oggetto", keyBlackout: "schermo nero (un tasto qualsiasi o un clic lo toglie)",
+    keyClicker: "passo successivo / precedente della lezione; fuori dalla lezione: torna al passo lasciato",
+    keyArrows: "passo successivo / precedente della lezione (non in un cursore o in un menu)",
+    keyClickLabel: "clic sull'oggetto", keyClickProbe: "sonda il pixel",
   },
   en: {
     title: "Lighting Explorer", subtitle: "the local lighting model",
@@ -155,38 +170,23 @@ export const STRINGS = {
     plotLight: "the plots' light", termsOff: "off: {terms}",
     // -- a lecturer's walkthrough: the names screen readers give the bar and the controls
     pageTools: "page tools", controlsPanel: "controls", lessonResume: "back to the lesson (step {n})",
+    // -- keys (ui/keys.js)
+    keyAnyKey: "any key", keyUnblack: "the screen black: brings the page back (a click too)",
+    keyAmbient: "ambient on/off", keyDiffuse: "diffuse on/off", keySpecular: "specular on/off",
+    keyEmission: "emission on/off", keyShading: "fragment / vertex / flat shading", keySpecularModel: "Phong / Blinn-Phong",
+    keyMesh: "next mesh", keyViewSingle: "single view", keyViewSplit: "split view",
+    keyViewTerms: "one panel per term", keyViewShininess: "shininess sequence", keyResetCamera: "reset camera",
+    keyFullscreen: "full screen", keyLarge: "large text", keyLanguage: "italiano / English", keyHelp: "this help",
+    keyCloseDrawer: "in the controls: close them (in a box too)",
+    keyEscape: "close help / the probe / the controls; cancel the measurement under way",
+    keyDrawer: "open / close the controls", keyHandles: "show / hide the light handles",
+    keyWire: "show / hide the triangle edges", keyUndo: "undo", keyRedo: "redo",
+    keyAnimate: "animate / pause the light or the object", keyBlackout: "black screen (any key or a click brings the page back)",
+    keyClicker: "next / previous lesson step; outside the lesson: back to the step it was left at",
+    keyArrows: "next / previous lesson step (not in a slider or a menu)",
+    keyClickLabel: "click the object", keyClickProbe: "probe the pixel",
   },
 };
-
-export const SHORTCUTS = [
-  ["a", { it: "ambiente sì/no", en: "ambient on/off" }],
-  ["d", { it: "riflessione diffusa sì/no", en: "diffuse on/off" }],
-  ["s", { it: "riflessione speculare sì/no", en: "specular on/off" }],
-  ["e", { it: "emissione sì/no", en: "emission on/off" }],
-  ["v", { it: "per fragment / per vertice / piatta", en: "fragment / vertex / flat shading" }],
-  ["n", { it: "Phong / Blinn-Phong", en: "Phong / Blinn-Phong" }],
-  ["m", { it: "oggetto successivo", en: "next mesh" }],
-  ["1", { it: "vista singola", en: "single view" }],
-  ["2", { it: "vista divisa", en: "split view" }],
-  ["3", { it: "un pannello per termine", en: "one panel per term" }],
-  ["4", { it: "sequenza di lucentezza", en: "shininess sequence" }],
-  ["r", { it: "reimposta la camera", en: "reset camera" }],
-  ["f", { it: "schermo intero", en: "full screen" }],
-  ["g", { it: "testo grande", en: "large text" }],
-  ["l", { it: "italiano / English", en: "italiano / English" }],
-  ["h", { it: "questo aiuto", en: "this help" }],
-  ["Esc", { it: "chiudi l'aiuto / la sonda; annulla la misura in corso", en: "close help / the probe; cancel the measurement under way" }],
-  ["c", { it: "apri / chiudi i controlli", en: "open / close the controls" }],
-  ["k", { it: "mostra / nascondi le maniglie delle luci", en: "show / hide the light handles" }],
-  ["w", { it: "mostra / nascondi gli spigoli dei triangoli", en: "show / hide the triangle edges" }],
-  ["Ctrl+Z", { it: "annulla", en: "undo" }],
-  ["Ctrl+Shift+Z, Ctrl+Y", { it: "ripeti", en: "redo" }],
-  ["p", { it: "anima / ferma la luce o l'oggetto", en: "animate / pause the light or the object" }],
-  // -- class fixes: the clicker's keys, the probe
-  ["b, .", { it: "schermo nero (un tasto qualsiasi o un clic lo toglie)", en: "black screen (any key or a click brings the page back)" }],
-  ["PageDown / PageUp", { it: "passo successivo / precedente della lezione", en: "next / previous lesson step" }],
-  [{ it: "clic sull'oggetto", en: "click the object" }, { it: "sonda il pixel", en: "probe the pixel" }],
-];
 
 export const LANGUAGES = Object.keys(STRINGS);
 

@@ -1,9 +1,9 @@
-// ui/shortcuts.js: the keyboard shortcuts, the help that lists them (SHORTCUTS in ui/i18n.js), and
-// full screen. A key is a change of the store, as the control it stands for.
-import { LANGUAGES, SHORTCUTS } from "./i18n.js";
+// ui/shortcuts.js: what the keys of the key table (ui/keys.js) do to the store, the help that
+// lists them, and full screen. A key is a change of the store, as the control it stands for.
+import { LANGUAGES } from "./i18n.js";
+import { setupKeys, showHelp } from "./keys.js";
 import { CONTRACT } from "../scene/contract.js";
 import { resetCamera } from "../view/orbit.js";
-import { isTextBox } from "./text-box.js";
 
 export function toggleHelp(show) {
   const help = document.querySelector("#help");
@@ -17,41 +17,27 @@ export function toggleFullscreen() {
 
 const next = (list, value) => list[(list.indexOf(value) + 1) % list.length];
 
-function showHelp(list, lang) {
-  list.replaceChildren();
-  for (const [key, words] of SHORTCUTS) {
-    const dt = document.createElement("dt"), dd = document.createElement("dd"), kbd = document.createElement("kbd");
-    kbd.textContent = typeof key === "string" ? key : key[lang];   // a gesture has words of its own
-    dt.append(kbd);
-    dd.textContent = words[lang];
-    list.append(dt, dd);
-  }
-}
-
-// extra: more keys and their actions ({c: toggleDrawer}); escape, if given, runs too.
-export function setupShortcuts(store, extra = {}) {
+// actions: the table's other actions, by name ({drawer: toggleDrawer}); escape, if given, runs
+// after the help and the probe are closed. states: where rows apply (ui/keys.js setupKeys).
+export function setupShortcuts(store, { actions: more = {}, states = {} } = {}) {
   const scene = () => store.scene;
   const toggleTerm = (term) => store.editScene(["terms", term], !scene().terms[term]);
   const actions = {
-    a: () => toggleTerm("ambient"), d: () => toggleTerm("diffuse"), s: () => toggleTerm("specular"), e: () => toggleTerm("emission"),
-    v: () => store.editScene(["shading"], next(CONTRACT.shading_methods, scene().shading)),
-    // n: what is raised to the exponent n (R·V or N·H); b and "." are the clicker's black screen
-    n: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
-    m: () => store.editScene(["mesh", "shape"], next(Object.keys(CONTRACT.shapes), scene().mesh.shape)),
-    ...Object.fromEntries(CONTRACT.views.map((view, i) => [String(i + 1), () => store.set({ view })])),
-    r: () => resetCamera(store), f: toggleFullscreen, g: () => store.set({ large: !store.ui.large }),
-    l: () => store.set({ lang: next(LANGUAGES, store.ui.lang) }),
-    h: () => toggleHelp(), "?": () => toggleHelp(),
-    w: () => store.set({ wire: !store.ui.wire }),
-    ...extra,
-    escape: () => { toggleHelp(false); store.clearProbe(); if (extra.escape) extra.escape(); },
+    ambient: () => toggleTerm("ambient"), diffuse: () => toggleTerm("diffuse"),
+    specular: () => toggleTerm("specular"), emission: () => toggleTerm("emission"),
+    shading: () => store.editScene(["shading"], next(CONTRACT.shading_methods, scene().shading)),
+    specularModel: () => store.editScene(["specular_model"], scene().specular_model === "phong" ? "blinn-phong" : "phong"),
+    mesh: () => store.editScene(["mesh", "shape"], next(Object.keys(CONTRACT.shapes), scene().mesh.shape)),
+    view: (view) => store.set({ view }),
+    resetCamera: () => resetCamera(store), fullscreen: toggleFullscreen, large: () => store.set({ large: !store.ui.large }),
+    language: () => store.set({ lang: next(LANGUAGES, store.ui.lang) }),
+    help: () => toggleHelp(),
+    handles: () => store.set({ handles: !store.ui.handles }),
+    wire: () => store.set({ wire: !store.ui.wire }),
+    ...more,
+    escape: () => { toggleHelp(false); store.clearProbe(); if (more.escape) more.escape(); },
   };
-  document.addEventListener("keydown", (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    if (isTextBox(e.target)) return;
-    const action = actions[e.key.toLowerCase()];
-    if (action) { e.preventDefault(); action(); }
-  });
+  setupKeys({ actions, states });
   const list = document.querySelector("#shortcut-list");
   store.subscribe(["lang"], () => showHelp(list, store.ui.lang));
   showHelp(list, store.ui.lang);

@@ -1,0 +1,337 @@
+"""The one key table (web/js/ui/keys.js): no key handled outside it; every key that does something
+is in the help; the help's rows are the table's rows, in both languages; each key of the help does
+what the help says, pressed through the keyboard, and a text box keeps the keys the table says it
+keeps."""
+import json
+import re
+
+import pytest
+
+from reference.contract import CONTRACT
+from reference.paths import WEB
+
+# The help's spelling of a key (its own convention: the ones a lecturer reads on a keyboard).
+NAMES = {"Escape": "Esc", "ArrowRight": "→", "ArrowLeft": "←"}
+
+
+def help_name(key):
+    """'Control+Shift+z' (Playwright's, or the table's 'Ctrl+Shift+z') -> 'Ctrl+Shift+Z'; 'Escape' -> 'Esc'."""
+    *mods, last = re.split(r"\+(?=.)", key)
+    mods = ["Ctrl" if m == "Control" else m for m in mods]
+    return "+".join(mods + [NAMES.get(last, last.upper() if mods else last)])
+
+
+def table(page):
+    """The key table and the words, as the page's modules hold them."""
+    return page.evaluate("""Promise.all([import('./js/ui/keys.js'), import('./js/ui/i18n.js')])
+      .then(([k, w]) => JSON.parse(JSON.stringify({ keys: k.KEYS, words: w.STRINGS })))""")
+
+
+def help_rows(page):
+    return list(zip(page.locator("#shortcut-list dt").all_inner_texts(), page.locator("#shortcut-list dd").all_inner_texts()))
+
+
+def help_keys(page):
+    """Every key name the help lists (a row's 'b, .' or 'PageDown / PageUp' apart)."""
+    return {k for dt, _ in help_rows(page) for k in re.split(r", | / ", dt)}
+
+
+def js(page, expression):
+    return page.evaluate(f"JSON.parse(JSON.stringify({expression}))")
+
+
+def settle(page):
+    page.evaluate("new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
+
+
+def body_focus(page):
+    page.evaluate("document.activeElement && document.activeElement.blur()")
+
+
+# ---------------------------------------------------------------------------------------------
+# No key outside the table
+
+LISTENER = re.compile(r"""addEventListener\(\s*["'](keydown|keyup|keypress)["']|\bonkey(down|up|press)\b""")
+
+
+def test_no_key_is_handled_outside_the_table():
+    """One keydown listener, the table's dispatcher; a module listening for keys of its own fails."""
+    found = [(p.relative_to(WEB).as_posix(), m.group(0)) for p in sorted(WEB.rglob("*.js")) if "node_modules" not in p.parts
+             for m in LISTENER.finditer(p.read_text(encoding="utf-8"))]
+    found += [("index.html", m.group(0)) for m in LISTENER.finditer((WEB / "index.html").read_text(encoding="utf-8"))]
+    assert found == [("js/ui/keys.js", 'addEventListener("keydown"')]
+
+
+# ---------------------------------------------------------------------------------------------
+# Every key that acts is in the help (found by pressing, not by reading the code)
+
+SNAPSHOT = """JSON.stringify({ scene: lightingExplorer.scene, ui: lightingExplorer.ui, probe: lightingExplorer.probe,
+  history: lightingExplorer.history, help: document.querySelector('#help').hidden,
+  drawer: document.querySelector('#drawer').classList.contains('open'),
+  black: !document.querySelector('#blackout').hidden, full: Boolean(document.fullscreenElement) })"""
+CANDIDATES = (["PageDown", "PageUp", "ArrowRight", "ArrowLeft", "ArrowUp", "ArrowDown", "Home", "End", "Enter", " ",
+               "Backspace", "Delete", "Insert", "F1", "F2"]
+              + list("abcdefghijklmnopqrstuvwxyz0123456789") + list(".,?/;'[]-=`\\+*!#")
+              + ["Escape", "Control+z", "Control+Shift+z", "Control+z", "Control+y", "Alt+z", "Shift+Escape"])
+
+
+def test_every_key_that_does_something_is_in_the_help(page):
+    """Each candidate key pressed in a lesson step (where the most keys act): a key that changes
+    the scene, a setting, the probe, the history, the help, the drawer, the black screen or full
+    screen must be in the help."""
+    page.click("#lesson-next")                          # step 2: a step back and a step on both exist
+    body_focus(page)
+    acting = []
+    for key in CANDIDATES:
+        before = page.evaluate(SNAPSHOT)
+        page.keyboard.press(key)
+        settle(page)
+        if page.evaluate(SNAPSHOT) != before:
+            acting.append(key)
+        if page.evaluate("!document.querySelector('#blackout').hidden"):
+            page.click("#blackout")                      # the black screen's own way back
+        if js(page, "lightingExplorer.ui.playing"):
+            page.keyboard.press("p")                     # the animation stopped (it changes the scene)
+        if page.evaluate("Boolean(document.fullscreenElement)"):
+            page.evaluate("document.exitFullscreen()")
+        if key in ("ArrowRight", "PageDown") and js(page, "lightingExplorer.step") > 2:
+            page.click("#lesson-prev")
+        body_focus(page)
+    page.keyboard.press("h")
+    listed = help_keys(page)
+    assert {"PageDown", "ArrowRight", "a", "b", "Control+z"} <= set(acting)   # the scan saw keys act
+    assert [k for k in acting if help_name(k) not in listed] == []
+
+
+# ---------------------------------------------------------------------------------------------
+# The help is the table
+
+def expected_rows(rows, words, lang):
+    """The help's rows as the table's fields say them (a label's words, else the keys' names)."""
+    out = []
+    for row in rows:
+        keys = words[lang][row["label"]] if row.get("label") else \
+            (" / " if isinstance(row.get("action"), list) else ", ").join(help_name(k) for k in row["keys"])
+        out.append((keys, words[lang][row["words"]]))
+    return out
+
+
+def test_the_help_rows_are_the_table_rows_in_both_languages(page):
+    data = table(page)
+    rows, words = data["keys"], data["words"]
+    assert set(words) == {"it", "en"}
+    for row in rows:                                    # every row has its words in both languages
+        for lang in words:
+            assert words[lang].get(row["words"]), (lang, row)
+            assert not row.get("label") or words[lang].get(row["label"]), (lang, row)
+    page.keyboard.press("h")
+    assert js(page, "lightingExplorer.ui.lang") == "it"
+    assert help_rows(page) == expected_rows(rows, words, "it")
+    page.keyboard.press("l")
+    assert help_rows(page) == expected_rows(rows, words, "en")
+    # The digits are the contract's views, in its order.
+    views = [r for r in rows if r.get("action") == "view"]
+    assert [r["arg"] for r in views] == CONTRACT["views"]
+    assert [r["keys"] for r in views] == [[str(i + 1)] for i in range(len(CONTRACT["views"]))]
+
+
+# ---------------------------------------------------------------------------------------------
+# Each key of the help does what the help says
+
+def toggled(expression):
+    def check(page, key, row):
+        before = js(page, expression)
+        page.keyboard.press(key)
+        settle(page)
+        assert js(page, expression) == (not before), (key, expression)
+    return check
+
+
+def stepped(expression, values):
+    def check(page, key, row):
+        before = js(page, expression)
+        page.keyboard.press(key)
+        assert js(page, expression) == values[(values.index(before) + 1) % len(values)], key
+    return check
+
+
+def to_view(page, key, row):
+    page.keyboard.press("1" if row["arg"] != "single" else "2")
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.ui.view") == row["arg"]
+
+
+def language(page, key, row):
+    before = js(page, "lightingExplorer.ui.lang")
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.ui.lang") == {"it": "en", "en": "it"}[before]
+    assert page.locator("html").get_attribute("lang") == {"it": "en", "en": "it"}[before]
+
+
+def reset_camera(page, key, row):
+    page.keyboard.press(key)                             # the camera as reset (the shape's own)
+    camera = js(page, "lightingExplorer.scene.camera")
+    box = page.locator("#view").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 80, y + 30, steps=5)
+    page.mouse.up()
+    assert js(page, "lightingExplorer.scene.camera") != camera      # the drag orbited
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.scene.camera") == camera
+
+
+def step_by(by):
+    def check(page, key, row):
+        page.click("#lesson-next")                       # a step back and a step on both exist
+        before = js(page, "lightingExplorer.step")
+        body_focus(page)
+        page.keyboard.press(key)
+        assert js(page, "lightingExplorer.step") == before + by, key
+    return check
+
+
+def undo(page, key, row):
+    ambient = js(page, "lightingExplorer.scene.terms.ambient")
+    page.keyboard.press("a")
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.scene.terms.ambient") == ambient
+    assert js(page, "lightingExplorer.history")["redo"] == 1
+
+
+def redo(page, key, row):
+    ambient = js(page, "lightingExplorer.scene.terms.ambient")
+    page.keyboard.press("a")
+    page.keyboard.press("Control+z")
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.scene.terms.ambient") == (not ambient)
+    assert js(page, "lightingExplorer.history")["redo"] == 0
+
+
+def probe_object(page):
+    page.keyboard.press("1")                             # one view: the object under the view's centre
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    assert js(page, "lightingExplorer.probe") is not None
+
+
+def escape(page, key, row):
+    probe_object(page)
+    page.keyboard.press("h")
+    page.keyboard.press("c")
+    body_focus(page)
+    page.keyboard.press(key)
+    assert page.locator("#help").is_hidden()
+    assert js(page, "lightingExplorer.probe") is None
+    assert page.get_attribute("#drawer-button", "aria-expanded") == "false"
+    page.click("#measure")                               # a measurement under way: cancelled
+    page.wait_for_selector("#measure-busy", state="visible")
+    page.keyboard.press(key)
+    page.wait_for_selector("#measure-busy", state="hidden", timeout=60000)
+    assert page.evaluate("lightingExplorer.speed") is None
+    assert "annullata" in page.locator("#speed-result").text_content()
+
+
+def close_drawer(page, key, row):
+    probe_object(page)
+    page.keyboard.press("c")
+    page.locator('#controls input[type="number"]').first.focus()     # Esc in a text box of the drawer
+    page.keyboard.press(key)
+    assert page.get_attribute("#drawer-button", "aria-expanded") == "false"
+    assert page.evaluate("document.activeElement.id") == "drawer-button"
+    assert js(page, "lightingExplorer.probe") is not None          # it closes the drawer alone
+
+
+def blackout(page, key, row):
+    page.keyboard.press(key)
+    assert page.locator("#blackout").is_visible()
+    page.keyboard.press("Escape")
+
+
+def unblack(page, key, row):
+    for other, path in (("s", "terms.specular"), ("PageDown", "step")):
+        before = js(page, "lightingExplorer.scene.terms.specular"), js(page, "lightingExplorer.step")
+        page.keyboard.press("b")
+        assert page.locator("#blackout").is_visible()
+        page.keyboard.press(other)                       # any key: the page back, nothing else
+        assert page.locator("#blackout").is_hidden()
+        assert (js(page, "lightingExplorer.scene.terms.specular"), js(page, "lightingExplorer.step")) == before, other
+
+
+def full_screen(page, key, row):
+    page.keyboard.press(key)
+    page.wait_for_function("Boolean(document.fullscreenElement)")
+    page.keyboard.press(key)
+    page.wait_for_function("!document.fullscreenElement")
+
+
+CHECKS = {
+    "ambient": toggled("lightingExplorer.scene.terms.ambient"), "diffuse": toggled("lightingExplorer.scene.terms.diffuse"),
+    "specular": toggled("lightingExplorer.scene.terms.specular"), "emission": toggled("lightingExplorer.scene.terms.emission"),
+    "shading": stepped("lightingExplorer.scene.shading", CONTRACT["shading_methods"]),
+    "specularModel": stepped("lightingExplorer.scene.specular_model", ["phong", "blinn-phong"]),
+    "mesh": stepped("lightingExplorer.scene.mesh.shape", list(CONTRACT["shapes"])),
+    "view": to_view, "resetCamera": reset_camera, "fullscreen": full_screen,
+    "large": toggled("lightingExplorer.ui.large"), "language": language,
+    "help": toggled("!document.querySelector('#help').hidden"),
+    "drawer": toggled("document.querySelector('#drawer').classList.contains('open')"),
+    "handles": toggled("lightingExplorer.ui.handles"), "wire": toggled("lightingExplorer.ui.wire"),
+    "animate": toggled("lightingExplorer.ui.playing"),
+    "escape": escape, "closeDrawer": close_drawer, "blackout": blackout, "unblack": unblack,
+    "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
+}
+
+
+# The checks that probe the object: on the page as it opens (the others' keys change the mesh and the terms).
+FRESH = {"escape", "closeDrawer", None}
+
+
+def test_each_key_in_the_help_does_what_it_says(browser, page):
+    rows = table(page)["keys"]
+    checked = set()
+    for row in rows:
+        if FRESH & set(row["action"] if isinstance(row.get("action"), list) else [row.get("action")]):
+            assert browser.open() is None
+        if not row["keys"]:                              # the gesture: a click on the object probes
+            probe_object(page)
+            page.keyboard.press("Escape")
+            continue
+        actions = row["action"] if isinstance(row["action"], list) else [row["action"]] * len(row["keys"])
+        for key, action in zip(row["keys"], actions):
+            key = {"*": "x"}.get(key, key).replace("Ctrl+", "Control+")
+            assert action in CHECKS, f"no check for the key table's action {action}"
+            body_focus(page)
+            CHECKS[action](page, key, row)
+            checked.add(action)
+            if js(page, "lightingExplorer.ui.playing"):
+                page.keyboard.press("p")
+            if page.get_attribute("#drawer-button", "aria-expanded") == "true":
+                page.click("#drawer-button")             # the view and the side column in reach again
+            if page.locator("#help").is_visible():
+                page.click("#help-close")
+    assert checked == set(CHECKS)
+
+
+def test_a_text_box_keeps_the_keys_the_table_gives_it(page):
+    """In a number box a letter, a digit and Ctrl+Z are the box's; Esc and the clicker still act."""
+    rows = table(page)["keys"]
+    page.keyboard.press("a")                             # something to undo
+    page.keyboard.press("c")
+    box = page.locator('#controls input[type="number"]').first
+    quiet = [k for r in rows if r["keys"] and r.get("box") in ("typed", "own") for k in r["keys"]]
+    assert "a" in quiet and "Ctrl+z" in quiet
+    for key in quiet:
+        before = page.evaluate(SNAPSHOT)
+        box.focus()
+        page.keyboard.press(key.replace("Ctrl+", "Control+"))
+        box.evaluate("(e) => { e.value = e.defaultValue; }")             # what was typed, not applied
+        assert json.loads(page.evaluate(SNAPSHOT))["ui"] == json.loads(before)["ui"], key
+        after = json.loads(page.evaluate(SNAPSHOT))
+        assert (after["scene"], after["history"], after["help"], after["black"]) == \
+            tuple(json.loads(before)[k] for k in ("scene", "history", "help", "black")), key
+    works = {k for r in rows if r.get("box") == "works" for k in r["keys"]}
+    assert {"Escape", "PageDown", "PageUp"} <= works
+    box.focus()
+    page.keyboard.press("PageDown")
+    assert js(page, "lightingExplorer.step") == 2

@@ -1,0 +1,125 @@
+// ui/keys.js: the page's one key table, its one keydown listener, and the help generated from it.
+// A row is a binding and a row of the help (#shortcut-list):
+//   keys     KeyboardEvent.key values, a modifier before a "+" ("Ctrl+z": Ctrl or Cmd; "Shift+"):
+//            alternatives (b, .) doing one action, or, where `action` is a list, a pair of
+//            opposite actions, key i doing action i (PageDown / PageUp)
+//   action   the name an action is registered under (setupKeys); `arg` is passed to it
+//   words    the help's words (a key of STRINGS in ui/i18n.js); `label` words instead of the keys
+//   when     where it applies: "page" (the page, the screen not black), "black" (the screen
+//            black: then only that row acts), "drawer" (the focus in the controls' drawer),
+//            "lesson" (a lesson step shown), "lessonOrLeft" (a step shown, or a lesson left)
+//   box      what it does while a text box has the focus (ui/text-box.js isTextBox): "typed" (the
+//            letter is typed, the key ignored), "works" (it acts there too), "own" (the box's own:
+//            its undo), "control" (in any input, menu or text area the control's own: a slider's arrows)
+// The first row that matches the key, holds where the page is, and is allowed by the focus acts;
+// the key's default is then prevented. A row with no keys is a gesture, listed in the help only.
+import { say } from "./i18n.js";
+import { isTextBox } from "./text-box.js";
+
+export const KEYS = [
+  // While the screen is black any key only brings the page back (a held key's repeats do nothing).
+  { keys: ["*"], label: "keyAnyKey", action: "unblack", words: "keyUnblack", when: "black", box: "works" },
+  { keys: ["a"], action: "ambient", words: "keyAmbient", when: "page", box: "typed" },
+  { keys: ["d"], action: "diffuse", words: "keyDiffuse", when: "page", box: "typed" },
+  { keys: ["s"], action: "specular", words: "keySpecular", when: "page", box: "typed" },
+  { keys: ["e"], action: "emission", words: "keyEmission", when: "page", box: "typed" },
+  { keys: ["v"], action: "shading", words: "keyShading", when: "page", box: "typed" },
+  // n: what is raised to the exponent n (R·V or N·H)
+  { keys: ["n"], action: "specularModel", words: "keySpecularModel", when: "page", box: "typed" },
+  { keys: ["m"], action: "mesh", words: "keyMesh", when: "page", box: "typed" },
+  // The views in the contract's order (tests/test_keys.py holds them to it).
+  { keys: ["1"], action: "view", arg: "single", words: "keyViewSingle", when: "page", box: "typed" },
+  { keys: ["2"], action: "view", arg: "split", words: "keyViewSplit", when: "page", box: "typed" },
+  { keys: ["3"], action: "view", arg: "terms", words: "keyViewTerms", when: "page", box: "typed" },
+  { keys: ["4"], action: "view", arg: "shininess", words: "keyViewShininess", when: "page", box: "typed" },
+  { keys: ["r"], action: "resetCamera", words: "keyResetCamera", when: "page", box: "typed" },
+  { keys: ["f"], action: "fullscreen", words: "keyFullscreen", when: "page", box: "typed" },
+  { keys: ["g"], action: "large", words: "keyLarge", when: "page", box: "typed" },
+  { keys: ["l"], action: "language", words: "keyLanguage", when: "page", box: "typed" },
+  { keys: ["h", "?"], action: "help", words: "keyHelp", when: "page", box: "typed" },
+  // Esc in the drawer closes it alone (the focus back on its button); elsewhere it closes the rest.
+  { keys: ["Escape"], action: "closeDrawer", words: "keyCloseDrawer", when: "drawer", box: "works" },
+  { keys: ["Escape"], action: "escape", words: "keyEscape", when: "page", box: "works" },
+  { keys: ["c"], action: "drawer", words: "keyDrawer", when: "page", box: "typed" },
+  { keys: ["k"], action: "handles", words: "keyHandles", when: "page", box: "typed" },
+  { keys: ["w"], action: "wire", words: "keyWire", when: "page", box: "typed" },
+  { keys: ["Ctrl+z"], action: "undo", words: "keyUndo", when: "page", box: "own" },
+  { keys: ["Ctrl+Shift+z", "Ctrl+y"], action: "redo", words: "keyRedo", when: "page", box: "own" },
+  { keys: ["p"], action: "animate", words: "keyAnimate", when: "page", box: "typed" },
+  // b and "." are what a clicker's "black screen" button sends
+  { keys: ["b", "."], action: "blackout", words: "keyBlackout", when: "page", box: "typed" },
+  // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at.
+  { keys: ["PageDown", "PageUp"], action: ["nextStep", "previousStep"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
+  { keys: ["ArrowRight", "ArrowLeft"], action: ["nextStep", "previousStep"], words: "keyArrows", when: "lesson", box: "control" },
+  { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
+];
+
+const NAMES = { Escape: "Esc", ArrowRight: "→", ArrowLeft: "←" };
+
+// A key as the help writes it: "Ctrl+Shift+z" -> "Ctrl+Shift+Z", "Escape" -> "Esc".
+export function keyName(key) {
+  const parts = key.split(/\+(?=.)/), last = parts.pop();
+  const name = NAMES[last] || (parts.length ? last.toUpperCase() : last);
+  return [...parts, name].join("+");
+}
+
+// The help's text for a row's keys, in `lang` where the row has words of its own.
+export function rowKeys(row, lang) {
+  if (row.label) return say(lang, row.label);
+  return row.keys.map(keyName).join(Array.isArray(row.action) ? " / " : ", ");
+}
+
+// {key, ctrl, shift, alt} of a table key ("Ctrl+Shift+z").
+function parse(key) {
+  const parts = key.split(/\+(?=.)/), last = parts.pop();
+  return { key: last.toLowerCase(), ctrl: parts.includes("Ctrl"), shift: parts.includes("Shift"), alt: parts.includes("Alt") };
+}
+
+// The bindings, each key of each row apart: {row, key: parsed, action}; Shift matters to a key only
+// where the table binds it with Shift too (so "A" is "a", and "?" needs no Shift named).
+const BINDINGS = KEYS.flatMap((row) => row.keys.map((k, i) => ({ row, key: parse(k), action: Array.isArray(row.action) ? row.action[i] : row.action })));
+const SHIFTED = new Set(BINDINGS.filter((b) => b.key.shift).map((b) => `${b.key.ctrl}${b.key.key}`));
+
+function matches({ key }, e) {
+  if (key.key === "*") return true;
+  if (key.key !== (e.key || "").toLowerCase() || key.ctrl !== (e.ctrlKey || e.metaKey) || key.alt !== e.altKey) return false;
+  return !SHIFTED.has(`${key.ctrl}${key.key}`) || key.shift === e.shiftKey;
+}
+
+// What the focus lets a row do: a text box keeps its letters and its undo; any control its arrows.
+function allowed(row, target) {
+  if (row.box === "works") return true;
+  if (row.box === "control") return !(target && target.closest && target.closest("input, textarea, select"));
+  return !isTextBox(target);
+}
+
+// The one keydown listener. actions: {name: (arg) => ...} for every action the table names;
+// states: {name: (event) => bool} for every `when` but "page". Caught first (capture, on window).
+export function setupKeys({ actions, states }) {
+  const missing = [...new Set(BINDINGS.map((b) => b.action).filter((a) => !actions[a]))];
+  const unknown = [...new Set(KEYS.filter((r) => r.keys.length && r.when !== "page" && !states[r.when]).map((r) => r.when))];
+  if (missing.length || unknown.length) throw new Error(`keys without an action: ${[...missing, ...unknown].join(", ")}`);
+  const holds = (row, e) => row.when === "page" || states[row.when](e);
+  window.addEventListener("keydown", (e) => {
+    const black = states.black(e);
+    for (const b of BINDINGS) {
+      if ((b.row.when === "black") !== black || !matches(b, e) || !holds(b.row, e) || !allowed(b.row, e.target)) continue;
+      e.preventDefault();
+      if (black) e.stopImmediatePropagation();
+      if (!(black && e.repeat)) actions[b.action](b.row.arg);
+      return;
+    }
+  }, true);
+}
+
+// The help: one <dt><kbd>keys</kbd></dt><dd>words</dd> per row of the table, in `lang`.
+export function showHelp(list, lang) {
+  list.replaceChildren();
+  for (const row of KEYS) {
+    const dt = document.createElement("dt"), dd = document.createElement("dd"), kbd = document.createElement("kbd");
+    kbd.textContent = rowKeys(row, lang);
+    dt.append(kbd);
+    dd.textContent = say(lang, row.words);
+    list.append(dt, dd);
+  }
+}
