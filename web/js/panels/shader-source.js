@@ -67,14 +67,10 @@ export function createShaderSource({ store, frame, dialog, files, button, closeB
 
   button.addEventListener("click", open);
   closeButton.addEventListener("click", close);
-  dialog.addEventListener("keydown", (e) => {
-    if (e.key !== "Escape") return;
-    e.stopPropagation();                                      // closes the dialog, not the drawer under it
-    close();
-  });
+  // Esc closes it (ui/keys.js: the table's first Escape row while it is open), not the drawer under it.
   // Open, it follows what is drawn (a key that toggles a term, a light added by a lesson step).
   frame.afterDraw(() => { if (!dialog.hidden) fill(); });
   store.subscribe(["lang"], () => { if (!dialog.hidden) fill(); });
 
-  return { open, close };
+  return { open, close, get shown() { return !dialog.hidden; } };
 }
