@@ -6,13 +6,21 @@ import json
 import re
 from functools import lru_cache
 
-from .paths import PARAMS_FILE
+from .paths import PARAMS_FILE, WORDS_DIR
 
 
 @lru_cache(maxsize=None)
 def load_params(path=PARAMS_FILE):
-    """The whole parameter file: {"contract": ..., "scene": ..., "messages": ...}."""
+    """The whole parameter file: {"contract": ..., "scene": ..., ...}."""
     with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+@lru_cache(maxsize=None)
+def load_words(lang):
+    """The words of `lang` (web/i18n/<lang>.json, as the page has them): {key: words}, a template's
+    {placeholders} as str.format fills them."""
+    with open(WORDS_DIR / f"{lang}.json", encoding="utf-8") as f:
         return json.load(f)
 
 

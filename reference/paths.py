@@ -6,6 +6,7 @@ WEB = ROOT / "web"
 DATA = WEB / "data"
 SHADERS = WEB / "shaders"
 PARAMS_FILE = DATA / "params.json"
+WORDS_DIR = WEB / "i18n"   # the words, one file per language (web/js/ui/i18n.js reads the same files)
 MATERIALS_FILE = DATA / "materials.tsv"
 TEAPOT_FILE = DATA / "utah-teapot.txt"
 SCENES = WEB / "scenes"   # the golden scenes: under web/, so that any static copy of the page has them

@@ -1,12 +1,13 @@
 """The words of a scene's mistakes: a structured error ({path, code, value, allowed}, made by
-reference/scene.py) as one line in English or Italian, with the words of params.json's "messages".
-web/js/ui/scene-wording.js writes the same lines (a test compares the two).
+reference/scene.py) as one line in English or Italian, with the word files' "error.<code>" and
+"allowed.<kind>" (web/i18n/<lang>.json). web/js/ui/scene-wording.js writes the same lines from the
+same files (a test compares the two).
 """
 import json
 import math
 import re
 
-from .contract import CONTRACT, load_params
+from .contract import load_words
 
 
 class SceneError(Exception):
@@ -101,7 +102,7 @@ def number_text(v):
 
 
 def _words(group, key, lang):
-    return load_params()["messages"][group][key][lang]
+    return load_words(lang)[f"{group}.{key}"]
 
 
 def allowed_text(allowed, lang="en"):
@@ -136,10 +137,10 @@ def format_error(error, lang="en"):
     allowed = error.get("allowed") or {}
     fields = {k: (number_text(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v)
               for k, v in allowed.items() if k != "kind"}
-    text = _words("errors", error["code"], lang)
+    text = _words("error", error["code"], lang)
     if "{allowed}" in text:
         fields["allowed"] = allowed_text(allowed, lang)
     if "shape" in allowed:
-        fields["shape"] = CONTRACT["shapes"][allowed["shape"]]["label"][lang]
+        fields["shape"] = _words("shape", allowed["shape"], lang)
     value = error.get("value")
     return text.format(where=where_text(error["path"]), value=value if error.get("raw") else value_text(value), **fields)

@@ -9,11 +9,14 @@ import numpy as np
 import pytest
 
 from conftest import drawer
-from reference.contract import CONTRACT
+from reference.contract import CONTRACT, load_words
 from reference.paths import WEB
 from reference.scene import validate
 
-PITFALLS = {p["key"]: p for p in CONTRACT["pitfalls"]}
+# each pitfall with its words (web/i18n/<lang>.json: "pitfall.<key>", "pitfallExplain.<key>")
+PITFALLS = {p["key"]: {**p, **{part: {lang: load_words(lang)[f"{prefix}.{p['key']}"] for lang in ("it", "en")}
+                                for part, prefix in (("label", "pitfall"), ("explain", "pitfallExplain"))}}
+            for p in CONTRACT["pitfalls"]}
 LINE = "#pitfall-line"
 
 

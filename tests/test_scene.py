@@ -4,6 +4,7 @@ import json
 import pytest
 
 from reference.materials import load_materials
+from reference.contract import load_words
 from reference.scene import SceneError, load_params, load_scene, parse_scene
 
 LECTURE = ["Emerald", "Jade", "Obsidian", "Pearl", "Ruby", "Turquoise", "Brass", "Bronze", "Chrome",
@@ -105,10 +106,17 @@ def test_every_parameter_has_labels_in_both_languages():
         for f in spec.get("fields", []) + ([spec["item"]] if "item" in spec else []):
             yield f
             yield from walk(f)
+    def paths(spec, path):
+        for f in spec.get("fields", []):
+            yield path + [f["key"]]
+            yield from paths(f, path + [f["key"]])
+        if "item" in spec:
+            yield from paths(spec["item"], path)
     fields = [f for f in walk(load_params()["scene"]) if "key" in f]
     assert len(fields) > 30
-    for f in fields:
-        assert f["label"]["it"] and f["label"]["en"], f["key"]
+    for lang in ("it", "en"):               # the words are web/i18n/<lang>.json's "param.<path>"
+        for path in paths(load_params()["scene"], []):
+            assert load_words(lang)["param." + ".".join(path)], (lang, path)
 
 
 def readme_table(heading, first_column):

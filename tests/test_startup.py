@@ -46,6 +46,9 @@ def test_every_preloaded_file_is_one_the_modules_fetch():
     for href in links("preload"):
         assert (WEB / href).is_file(), href
         name = Path(href).name
+        if href.startswith("i18n/"):     # the word files: ui/i18n.js reads those index.html preloads
+            assert 'href^="i18n/"' in sources, href
+            continue
         assert name in sources, f"{href} is preloaded but no module names it"
     assert re.findall(r'<link rel="preload" href="[^"]+" as="fetch" crossorigin>', HEAD) != []
     assert len(re.findall(r'<link rel="preload"[^>]*>', HEAD)) == len(re.findall(r'<link rel="preload" href="[^"]+" as="fetch" crossorigin>', HEAD))

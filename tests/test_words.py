@@ -72,9 +72,10 @@ def table_keys():
 
 
 # say(lang, KEY, ...) and words(KEY, ...) (a say bound to a language); KEY a literal or a template.
-CALL = re.compile(r'\b(?:say\(\s*[^,()]+?,|words\()\s*(?:"([^"]*)"|`([^`]*)`|([^,)\s][^,)]*))')
-MESSAGE = re.compile(r'\bkey:\s*"([^"]+)"')          # a notice {key, args} (ui/messages.js says it)
-FORWARDS = {"key", "message.key"}                    # a function that says a key it is given
+CALL = re.compile(r'\b(?:say\(\s*(?:[^,()]|\(\))+?,|words\()\s*(?:"([^"]*)"|`([^`]*)`|([^,)\s][^,)]*))')
+MESSAGE = re.compile(r'\bkey:\s*"([^"]+)"\s*(?:,\s*args\b|\})')   # a notice {key, args} (ui/messages.js says it)
+# a function that says a key it is given; index.html's data-t* keys (read below from index.html)
+FORWARDS = {"key", "message.key", "e.dataset.t", "e.dataset.tTitle", "e.dataset.tLabel"}
 
 
 def used_keys():
@@ -190,6 +191,8 @@ def vocabulary(lang):
     files = word_files()
     texts = list(files[lang].values()) + [w["languageName"] for w in files.values()]
     texts += [s[part][lang] for s in LESSON["steps"] for part in ("title", "caption")]
+    texts += [f["symbol"] for _, f in fields(PARAMS["scene"], []) if "symbol" in f]   # the equation's symbols
+    texts += ["att"]    # the equation's att_k (panels/equation.js), a symbol as spot_k, N or L
     return {t for text in texts for t in TOKEN.findall(text)}
 
 

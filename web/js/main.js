@@ -5,7 +5,7 @@ import { loadContext } from "./scene/scene.js";
 import { parseTeapot } from "./mesh/shapes.js";
 import { loadShaderFiles } from "./gl/shaders.js";
 import { Controls } from "./ui/controls.js";
-import { STRINGS, say } from "./ui/i18n.js";
+import { say } from "./ui/i18n.js";
 import { WebGLUnavailable } from "./core/errors.js";
 import { createStore } from "./store.js";
 import { createMeshes } from "./mesh/meshes.js";
@@ -37,11 +37,10 @@ const canvas = $("#view");
 // The control panel (ui/controls.js), built from data/params.json: built anew for a new scene or
 // language, its values read again after any change of the scene.
 function setupControls(store) {
-  const controls = new Controls($("#controls"), store.ctx, STRINGS[store.ui.lang], (path, value) => store.editScene(path, value));
+  const controls = new Controls($("#controls"), store.ctx, (path, value) => store.editScene(path, value));
   controls.onClamp = (text) => notify(text);
   const sizeLine = $("#drawing-size");   // kept: a rebuild of the panel would drop it with the old controls
   const build = () => {
-    controls.strings = STRINGS[store.ui.lang];
     controls.build(store.scene, store.ui.lang);
     const summary = $("#controls .group-view > summary");   // "view and camera" tells the drawing's real size
     if (summary && sizeLine) summary.after(sizeLine);
@@ -65,7 +64,7 @@ function markFirstFrame(gl) {
 
 function showNoWebGL(lang, e) {
   document.body.classList.add("no-webgl");
-  $("#fatal").textContent = STRINGS[lang].noWebGL2;
+  $("#fatal").textContent = say(lang, "noWebGL2");
   $("#fatal").hidden = false;
   setError(e.message);
 }
@@ -128,7 +127,7 @@ async function start() {
     drawn = stats || drawn;
     if (!drawn) return;
     const { width: sw, height: sh } = store.scene.image;
-    const how = say(store.ui.lang, store.ui.res === "scene" ? "sceneSize" : "fit");
+    const how = store.ui.res === "scene" ? say(store.ui.lang, "sceneSize") : say(store.ui.lang, "fit");
     size.textContent = say(store.ui.lang, "drawingSize", { w: drawn.w, h: drawn.h, how, sw, sh });
   };
   frame.afterDraw(showSize);

@@ -125,8 +125,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     document.body.dataset.lessonPanel = (n && lesson.steps[n - 1].panel) || "";
     if (!n) return;
     const s = lesson.steps[n - 1], lang = store.ui.lang;
-    $("#lesson-title").textContent = `${n}. ${s.title[lang]}`;
-    $("#lesson-caption").textContent = s.caption[lang];
+    // a lesson brings its own words, by language; a step not yet in the page's language is shown
+    // in English, and says so
+    const own = lang in s.title && lang in s.caption;
+    $("#lesson-title").textContent = `${n}. ${own ? s.title[lang] : s.title.en}`;
+    $("#lesson-caption").textContent = own ? s.caption[lang] : `${s.caption.en} ${say(lang, "lessonInEnglish")}`;
     $("#lesson-count").textContent = say(lang, "lessonCount", { n, count });
     $("#lesson-prev").disabled = n <= 1;
     $("#lesson-next").disabled = n >= count;

@@ -76,7 +76,7 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
     const end = /[.…]$/.test(text) ? "" : ".";
     // what the mistake is and why it is wrong (the contract's words), then what it changes here
     const pitfall = CONTRACT.pitfalls.find((p) => p.key === key);
-    const explain = pitfall && pitfall.explain ? `${pitfall.explain[lang]} ` : "";
+    const explain = pitfall ? `${say(lang, `pitfallExplain.${pitfall.key}`)} ` : "";
     if (explain) text = text[0].toUpperCase() + text.slice(1);      // a sentence of its own after it
     line.textContent = explain + (before ? `${text}${end} ${say(lang, "pitfallBack")}.` : `${text}${end}`);
   }

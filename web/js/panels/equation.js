@@ -67,7 +67,7 @@ export function probeSum(probe) {
 }
 
 // The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there.
-export function probeEquation(probe, scene, t, pixel8) {
+export function probeEquation(probe, scene, words, pixel8) {
   const box = document.createElement("div");
   box.className = "probe-lines";
   const line = (...c) => box.append(math(...c));
@@ -86,11 +86,11 @@ export function probeEquation(probe, scene, t, pixel8) {
     line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
       sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
-    line(mi(t.ambientT), mo("="), vec(l.I_ambient), mo(","), mi(t.diffuseT), mo("="), vec(l.I_diffuse), mo(","), mi(t.specularT), mo("="), vec(l.I_specular));
+    line(mi(words("term.ambient")), mo("="), vec(l.I_ambient), mo(","), mi(words("term.diffuse")), mo("="), vec(l.I_diffuse), mo(","), mi(words("term.specular")), mo("="), vec(l.I_specular));
   });
-  line(mi(t.sum), mo("="), vec(sum), mo("→"), mi(t.clamped), mo("="), vec(probe.colour), mo("→"), mi(t.eightBit), mo("="),
+  line(mi(words("sum")), mo("="), vec(sum), mo("→"), mi(words("clamped")), mo("="), vec(probe.colour), mo("→"), mi(words("eightBit")), mo("="),
     mn(`(${probe.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1))).join(", ")})`));
-  if (scene.shading === "vertex") note(`${t.vertexNote}: (${pixel8.join(", ")}).`);
-  if (scene.shading === "flat") note(`${t.flatNote}: (${pixel8.join(", ")}).`);
+  if (scene.shading === "vertex") note(`${words("vertexNote")}: (${pixel8.join(", ")}).`);
+  if (scene.shading === "flat") note(`${words("flatNote")}: (${pixel8.join(", ")}).`);
   return { box, sum };
 }

@@ -63,17 +63,17 @@ function chart(name, xr, yr, xlabel, series, ticks = {}) {
 
 const range = (a, b, n) => Array.from({ length: n + 1 }, (_, i) => a + ((b - a) * i) / n);
 
-export function attenuationPlot(light, t) {
+export function attenuationPlot(light, words) {
   const [c1, c2, c3] = light.attenuation;
   const att = (d) => { const den = c1 + c2 * d + c3 * d * d; return den <= 1 ? 1 : 1 / den; };
   const ds = range(0, 10, 200);
-  return chart(t.attenuationPlot, [0, 10], [0, 1.1], t.distance, [
-    { points: ds.map((d) => [d, att(d)]), class: "main", legend: t.legendLecture },
-    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical", legend: t.legendPhysical },
+  return chart(words("attenuationPlot"), [0, 10], [0, 1.1], words("distance"), [
+    { points: ds.map((d) => [d, att(d)]), class: "main", legend: words("legendLecture") },
+    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical", legend: words("legendPhysical") },
   ], { x: [0, 2, 4, 6, 8, 10], y: [0, 0.5, 1] });
 }
 
-export function spotPlot(light, t) {
+export function spotPlot(light, words) {
   const cutoff = light.cutoff, e = light.exponent;
   const max = cutoff === 180 ? 180 : 90;
   const f = (a) => {
@@ -83,13 +83,13 @@ export function spotPlot(light, t) {
     return e === 0 ? 1 : s <= 0 ? 0 : s ** e;
   };
   const as = range(0, max, 360);
-  return chart(t.spotPlot, [0, max], [0, 1.1], `${t.angle} (°)`, [{ points: as.map((a) => [a, f(a)]), class: "main" }],
+  return chart(words("spotPlot"), [0, max], [0, 1.1], `${words("angle")} (°)`, [{ points: as.map((a) => [a, f(a)]), class: "main" }],
     { x: max === 180 ? [0, 45, 90, 135, 180] : [0, 30, 60, 90], y: [0, 0.5, 1] });
 }
 
 // The specular lobe as a polar plot: r(theta) = cos(theta)^n about the mirror direction.
-export function lobePlot(n, t) {
-  const name = `${t.lobePlot}, n = ${Number(n.toPrecision(4))}`;
+export function lobePlot(n, words) {
+  const name = `${words("lobePlot")}, n = ${Number(n.toPrecision(4))}`;
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
   const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
   root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
@@ -105,9 +105,9 @@ export function lobePlot(n, t) {
 
 // N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees: the patch
 // catches about N cos(tilt) of them. Returns {svg, received}.
-export function tennisBalls(n, tilt, t) {
+export function tennisBalls(n, tilt, words) {
   const TH = H + 20;      // room under the patch for the readout's two lines (it fits in large text)
-  const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": t.tennis });
+  const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.
   const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
@@ -126,7 +126,7 @@ export function tennisBalls(n, tilt, t) {
   root.append(svg("line", { x1: cx - half, y1: y0 + dy, x2: cx + half, y2: y0 - dy, class: "patch" }));
   const expected = n * Math.cos((tilt * Math.PI) / 180);
   const readout = svg("text", { x: 6, y: TH - 22, class: "axis-label" });
-  readout.append(svg("tspan", { x: 6 }, `θ = ${tilt}°; ${t.received}: ${received} / ${n};`),
+  readout.append(svg("tspan", { x: 6 }, `θ = ${tilt}°; ${words("received")}: ${received} / ${n};`),
     svg("tspan", { x: 6, y: TH - 4 }, `N cos θ = ${expected.toFixed(2)}`));
   root.append(readout);
   return { svg: root, received, expected };

@@ -1,6 +1,6 @@
 // panels/plots.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
 // spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
-import { STRINGS } from "../ui/i18n.js";
+import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
@@ -8,12 +8,12 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
 
   let choiceShown = "";   // "count:lang" of the options shown
   function showLightChoice() {
-    const words = STRINGS[store.ui.lang];
+    const words = wordsIn(store.ui.lang);
     const shown = `${store.scene.lights.length}:${store.ui.lang}`;
     if (shown !== choiceShown) lightSelect.replaceChildren(...store.scene.lights.map((_, i) => {
       const o = document.createElement("option");
       o.value = String(i);
-      o.textContent = `${words.light} ${i + 1}`;
+      o.textContent = `${words("light")} ${i + 1}`;
       return o;
     }));
     choiceShown = shown;
@@ -21,7 +21,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   }
 
   function showPlots() {
-    const words = STRINGS[store.ui.lang];
+    const words = wordsIn(store.ui.lang);
     const lights = store.scene.lights;
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
@@ -35,7 +35,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     tiltInput.value = String(store.ui.tilt);
     document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
     document.querySelector("#tennis-n-value").textContent = String(store.ui.tennis);  // the rays, beside theirs
-    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, STRINGS[store.ui.lang]);
+    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, wordsIn(store.ui.lang));
     tennisBox.replaceChildren(svg);
     tennis = { received, expected };
   }

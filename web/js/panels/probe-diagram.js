@@ -3,7 +3,7 @@
 // projected into the plane where they lie out of it, as the caption says), and the angles θ
 // (between N and L) and α (between R and V for Phong, N and H for Blinn-Phong) as arcs, in
 // degrees. A button downloads it as an SVG file (opaque, with its own background).
-import { STRINGS, say } from "../ui/i18n.js";
+import { say, wordsIn } from "../ui/i18n.js";
 import { VECTOR_COLOURS, arrowGeometry, spreadLabels } from "../view/arrows.js";
 import { cross, dot, length, normalize, scale, sub } from "../math/vectors.js";
 import { download } from "../ui/download.js";
@@ -47,18 +47,18 @@ function arcPath(a1, a2, r) {
 
 // The figure of probe `values` for light `light`: {root (svg), caption, theta, alpha}.
 export function probeDiagram(values, light, model, lang, large) {
-  const words = STRINGS[lang];
+  const words = wordsIn(lang);
   const l = values.lights[Math.min(light, values.lights.length - 1)];
   const plane = planeOf(values.N, l.L, values.V);
   const font = large ? 16 : 12, stroke = large ? 3.5 : 2.5;
   const sizes = { shaft: stroke, head: large ? 14 : 11, width: large ? 12 : 9 };
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, width: W * 2, height: H * 2, class: "probe-diagram-svg", role: "img",
-    "aria-label": words.diagramLabel, "font-family": "system-ui, sans-serif" });
-  root.append(svg("title", {}, words.diagramLabel), svg("rect", { x: 0, y: 0, width: W, height: H, fill: BACKGROUND }));
+    "aria-label": words("diagramLabel"), "font-family": "system-ui, sans-serif" });
+  root.append(svg("title", {}, words("diagramLabel")), svg("rect", { x: 0, y: 0, width: W, height: H, fill: BACKGROUND }));
   // The surface: a line through the point, hatched below.
   root.append(svg("line", { x1: 10, y1: O[1], x2: W - 10, y2: O[1], stroke: SURFACE, "stroke-width": stroke }));
   for (let x = 18; x < W - 10; x += 14) root.append(svg("line", { x1: x, y1: O[1] + 2, x2: x - 8, y2: O[1] + 10, stroke: SURFACE, "stroke-width": 1 }));
-  root.append(svg("text", { x: W - 12, y: O[1] + 24, "text-anchor": "end", fill: SURFACE, "font-size": font * 0.85 }, words.diagramSurface));
+  root.append(svg("text", { x: W - 12, y: O[1] + 24, "text-anchor": "end", fill: SURFACE, "font-size": font * 0.85 }, words("diagramSurface")));
   // Each vector in the plane's coordinates (along t, along n), and how far out of the plane it is.
   const vectors = { N: values.N, L: l.L, R: l.R, V: values.V, H: l.H };
   const flat = {}, outOf = {};
@@ -98,10 +98,10 @@ export function probeDiagram(values, light, model, lang, large) {
   const projected = ["V", "H"].filter((n) => outOf[n] >= OUT_OF_PLANE_DEG);
   const which = Math.min(light, values.lights.length - 1) + 1;
   const parts = [say(lang, "diagramCaption", { light: which }),
-    `${words.diagramTheta}; ${model === "phong" ? words.diagramAlphaPhong : words.diagramAlphaBlinn}.`];
+    `${words("diagramTheta")}; ${model === "phong" ? words("diagramAlphaPhong") : words("diagramAlphaBlinn")}.`];
   if (projected.length) {
-    parts.push(say(lang, projected.length > 1 ? "diagramProjected" : "diagramProjectedOne", { names: projected.join(words.diagramAnd),
-      angles: projected.map((n) => `${outOf[n].toFixed(1)}°`).join(words.diagramAnd) }));
+    const args = { names: projected.join(words("diagramAnd")), angles: projected.map((n) => `${outOf[n].toFixed(1)}°`).join(words("diagramAnd")) };
+    parts.push(projected.length > 1 ? say(lang, "diagramProjected", args) : say(lang, "diagramProjectedOne", args));
   }
   const caption = parts.join(" ");
   root.append(svg("desc", {}, caption));

@@ -1,7 +1,7 @@
 // panels/probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
 // the panel beside the view: the general equation of the scene's specular model, then the
 // probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js).
-import { STRINGS } from "../ui/i18n.js";
+import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, probeEquation, probeSum } from "./equation.js";
 import { panelAt } from "../view/views.js";
 
@@ -23,13 +23,13 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
   }
 
   function showValues() {
-    const words = STRINGS[store.ui.lang];
+    const words = wordsIn(store.ui.lang);
     const probe = store.probe;
     if (probe) {
       valuesBox.replaceChildren(probeEquation(probe.values, probe.scene, words, probe.pixel8).box);
     } else {
       const hint = document.createElement("p");
-      hint.textContent = store.ui.probe ? words.noSurface : words.probeHint;
+      hint.textContent = store.ui.probe ? words("noSurface") : words("probeHint");
       valuesBox.replaceChildren(hint);
     }
   }

@@ -84,7 +84,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
   function showMeasured() {
     if (!measured) return;
     const head = [words("speedDetail")];
-    for (const m of METHODS) { const method = words(`short:${m}`); head.push(words("speedMs", { method }), words("speedError", { method })); }
+    for (const m of METHODS) { const method = words(`method.${m}`); head.push(words("speedMs", { method }), words("speedError", { method })); }
     table.replaceChildren(cells("th", head), ...measured.details.map((d) => {
       const row = [String(d)];
       for (const method of METHODS) {
@@ -133,7 +133,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     return `${studyName(name)}: ${verdict(choose(points))}`;
   }
 
-  const studyName = (name) => (words(`study:${name}`) === `study:${name}` ? name : words(`study:${name}`));
+  const studyName = (name) => words(`study.${name}`);
 
   function showBench() {
     if (!bench) return;
@@ -153,7 +153,7 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     if (!lastFrame) return;
     const f = lastFrame;
     const ms = f.ms === null ? words("frameWaiting") : `${f.ms.toFixed(1)} ms`;
-    const how = words(f.method === "gpu" ? "frameGpu" : "frameSync");
+    const how = f.method === "gpu" ? words("frameGpu") : words("frameSync");
     const rate = f.fps > 0 ? `${f.fps.toFixed(0)} ${words("fps")}` : words("frameIdle");   // no frame drawn in the last second
     frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${rate} (${f.panels}×, ${frame.rendererName})`;
     frameTime.dataset.ms = f.ms === null ? "" : String(f.ms);

@@ -24,7 +24,6 @@ const APPLIES_TO = { position: ["point", "spot"], direction: ["directional", "sp
   cutoff: ["spot"], exponent: ["spot"] };
 // The components' names of a vec3 field (x, y, z unless named here).
 const COMPONENTS = { attenuation: ["c1", "c2", "c3"] };
-const UNIT_WORDS = { deg: "unitDeg", px: "unitPx" };   // a unit's words in ui/i18n.js
 const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
 
 // Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
@@ -37,17 +36,19 @@ function sliderMap(spec) {
 }
 
 export class Controls {
-  // root: the panel; ctx: {params, materials}; lang: "it" | "en"; onChange(path, value)
-  constructor(root, ctx, strings, onChange) {
+  // root: the panel; ctx: {params, materials}; onChange(path, value); build(scene, lang) words it in lang
+  constructor(root, ctx, onChange) {
     this.root = root;
     this.ctx = ctx;
-    this.strings = strings;
     this.onChange = onChange;
     this.syncers = [];
     this.onClamp = () => {};   // (text): a number typed was out of range, and was clamped
   }
 
-  label(spec) { return spec.label[this.lang] || spec.label.en; }
+  // The words of the parameter at `path` (["lights", 0, "cutoff"]: "param.lights.cutoff").
+  label(path) { return say(this.lang, `param.${path.filter((p) => typeof p === "string").join(".")}`); }
+
+  words(key, args) { return say(this.lang, key, args); }
 
   build(scene, lang) {
     this.lang = lang;
@@ -60,17 +61,11 @@ export class Controls {
       groups.get(field.group).push(field);
     }
     for (const [group, fields] of groups) {
-      const box = el("details", { class: `group group-${group}`, open: group !== "view" }, el("summary", { text: this.groupTitle(group, fields) }));
+      const box = el("details", { class: `group group-${group}`, open: group !== "view" }, el("summary", { text: say(this.lang, `group.${group}`) }));
       for (const field of fields) { const c = this.field(field, [field.key]); if (c) box.append(c); }
       this.root.append(box);
     }
     this.sync();
-  }
-
-  groupTitle(group, fields) {
-    const names = { view: { it: "vista e camera", en: "view and camera" }, object: { it: "oggetto", en: "object" },
-      material: { it: "materiale", en: "material" }, lights: { it: "luci", en: "lights" }, model: { it: "modello", en: "model" } };
-    return (names[group] || {})[this.lang] || fields.map((f) => this.label(f)).join(", ");
   }
 
   // Re-read every control's value from the scene (after a preset, an import, an orbit...).
@@ -83,13 +78,13 @@ export class Controls {
     const key = path.join(".");
     if (this.scene.mesh.file && (key === "mesh.shape" || key === "mesh.detail")) {
       if (key === "mesh.detail") return null;
-      const back = el("button", { type: "button", "data-path": key, text: this.strings.builtInShapes });
+      const back = el("button", { type: "button", "data-path": key, text: this.words("builtInShapes") });
       back.addEventListener("click", () => this.emit(["mesh"], { shape: spec.default, detail: CONTRACT.shapes[spec.default].default_detail, file: null }));
-      return el("div", { class: "ctl" }, el("span", { text: `${this.strings.meshFile}: ${this.scene.mesh.file}` }), back);
+      return el("div", { class: "ctl" }, el("span", { text: `${this.words("meshFile")}: ${this.scene.mesh.file}` }), back);
     }
     switch (spec.type) {
       case "object": {
-        const box = el("fieldset", { class: "object" }, el("legend", { text: this.label(spec) }));
+        const box = el("fieldset", { class: "object" }, el("legend", { text: this.label(path) }));
         for (const f of spec.fields) { const c = this.field(f, [...path, f.key]); if (c) box.append(c); }
         return box;
       }
@@ -103,9 +98,9 @@ export class Controls {
     }
   }
 
-  caption(spec, id) {
-    return el("label", { for: id }, this.label(spec), spec.symbol ? el("span", { class: "symbol", text: ` ${spec.symbol}` }) : null,
-      spec.unit ? el("span", { class: "unit", text: ` (${this.strings[UNIT_WORDS[spec.unit]] || spec.unit})` }) : null);
+  caption(spec, path, id) {
+    return el("label", { for: id }, this.label(path), spec.symbol ? el("span", { class: "symbol", text: ` ${spec.symbol}` }) : null,
+      spec.unit ? el("span", { class: "unit", text: ` (${say(this.lang, `unit.${spec.unit}`)})` }) : null);
   }
 
   // A slider (where there is a range) and a number box for the exact value.
@@ -117,7 +112,7 @@ export class Controls {
     const key = path.join(".") + (index === undefined ? "" : `.${index}`);
     const map = sliderMap(spec);
     const hasSlider = Number.isFinite(map.lo) && Number.isFinite(map.hi);
-    const name = spec.label ? `${this.label(spec)}${suffix}` : key;
+    const name = `${this.label(path)}${suffix}`;
     const slider = hasSlider ? el("input", { type: "range", min: map.lo, max: map.hi, step: map.step, "data-path": key, "data-role": "slider", "aria-label": name }) : null;
     const box = el("input", { type: "number", id, step: spec.type === "int" ? 1 : "any", min: spec.min, max: spec.max, "data-path": key, "data-role": "number", "aria-label": name });
     const clampToSpec = (v) => {
@@ -154,13 +149,13 @@ export class Controls {
 
   number(spec, path) {
     const { slider, box, id } = this.numberPair(spec, path, undefined, () => getAt(this.scene, path), (v) => this.emit(path, v));
-    return el("div", { class: "ctl" }, this.caption(spec, id), el("div", { class: "row" }, slider, box));
+    return el("div", { class: "ctl" }, this.caption(spec, path, id), el("div", { class: "row" }, slider, box));
   }
 
   vec3(spec, path) {
     const wrap = el("div", { class: "ctl vec3" });
     const id = `c${++uid}`;
-    wrap.append(this.caption(spec, id));
+    wrap.append(this.caption(spec, path, id));
     (COMPONENTS[spec.key] || ["x", "y", "z"]).forEach((axis, i) => {
       const comp = { ...spec, type: "number", min: spec.min, max: spec.max };
       const { slider, box } = this.numberPair(comp, path, i, () => getAt(this.scene, path)[i], (v) => {
@@ -181,7 +176,7 @@ export class Controls {
     const id = `c${++uid}`;
     const key = path.join(".");
     const picker = el("input", { type: "color", id, "data-path": key, "data-role": "colour" });
-    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(spec)} ${this.strings.intensity}` });
+    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(path)} ${this.words("intensity")}` });
     const get = () => getAt(this.scene, path);
     const split = () => { const c = get(); const m = Math.max(...c); return { m, hue: m > 0 ? c.map((x) => x / m) : [1, 1, 1] }; };
     const hex = (c) => "#" + c.map((x) => Math.round(255 * x).toString(16).padStart(2, "0")).join("");
@@ -194,7 +189,7 @@ export class Controls {
     });
     const exact = el("div", { class: "row exact" });
     ["r", "g", "b"].forEach((channel, i) => {
-      const { box } = this.numberPair({ type: "number", min: 0, max: 1, label: spec.label }, path, i, () => get()[i], (v) => {
+      const { box } = this.numberPair({ type: "number", min: 0, max: 1 }, path, i, () => get()[i], (v) => {
         const next = get().slice();
         next[i] = v;
         this.emit(path, next);
@@ -206,14 +201,14 @@ export class Controls {
       picker.value = hex(get());
       intensity.value = String(split().m);
     });
-    return el("div", { class: "ctl rgb" }, this.caption(spec, id), el("div", { class: "row" }, picker, intensity), exact);
+    return el("div", { class: "ctl rgb" }, this.caption(spec, path, id), el("div", { class: "row" }, picker, intensity), exact);
   }
 
   select(spec, path) {
     const id = `c${++uid}`;
     const values = enumValues(spec, this.ctx);
     const s = el("select", { id, "data-path": path.join(".") });
-    if (spec.default === null) s.append(el("option", { value: "", text: this.strings.none }));
+    if (spec.default === null) s.append(el("option", { value: "", text: this.words("none") }));
     for (const v of values) {
       const star = spec.values_from === "materials" && this.ctx.materials[v].lecture ? " ★" : "";
       s.append(el("option", { value: v, text: valueWords(this.lang, spec.key, v, CONTRACT) + star }));
@@ -221,8 +216,8 @@ export class Controls {
     s.addEventListener("change", () => this.emit(path, s.value === "" ? null : s.value));
     this.syncers.push(() => { const v = getAt(this.scene, path); s.value = v === null ? "" : v; });
     // The star explained where it is used: the lecture's own table of materials.
-    const note = spec.values_from === "materials" ? el("p", { class: "note star-note", text: this.strings.lectureStar }) : null;
-    return el("div", { class: "ctl" }, this.caption(spec, id), s, note);
+    const note = spec.values_from === "materials" ? el("p", { class: "note star-note", text: this.words("lectureStar") }) : null;
+    return el("div", { class: "ctl" }, this.caption(spec, path, id), s, note);
   }
 
   checkbox(spec, path) {
@@ -230,7 +225,7 @@ export class Controls {
     const c = el("input", { type: "checkbox", id, "data-path": path.join(".") });
     c.addEventListener("change", () => this.emit(path, c.checked));
     this.syncers.push(() => { c.checked = getAt(this.scene, path); });
-    return el("div", { class: "ctl check" }, c, this.caption(spec, id));
+    return el("div", { class: "ctl check" }, c, this.caption(spec, path, id));
   }
 
   // The lights: one panel each, added and removed (at most max_items).
@@ -241,8 +236,8 @@ export class Controls {
       const lights = getAt(this.scene, path);
       lights.forEach((light, i) => {
         const panel = el("details", { class: "light", open: i === 0, "data-light": i },
-          el("summary", { text: `${this.strings.light} ${i + 1}` }));
-        const remove = el("button", { type: "button", class: "remove", "data-action": `remove-light-${i}`, text: this.strings.removeLight });
+          el("summary", { text: `${this.words("light")} ${i + 1}` }));
+        const remove = el("button", { type: "button", class: "remove", "data-action": `remove-light-${i}`, text: this.words("removeLight") });
         remove.addEventListener("click", () => { lights.splice(i, 1); this.onChange(path, lights); this.build(this.scene, this.lang); });
         panel.append(remove);
         const unused = el("details", { class: "unused" }, el("summary")), fields = [];
@@ -255,7 +250,7 @@ export class Controls {
         // What the light's type does not use waits, closed, at the end of its panel.
         this.syncers.push(() => {
           const type = getAt(this.scene, [...path, i, "type"]);
-          unused.querySelector("summary").textContent = `${this.strings.unusedBy} ${valueWords(this.lang, "type", type, CONTRACT)}`;
+          unused.querySelector("summary").textContent = `${this.words("unusedBy")} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
             if (!panel.contains(c)) continue;       // put first by the lesson (lesson/lesson.js): left there
             const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
@@ -265,7 +260,7 @@ export class Controls {
         });
         box.append(panel);
       });
-      const add = el("button", { type: "button", "data-action": "add-light", text: this.strings.addLight, disabled: lights.length >= CONTRACT.max_lights });
+      const add = el("button", { type: "button", "data-action": "add-light", text: this.words("addLight"), disabled: lights.length >= CONTRACT.max_lights });
       add.addEventListener("click", () => {
         const fresh = {};
         for (const f of spec.item.fields) fresh[f.key] = Array.isArray(f.default) ? f.default.slice() : f.default;

@@ -1,32 +1,32 @@
 // ui/page-text.js: the page's fixed words in its language: every element with data-t (a key of
-// ui/i18n.js), the options of the view bar's menus, the pitfalls' names (data/params.json).
-import { STRINGS } from "./i18n.js";
+// the word files, ui/i18n.js), the view bar's menus (the views and comparisons are CONTRACT's, each
+// worded by its value), the languages (each named in its own words), the pitfalls' names.
+import { LANGUAGES, say } from "./i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 
-// The words of each compare mode's option (its value is CONTRACT.compares').
-const COMPARE_WORDS = { "vertex-fragment": "vertexFragment", "phong-blinn": "phongBlinn", frozen: "frozen",
-  "flat-vertex": "flatVertex", "flat-fragment": "flatFragment", pitfall: "pitfallCompare" };
-const RESOLUTION_WORDS = { fit: "fit", scene: "sceneSize" };
-const SPLIT_WORDS = { side: "splitSide", wipe: "splitWipe" };
-
-export function showPageText(lang) {
-  const words = STRINGS[lang];
-  document.documentElement.lang = lang;
-  for (const e of document.querySelectorAll("[data-t]")) e.textContent = words[e.dataset.t];
-  for (const e of document.querySelectorAll("[data-t-title]")) e.title = words[e.dataset.tTitle];
-  for (const e of document.querySelectorAll("[data-t-label]")) e.setAttribute("aria-label", words[e.dataset.tLabel]);
-  for (const o of document.querySelectorAll("#view-mode option")) o.textContent = words[o.value];
-  for (const o of document.querySelectorAll("#compare option")) o.textContent = words[COMPARE_WORDS[o.value]];
-  for (const o of document.querySelectorAll("#resolution option")) o.textContent = words[RESOLUTION_WORDS[o.value]];
-  for (const o of document.querySelectorAll("#split-layout option")) o.textContent = words[SPLIT_WORDS[o.value]];
-  document.querySelector("#view").setAttribute("aria-label", words.viewLabel);
-  const pitfall = document.querySelector("#pitfall");
-  const value = pitfall.value;
-  pitfall.replaceChildren(pitfall.options[0], ...CONTRACT.pitfalls.map((p) => {
+// A menu's options anew: [value, words] each, the value chosen kept.
+function fill(select, options, first = []) {
+  const value = select.value;
+  select.replaceChildren(...first, ...options.map(([v, text]) => {
     const o = document.createElement("option");
-    o.value = p.key;
-    o.textContent = p.label[lang];
+    o.value = v;
+    o.textContent = text;
     return o;
   }));
-  pitfall.value = value;
+  select.value = value;
+}
+
+export function showPageText(lang) {
+  document.documentElement.lang = lang;
+  for (const e of document.querySelectorAll("[data-t]")) e.textContent = say(lang, e.dataset.t);
+  for (const e of document.querySelectorAll("[data-t-title]")) e.title = say(lang, e.dataset.tTitle);
+  for (const e of document.querySelectorAll("[data-t-label]")) e.setAttribute("aria-label", say(lang, e.dataset.tLabel));
+  fill(document.querySelector("#view-mode"), CONTRACT.views.map((v) => [v, say(lang, `view.${v}`)]));
+  fill(document.querySelector("#compare"), CONTRACT.compares.map((c) => [c, say(lang, `compare.${c}`)]));
+  fill(document.querySelector("#language"), LANGUAGES.map((l) => [l, say(l, "languageName")]));
+  for (const o of document.querySelectorAll("#resolution option")) o.textContent = o.value === "scene" ? say(lang, "sceneSize") : say(lang, "fit");
+  for (const o of document.querySelectorAll("#split-layout option")) o.textContent = o.value === "wipe" ? say(lang, "splitWipe") : say(lang, "splitSide");
+  document.querySelector("#view").setAttribute("aria-label", say(lang, "viewLabel"));
+  const pitfall = document.querySelector("#pitfall");
+  fill(pitfall, CONTRACT.pitfalls.map((p) => [p.key, say(lang, `pitfall.${p.key}`)]), [pitfall.options[0]]);
 }

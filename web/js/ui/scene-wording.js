@@ -1,7 +1,7 @@
 // ui/scene-wording.js: the words of a scene's mistakes: a structured error ({path, code, value, allowed},
-// made by scene/scene.js) as one line in Italian or English, with the words of params.json's
-// "messages". reference/wording.py writes the same lines (a test compares the two).
-import { CONTRACT, PARAMS } from "../scene/contract.js";
+// made by scene/scene.js) as one line in Italian or English, with the word files' "error.<code>" and
+// "allowed.<kind>". reference/wording.py writes the same lines from the same files (a test compares the two).
+import { say } from "./i18n.js";
 
 export class SceneError extends Error {
   constructor(errors, name = "scene", lang = "en") {
@@ -66,28 +66,25 @@ export function valueText(value, limit = 60) {
   return out.length <= limit && !stack.length ? out : `${out.slice(0, limit)}…`;
 }
 
-const words = (group, key, lang) => PARAMS.messages[group][key][lang];
-const fill = (text, fields) => text.replace(/\{(\w+)\}/g, (m, k) => (k in fields ? fields[k] : m));
 
 // What is allowed, in words: {kind: "number", min: 0, max: 90, also: [180]} ->
 // "a number in [0, 90], or exactly 180".
 export function allowedText(allowed, lang = "en") {
-  const w = (key) => words("allowed", key, lang);
   const kind = allowed.kind;
   if (kind === "number" || kind === "integer" || kind === "vector") {
-    let text = w(kind);
-    if (allowed.min !== undefined && allowed.max !== undefined) text += " " + fill(w("range"), { min: numberText(allowed.min), max: numberText(allowed.max) });
-    else if (allowed.min !== undefined) text += " " + fill(w("at_least"), { min: numberText(allowed.min) });
-    if (allowed.min_abs !== undefined) text += " " + fill(w("min_abs"), { min_abs: numberText(allowed.min_abs) });
-    for (const extra of allowed.also || []) text += fill(w("or_exactly"), { also: numberText(extra) });
+    let text = say(lang, `allowed.${kind}`);
+    if (allowed.min !== undefined && allowed.max !== undefined) text += " " + say(lang, "allowed.range", { min: numberText(allowed.min), max: numberText(allowed.max) });
+    else if (allowed.min !== undefined) text += " " + say(lang, "allowed.at_least", { min: numberText(allowed.min) });
+    if (allowed.min_abs !== undefined) text += " " + say(lang, "allowed.min_abs", { min_abs: numberText(allowed.min_abs) });
+    for (const extra of allowed.also || []) text += say(lang, "allowed.or_exactly", { also: numberText(extra) });
     return text;
   }
   if (kind === "keys" || kind === "one_of") {
-    return fill(w(kind), { values: allowed.values.map((v) => (kind === "keys" ? v : JSON.stringify(v))).join(", ") });
+    return say(lang, `allowed.${kind}`, { values: allowed.values.map((v) => (kind === "keys" ? v : JSON.stringify(v))).join(", ") });
   }
-  if (kind === "list") return fill(w("list"), { max_items: allowed.max_items });
-  if (kind === "string") return fill(w("string"), { max_length: allowed.max_length });
-  return w(kind);
+  if (kind === "list") return say(lang, "allowed.list", { max_items: allowed.max_items });
+  if (kind === "string") return say(lang, "allowed.string", { max_length: allowed.max_length });
+  return say(lang, `allowed.${kind}`);
 }
 
 // The one-line message of a structured error, in "it" or "en".
@@ -95,10 +92,9 @@ export function formatError(error, lang = "en") {
   const allowed = error.allowed || {};
   const fields = {};
   for (const [k, v] of Object.entries(allowed)) if (k !== "kind") fields[k] = typeof v === "number" ? numberText(v) : v;
-  const text = words("errors", error.code, lang);
-  if (text.includes("{allowed}")) fields.allowed = allowedText(allowed, lang);
-  if (allowed.shape) fields.shape = CONTRACT.shapes[allowed.shape].label[lang];
+  if (say(lang, `error.${error.code}`).includes("{allowed}")) fields.allowed = allowedText(allowed, lang);
+  if (allowed.shape) fields.shape = say(lang, `shape.${allowed.shape}`);
   fields.where = whereText(error.path);
   fields.value = error.raw ? String(error.value) : valueText(error.value);
-  return fill(text, fields);
+  return say(lang, `error.${error.code}`, fields);
 }

@@ -1,7 +1,7 @@
 // ui/status-line.js: the line under the view, in the page's language: what is drawn and how
 // (shape, shading, specular model, the lights' types, the terms switched off), from the scene as it is now.
 // In a split view that compares two shadings or the two specular models, it names both, as the halves do.
-import { STRINGS, say, valueWords } from "./i18n.js";
+import { say, valueWords } from "./i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 import { comparedSetting } from "../view/views.js";
 
@@ -15,6 +15,6 @@ export function statusText(scene, lang, ui = { view: "single" }) {
   const text = say(lang, "statusLine", { shape: scene.mesh.file || v("shape", scene.mesh.shape), shading: words.shading,
     model: words.specular_model, lights: lights || say(lang, "noLights") });
   // the terms switched off, in the lecture's words (nothing when all are on)
-  const off = CONTRACT.terms.filter((t) => !scene.terms[t]).map((t) => STRINGS[lang][`${t}T`]);
+  const off = CONTRACT.terms.filter((t) => !scene.terms[t]).map((t) => say(lang, `term.${t}`));
   return off.length ? `${text}; ${say(lang, "termsOff", { terms: off.join(", ") })}` : text;
 }

@@ -5,7 +5,7 @@
 import { Renderer } from "../gl/renderer.js";
 import { createFrameTimer } from "../gl/frame-time.js";
 import { shaderDefines } from "../gl/uniforms.js";
-import { STRINGS } from "../ui/i18n.js";
+import { wordsIn } from "../ui/i18n.js";
 import { canvasLayout, panels } from "./views.js";
 
 // The store's topics that change the picture.
@@ -65,7 +65,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     pending = false;
     if (lost) return;
     const { w, h } = applyLayout();
-    const list = panels(store, w, h, STRINGS[store.ui.lang]);
+    const list = panels(store, w, h, wordsIn(store.ui.lang));
     timer = timer || createFrameTimer(renderer.gl);
     timer.begin();
     // Clear once: one panel over the whole canvas clears its own rectangle as it draws.

@@ -5,7 +5,7 @@
 // layer, thick enough for the back of a room, and their names (pushed apart where two would
 // overlap). Placed anew whenever what they show changes; `marks` keeps what was placed, in the
 // canvas's pixels, for an image that includes them (view/snapshot.js).
-import { STRINGS, valueWords } from "../ui/i18n.js";
+import { valueWords, wordsIn } from "../ui/i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 import { DIVIDER_RANGE } from "../store.js";
 import { panels, probeSegments } from "./views.js";
@@ -69,7 +69,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     const { w, h } = frame.applyLayout();
     const box = canvas.getBoundingClientRect();
     const sx = box.width / w, sy = box.height / h;
-    const words = STRINGS[store.ui.lang];
+    const words = wordsIn(store.ui.lang);
     const list = panels(store, w, h, words);
     overlay.replaceChildren();
     marks = { sx, sy, labels: [], arrows: [] };
@@ -92,7 +92,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
           const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
           g.dataset.light = String(i);
           g.dataset.role = role;
-          g.title = `${words.light} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
+          g.title = `${words("light")} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
           g.addEventListener("pointerdown", (e) => dragHandle(e, i, role, point));
           overlay.append(g);
         }

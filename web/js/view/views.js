@@ -47,10 +47,10 @@ function viewPanels(s, ui, w, h, words) {
       const cw = Math.floor(w / 3), ch = Math.floor(h / 2);
       const list = names.map((n, i) => ({
         scene: variant(s, (v) => { for (const m of names) v.terms[m] = m === n && s.terms[m]; }),
-        label: words[`${n}T`],
+        label: words(`term.${n}`),
         rect: [(i % 3) * cw, Math.floor(i / 3) * ch, cw, ch],
       }));
-      list.push({ scene: s, label: words.sum, rect: [cw, ch, cw, ch] });
+      list.push({ scene: s, label: words("sum"), rect: [cw, ch, cw, ch] });
       return list.map((p) => ({ ...p, scissor: p.rect }));
     }
     case "shininess": {
@@ -92,9 +92,9 @@ function splitPanels(s, ui, frozen, w, h, words) {
     label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
-    label = (scene) => (scene === left ? `${words.pitfallSide}: ${pitfall ? pitfall.label[ui.lang] : words.pitfallNone}` : words.correctSide);
+    label = (scene) => (scene === left ? `${words("pitfallSide")}: ${pitfall ? words(`pitfall.${pitfall.key}`) : words("pitfallNone")}` : words("correctSide"));
   } else {
-    label = (scene) => (scene === left ? words.after : words.before);
+    label = (scene) => (scene === left ? words("after") : words("before"));
   }
   if (ui.split === "side") {
     const half = Math.floor(w / 2);
