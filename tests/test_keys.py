@@ -22,9 +22,10 @@ def help_name(key):
 
 
 def table(page):
-    """The key table and the words, as the page's modules hold them."""
-    return page.evaluate("""Promise.all([import('./js/ui/keys.js'), import('./js/ui/i18n.js')])
-      .then(([k, w]) => JSON.parse(JSON.stringify({ keys: k.KEYS, words: w.STRINGS })))""")
+    """The key table as the page's module holds it, and the words of the word files (web/i18n/)."""
+    keys = page.evaluate("import('./js/ui/keys.js').then((k) => JSON.parse(JSON.stringify(k.KEYS)))")
+    words = {p.stem: json.loads(p.read_text(encoding="utf-8")) for p in sorted((WEB / "i18n").glob("*.json"))}
+    return {"keys": keys, "words": words}
 
 
 def help_rows(page):

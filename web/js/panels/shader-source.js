@@ -7,7 +7,8 @@ import { numbered } from "../gl/program.js";
 import { panelDefines } from "../view/frame.js";
 import { say } from "../ui/i18n.js";
 
-const SOURCES = [["shade.vert", "shaderVertex"], ["shade.frag", "shaderFragment"]];
+// The two stages and their words.
+const SOURCES = [["shade.vert", (lang) => say(lang, "shaderVertex")], ["shade.frag", (lang) => say(lang, "shaderFragment")]];
 
 // dialog: the hidden box; files: where the programs go; button opens it, closeButton closes it.
 export function createShaderSource({ store, frame, dialog, files, button, closeButton }) {
@@ -37,14 +38,14 @@ export function createShaderSource({ store, frame, dialog, files, button, closeB
         title.textContent = program.label;
         box.append(title);
       }
-      for (const [file, words] of SOURCES) {
+      for (const [file, stageWords] of SOURCES) {
         const name = document.createElement("h4");
-        name.textContent = `${say(lang, words)}: ${file}`;
+        name.textContent = `${stageWords(lang)}: ${file}`;
         const code = document.createElement("pre");
         code.className = "shader-code";
         code.dataset.file = file;
         code.tabIndex = 0;                                    // a scrolled box the keyboard reaches
-        code.setAttribute("aria-label", `${say(lang, words)}: ${file}`);
+        code.setAttribute("aria-label", `${stageWords(lang)}: ${file}`);
         code.textContent = numbered(assemble(frame.renderer.files, file, program.defines));
         box.append(name, code);
       }

@@ -4,7 +4,7 @@
 //            alternatives (b, .) doing one action, or, where `action` is a list, a pair of
 //            opposite actions, key i doing action i (PageDown / PageUp)
 //   action   the name an action is registered under (setupKeys); `arg` is passed to it
-//   words    the help's words (a key of STRINGS in ui/i18n.js); `label` words instead of the keys
+//   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
 //            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "lessonOrLeft" (a step shown, or a lesson left)
@@ -43,7 +43,7 @@ export const KEYS = [
   { keys: ["Escape"], action: "closeDrawer", words: "keyCloseDrawer", when: "drawer", box: "works" },
   { keys: ["Escape"], action: "escape", words: "keyEscape", when: "page", box: "works" },
   { keys: ["c"], action: "drawer", words: "keyDrawer", when: "page", box: "typed" },
-  { keys: ["k"], action: "handles", words: "keyHandles", when: "page", box: "typed" },
+  { keys: ["k"], action: "handles", words: "keyLightHandles", when: "page", box: "typed" },
   { keys: ["w"], action: "wire", words: "keyWire", when: "page", box: "typed" },
   { keys: ["Ctrl+z"], action: "undo", words: "keyUndo", when: "page", box: "own" },
   { keys: ["Ctrl+Shift+z", "Ctrl+y"], action: "redo", words: "keyRedo", when: "page", box: "own" },
@@ -58,7 +58,7 @@ export const KEYS = [
 
 const NAMES = { Escape: "Esc", ArrowRight: "→", ArrowLeft: "←" };
 
-// A key as the help writes it: "Ctrl+Shift+z" -> "Ctrl+Shift+Z", "Escape" -> "Esc".
+// A key as written in the help ("Ctrl+Shift+z" -> "Ctrl+Shift+Z", "Escape" -> "Esc").
 export function keyName(key) {
   const parts = key.split(/\+(?=.)/), last = parts.pop();
   const name = NAMES[last] || (parts.length ? last.toUpperCase() : last);
