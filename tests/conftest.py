@@ -4,9 +4,11 @@ one golden-match assertion; the markers `browser` and `gl`, applied by fixture.
     python3 build.py test -m "not browser"     the quick loop: no Chromium
     python3 build.py test -m "not browser and not gl"
 """
+import json
 import os
 import sys
 from pathlib import Path
+from urllib.parse import quote
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
@@ -26,15 +28,25 @@ def page_address(path):
     path = Path(path)
     return path.name if path.parent == SCENES else path.relative_to(WEB).as_posix()
 FIGURES = {}   # (engine, scene) -> figures, for the summary at the end
-MARKERS = {"browser": "draws in headless Chromium (the `browser` or `page` fixture)",
+SERVER = {}       # "url": where the session's browser finds web/ (the `browser` fixture sets it)
+PAGE_LOADS = {}   # "session": the pages the session's browser loaded, for the summary at the end
+MARKERS = {"browser": "draws in headless Chromium (the `browser` or `page` fixture; the `peer` fixture's "
+                      "benchmark too, which also installs three.js with npm)",
            "gl": "draws through EGL: the app's shaders or the reference's visibility (the `egl` or "
                  "`app_renderer` fixture; marked by hand where a build.py command does it)"}
-MARKED_BY = {"browser": {"browser"}, "gl": {"egl", "app_renderer"}}
+MARKED_BY = {"browser": {"browser", "peer"}, "gl": {"egl", "app_renderer"}}
 
 
 def pytest_configure(config):
     for name, what in MARKERS.items():
         config.addinivalue_line("markers", f"{name}: {what}")
+    config.addinivalue_line("markers", "opens_page: the `page` fixture leaves the loading to the test, "
+                                       "which opens the address it needs (one page load, not two)")
+    # build.py commands run as processes add their Browser's page loads here (reference/tools/browser.py)
+    from reference.tools.browser import LOADS_FILE
+    if not os.environ.get(LOADS_FILE):
+        import tempfile
+        os.environ[LOADS_FILE] = str(Path(tempfile.mkdtemp(prefix="page-loads-")) / "loads")
 
 
 def pytest_collection_modifyitems(items):
@@ -67,18 +79,72 @@ def browser():
     from reference.tools.browser import Browser
     from reference.tools.server import KEPT_BY_TESTS
     with Browser(SCENES, keep=KEPT_BY_TESTS) as b:
+        SERVER["url"] = b.url
         yield b
+    PAGE_LOADS["session"] = b.loads
 
 
 @pytest.fixture
-def page(browser):
-    """The explorer, fresh, at projector size (1280x720); no console error and no uncaught
+def open_page(browser):
+    """The page factory: open_page(address="", width=1280, height=720) loads index.html + address
+    (a hash "#step=2&lang=en", or a query "?scene=scenes/x.json#lang=en") as a new document at that
+    window size, waits until it has drawn and returns the page. No console error and no uncaught
     exception may happen in a test that uses it."""
+    def open_(address="", width=1280, height=720):
+        browser.page.set_viewport_size({"width": width, "height": height})
+        browser.page.goto("about:blank")          # a new document, not a hash change of the old one
+        browser.page.goto(browser.url + "index.html" + address)
+        browser.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        return browser.page
     browser.page.set_viewport_size({"width": 1280, "height": 720})
     browser.console_errors.clear()
-    assert browser.open() is None
-    yield browser.page
+    yield open_
     assert browser.console_errors == []
+
+
+@pytest.fixture
+def page(request, browser, open_page):
+    """The explorer, fresh, at projector size (1280x720); no console error and no uncaught
+    exception may happen in a test that uses it. A test marked `opens_page` gets the tab at that
+    size without the explorer loaded, for it opens the address it needs itself (one load, not two)."""
+    if request.node.get_closest_marker("opens_page") is None:
+        assert open_page() is not None and browser.page.evaluate("window.lightingExplorer.error") is None
+    return browser.page
+
+
+SCENE_HASH = """(h) => new Promise((done) => {
+  window.addEventListener("hashchange", () => setTimeout(done, 0), { once: true });   // after the page's own
+  location.hash = h;
+})"""
+
+
+@pytest.fixture
+def scene_page(browser):
+    """scene_page(path) -> (h, w, 4) uint8: the page's canvas for the scene file at path, drawn at
+    the scene's own size. The first scene of a run of tests that use this fixture is opened as a
+    new document (index.html?scene=...); the next, in that same document, through the hash a pasted
+    link gives (#s=<the file's own text>: the page's hashchange path, no reload), unless it names a
+    mesh file (fetched beside the scene file, so opened as a new document again). Each test leaves
+    that document as the scene's own: any other test in between makes the next one load afresh."""
+    def draw(path):
+        address = page_address(path)
+        text = Path(path).read_text()
+        reuse = SERVER.pop("scene_document", None) == browser.page.url.split("#")[0] and \
+            "file" not in json.loads(text).get("mesh", {})
+        if reuse:
+            browser.page.evaluate(SCENE_HASH, "#s=" + quote(text, safe=""))
+            assert browser.page.evaluate("window.lightingExplorer.error") is None
+            actual = browser.pixels()
+        else:
+            actual = browser.render(address)
+        SERVER["scene_document"] = browser.page.url.split("#")[0]
+        return actual
+    yield draw
+
+
+def pytest_runtest_teardown(item):
+    if "scene_page" not in getattr(item, "fixturenames", ()):
+        SERVER.pop("scene_document", None)     # another test may have changed what the page shows
 
 
 # ---------------------------------------------------------------------------------------------
@@ -107,6 +173,13 @@ def assert_matches_golden(actual, scene_path, engine):
 
 
 def pytest_terminal_summary(terminalreporter):
+    from reference.tools.browser import LOADS_FILE
+    loads = Path(os.environ[LOADS_FILE])
+    lines = [line.split() for line in loads.read_text().splitlines()] if loads.exists() else []
+    by_commands = sum(int(n) for pid, n in lines if int(pid) != os.getpid())
+    if PAGE_LOADS or by_commands:
+        terminalreporter.write_line(f"page loads: {PAGE_LOADS.get('session', 0)} by the tests' browser, "
+                                    f"{by_commands} by build.py commands")
     for engine in ("app", "specialized", "browser", "controls"):
         figs = {s: f for (e, s), f in FIGURES.items() if e == engine and "max_error" in f}
         if not figs:

@@ -37,6 +37,7 @@ def open_lang(browser, lang):
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
+@pytest.mark.opens_page
 def test_axe_finds_no_wcag_violation(browser, page, axe_source, lang):
     page = open_lang(browser, lang)
     assert violations(page, axe_source) == []

@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import drawer, open_all_groups
+from conftest import SERVER, drawer, open_all_groups
 from reference.contract import CONTRACT
 from reference.paths import WEB
 
@@ -30,8 +30,8 @@ def pixels(page):
 
 
 def open_at(page, hash_text):
-    page.goto(page.url.split("#")[0] + "#" + hash_text)
-    page.reload()
+    page.goto("about:blank")                  # a new document, not a hash change of the old one
+    page.goto(SERVER["url"] + "index.html#" + hash_text)
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
 
 
@@ -86,6 +86,7 @@ def test_a_click_brings_the_page_back_without_probing(page):
     assert hook(page, "probe") is None
 
 
+@pytest.mark.opens_page
 def test_black_screen_keeps_the_lesson_step(page):
     open_at(page, "step=2&lang=en")
     caption = page.locator("#lesson-caption").inner_text()
@@ -193,6 +194,7 @@ def test_choosing_pitfalls_leaves_one_notice_never_a_pile(page):
     assert list(PITFALLS.values())[-1]["explain"]["it"] in notices[0]
 
 
+@pytest.mark.opens_page
 def test_choosing_a_pitfall_leaves_the_lesson(page):
     open_at(page, "step=3&lang=en")
     assert page.locator("#lesson-caption").is_visible()
@@ -212,6 +214,7 @@ def test_italian_methods_in_the_compare_menu_and_the_speed_table(page):
     assert not [o for o in options if re.search(r"(^|\| )(vertex|fragment)\b", o)], options
 
 
+@pytest.mark.opens_page
 def test_italian_methods_in_the_measured_table(page):
     open_at(page, "step=12&lang=it")                  # the lesson's speed step, as tests/test_italian.py
     if page.get_attribute("#drawer-button", "aria-expanded") == "true":
@@ -258,6 +261,7 @@ def test_a_term_off_is_said_in_the_status_line_and_dimmed_in_the_equation(page):
 # ---------------------------------------------------------------------------------------------
 # A second walkthrough (a lecturer new to the page, keys and clicks only)
 
+@pytest.mark.opens_page
 def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step(page):
     """Step 9 asks to change the light's type and compare: the directional light came in along
     the plane (D = (0, 0, -1)), leaving it black, and its type menu left the step's controls. A
@@ -280,6 +284,7 @@ def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step
 
 
 @pytest.mark.parametrize("step, says", [(6, ["Phong | Blinn-Phong"]), (12, ["per vertice (Gouraud) | per fragment"])])
+@pytest.mark.opens_page
 def test_the_status_line_names_both_halves_of_a_comparison(page, step, says):
     """In step 6 the status line said "Phong" over a Phong | Blinn-Phong split, in step 12 one
     shading over two: it names both halves, as their labels do, and one model again outside it."""
@@ -292,6 +297,7 @@ def test_the_status_line_names_both_halves_of_a_comparison(page, step, says):
     assert " | " not in status, status
 
 
+@pytest.mark.opens_page
 def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
     """Step 6 is titled Blinn-Phong while its scene was Phong (the equation said (R·V)^n), and it
     offered the specular model's menu, which a Phong | Blinn-Phong split ignores; step 12 offered
@@ -307,6 +313,7 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         assert forced not in s["controls"], (n, forced)
 
 
+@pytest.mark.opens_page
 def test_a_colour_swatch_shows_the_colour_itself(page):
     """The swatch showed the hue at full intensity: white for a black background, pure red for
     (0.3, 0, 0). It shows the colour in use, and picking one sets exactly that colour."""
@@ -324,6 +331,7 @@ def test_a_colour_swatch_shows_the_colour_itself(page):
 
 
 @pytest.mark.parametrize("large", [False, True])
+@pytest.mark.opens_page
 def test_each_colour_channel_name_sits_beside_its_own_box(page, large):
     """"r [0] g / [0] b [0]": the row wrapped between a channel's name and its box, so that g
     seemed to name b's box. A name and its box stay together, in large text too."""

@@ -184,6 +184,7 @@ def reset(browser, page):
     browser.console_errors.clear()
 
 
+@pytest.mark.opens_page
 def test_page_survives_every_url_state(browser, page):
     page.set_default_timeout(10000)
     reset(browser, page)
@@ -233,6 +234,7 @@ def test_bounds_draw_finite_in_the_reference_and_the_app(app_renderer):
     check_all("bounds", items, check)
 
 
+@pytest.mark.opens_page
 def test_page_draws_every_bound(browser, page):
     reset(browser, page)
 

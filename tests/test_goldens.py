@@ -5,7 +5,7 @@ Tolerance (reference/tolerance.py): on the pixels the reference marks as compare
 import numpy as np
 import pytest
 
-from conftest import SCENE_FILES, assert_matches_golden, page_address
+from conftest import SCENE_FILES, assert_matches_golden
 from reference.scene import load_scene
 from reference.transforms import shader_defines, uniforms
 
@@ -29,9 +29,9 @@ def test_specialized_shader_matches_golden(path, app_renderer):
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
-def test_browser_matches_golden(path, browser):
+def test_browser_matches_golden(path, browser, scene_page):
     browser.console_errors.clear()
-    actual = browser.render(page_address(path))
+    actual = scene_page(path)
     # The page set exactly the uniforms the Python harness sets (float64 before the GPU).
     page = browser.page.evaluate("window.lightingExplorer.uniforms")
     ours = uniforms(load_scene(path))

@@ -48,6 +48,7 @@ def drag_view(page, dx, dy, moves=8):
 # ---------------------------------------------------------------------------------------------
 # Undo / redo
 
+@pytest.mark.opens_page
 def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_buttons(browser, page):
     open_at(browser, page)
     before = state(page)
@@ -69,6 +70,7 @@ def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_button
     assert state(page) == after
 
 
+@pytest.mark.opens_page
 def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, page):
     open_at(browser, page)
     open_all_groups(page)
@@ -92,6 +94,7 @@ def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, 
     assert page.locator("#redo").is_disabled()
 
 
+@pytest.mark.opens_page
 def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
     open_at(browser, page)
     page.keyboard.press("a")
@@ -106,6 +109,7 @@ def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
     assert state(page)["terms"]["ambient"] is True
 
 
+@pytest.mark.opens_page
 def test_the_history_is_bounded(browser, page):
     open_at(browser, page)
     for i in range(110):
@@ -136,6 +140,7 @@ def angle_rate(page, which, wait_ms=900):
     return d / ((t1[0] - t0[0]) / 1000)
 
 
+@pytest.mark.opens_page
 def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):
     open_at(browser, page)
     page.wait_for_timeout(100)                  # the URL of the opening written
@@ -157,6 +162,7 @@ def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(br
     assert state(page) == before
 
 
+@pytest.mark.opens_page
 def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser, page):
     open_at(browser, page)
     drawer(page)
@@ -176,6 +182,7 @@ def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser
     assert page.get_attribute("#play", "aria-pressed") == "false"
 
 
+@pytest.mark.opens_page
 def test_a_lesson_step_stops_the_animation(browser, page):
     open_at(browser, page, "#step=1&lang=en")
     page.keyboard.press("p")
@@ -244,6 +251,7 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
 # ---------------------------------------------------------------------------------------------
 # Reset scene
 
+@pytest.mark.opens_page
 def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page):
     open_at(browser, page, "#step=1&lang=en")
     page.click("#lesson-next")
@@ -258,6 +266,7 @@ def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page
     assert state(page) == edited
 
 
+@pytest.mark.opens_page
 def test_undo_stays_inside_a_lesson_step(browser, page):
     """Undo gave back the step before's scene under the next step's card (the caption of one step
     over another's scene). A step change is the clicker's, not an edit: undo and redo work within
@@ -294,6 +303,7 @@ def brightness_levels(rgb, background):
 
 
 @pytest.mark.parametrize("shape", ["plane", "cube", "torus", "teapot", "sphere"])
+@pytest.mark.opens_page
 def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
     open_at(browser, page)
     drawer(page).select_option('select[data-path="mesh.shape"]', "teapot" if shape == "sphere" else shape)

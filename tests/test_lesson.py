@@ -91,10 +91,8 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
     assert hook(page, "step") == len(STEPS) - 1
 
 
-def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(page):
-    page.goto(page.url.split("#")[0] + "#step=2&lang=en")
-    page.reload()
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(open_page):
+    page = open_page("#step=2&lang=en")
     assert hook(page, "step") == 2
     assert page.locator("#lesson-caption").inner_text() == STEPS[1]["caption"]["en"]
     slider = drawer(page).locator('#controls [data-path="material.shininess"][data-role="slider"]')

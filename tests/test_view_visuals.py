@@ -11,6 +11,7 @@ import urllib.parse
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from conftest import drawer, open_all_groups
@@ -74,6 +75,7 @@ def assert_labels_apart(page):
             assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (a, b)
 
 
+@pytest.mark.opens_page
 def test_the_probe_draws_thick_arrows_with_heads_and_apart_labels(browser, page):
     page = open_with(browser, scene_hash(SHINY, res="scene"))
     before = pixels(page)
@@ -116,6 +118,7 @@ def diagram_file(page, tmp_path):
     return path
 
 
+@pytest.mark.opens_page
 def test_the_diagram_in_the_plane_of_n_and_l(browser, page, tmp_path):
     page = open_with(browser, scene_hash(SHINY, res="scene"))
     assert page.locator("#probe-diagram").is_hidden()
@@ -171,6 +174,7 @@ def changed(a, b):
     return int((np.abs(a.astype(int) - b.astype(int)).max(-1) > 0).sum())
 
 
+@pytest.mark.opens_page
 def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
     page = open_with(browser, scene_hash(COARSE))
     off = pixels(page)
@@ -211,6 +215,7 @@ def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
     assert hook(page, "ui")["wire"] is True and page.is_checked("#show-wire")
 
 
+@pytest.mark.opens_page
 def test_lesson_step_12_turns_the_wireframe_on(browser, page):
     page = open_with(browser, "step=11")
     assert hook(page, "ui")["wire"] is False
@@ -241,6 +246,7 @@ def saved_image(page, tmp_path, name):
 BACKGROUND = [0.2, 0.35, 0.6]     # no channel at a rounding tie (x.5 of 255)
 
 
+@pytest.mark.opens_page
 def test_save_image_is_opaque_and_can_hold_the_overlays(browser, page, tmp_path):
     scene = {**SHINY, "image": {"background": BACKGROUND}}
     page = open_with(browser, scene_hash(scene))
@@ -285,6 +291,7 @@ def test_the_background_chosen_in_the_controls_shows_in_the_view(browser, page):
     assert np.abs(shot[4, 4].astype(int) - expected).max() <= 1, (shot[4, 4].tolist(), expected)
 
 
+@pytest.mark.opens_page
 def test_save_image_with_overlays_in_the_lesson_holds_its_title(browser, page, tmp_path):
     page = open_with(browser, "step=12")
     drawer(page)

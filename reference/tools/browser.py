@@ -1,5 +1,6 @@
 """The page in headless Chromium (Debian's package, SwiftShader's WebGL2), driven by Playwright."""
 import base64
+import os
 import shutil
 from pathlib import Path
 
@@ -17,6 +18,11 @@ class BrowserError(RuntimeError):
     pass
 
 
+# Where a Browser adds a line "PID COUNT", the pages it loaded, when it closes (tests/conftest.py sets
+# it, so that the suite's summary counts the loads of build.py commands run as processes too).
+LOADS_FILE = "LIGHTING_PAGE_LOADS"
+
+
 class Browser:
     """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors. The page
     finds scenes_dir at scenes/, so a mesh file a scene names relative to itself is served too.
@@ -27,6 +33,7 @@ class Browser:
         self.scenes_dir = Path(scenes_dir)
         self.keep = keep
         self.console_errors = []
+        self.loads = 0          # documents loaded from a server (about:blank not counted), in every tab
 
     def __enter__(self):
         from playwright.sync_api import sync_playwright
@@ -36,6 +43,7 @@ class Browser:
         self._pw = sync_playwright().start()
         self._browser = self._pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
         self.page = self._browser.new_page()
+        self._count_loads(self.page)
         self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
         self.page.on("pageerror", lambda e: self.console_errors.append(str(e)))
         return self
@@ -44,11 +52,20 @@ class Browser:
         self._browser.close()
         self._pw.stop()
         self._server.__exit__(*exc)
+        if os.environ.get(LOADS_FILE):
+            with open(os.environ[LOADS_FILE], "a") as f:
+                f.write(f"{os.getpid()} {self.loads}\n")
+
+    def _count_loads(self, page):
+        """Count each document `page` loads from a server (its load event; about:blank is not one)."""
+        page.on("load", lambda p: setattr(self, "loads", self.loads + p.url.startswith("http")))
 
     def new_context(self, **options):
         """A fresh browser context (its own pages, storage and init scripts) in the same Chromium:
         for a test that must change what the page finds before it starts. The caller closes it."""
-        return self._browser.new_context(**options)
+        context = self._browser.new_context(**options)
+        context.on("page", self._count_loads)
+        return context
 
     def open(self, scene_file=None, timeout_ms=60000):
         """Load index.html?scene=scenes/<scene_file> (or ?scene=<scene_file> where it names a
