@@ -201,8 +201,7 @@ def cmd_bench_peer(args):
 
 
 def cmd_test(args):
-    ensure_debian()
-    axe_core()          # the accessibility test's checker, before pytest starts
+    ensure_debian()     # axe-core (npm) is installed by the accessibility test itself, where it runs
     # The whole suite, unless the arguments name tests of their own (a file, a folder, file::test).
     names_tests = any(not a.startswith("-") and (ROOT / a.split("::")[0]).exists() for a in args.pytest_args)
     where = [] if names_tests else [str(ROOT / "tests")]
@@ -239,15 +238,18 @@ def parser():
     return p
 
 
-def main():
+def main(argv=None):
+    """Run the command argv (default sys.argv[1:]); returns its exit status or exits with it.
+    The tests call it in their own process, inside .venv, where nothing is re-executed."""
     p = parser()
-    args, extra = p.parse_known_args()
+    args, extra = p.parse_known_args(argv)
     if extra and args.command != "test":
         p.error(f"unrecognized arguments: {' '.join(extra)}")
     args.pytest_args = extra
     if args.needs_venv:
         reexec_in_venv()
-    sys.path.insert(0, str(ROOT))
+    if str(ROOT) not in sys.path:
+        sys.path.insert(0, str(ROOT))
     if not args.needs_venv:
         return args.func(args)
     from reference.scene import SceneError

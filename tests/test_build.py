@@ -21,6 +21,21 @@ def run(*args, cwd=ROOT):
     return subprocess.run(BUILD + [str(a) for a in args], cwd=cwd, capture_output=True, text=True, timeout=600)
 
 
+def run_here(capsys, *args):
+    """build.main(argv) in this process (already inside .venv: nothing re-executed), as `run` gives
+    a process's answer: (status, stdout, stderr). An exception other than the exit escapes: the
+    traceback a user would have seen fails the test."""
+    import build
+    assert build.inside_venv()
+    capsys.readouterr()
+    try:
+        status = build.main([str(a) for a in args]) or 0
+    except SystemExit as e:
+        status = e.code
+    out = capsys.readouterr()
+    return subprocess.CompletedProcess(args, status, out.out, out.err)
+
+
 BAD = {
     "unknown-key": ({"lights": [{"colour": [1, 0, 0]}]}, "lights[0].colour: unknown key; allowed: type, position"),
     "wrong-type": ({"camera": {"fov_y": [45]}}, "camera.fov_y: [45] is not a number"),
@@ -35,15 +50,20 @@ BAD = {
 }
 
 
+# In this process (build.main), but for two cases run as a user runs them, a process of their own.
+AS_PROCESS = {("unknown-key", "reference"), ("unreadable-mesh", "app")}
+
+
 @pytest.mark.parametrize("case", BAD)
 @pytest.mark.parametrize("engine", ["reference", "app"])
-def test_bad_scene_one_line_no_traceback_nothing_written(tmp_path, case, engine):
+def test_bad_scene_one_line_no_traceback_nothing_written(tmp_path, capsys, case, engine):
     raw, message = BAD[case]
     (tmp_path / "garbage.ply").write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 99\nend_header\n\x01")
     scene = tmp_path / "scene.json"
     scene.write_text(json.dumps(raw))
     out = tmp_path / "out.png"
-    r = run("render", scene, "--engine", engine, "--out", out)
+    args = ("render", scene, "--engine", engine, "--out", out)
+    r = run(*args) if (case, engine) in AS_PROCESS else run_here(capsys, *args)
     assert r.returncode == 2
     assert "Traceback" not in r.stderr and "Traceback" not in r.stdout
     lines = r.stderr.strip().splitlines()
@@ -54,9 +74,9 @@ def test_bad_scene_one_line_no_traceback_nothing_written(tmp_path, case, engine)
 
 
 @pytest.mark.gl
-def test_render_writes_the_image(tmp_path):
+def test_render_writes_the_image(tmp_path, capsys):
     out = tmp_path / "o.png"
-    r = run("render", SCENES / "shininess-10.json", "--engine", "reference", "--out", out)
+    r = run_here(capsys, "render", SCENES / "shininess-10.json", "--engine", "reference", "--out", out)
     assert r.returncode == 0, r.stderr
     assert f"wrote {out}" in r.stdout
     from reference.tools.images import read_png
