@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from conftest import assert_matches_golden, drawer, open_all_groups
 from reference import lighting
@@ -535,7 +536,25 @@ def test_screenshot_for_a_person(browser):
     shots = OUTPUT / "screenshots"
     shots.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(shots / "explorer.png"), full_page=True)
-    assert (shots / "explorer.png").stat().st_size > 10000
+    shot = np.asarray(Image.open(shots / "explorer.png").convert("RGB")).astype(int)
+    # the whole page: as wide as the window, as tall as the document
+    assert shot.shape[:2] == (page.evaluate("document.documentElement.scrollHeight"), 1440)
+    # the probed pixel is on the teapot, and its numbers are on the page, the pixel's colour among them
+    probe = page.evaluate("window.lightingExplorer.probe")
+    assert probe is not None and page.locator("#probe-values").is_visible()
+    assert "(" + ", ".join(str(v) for v in probe["pixel8"]) + ")" in page.locator("#probe-values").text_content()
+    # the view in the picture is the page's own drawing of the teapot: where the canvas covers a
+    # pixel, the screenshot shows its colour there (but for the probe's arrows and labels over it)
+    canvas = browser.pixels()
+    x, y = round(box["x"]), round(box["y"])
+    assert canvas.shape[:2] == (round(box["height"]), round(box["width"]))
+    covered = canvas[..., 3] == 255
+    assert covered.mean() > 0.1                                   # the teapot fills part of the view
+    seen = shot[y:y + canvas.shape[0], x:x + canvas.shape[1]]
+    same = np.abs(seen - canvas[..., :3].astype(int)).max(axis=2) <= 2
+    assert same[covered].mean() > 0.9, same[covered].mean()
+    # and the drawn picture is not all one colour: a lit, shaded teapot
+    assert len(np.unique(canvas[covered][:, :3] // 16, axis=0)) > 20
     assert browser.console_errors == []
 
 
