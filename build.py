@@ -187,7 +187,7 @@ def cmd_bench(args):
     if args.peer:
         return cmd_bench_peer(args)
     from reference.tools.commands import bench_command
-    ensure_debian(browser=False)
+    ensure_debian()           # the browser too: the frame-time readout is measured in the page
     bench_command(args.quick, args.out)
 
 

@@ -78,6 +78,12 @@ def test_bench_json_is_complete(bench):
             assert row[shading]["general_ms"] > 0 and row[shading]["specialized_ms"] > 0
             assert row[shading]["same_picture"]             # specializing changes no pixel
     assert len(b["stability"]) == 12
+    # the frame-time readout against a synchronised measurement: recorded, both sides measured
+    ft = b["frame_time_readout"]
+    assert ft["method"] in ("gpu", "sync") and ft["tolerance"] == 0.25
+    assert len(ft["readouts_ms"]) == len(ft["synchronised_runs_ms"]) == 7 and ft["readout_ms"] > 0 and ft["synchronised_ms"] > 0
+    assert ft["within"] == (abs(ft["readout_ms"] - ft["synchronised_ms"]) <= 0.25 * ft["synchronised_ms"])
+    assert "frame-time readout (" in stdout
 
 
 @pytest.mark.gl

@@ -203,19 +203,23 @@ def bench_folder(quick, out=None):
 
 
 def bench_command(quick, out=None):
-    """Measure (bench.measure), run the stability suite, write bench.json, the charts and the
-    stability page into bench_folder(quick, out); print the auto choices. Returns the results."""
+    """Measure (bench.measure), run the stability suite, hold the page's frame-time readout to a
+    synchronised measurement (frametime.py), write bench.json, the charts and the stability page
+    into bench_folder(quick, out); print the auto choices. Returns the results."""
     from . import bench, charts, stability
     from .egl_app import AppRenderer
     from .files import write_json
     from .report import figures_only, stability_page
     folder = bench_folder(quick, out)
     app = AppRenderer()
-    results, progress = bench.measure(app, bench.Settings(quick), extra_steps=1)
+    results, progress = bench.measure(app, bench.Settings(quick), extra_steps=2)
     cases = stability.all_cases(app, quick)
     stability_page(folder / "stability", cases)
     results["stability"] = [figures_only(c) for c in cases]
     progress.step("stability")
+    from .frametime import readout_against_synchronised
+    ft = results["frame_time_readout"] = readout_against_synchronised()   # the page's readout, told the truth?
+    progress.step("frame-time readout")
     log_write(write_json(folder / "bench.json", results))
     for p in charts.charts(results, folder):
         log_write(p)
@@ -226,6 +230,8 @@ def bench_command(quick, out=None):
         f = st["flat_meets"]
         print(f"{name}: flat " + (f"meets 1/255 at detail {f['detail']} ({f['specular_model']}): {f['frame_ms']:.2f} ms"
                                   if f else "never meets 1/255 at a measured detail"))
+    print(f"frame-time readout ({ft['method']}): {ft['readout_ms']:.2f} ms against {ft['synchronised_ms']:.2f} ms "
+          f"synchronised: " + ("within" if ft["within"] else "NOT within") + f" {100 * ft['tolerance']:.0f} %")
     for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
         print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
     return results
