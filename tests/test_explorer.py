@@ -16,7 +16,6 @@ from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
 from reference.scene import format_error, load_params, load_scene, parse_scene
-from reference.tools.compare import compare, describe, golden_paths
 from reference.tools.images import read_png
 
 # Every light type, both shading modes, both specular models, every shape but the plane.
@@ -199,31 +198,6 @@ def test_probe_draws_the_vectors(browser):
     assert browser.console_errors == []
 
 
-def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
-    set_through_controls(page, load_scene(SCENES / "vertex-coarse-sphere.json"))
-    page.select_option("#view-mode", "split")
-    page.select_option("#compare", "vertex-fragment")
-    page.select_option("#split-layout", "wipe")       # the wipe: one object, each half its own
-    px = browser.pixels()
-    for name, cols in (("vertex-coarse-sphere", slice(0, 124)), ("fragment-coarse-sphere", slice(132, 256))):
-        golden, mask = (read_png(p) for p in golden_paths(SCENES / f"{name}.json"))
-        half = mask.copy()
-        keep = np.zeros_like(mask, bool)
-        keep[:, cols] = True
-        half[~keep & (mask == COVERED)] = 128            # compare this half only
-        fig = compare(px, golden, half)
-        assert fig["max_error"] <= 2 and fig["share_within"] >= 0.999, (name, describe(fig))
-    # the divider moves with the mouse
-    page.locator("#view").scroll_into_view_if_needed()
-    box = page.locator("#view").bounding_box()
-    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + 10)
-    divider = page.locator("#divider").bounding_box()
-    page.mouse.move(divider["x"] + divider["width"] / 2, divider["y"] + 20)
-    page.mouse.down()
-    page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
-    page.mouse.up()
-    page.wait_for_timeout(100)
-    assert "div=0.25" in page.evaluate("location.hash")
 
 
 def test_term_panels_and_shininess_row(browser, page):
@@ -615,3 +589,30 @@ def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, 
                   ["#s=" + json.dumps(typed).replace(" ", "") + "&lang=en", stale])
     page.wait_for_function("window.lightingExplorer.scene.material.shininess === 77", timeout=5000)
     assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
+
+
+def open_en(browser, scene="all-terms.json", extra=""):
+    browser.console_errors.clear()
+    assert browser.open(f"{scene}#lang=en{extra}") is None
+    page = browser.page
+    open_all_groups(page)
+    return page
+
+
+@pytest.mark.parametrize("tilt", [0, 45, 90])
+def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(browser, page, tilt):
+    """Defect 8: at a steep tilt the patch ran out of the figure over its caption."""
+    page = open_en(browser)
+    page.locator("#tennis-tilt").fill(str(tilt))
+    assert page.locator("#tennis-tilt-value").inner_text() == f"{tilt}°"
+    fig = page.locator("#tennis-figure svg")
+    inside = fig.evaluate("""svg => {
+        const box = svg.viewBox.baseVal, caption = svg.querySelector('text').getBBox();
+        return [...svg.querySelectorAll('line.patch, circle, line.ray')].every((e) => {
+          const b = e.getBBox();
+          return b.x >= box.x && b.y >= box.y && b.x + b.width <= box.x + box.width
+            && b.y + b.height <= caption.y;
+        });
+    }""")
+    assert inside
+    assert f"θ = {tilt}°" in fig.locator("text").text_content()

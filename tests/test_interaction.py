@@ -317,3 +317,135 @@ def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
         assert lum.mean() > 60
     else:                    # the faces turned to the light differ
         assert levels >= 3, levels
+
+
+def test_n_switches_phong_and_blinn_phong(page):
+    model = state(page)["specular_model"]
+    page.keyboard.press("n")
+    assert state(page)["specular_model"] == ({"phong": "blinn-phong", "blinn-phong": "phong"}[model])
+    page.keyboard.press("n")
+    assert state(page)["specular_model"] == model
+
+
+def test_the_help_lists_the_new_keys_in_both_languages(page):
+    page.keyboard.press("h")
+    entries = lambda: dict(zip(page.locator("#shortcut-list dt").all_inner_texts(), page.locator("#shortcut-list dd").all_inner_texts()))
+    it = entries()
+    assert "Phong" in it["n"] and "b" not in it
+    assert "nero" in it["b, ."]
+    assert "lezione" in it["PageDown / PageUp"]
+    assert it["clic sull'oggetto"] == "sonda il pixel"
+    assert it["v"] == "per fragment / per vertice / piatta"
+    page.keyboard.press("l")
+    en = entries()
+    assert "black" in en["b, ."] and "lesson step" in en["PageDown / PageUp"]
+    assert en["click the object"] == "probe the pixel"
+
+
+def open_drawer(page):
+    if page.get_attribute("#drawer-button", "aria-expanded") != "true":
+        page.click("#drawer-button")
+    page.evaluate("document.querySelectorAll('#drawer details').forEach((d) => { d.open = true; })")
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+
+
+def close_drawer(page):
+    if page.get_attribute("#drawer-button", "aria-expanded") == "true":
+        page.click("#drawer-close")
+
+
+def set_number(page, key, value):
+    box = page.locator(f'[data-path="{key}"][data-role="number"]')
+    box.fill(str(value))
+    box.blur()
+
+
+def test_handles_stay_inside_the_view_and_a_click_on_one_probes(browser, page):
+    view = page.locator("#view").bounding_box()
+    open_drawer(page)
+    page.select_option('select[data-path="lights.0.type"]', "point")
+    for position in ([0, 0, 3.5], [6, 6, 1], [-20, 0, 0]):       # in front, off the top right, far off
+        for axis, v in enumerate(position):
+            set_number(page, f"lights.0.position.{axis}", v)
+        for g in page.locator(".gizmo").all():
+            b = g.bounding_box()
+            cx, cy = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
+            assert view["x"] <= cx <= view["x"] + view["width"] and view["y"] <= cy <= view["y"] + view["height"]
+    close_drawer(page)
+    page.select_option("#view-mode", "single")
+    open_drawer(page)
+    for axis, v in enumerate([0.2, 0.1, 3.0]):                     # the handle over the sphere
+        set_number(page, f"lights.0.position.{axis}", v)
+    close_drawer(page)
+    handle = page.locator('.gizmo[data-light="0"][data-role="main"]').bounding_box()
+    before = state(page)["lights"][0]["position"]
+    page.mouse.click(handle["x"] + handle["width"] / 2, handle["y"] + handle["height"] / 2)
+    page.wait_for_timeout(100)
+    assert page.evaluate("window.lightingExplorer.probe") is not None     # the click probed
+    assert page.locator(".vector-label").count() >= 3
+    assert state(page)["lights"][0]["position"] == before                 # and moved nothing
+    page.keyboard.press("k")                                               # the switch hides them
+    assert page.locator(".gizmo").count() == 0
+    open_drawer(page)
+    page.check("#show-handles")
+    assert page.locator(".gizmo").count() >= 1
+
+
+def test_the_wheel_scrolls_the_page_and_zooms_only_when_asked(browser):
+    browser.console_errors.clear()
+    page = browser.page
+    page.set_viewport_size({"width": 390, "height": 844})              # a page that scrolls
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    box = page.locator("#view").bounding_box()
+    eye = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.wheel(0, 300)
+    page.wait_for_timeout(200)
+    assert page.evaluate("scrollY") > 0                                 # the page scrolled
+    assert state(page)["camera"]["eye"] == eye                          # and the camera stayed
+    assert browser.console_errors == []
+
+
+def test_zooming_in_never_enters_the_object(browser, page):
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + 10, box["y"] + 10)                      # the view takes the focus
+    assert page.evaluate("document.activeElement.id") == "view"
+    eye0 = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    for _ in range(40):
+        page.mouse.wheel(0, -600)
+    page.wait_for_timeout(200)
+    eye = state(page)["camera"]["eye"]
+    assert math.dist(eye, [0, 0, 0]) < math.dist(eye0, [0, 0, 0])      # it did zoom
+    assert math.dist(eye, [0, 0, 0]) > 1.0                              # the unit sphere's outside
+    px = browser.pixels()
+    assert (px[..., :3].max(-1) > 30).mean() > 0.5                      # a lit surface, not black
+    page.keyboard.down("Control")                                       # Ctrl+wheel (a pinch) zooms too
+    page.locator("#drawer-button").focus()
+    page.mouse.wheel(0, 600)
+    page.keyboard.up("Control")
+    page.wait_for_timeout(100)
+    assert math.dist(state(page)["camera"]["eye"], [0, 0, 0]) > math.dist(eye, [0, 0, 0])
+
+
+def test_shortcuts_work_after_a_menu_or_a_slider_but_not_in_a_text_box(browser, page):
+    page.locator("#view-mode").focus()                                   # a menu used by keyboard
+    page.keyboard.press("ArrowDown")
+    assert page.locator("#view-mode").input_value() == "split"
+    assert page.evaluate("document.activeElement.id") == "view-mode"
+    ambient = state(page)["terms"]["ambient"]
+    page.keyboard.press("a")
+    assert state(page)["terms"]["ambient"] != ambient
+    assert page.locator("#view-mode").input_value() == "split"           # the menu did not jump
+    open_drawer(page)
+    slider = page.locator('[data-path="material.shininess"][data-role="slider"]')
+    slider.focus()
+    slider.press("ArrowRight")
+    page.keyboard.press("v")
+    assert state(page)["shading"] == "vertex"
+    box = page.locator('[data-path="material.shininess"][data-role="number"]')
+    box.focus()
+    page.keyboard.press("v")                                             # a letter typed in a box
+    assert state(page)["shading"] == "vertex"

@@ -2,6 +2,7 @@
 collected in Italian mode and in English mode, over the lesson's steps with every panel open; a
 word that the two modes share is English left over, unless it is one of the few names used as
 they are (the issue's list) or a word Italian shares with English (below, each with its reason)."""
+from conftest import SERVER
 import json
 import re
 
@@ -105,3 +106,57 @@ def test_the_speed_verdict_is_in_italian(browser):
     allowed = {w.lower() for w in NAMES | SHARED}
     assert not (words(it) & words(en)) - allowed, ((words(it) & words(en)) - allowed, it)
     assert "dettaglio" in it[0]
+
+
+def open_at(page, hash_text):
+    page.goto("about:blank")                  # a new document, not a hash change of the old one
+    page.goto(SERVER["url"] + "index.html#" + hash_text)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+
+
+def test_italian_methods_in_the_compare_menu_and_the_speed_table(page):
+    options = page.locator("#compare option").all_inner_texts()
+    assert "per vertice | per fragment" in options
+    assert "piatta | per vertice" in options and "piatta | per fragment" in options
+    assert not [o for o in options if re.search(r"(^|\| )(vertex|fragment)\b", o)], options
+
+
+@pytest.mark.opens_page
+def test_italian_methods_in_the_measured_table(page):
+    open_at(page, "step=12&lang=it")                  # the lesson's speed step, as tests/test_italian.py
+    if page.get_attribute("#drawer-button", "aria-expanded") == "true":
+        page.click("#drawer-button")
+    page.click("#measure")
+    page.wait_for_function("document.querySelectorAll('#speed-table th').length > 0", timeout=120000)
+    heads = page.evaluate("[...document.querySelectorAll('#speed-table th')].map((e) => e.textContent)")
+    assert "per vertice: ms" in heads and "per fragment: ms" in heads, heads
+    assert not [h for h in heads if re.match(r"^(vertex|fragment) ms$", h)], heads
+
+
+def test_the_plot_light_menu_has_a_translated_name(page):
+    name = lambda: page.locator("#plot-light").get_attribute("aria-label")
+    assert name() == "luce dei grafici"
+    assert page.get_by_role("combobox", name="luce dei grafici").count() == 1
+    page.keyboard.press("l")
+    assert name() == "the plots' light"
+
+
+def test_the_lecture_star_is_explained(browser, page):
+    open_all_groups(page)
+    starred = [t for t in page.locator("[data-path='material.preset'] option").all_text_contents() if "★" in t]
+    assert starred
+    note = page.locator(".star-note")
+    assert note.is_visible() and note.text_content() == "★ = materiale della tabella della lezione"
+    page.select_option("#language", "en")
+    assert page.locator(".star-note").text_content() == "★ = a material of the lecture's table"
+
+
+def test_the_spot_cutoff_is_labelled_in_the_lectures_words(browser, page):
+    open_all_groups(page)
+    page.select_option("[data-path='lights.0.type']", "spot")
+    label = page.locator(".light[data-light='0'] [data-field='cutoff'] label").first
+    assert label.is_visible()
+    assert label.text_content().startswith("angolo di apertura dello spot (cutoff)")
+    page.select_option("#language", "en")
+    open_all_groups(page)
+    assert page.locator(".light[data-light='0'] [data-field='cutoff'] label").first.text_content().startswith("spot cone angle (cutoff)")

@@ -2,6 +2,11 @@
 (what a presentation clicker sends), the arrows and the on-screen buttons; each step's scene,
 view, caption and first controls; the step in the URL; and the page served from a copy of web/
 by a plain static server (no route of the project's own)."""
+import base64
+
+import numpy as np
+
+from conftest import SERVER
 import json
 import shutil
 import socket
@@ -194,3 +199,56 @@ def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
     assert "5" in button.inner_text() and button.inner_text() != ""
     button.click()
     assert page.evaluate("window.lightingExplorer.step") == 5
+
+
+def state(page):
+    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
+
+
+def pixels(page):
+    px = page.evaluate("window.lightingExplorer.readPixels()")
+    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
+
+
+def open_at(page, hash_text):
+    page.goto("about:blank")                  # a new document, not a hash change of the old one
+    page.goto(SERVER["url"] + "index.html#" + hash_text)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+
+
+@pytest.mark.opens_page
+def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step(page):
+    """Step 9 asks to change the light's type and compare: the directional light came in along
+    the plane (D = (0, 0, -1)), leaving it black, and its type menu left the step's controls. A
+    light whose type now uses a direction is aimed at the object from where it was."""
+    open_at(page, "step=9")
+    lit_point = pixels(page)[..., :3].astype(float)
+    drawer(page)
+    step_box = page.locator("#lesson-controls")
+    step_box.locator('select[data-path="lights.0.type"]').select_option("directional")
+    light = state(page)["lights"][0]
+    assert light["type"] == "directional"
+    position = np.array(light["position"], float)
+    assert np.allclose(light["direction"], -position / np.linalg.norm(position), atol=1e-4)   # to the plane's centre
+    page.keyboard.press("Escape")
+    lit = pixels(page)
+    covered = lit[..., 3] == 255
+    assert lit[covered][:, :3].mean() > 0.5 * lit_point[covered].mean()      # lit, as under the bulb
+    assert step_box.locator('select[data-path="lights.0.type"]').count() == 1  # still among the step's controls
+    assert step_box.locator('[data-path="lights.0.position.0"]').count() >= 1
+
+
+@pytest.mark.opens_page
+def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
+    """Step 6 is titled Blinn-Phong while its scene was Phong (the equation said (R·V)^n), and it
+    offered the specular model's menu, which a Phong | Blinn-Phong split ignores; step 12 offered
+    the shading's beside vertex | fragment. Each step's controls change its picture."""
+    open_at(page, "step=6")
+    assert state(page)["specular_model"] == "blinn-phong"
+    equation = page.locator("#equation").inner_text()
+    assert "\N{MATHEMATICAL ITALIC CAPITAL H}" in equation and "\N{MATHEMATICAL ITALIC CAPITAL R}" not in equation
+    lesson = json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))
+    for n, s in enumerate(lesson["steps"], 1):
+        forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
+                  "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
+        assert forced not in s["controls"], (n, forced)

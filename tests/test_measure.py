@@ -105,3 +105,10 @@ def test_the_frame_time_says_idle_when_nothing_is_drawn(browser, page):
     assert " 0 fotogrammi/s" not in page.locator("#frame-time").text_content()
     page.select_option("#language", "en")
     page.wait_for_function("document.querySelector('#frame-time').textContent.includes('idle')", timeout=10000)
+
+
+def test_the_bench_charts_are_named_for_users(browser, page):
+    summary = page.locator("#bench-box summary")
+    assert "build" not in summary.text_content() and "misurate" in summary.text_content()
+    drawer(page).select_option("#language", "en")
+    assert "build" not in summary.text_content() and "measured" in summary.text_content()

@@ -2,6 +2,7 @@
 "pitfall | correct" (left with the pitfall's defines, right without), and says in both languages
 how much it changes the picture on this device; the line's numbers are held to this test's own
 measurement of the two halves read back from the canvas. "None" brings back what was there."""
+from conftest import SERVER
 import json
 import re
 
@@ -105,3 +106,49 @@ def test_other_comparisons_draw_neither_half_with_the_pitfall(browser, page):
     assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]
     page.select_option("#view-mode", "single")
     assert "disegnata in tutta la vista" in page.locator(LINE).text_content()
+
+
+def hook(page, name):
+    return page.evaluate(f"window.lightingExplorer.{name}")
+
+
+def open_at(page, hash_text):
+    page.goto("about:blank")                  # a new document, not a hash change of the old one
+    page.goto(SERVER["url"] + "index.html#" + hash_text)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+
+
+def test_each_pitfall_line_says_what_and_why_before_the_figures(page):
+    for lang in ("it", "en"):
+        for key, spec in PITFALLS.items():
+            choose(page, key)
+            text = page.locator("#pitfall-line").inner_text()
+            assert text.startswith(spec["explain"][lang]), (key, text)
+            assert re.search(r"\d+/255", text[len(spec["explain"][lang]):]), (key, text)
+        page.keyboard.press("l")
+
+
+def test_explanations_are_sentences_in_each_language():
+    for key, spec in PITFALLS.items():
+        it, en = spec["explain"]["it"], spec["explain"]["en"]
+        assert "perché" in it and "because" in en, key
+        assert it != en and 40 < len(it) < 400 and 40 < len(en) < 400, key
+
+
+def test_choosing_pitfalls_leaves_one_notice_never_a_pile(page):
+    for key in PITFALLS:
+        choose(page, key)
+        page.wait_for_timeout(50)
+    notices = page.locator("#messages .msg").all_inner_texts()
+    assert len(notices) == 1, notices
+    assert list(PITFALLS.values())[-1]["explain"]["it"] in notices[0]
+
+
+@pytest.mark.opens_page
+def test_choosing_a_pitfall_leaves_the_lesson(page):
+    open_at(page, "step=3&lang=en")
+    assert page.locator("#lesson-caption").is_visible()
+    choose(page, "no-gate")
+    assert hook(page, "step") is None
+    assert not page.locator("#lesson-caption").is_visible()
+    assert hook(page, "ui")["compare"] == "pitfall"

@@ -2,6 +2,9 @@
 screen with the equation beside it, the bar is one row, nothing is wider than its box, in normal
 and large text, Italian and English; the controls are in a drawer (button, key, focus, Esc);
 phones and tablets still work. The shares measured go to output/layout-shares.json."""
+import re
+
+from conftest import SERVER, open_all_groups
 import json
 from pathlib import Path
 
@@ -123,3 +126,133 @@ def test_large_text_scales_what_a_room_reads(browser, page):
     for s in (normal, large):
         assert min(s["h1"], s["h2"], s["summary"]) >= s["body"] * 0.999, s   # headings never smaller than body text
         assert s["tick"] >= 10 and s["title"] >= 11, s                         # plot text not ~9 px
+
+
+def hook(page, name):
+    return page.evaluate(f"window.lightingExplorer.{name}")
+
+
+def state(page):
+    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
+
+
+def open_at(page, hash_text):
+    page.goto("about:blank")                  # a new document, not a hash change of the old one
+    page.goto(SERVER["url"] + "index.html#" + hash_text)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+
+
+def black(page):
+    """Whether the black layer covers the page: the element at the view's centre and at a corner."""
+    return page.evaluate("""() => {
+      const at = (x, y) => { const e = document.elementFromPoint(x, y); return e && e.id === 'blackout'
+        && getComputedStyle(e).backgroundColor === 'rgb(0, 0, 0)'; };
+      return at(innerWidth / 2, innerHeight / 2) && at(2, 2) && at(innerWidth - 2, innerHeight - 2);
+    }""")
+
+
+@pytest.mark.parametrize("key", ["b", "."])
+def test_b_and_dot_black_the_screen_and_the_same_key_brings_it_back(page, key):
+    scene = state(page)
+    assert not black(page)
+    page.keyboard.press(key)
+    assert black(page)
+    assert state(page) == scene                       # no Phong <-> Blinn-Phong, nothing changed
+    page.keyboard.press(key)
+    assert not black(page)
+    assert state(page) == scene
+
+
+def test_while_black_a_key_only_brings_the_page_back(page):
+    scene = state(page)
+    page.keyboard.press("b")
+    page.keyboard.press("s")                          # a shortcut: un-blanks, does not switch specular off
+    assert not black(page)
+    assert state(page) == scene
+    page.keyboard.press("s")                          # now it is a shortcut again
+    assert state(page)["terms"]["specular"] is False
+
+
+def test_a_click_brings_the_page_back_without_probing(page):
+    page.keyboard.press("b")
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)   # over the object
+    page.wait_for_timeout(100)
+    assert not black(page)
+    assert hook(page, "probe") is None
+
+
+@pytest.mark.opens_page
+def test_black_screen_keeps_the_lesson_step(page):
+    open_at(page, "step=2&lang=en")
+    caption = page.locator("#lesson-caption").inner_text()
+    page.keyboard.press("b")
+    assert black(page)
+    page.keyboard.press("PageDown")                   # the clicker's "next" un-blanks only
+    assert not black(page)
+    assert hook(page, "step") == 2
+    assert page.locator("#lesson-caption").inner_text() == caption
+    page.keyboard.press("PageDown")
+    assert hook(page, "step") == 3
+
+
+def test_a_term_off_is_said_in_the_status_line_and_dimmed_in_the_equation(page):
+    status = page.locator("#status")
+    specular = page.locator('#equation [data-term="specular"]')
+    assert "spenti" not in status.inner_text()
+    assert "term-off" not in (specular.get_attribute("class") or "")
+    page.keyboard.press("s")
+    assert re.search(r"spenti: riflessione speculare$", status.inner_text()), status.inner_text()
+    assert specular.get_attribute("class") == "term-off"
+    assert page.locator('#equation [data-term="diffuse"]').get_attribute("class") is None
+    assert float(page.evaluate("getComputedStyle(document.querySelector('#equation .term-off')).opacity")) < 1
+    page.keyboard.press("a")
+    assert status.inner_text().endswith("spenti: ambiente, riflessione speculare")
+    assert page.locator('#equation [data-term="ambient"].term-off').count() == 2   # I_ga k_a and I_a k_a
+    page.keyboard.press("l")
+    assert status.inner_text().endswith("off: ambient, specular reflection")
+    page.keyboard.press("a")
+    page.keyboard.press("s")
+    assert "off:" not in status.inner_text()
+    assert page.locator("#equation .term-off").count() == 0
+
+
+@pytest.mark.parametrize("step, says", [(6, ["Phong | Blinn-Phong"]), (12, ["per vertice (Gouraud) | per fragment"])])
+@pytest.mark.opens_page
+def test_the_status_line_names_both_halves_of_a_comparison(page, step, says):
+    """In step 6 the status line said "Phong" over a Phong | Blinn-Phong split, in step 12 one
+    shading over two: it names both halves, as their labels do, and one model again outside it."""
+    open_at(page, f"step={step}")
+    status = page.locator("#status").inner_text()
+    for words in says:
+        assert words in status, status
+    page.select_option("#view-mode", "single")
+    status = page.locator("#status").inner_text()
+    assert " | " not in status, status
+
+
+def open_en(browser, scene="all-terms.json", extra=""):
+    browser.console_errors.clear()
+    assert browser.open(f"{scene}#lang=en{extra}") is None
+    page = browser.page
+    open_all_groups(page)
+    return page
+
+
+def status(page):
+    return page.locator("#status").inner_text()
+
+
+def test_status_line_follows_the_state(browser, page):
+    """Defect 3: it said 'sphere, fragment, blinn-phong' while a teapot was drawn per vertex."""
+    page = open_en(browser)
+    assert status(page).startswith("sphere, shading per fragment")
+    page.select_option('select[data-path="mesh.shape"]', "teapot")
+    page.select_option('select[data-path="shading"]', "vertex")
+    page.select_option('select[data-path="specular_model"]', "phong")
+    page.select_option('select[data-path="lights.0.type"]', "spot")
+    page.wait_for_function("document.querySelector('#status').textContent.startsWith('teapot')")
+    assert status(page) == "teapot, shading per vertex (Gouraud), Phong; lights: spot"
+    page.select_option("#language", "it")
+    page.wait_for_function("document.querySelector('#status').textContent.startsWith('teiera')")
+    assert status(page) == "teiera, ombreggiatura per vertice (Gouraud), Phong; luci: spot (faretto)"

@@ -1,0 +1,180 @@
+"""The split view, through the page's own controls: two halves of the same scene, side by side or
+wiped, each whole (the torus not cropped), each labelled in the page's words; vertex against
+fragment shading side by side, held to the reference."""
+import base64
+import json
+
+import numpy as np
+
+from conftest import drawer, open_all_groups
+from reference.paths import SCENES
+from reference.render import COVERED
+from reference.scene import load_params, load_scene
+from reference.tools.compare import compare, describe, golden_paths
+from reference.tools.images import read_png
+
+
+
+def hook(page, name):
+    return page.evaluate(f"window.lightingExplorer.{name}")
+
+
+def state(page):
+    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
+
+
+def pixels(page):
+    px = page.evaluate("window.lightingExplorer.readPixels()")
+    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
+
+
+def click_pixel(page, x, y):
+    box = page.locator("#view").bounding_box()
+    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
+    page.wait_for_timeout(100)
+    return hook(page, "probe")
+
+
+def covered_columns(px):
+    cols = np.flatnonzero((px[:, :, 3] > 0).any(axis=0))
+    return cols.min(), cols.max()
+
+
+def test_side_by_side_shows_the_whole_torus_in_each_half(page):
+    while state(page)["mesh"]["shape"] != "torus":
+        page.keyboard.press("m")
+    single = pixels(page)
+    lo, hi = covered_columns(single)
+    assert 0 < lo and hi < single.shape[1] - 1            # the single view frames it whole
+    page.keyboard.press("2")
+    page.select_option("#split-layout", "side")
+    page.wait_for_timeout(100)
+    split = pixels(page)
+    half = split.shape[1] // 2
+    widths = []
+    for x0 in (0, half):
+        lo, hi = covered_columns(split[:, x0:x0 + half])
+        assert 0 < lo and hi < half - 1, (x0, lo, hi, half)   # inside the half: not cut at its edges
+        widths.append(hi - lo)
+    assert abs(widths[0] - widths[1]) <= 2
+    # the probe in the right half (per fragment): the shader's numbers are the drawn pixel's
+    inner = split[:, half:2 * half, 3] > 0
+    for dy, dx in ((4, 0), (-4, 0), (0, 4), (0, -4)):      # well inside the surface, not at its rim
+        inner = inner & np.roll(np.roll(split[:, half:2 * half, 3] > 0, dy, 0), dx, 1)
+    ys, xs = np.nonzero(inner)
+    y, x = int(ys[len(ys) // 2]), half + int(xs[len(xs) // 2])
+    found = click_pixel(page, x, y)
+    assert found is not None and found["scene"] == "fragment"
+    drawn = split[y, x, :3].astype(int)
+    assert np.abs(np.round(255 * np.clip(found["colour"], 0, 1)) - drawn).max() <= 1, (found["colour"], drawn)
+
+
+def test_split_view_shows_two_whole_labelled_copies(browser, page):
+    page.select_option("#view-mode", "split")
+    page.select_option("#compare", "phong-blinn")
+    assert page.locator("#split-layout").input_value() == "side"
+    assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]   # the page's words
+    assert not page.locator("#divider").is_visible()
+    px = browser.pixels()
+    h, w = px.shape[:2]
+    left, right = px[:, : w // 2, :3].max(-1), px[:, w // 2:, :3].max(-1)
+    for half in (left, right):                                          # a whole sphere in each half
+        cols = (half > 20).any(0).nonzero()[0]
+        rows = (half > 20).any(1).nonzero()[0]
+        assert 0 < cols[0] and cols[-1] < w // 2 - 1 and 0 < rows[0] and rows[-1] < h - 1
+    page.select_option("#compare", "frozen")
+    assert page.locator(".panel-label").all_text_contents() == ["dopo (ora)", "prima (bloccata)"]
+    page.select_option("#split-layout", "wipe")
+    assert page.locator("#divider").is_visible()
+    assert len(page.locator(".panel-label").all_text_contents()) == 2
+
+
+def test_split_labels_are_the_pages_words(browser, page):
+    page.select_option("#view-mode", "split")
+    page.select_option("#compare", "vertex-fragment")
+    assert page.locator(".panel-label").all_text_contents() == ["per vertice (Gouraud)", "per fragment"]
+    page.select_option("#compare", "flat-vertex")
+    assert page.locator(".panel-label").all_text_contents() == ["piatta (una volta per triangolo)", "per vertice (Gouraud)"]
+    drawer(page).select_option("#language", "en")
+    assert page.locator(".panel-label").all_text_contents() == ["flat (once per triangle)", "per vertex (Gouraud)"]
+
+
+def leaves(value, spec, path):
+    """(path, field spec, value) of every leaf of a validated scene, in params.json order."""
+    if spec["type"] == "object":
+        for f in spec["fields"]:
+            yield from leaves(value[f["key"]], f, path + [f["key"]])
+    elif spec["type"] == "list":
+        for i, item in enumerate(value):
+            yield from leaves(item, spec["item"], path + [i])
+    else:
+        yield path, spec, value
+
+
+def set_number(page, key, value):
+    box = page.locator(f'[data-path="{key}"][data-role="number"]')
+    box.fill(repr(float(value)) if not float(value).is_integer() else str(int(value)))
+    box.blur()
+
+
+def set_through_controls(page, scene):
+    """Drive the page's controls until its state is `scene` (a validated scene)."""
+    drawer(page).select_option("#resolution", "scene")
+    lights = len(state(page)["lights"])
+    while lights < len(scene["lights"]):
+        drawer(page).click('[data-action="add-light"]')
+        lights += 1
+    while lights > len(scene["lights"]):
+        page.click(f'[data-action="remove-light-{lights - 1}"]')
+        lights -= 1
+    open_all_groups(page)
+    # the shape first: picking one places the camera and the light for it (scene/shape-view.js), as a
+    # person picks the object and then adjusts the view
+    first = lambda leaf: leaf[0] != ["mesh", "shape"]
+    for path, spec, value in sorted(leaves(scene, load_params()["scene"], []), key=first):
+        if path[-1] in ("file",) or (path[0] == "material" and path[-1] == "preset"):
+            continue
+        current = state(page)
+        for p in path:
+            current = current[p]
+        if current == value:
+            continue
+        key = ".".join(map(str, path))
+        if spec["type"] in ("number", "int"):
+            set_number(page, key, value)
+        elif spec["type"] in ("vec3", "rgb"):
+            for i, (c, v) in enumerate(zip(current, value)):
+                if c != v:
+                    set_number(page, f"{key}.{i}", v)
+        elif spec["type"] == "enum":
+            page.select_option(f'select[data-path="{key}"]', value)
+        elif spec["type"] == "bool":
+            page.locator(f'input[data-path="{key}"]').set_checked(value)
+
+
+def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
+    set_through_controls(page, load_scene(SCENES / "vertex-coarse-sphere.json"))
+    page.select_option("#view-mode", "split")
+    page.select_option("#compare", "vertex-fragment")
+    page.select_option("#split-layout", "wipe")       # the wipe: one object, each half its own
+    px = browser.pixels()
+    for name, cols in (("vertex-coarse-sphere", slice(0, 124)), ("fragment-coarse-sphere", slice(132, 256))):
+        golden, mask = (read_png(p) for p in golden_paths(SCENES / f"{name}.json"))
+        half = mask.copy()
+        keep = np.zeros_like(mask, bool)
+        keep[:, cols] = True
+        half[~keep & (mask == COVERED)] = 128            # compare this half only
+        fig = compare(px, golden, half)
+        assert fig["max_error"] <= 2 and fig["share_within"] >= 0.999, (name, describe(fig))
+    # the divider moves with the mouse
+    page.locator("#view").scroll_into_view_if_needed()
+    box = page.locator("#view").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + 10)
+    divider = page.locator("#divider").bounding_box()
+    page.mouse.move(divider["x"] + divider["width"] / 2, divider["y"] + 20)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
+    page.mouse.up()
+    page.wait_for_timeout(100)
+    assert "div=0.25" in page.evaluate("location.hash")
