@@ -2,23 +2,13 @@
 number box's value (normal and large text), a clamped box saying so, a light showing the fields its
 type uses, a colour swatch showing its colour, each colour channel's name beside its own box, and
 the view-and-camera group showing the real drawing size and a short renderer name."""
-import json
 import re
 
 import pytest
 
-from conftest import SERVER, drawer, open_all_groups
+from conftest import drawer, open_all_groups
+from helpers import open_at, open_en, state
 
-
-
-def state(page):
-    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
-
-
-def open_at(page, hash_text):
-    page.goto("about:blank")                  # a new document, not a hash change of the old one
-    page.goto(SERVER["url"] + "index.html#" + hash_text)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
 
 
 @pytest.mark.opens_page
@@ -53,14 +43,6 @@ def test_each_colour_channel_name_sits_beside_its_own_box(page, large):
             a, b = name.bounding_box(), box.bounding_box()
             assert abs((a["y"] + a["height"] / 2) - (b["y"] + b["height"] / 2)) <= 4, (key, channel, a, b)
             assert a["x"] + a["width"] <= b["x"] + 1, (key, channel, a, b)
-
-
-def open_en(browser, scene="all-terms.json", extra=""):
-    browser.console_errors.clear()
-    assert browser.open(f"{scene}#lang=en{extra}") is None
-    page = browser.page
-    open_all_groups(page)
-    return page
 
 
 def box(page, key):

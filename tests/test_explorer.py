@@ -11,6 +11,8 @@ import pytest
 from PIL import Image
 
 from conftest import assert_matches_golden, drawer, open_all_groups
+import helpers
+from helpers import open_en, state
 from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
@@ -23,10 +25,6 @@ CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff
                   "specular-phong", "specular-blinn-phong", "vertex-coarse-sphere", "several-lights",
                   "material-ruby", "shape-teapot-vertex", "non-uniform-scale", "shape-torus", "term-specular-only",
                   "shape-cube"]
-
-
-def state(page):
-    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
 
 
 def leaves(value, spec, path):
@@ -121,11 +119,7 @@ def test_url_round_trips_the_state(browser, page):
 
 
 def click_pixel(page, x, y):
-    box = page.locator("#view").bounding_box()
-    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
-    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
-    page.wait_for_function("window.lightingExplorer.probe !== undefined")
-    return page.evaluate("window.lightingExplorer.probe")
+    return helpers.click_pixel(page, x, y, until="window.lightingExplorer.probe !== undefined")
 
 
 @pytest.mark.parametrize("name", ["several-lights", "light-spot", "specular-phong", "attenuation-capped"])
@@ -589,14 +583,6 @@ def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, 
                   ["#s=" + json.dumps(typed).replace(" ", "") + "&lang=en", stale])
     page.wait_for_function("window.lightingExplorer.scene.material.shininess === 77", timeout=5000)
     assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
-
-
-def open_en(browser, scene="all-terms.json", extra=""):
-    browser.console_errors.clear()
-    assert browser.open(f"{scene}#lang=en{extra}") is None
-    page = browser.page
-    open_all_groups(page)
-    return page
 
 
 @pytest.mark.parametrize("tilt", [0, 45, 90])

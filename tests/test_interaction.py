@@ -2,7 +2,6 @@
 the object, touch (orbit, pinch, tap), reset scene, and each shape opening with a camera and a
 light that show it (defect 5). Everything through the page's real controls: keys, buttons, the
 mouse, touch events sent as a touch screen sends them."""
-import base64
 import json
 import math
 
@@ -10,29 +9,20 @@ import numpy as np
 import pytest
 
 from conftest import drawer, open_all_groups
+from helpers import open_at, pixels, state
 
 DEFAULT = "#s=%7B%7D&lang=en"     # the default scene (validate({})), outside the lesson
 
 
-def open_at(browser, page, hash_=DEFAULT):
-    page.goto("about:blank")
-    page.goto(browser.url + "index.html" + hash_)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+def open_blurred(page, hash_=DEFAULT):
+    """open_at (tests/helpers.py), with nothing focused: a key goes to the page's shortcuts."""
+    open_at(page, hash_.lstrip("#"))
     page.evaluate("document.activeElement && document.activeElement.blur()")
     return page
 
 
-def state(page):
-    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
-
-
 def steps(page):
     return page.evaluate("window.lightingExplorer.history")
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
 
 
 def drag_view(page, dx, dy, moves=8):
@@ -50,7 +40,7 @@ def drag_view(page, dx, dy, moves=8):
 
 @pytest.mark.opens_page
 def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_buttons(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     before = state(page)
     drag_view(page, 120, 40)
     after = state(page)
@@ -72,7 +62,7 @@ def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_button
 
 @pytest.mark.opens_page
 def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     open_all_groups(page)
     before = state(page)
     slider = page.locator('[data-path="camera.fov_y"][data-role="slider"]')
@@ -96,7 +86,7 @@ def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, 
 
 @pytest.mark.opens_page
 def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     page.keyboard.press("a")
     assert state(page)["terms"]["ambient"] is False
     open_all_groups(page)
@@ -111,7 +101,7 @@ def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
 
 @pytest.mark.opens_page
 def test_the_history_is_bounded(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     for i in range(110):
         page.keyboard.press("a" if i % 2 else "d")    # two paths in turn: each press is a step
     assert steps(page)["undo"] == 100
@@ -142,7 +132,7 @@ def angle_rate(page, which, wait_ms=900):
 
 @pytest.mark.opens_page
 def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     page.wait_for_timeout(100)                  # the URL of the opening written
     url, before, first = page.evaluate("window.lightingExplorer.url"), state(page), pixels(page)
     page.keyboard.press("p")
@@ -164,7 +154,7 @@ def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(br
 
 @pytest.mark.opens_page
 def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     drawer(page)
     page.locator("#turn-speed").fill("20")
     page.click("#play")
@@ -184,7 +174,7 @@ def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser
 
 @pytest.mark.opens_page
 def test_a_lesson_step_stops_the_animation(browser, page):
-    open_at(browser, page, "#step=1&lang=en")
+    open_blurred(page, "#step=1&lang=en")
     page.keyboard.press("p")
     page.wait_for_function("window.lightingExplorer.ui.playing && window.lightingExplorer.history.undo === 1")
     page.click("#lesson-next")
@@ -214,7 +204,7 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
         errors = []
         page.on("console", lambda m: m.type == "error" and errors.append(m.text))
         page.on("pageerror", lambda e: errors.append(str(e)))
-        open_at(browser, page)
+        open_blurred(page)
         cdp = context.new_cdp_session(page)
         box = page.locator("#view").bounding_box()
         cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] * 0.8
@@ -253,7 +243,7 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
 
 @pytest.mark.opens_page
 def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page):
-    open_at(browser, page, "#step=1&lang=en")
+    open_blurred(page, "#step=1&lang=en")
     page.click("#lesson-next")
     opened = state(page)
     page.keyboard.press("d")
@@ -271,7 +261,7 @@ def test_undo_stays_inside_a_lesson_step(browser, page):
     """Undo gave back the step before's scene under the next step's card (the caption of one step
     over another's scene). A step change is the clicker's, not an edit: undo and redo work within
     a step, and a new step starts with nothing to undo (PageUp goes back)."""
-    open_at(browser, page, "#step=4&lang=en")
+    open_blurred(page, "#step=4&lang=en")
     page.keyboard.press("s")                     # an edit in step 4
     assert steps(page)["undo"] == 1
     page.keyboard.press("PageDown")
@@ -305,7 +295,7 @@ def brightness_levels(rgb, background):
 @pytest.mark.parametrize("shape", ["plane", "cube", "torus", "teapot", "sphere"])
 @pytest.mark.opens_page
 def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
-    open_at(browser, page)
+    open_blurred(page)
     drawer(page).select_option('select[data-path="mesh.shape"]', "teapot" if shape == "sphere" else shape)
     if shape == "sphere":
         page.select_option('select[data-path="mesh.shape"]', "sphere")

@@ -2,7 +2,7 @@
 collected in Italian mode and in English mode, over the lesson's steps with every panel open; a
 word that the two modes share is English left over, unless it is one of the few names used as
 they are (the issue's list) or a word Italian shares with English (below, each with its reason)."""
-from conftest import SERVER
+from helpers import open_at
 import json
 import re
 
@@ -106,12 +106,6 @@ def test_the_speed_verdict_is_in_italian(browser):
     allowed = {w.lower() for w in NAMES | SHARED}
     assert not (words(it) & words(en)) - allowed, ((words(it) & words(en)) - allowed, it)
     assert "dettaglio" in it[0]
-
-
-def open_at(page, hash_text):
-    page.goto("about:blank")                  # a new document, not a hash change of the old one
-    page.goto(SERVER["url"] + "index.html#" + hash_text)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
 
 
 def test_italian_methods_in_the_compare_menu_and_the_speed_table(page):

@@ -2,11 +2,6 @@
 (what a presentation clicker sends), the arrows and the on-screen buttons; each step's scene,
 view, caption and first controls; the step in the URL; and the page served from a copy of web/
 by a plain static server (no route of the project's own)."""
-import base64
-
-import numpy as np
-
-from conftest import SERVER
 import json
 import shutil
 import socket
@@ -15,9 +10,11 @@ import sys
 import time
 import urllib.request
 
+import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
+from helpers import open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -199,21 +196,6 @@ def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
     assert "5" in button.inner_text() and button.inner_text() != ""
     button.click()
     assert page.evaluate("window.lightingExplorer.step") == 5
-
-
-def state(page):
-    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
-
-
-def open_at(page, hash_text):
-    page.goto("about:blank")                  # a new document, not a hash change of the old one
-    page.goto(SERVER["url"] + "index.html#" + hash_text)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
 
 
 @pytest.mark.opens_page

@@ -5,16 +5,13 @@ import json
 import numpy as np
 
 from conftest import SCENES, open_all_groups
+from helpers import state
 from test_explorer import click_pixel
 from reference.geometry import build_mesh
 from reference.render import COVERED, render, world_flat
 from reference.scene import load_scene
 
 OBJ = b"v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n"   # a square: two triangles
-
-
-def state(page):
-    return page.evaluate("window.lightingExplorer.scene")
 
 
 def test_import_of_a_scene_with_a_mesh_file_keeps_the_page(page, tmp_path):

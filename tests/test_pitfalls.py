@@ -2,7 +2,7 @@
 "pitfall | correct" (left with the pitfall's defines, right without), and says in both languages
 how much it changes the picture on this device; the line's numbers are held to this test's own
 measurement of the two halves read back from the canvas. "None" brings back what was there."""
-from conftest import SERVER
+from helpers import hook, open_at
 import json
 import re
 
@@ -106,16 +106,6 @@ def test_other_comparisons_draw_neither_half_with_the_pitfall(browser, page):
     assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]
     page.select_option("#view-mode", "single")
     assert "disegnata in tutta la vista" in page.locator(LINE).text_content()
-
-
-def hook(page, name):
-    return page.evaluate(f"window.lightingExplorer.{name}")
-
-
-def open_at(page, hash_text):
-    page.goto("about:blank")                  # a new document, not a hash change of the old one
-    page.goto(SERVER["url"] + "index.html#" + hash_text)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
 
 
 def test_each_pitfall_line_says_what_and_why_before_the_figures(page):

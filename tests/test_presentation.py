@@ -2,14 +2,13 @@
 screen with the equation beside it, the bar is one row, nothing is wider than its box, in normal
 and large text, Italian and English; the controls are in a drawer (button, key, focus, Esc);
 phones and tablets still work. The shares measured go to output/layout-shares.json."""
-import re
-
-from conftest import SERVER, open_all_groups
 import json
+import re
 from pathlib import Path
 
 import pytest
 
+from helpers import hook, open_at, open_en, state
 from reference.paths import ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -128,20 +127,6 @@ def test_large_text_scales_what_a_room_reads(browser, page):
         assert s["tick"] >= 10 and s["title"] >= 11, s                         # plot text not ~9 px
 
 
-def hook(page, name):
-    return page.evaluate(f"window.lightingExplorer.{name}")
-
-
-def state(page):
-    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
-
-
-def open_at(page, hash_text):
-    page.goto("about:blank")                  # a new document, not a hash change of the old one
-    page.goto(SERVER["url"] + "index.html#" + hash_text)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
-
-
 def black(page):
     """Whether the black layer covers the page: the element at the view's centre and at a corner."""
     return page.evaluate("""() => {
@@ -229,14 +214,6 @@ def test_the_status_line_names_both_halves_of_a_comparison(page, step, says):
     page.select_option("#view-mode", "single")
     status = page.locator("#status").inner_text()
     assert " | " not in status, status
-
-
-def open_en(browser, scene="all-terms.json", extra=""):
-    browser.console_errors.clear()
-    assert browser.open(f"{scene}#lang=en{extra}") is None
-    page = browser.page
-    open_all_groups(page)
-    return page
 
 
 def status(page):

@@ -1,12 +1,12 @@
 """The split view, through the page's own controls: two halves of the same scene, side by side or
 wiped, each whole (the torus not cropped), each labelled in the page's words; vertex against
 fragment shading side by side, held to the reference."""
-import base64
-import json
 
 import numpy as np
 
 from conftest import drawer, open_all_groups
+import helpers
+from helpers import pixels, state
 from reference.paths import SCENES
 from reference.render import COVERED
 from reference.scene import load_params, load_scene
@@ -15,25 +15,8 @@ from reference.tools.images import read_png
 
 
 
-def hook(page, name):
-    return page.evaluate(f"window.lightingExplorer.{name}")
-
-
-def state(page):
-    return json.loads(page.evaluate("JSON.stringify(window.lightingExplorer.scene)"))
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
-
-
 def click_pixel(page, x, y):
-    box = page.locator("#view").bounding_box()
-    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
-    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
-    page.wait_for_timeout(100)
-    return hook(page, "probe")
+    return helpers.click_pixel(page, x, y, settle_ms=100)
 
 
 def covered_columns(px):

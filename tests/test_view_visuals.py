@@ -2,7 +2,6 @@
 in the plane of N and L (and its download), the wireframe overlay (switch, `w` key, URL, lesson
 step 12) and "save image" (opaque PNG, optionally with the overlays). Each through the page's
 own controls: a click on the object, keys, the drawer's switches and buttons."""
-import base64
 import io
 import json
 import math
@@ -15,6 +14,7 @@ import pytest
 from PIL import Image
 
 from conftest import drawer, open_all_groups
+from helpers import pixels
 from reference.tools.images import read_png
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -23,11 +23,6 @@ VECTOR_RGB = {"N": (255, 255, 255), "L": (255, 217, 51), "V": (77, 204, 255), "R
 
 def hook(page, name):
     return page.evaluate(f"JSON.parse(JSON.stringify(window.lightingExplorer.{name}))")
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
 
 
 def click_pixel(page, x, y):
