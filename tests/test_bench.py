@@ -67,8 +67,13 @@ def test_bench_json_is_complete(bench):
         assert f"{name}: auto = " in stdout
     # A cube under a directional light with no specular term: one colour per face is the truth,
     # so flat shading meets 1/255 on the coarsest cube; on the shiny sphere it never does.
+    # (Which flat point is reported is the fastest that meets it: a timing, which a busy machine
+    # reorders, so the accuracy is asserted on the coarsest point itself.)
     cube = b["studies"]["diffuse-cube"]
-    assert cube["flat_meets"] is not None and cube["flat_meets"]["detail"] == min(p["detail"] for p in cube["points"])
+    coarsest = min(p["detail"] for p in cube["points"])
+    assert all(p["meets"] for p in cube["points"] if p["shading"] == "flat" and p["detail"] == coarsest)
+    flat_meeting = [p for p in cube["points"] if p["shading"] == "flat" and p["meets"]]
+    assert cube["flat_meets"] is not None and cube["flat_meets"] == min(flat_meeting, key=lambda p: p["frame_ms"])
     assert b["studies"]["shiny-sphere"]["flat_meets"] is None
     sc = b["scaling"]
     assert {p["shading"] for p in sc["triangles"]} == set(CONTRACT["shading_methods"]) and len(sc["pixels"]) >= 4
