@@ -1,8 +1,8 @@
 // common.js: what both sides of the peer benchmark share: the scene (validated by the page's own
 // scene.js), the mesh (the page's own geometry.js), the timing loop and the read-back. The side
 // (here.js: this page's renderer; threeside.js: three.js MeshPhongMaterial) only draws a frame.
-import { loadContext, parseScene } from "/js/scene.js";
-import { buildMesh, parseTeapot } from "/js/geometry.js";
+import { loadContext, parseScene } from "/js/scene/scene.js";
+import { buildMesh, parseTeapot } from "/js/mesh/shapes.js";
 
 const side = new URLSearchParams(location.search).get("side");
 const canvas = document.querySelector("#view");

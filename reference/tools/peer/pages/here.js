@@ -1,8 +1,8 @@
 // here.js: this page's side of the peer benchmark, drawn by the page's own modules
-// (web/js/renderer.js, shaders.js, transforms.js): the code a user runs, no copy.
-import { Renderer } from "/js/renderer.js";
-import { loadShaderFiles } from "/js/shaders.js";
-import { shaderDefines } from "/js/transforms.js";
+// (web/js/gl/renderer.js, shaders.js, uniforms.js): the code a user runs, no copy.
+import { Renderer } from "/js/gl/renderer.js";
+import { loadShaderFiles } from "/js/gl/shaders.js";
+import { shaderDefines } from "/js/gl/uniforms.js";
 import { applyVariants, rendererFeatures } from "./variants.js";
 
 // The one place that knows the renderer's API: update it here when renderer.js changes.

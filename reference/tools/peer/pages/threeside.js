@@ -67,7 +67,7 @@ function light(l) {
 }
 
 export async function makeSide(canvas, scene, mesh) {
-  // The page's canvas attributes (web/js/renderer.js).
+  // The page's canvas attributes (web/js/gl/renderer.js).
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, alpha: true, premultipliedAlpha: false });
   renderer.setPixelRatio(1);
   renderer.setSize(scene.image.width, scene.image.height, false);
