@@ -67,8 +67,13 @@ def test_bench_json_is_complete(bench):
         assert f"{name}: auto = " in stdout
     # A cube under a directional light with no specular term: one colour per face is the truth,
     # so flat shading meets 1/255 on the coarsest cube; on the shiny sphere it never does.
+    # (Which flat point is reported is the fastest that meets it: a timing, which a busy machine
+    # reorders, so the accuracy is asserted on the coarsest point itself.)
     cube = b["studies"]["diffuse-cube"]
-    assert cube["flat_meets"] is not None and cube["flat_meets"]["detail"] == min(p["detail"] for p in cube["points"])
+    coarsest = min(p["detail"] for p in cube["points"])
+    assert all(p["meets"] for p in cube["points"] if p["shading"] == "flat" and p["detail"] == coarsest)
+    flat_meeting = [p for p in cube["points"] if p["shading"] == "flat" and p["meets"]]
+    assert cube["flat_meets"] is not None and cube["flat_meets"] == min(flat_meeting, key=lambda p: p["frame_ms"])
     assert b["studies"]["shiny-sphere"]["flat_meets"] is None
     sc = b["scaling"]
     assert {p["shading"] for p in sc["triangles"]} == set(CONTRACT["shading_methods"]) and len(sc["pixels"]) >= 4
@@ -78,6 +83,12 @@ def test_bench_json_is_complete(bench):
             assert row[shading]["general_ms"] > 0 and row[shading]["specialized_ms"] > 0
             assert row[shading]["same_picture"]             # specializing changes no pixel
     assert len(b["stability"]) == 12
+    # the frame-time readout against a synchronised measurement: recorded, both sides measured
+    ft = b["frame_time_readout"]
+    assert ft["method"] in ("gpu", "sync") and ft["tolerance"] == 0.25
+    assert len(ft["readouts_ms"]) == len(ft["synchronised_runs_ms"]) == 7 and ft["readout_ms"] > 0 and ft["synchronised_ms"] > 0
+    assert ft["within"] == (abs(ft["readout_ms"] - ft["synchronised_ms"]) <= 0.25 * ft["synchronised_ms"])
+    assert "frame-time readout (" in stdout
 
 
 @pytest.mark.gl

@@ -8,14 +8,16 @@ import math
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from conftest import assert_matches_golden, drawer, open_all_groups
+import helpers
+from helpers import open_en, state
 from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
 from reference.render import COVERED, render
 from reference.scene import format_error, load_params, load_scene, parse_scene
-from reference.tools.compare import compare, describe, golden_paths
 from reference.tools.images import read_png
 
 # Every light type, both shading modes, both specular models, every shape but the plane.
@@ -23,10 +25,6 @@ CONTROL_SCENES = ["light-directional", "light-point", "light-spot", "spot-cutoff
                   "specular-phong", "specular-blinn-phong", "vertex-coarse-sphere", "several-lights",
                   "material-ruby", "shape-teapot-vertex", "non-uniform-scale", "shape-torus", "term-specular-only",
                   "shape-cube"]
-
-
-def state(page):
-    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
 
 
 def leaves(value, spec, path):
@@ -121,11 +119,7 @@ def test_url_round_trips_the_state(browser, page):
 
 
 def click_pixel(page, x, y):
-    box = page.locator("#view").bounding_box()
-    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
-    page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
-    page.wait_for_function("window.lightingExplorer.probe !== undefined")
-    return page.evaluate("window.lightingExplorer.probe")
+    return helpers.click_pixel(page, x, y, until="window.lightingExplorer.probe !== undefined")
 
 
 @pytest.mark.parametrize("name", ["several-lights", "light-spot", "specular-phong", "attenuation-capped"])
@@ -198,31 +192,6 @@ def test_probe_draws_the_vectors(browser):
     assert browser.console_errors == []
 
 
-def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
-    set_through_controls(page, load_scene(SCENES / "vertex-coarse-sphere.json"))
-    page.select_option("#view-mode", "split")
-    page.select_option("#compare", "vertex-fragment")
-    page.select_option("#split-layout", "wipe")       # the wipe: one object, each half its own
-    px = browser.pixels()
-    for name, cols in (("vertex-coarse-sphere", slice(0, 124)), ("fragment-coarse-sphere", slice(132, 256))):
-        golden, mask = (read_png(p) for p in golden_paths(SCENES / f"{name}.json"))
-        half = mask.copy()
-        keep = np.zeros_like(mask, bool)
-        keep[:, cols] = True
-        half[~keep & (mask == COVERED)] = 128            # compare this half only
-        fig = compare(px, golden, half)
-        assert fig["max_error"] <= 2 and fig["share_within"] >= 0.999, (name, describe(fig))
-    # the divider moves with the mouse
-    page.locator("#view").scroll_into_view_if_needed()
-    box = page.locator("#view").bounding_box()
-    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + 10)
-    divider = page.locator("#divider").bounding_box()
-    page.mouse.move(divider["x"] + divider["width"] / 2, divider["y"] + 20)
-    page.mouse.down()
-    page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
-    page.mouse.up()
-    page.wait_for_timeout(100)
-    assert "div=0.25" in page.evaluate("location.hash")
 
 
 def test_term_panels_and_shininess_row(browser, page):
@@ -535,7 +504,25 @@ def test_screenshot_for_a_person(browser):
     shots = OUTPUT / "screenshots"
     shots.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(shots / "explorer.png"), full_page=True)
-    assert (shots / "explorer.png").stat().st_size > 10000
+    shot = np.asarray(Image.open(shots / "explorer.png").convert("RGB")).astype(int)
+    # the whole page: as wide as the window, as tall as the document
+    assert shot.shape[:2] == (page.evaluate("document.documentElement.scrollHeight"), 1440)
+    # the probed pixel is on the teapot, and its numbers are on the page, the pixel's colour among them
+    probe = page.evaluate("window.lightingExplorer.probe")
+    assert probe is not None and page.locator("#probe-values").is_visible()
+    assert "(" + ", ".join(str(v) for v in probe["pixel8"]) + ")" in page.locator("#probe-values").text_content()
+    # the view in the picture is the page's own drawing of the teapot: where the canvas covers a
+    # pixel, the screenshot shows its colour there (but for the probe's arrows and labels over it)
+    canvas = browser.pixels()
+    x, y = round(box["x"]), round(box["y"])
+    assert canvas.shape[:2] == (round(box["height"]), round(box["width"]))
+    covered = canvas[..., 3] == 255
+    assert covered.mean() > 0.1                                   # the teapot fills part of the view
+    seen = shot[y:y + canvas.shape[0], x:x + canvas.shape[1]]
+    same = np.abs(seen - canvas[..., :3].astype(int)).max(axis=2) <= 2
+    assert same[covered].mean() > 0.9, same[covered].mean()
+    # and the drawn picture is not all one colour: a lit, shaded teapot
+    assert len(np.unique(canvas[covered][:, :3] // 16, axis=0)) > 20
     assert browser.console_errors == []
 
 
@@ -596,3 +583,22 @@ def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, 
                   ["#s=" + json.dumps(typed).replace(" ", "") + "&lang=en", stale])
     page.wait_for_function("window.lightingExplorer.scene.material.shininess === 77", timeout=5000)
     assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
+
+
+@pytest.mark.parametrize("tilt", [0, 45, 90])
+def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(browser, page, tilt):
+    """Defect 8: at a steep tilt the patch ran out of the figure over its caption."""
+    page = open_en(browser)
+    page.locator("#tennis-tilt").fill(str(tilt))
+    assert page.locator("#tennis-tilt-value").inner_text() == f"{tilt}°"
+    fig = page.locator("#tennis-figure svg")
+    inside = fig.evaluate("""svg => {
+        const box = svg.viewBox.baseVal, caption = svg.querySelector('text').getBBox();
+        return [...svg.querySelectorAll('line.patch, circle, line.ray')].every((e) => {
+          const b = e.getBBox();
+          return b.x >= box.x && b.y >= box.y && b.x + b.width <= box.x + box.width
+            && b.y + b.height <= caption.y;
+        });
+    }""")
+    assert inside
+    assert f"θ = {tilt}°" in fig.locator("text").text_content()

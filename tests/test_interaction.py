@@ -2,7 +2,6 @@
 the object, touch (orbit, pinch, tap), reset scene, and each shape opening with a camera and a
 light that show it (defect 5). Everything through the page's real controls: keys, buttons, the
 mouse, touch events sent as a touch screen sends them."""
-import base64
 import json
 import math
 
@@ -10,29 +9,20 @@ import numpy as np
 import pytest
 
 from conftest import drawer, open_all_groups
+from helpers import open_at, pixels, state
 
 DEFAULT = "#s=%7B%7D&lang=en"     # the default scene (validate({})), outside the lesson
 
 
-def open_at(browser, page, hash_=DEFAULT):
-    page.goto("about:blank")
-    page.goto(browser.url + "index.html" + hash_)
-    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+def open_blurred(page, hash_=DEFAULT):
+    """open_at (tests/helpers.py), with nothing focused: a key goes to the page's shortcuts."""
+    open_at(page, hash_.lstrip("#"))
     page.evaluate("document.activeElement && document.activeElement.blur()")
     return page
 
 
-def state(page):
-    return page.evaluate("JSON.parse(JSON.stringify(window.lightingExplorer.scene))")
-
-
 def steps(page):
     return page.evaluate("window.lightingExplorer.history")
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
 
 
 def drag_view(page, dx, dy, moves=8):
@@ -48,8 +38,9 @@ def drag_view(page, dx, dy, moves=8):
 # ---------------------------------------------------------------------------------------------
 # Undo / redo
 
+@pytest.mark.opens_page
 def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_buttons(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     before = state(page)
     drag_view(page, 120, 40)
     after = state(page)
@@ -69,8 +60,9 @@ def test_one_drag_of_the_camera_is_one_step_undone_and_redone_by_keys_and_button
     assert state(page) == after
 
 
+@pytest.mark.opens_page
 def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     open_all_groups(page)
     before = state(page)
     slider = page.locator('[data-path="camera.fov_y"][data-role="slider"]')
@@ -92,8 +84,9 @@ def test_one_slider_movement_is_one_step_and_a_new_edit_drops_the_redo(browser, 
     assert page.locator("#redo").is_disabled()
 
 
+@pytest.mark.opens_page
 def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     page.keyboard.press("a")
     assert state(page)["terms"]["ambient"] is False
     open_all_groups(page)
@@ -106,8 +99,9 @@ def test_ctrl_z_in_a_number_box_is_the_box_s_own(browser, page):
     assert state(page)["terms"]["ambient"] is True
 
 
+@pytest.mark.opens_page
 def test_the_history_is_bounded(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     for i in range(110):
         page.keyboard.press("a" if i % 2 else "d")    # two paths in turn: each press is a step
     assert steps(page)["undo"] == 100
@@ -136,8 +130,9 @@ def angle_rate(page, which, wait_ms=900):
     return d / ((t1[0] - t0[0]) / 1000)
 
 
+@pytest.mark.opens_page
 def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     page.wait_for_timeout(100)                  # the URL of the opening written
     url, before, first = page.evaluate("window.lightingExplorer.url"), state(page), pixels(page)
     page.keyboard.press("p")
@@ -157,8 +152,9 @@ def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(br
     assert state(page) == before
 
 
+@pytest.mark.opens_page
 def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser, page):
-    open_at(browser, page)
+    open_blurred(page)
     drawer(page)
     page.locator("#turn-speed").fill("20")
     page.click("#play")
@@ -176,8 +172,9 @@ def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser
     assert page.get_attribute("#play", "aria-pressed") == "false"
 
 
+@pytest.mark.opens_page
 def test_a_lesson_step_stops_the_animation(browser, page):
-    open_at(browser, page, "#step=1&lang=en")
+    open_blurred(page, "#step=1&lang=en")
     page.keyboard.press("p")
     page.wait_for_function("window.lightingExplorer.ui.playing && window.lightingExplorer.history.undo === 1")
     page.click("#lesson-next")
@@ -207,7 +204,7 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
         errors = []
         page.on("console", lambda m: m.type == "error" and errors.append(m.text))
         page.on("pageerror", lambda e: errors.append(str(e)))
-        open_at(browser, page)
+        open_blurred(page)
         cdp = context.new_cdp_session(page)
         box = page.locator("#view").bounding_box()
         cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] * 0.8
@@ -244,8 +241,9 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
 # ---------------------------------------------------------------------------------------------
 # Reset scene
 
+@pytest.mark.opens_page
 def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page):
-    open_at(browser, page, "#step=1&lang=en")
+    open_blurred(page, "#step=1&lang=en")
     page.click("#lesson-next")
     opened = state(page)
     page.keyboard.press("d")
@@ -258,11 +256,12 @@ def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page
     assert state(page) == edited
 
 
+@pytest.mark.opens_page
 def test_undo_stays_inside_a_lesson_step(browser, page):
     """Undo gave back the step before's scene under the next step's card (the caption of one step
     over another's scene). A step change is the clicker's, not an edit: undo and redo work within
     a step, and a new step starts with nothing to undo (PageUp goes back)."""
-    open_at(browser, page, "#step=4&lang=en")
+    open_blurred(page, "#step=4&lang=en")
     page.keyboard.press("s")                     # an edit in step 4
     assert steps(page)["undo"] == 1
     page.keyboard.press("PageDown")
@@ -294,8 +293,9 @@ def brightness_levels(rgb, background):
 
 
 @pytest.mark.parametrize("shape", ["plane", "cube", "torus", "teapot", "sphere"])
+@pytest.mark.opens_page
 def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
-    open_at(browser, page)
+    open_blurred(page)
     drawer(page).select_option('select[data-path="mesh.shape"]', "teapot" if shape == "sphere" else shape)
     if shape == "sphere":
         page.select_option('select[data-path="mesh.shape"]', "sphere")
@@ -307,3 +307,135 @@ def test_each_shape_picked_shows_its_faces_lit(browser, page, shape):
         assert lum.mean() > 60
     else:                    # the faces turned to the light differ
         assert levels >= 3, levels
+
+
+def test_n_switches_phong_and_blinn_phong(page):
+    model = state(page)["specular_model"]
+    page.keyboard.press("n")
+    assert state(page)["specular_model"] == ({"phong": "blinn-phong", "blinn-phong": "phong"}[model])
+    page.keyboard.press("n")
+    assert state(page)["specular_model"] == model
+
+
+def test_the_help_lists_the_new_keys_in_both_languages(page):
+    page.keyboard.press("h")
+    entries = lambda: dict(zip(page.locator("#shortcut-list dt").all_inner_texts(), page.locator("#shortcut-list dd").all_inner_texts()))
+    it = entries()
+    assert "Phong" in it["n"] and "b" not in it
+    assert "nero" in it["b, ."]
+    assert "lezione" in it["PageDown / PageUp"]
+    assert it["clic sull'oggetto"] == "sonda il pixel"
+    assert it["v"] == "per fragment / per vertice / piatta"
+    page.keyboard.press("l")
+    en = entries()
+    assert "black" in en["b, ."] and "lesson step" in en["PageDown / PageUp"]
+    assert en["click the object"] == "probe the pixel"
+
+
+def open_drawer(page):
+    if page.get_attribute("#drawer-button", "aria-expanded") != "true":
+        page.click("#drawer-button")
+    page.evaluate("document.querySelectorAll('#drawer details').forEach((d) => { d.open = true; })")
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+
+
+def close_drawer(page):
+    if page.get_attribute("#drawer-button", "aria-expanded") == "true":
+        page.click("#drawer-close")
+
+
+def set_number(page, key, value):
+    box = page.locator(f'[data-path="{key}"][data-role="number"]')
+    box.fill(str(value))
+    box.blur()
+
+
+def test_handles_stay_inside_the_view_and_a_click_on_one_probes(browser, page):
+    view = page.locator("#view").bounding_box()
+    open_drawer(page)
+    page.select_option('select[data-path="lights.0.type"]', "point")
+    for position in ([0, 0, 3.5], [6, 6, 1], [-20, 0, 0]):       # in front, off the top right, far off
+        for axis, v in enumerate(position):
+            set_number(page, f"lights.0.position.{axis}", v)
+        for g in page.locator(".gizmo").all():
+            b = g.bounding_box()
+            cx, cy = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
+            assert view["x"] <= cx <= view["x"] + view["width"] and view["y"] <= cy <= view["y"] + view["height"]
+    close_drawer(page)
+    page.select_option("#view-mode", "single")
+    open_drawer(page)
+    for axis, v in enumerate([0.2, 0.1, 3.0]):                     # the handle over the sphere
+        set_number(page, f"lights.0.position.{axis}", v)
+    close_drawer(page)
+    handle = page.locator('.gizmo[data-light="0"][data-role="main"]').bounding_box()
+    before = state(page)["lights"][0]["position"]
+    page.mouse.click(handle["x"] + handle["width"] / 2, handle["y"] + handle["height"] / 2)
+    page.wait_for_timeout(100)
+    assert page.evaluate("window.lightingExplorer.probe") is not None     # the click probed
+    assert page.locator(".vector-label").count() >= 3
+    assert state(page)["lights"][0]["position"] == before                 # and moved nothing
+    page.keyboard.press("k")                                               # the switch hides them
+    assert page.locator(".gizmo").count() == 0
+    open_drawer(page)
+    page.check("#show-handles")
+    assert page.locator(".gizmo").count() >= 1
+
+
+def test_the_wheel_scrolls_the_page_and_zooms_only_when_asked(browser):
+    browser.console_errors.clear()
+    page = browser.page
+    page.set_viewport_size({"width": 390, "height": 844})              # a page that scrolls
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+    box = page.locator("#view").bounding_box()
+    eye = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.wheel(0, 300)
+    page.wait_for_timeout(200)
+    assert page.evaluate("scrollY") > 0                                 # the page scrolled
+    assert state(page)["camera"]["eye"] == eye                          # and the camera stayed
+    assert browser.console_errors == []
+
+
+def test_zooming_in_never_enters_the_object(browser, page):
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + 10, box["y"] + 10)                      # the view takes the focus
+    assert page.evaluate("document.activeElement.id") == "view"
+    eye0 = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    for _ in range(40):
+        page.mouse.wheel(0, -600)
+    page.wait_for_timeout(200)
+    eye = state(page)["camera"]["eye"]
+    assert math.dist(eye, [0, 0, 0]) < math.dist(eye0, [0, 0, 0])      # it did zoom
+    assert math.dist(eye, [0, 0, 0]) > 1.0                              # the unit sphere's outside
+    px = browser.pixels()
+    assert (px[..., :3].max(-1) > 30).mean() > 0.5                      # a lit surface, not black
+    page.keyboard.down("Control")                                       # Ctrl+wheel (a pinch) zooms too
+    page.locator("#drawer-button").focus()
+    page.mouse.wheel(0, 600)
+    page.keyboard.up("Control")
+    page.wait_for_timeout(100)
+    assert math.dist(state(page)["camera"]["eye"], [0, 0, 0]) > math.dist(eye, [0, 0, 0])
+
+
+def test_shortcuts_work_after_a_menu_or_a_slider_but_not_in_a_text_box(browser, page):
+    page.locator("#view-mode").focus()                                   # a menu used by keyboard
+    page.keyboard.press("ArrowDown")
+    assert page.locator("#view-mode").input_value() == "split"
+    assert page.evaluate("document.activeElement.id") == "view-mode"
+    ambient = state(page)["terms"]["ambient"]
+    page.keyboard.press("a")
+    assert state(page)["terms"]["ambient"] != ambient
+    assert page.locator("#view-mode").input_value() == "split"           # the menu did not jump
+    open_drawer(page)
+    slider = page.locator('[data-path="material.shininess"][data-role="slider"]')
+    slider.focus()
+    slider.press("ArrowRight")
+    page.keyboard.press("v")
+    assert state(page)["shading"] == "vertex"
+    box = page.locator('[data-path="material.shininess"][data-role="number"]')
+    box.focus()
+    page.keyboard.press("v")                                             # a letter typed in a box
+    assert state(page)["shading"] == "vertex"

@@ -2,7 +2,6 @@
 in the plane of N and L (and its download), the wireframe overlay (switch, `w` key, URL, lesson
 step 12) and "save image" (opaque PNG, optionally with the overlays). Each through the page's
 own controls: a click on the object, keys, the drawer's switches and buttons."""
-import base64
 import io
 import json
 import math
@@ -11,9 +10,11 @@ import urllib.parse
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from conftest import drawer, open_all_groups
+from helpers import pixels
 from reference.tools.images import read_png
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -22,11 +23,6 @@ VECTOR_RGB = {"N": (255, 255, 255), "L": (255, 217, 51), "V": (77, 204, 255), "R
 
 def hook(page, name):
     return page.evaluate(f"JSON.parse(JSON.stringify(window.lightingExplorer.{name}))")
-
-
-def pixels(page):
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
 
 
 def click_pixel(page, x, y):
@@ -74,6 +70,7 @@ def assert_labels_apart(page):
             assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], (a, b)
 
 
+@pytest.mark.opens_page
 def test_the_probe_draws_thick_arrows_with_heads_and_apart_labels(browser, page):
     page = open_with(browser, scene_hash(SHINY, res="scene"))
     before = pixels(page)
@@ -116,6 +113,7 @@ def diagram_file(page, tmp_path):
     return path
 
 
+@pytest.mark.opens_page
 def test_the_diagram_in_the_plane_of_n_and_l(browser, page, tmp_path):
     page = open_with(browser, scene_hash(SHINY, res="scene"))
     assert page.locator("#probe-diagram").is_hidden()
@@ -171,6 +169,7 @@ def changed(a, b):
     return int((np.abs(a.astype(int) - b.astype(int)).max(-1) > 0).sum())
 
 
+@pytest.mark.opens_page
 def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
     page = open_with(browser, scene_hash(COARSE))
     off = pixels(page)
@@ -211,6 +210,7 @@ def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
     assert hook(page, "ui")["wire"] is True and page.is_checked("#show-wire")
 
 
+@pytest.mark.opens_page
 def test_lesson_step_12_turns_the_wireframe_on(browser, page):
     page = open_with(browser, "step=11")
     assert hook(page, "ui")["wire"] is False
@@ -241,6 +241,7 @@ def saved_image(page, tmp_path, name):
 BACKGROUND = [0.2, 0.35, 0.6]     # no channel at a rounding tie (x.5 of 255)
 
 
+@pytest.mark.opens_page
 def test_save_image_is_opaque_and_can_hold_the_overlays(browser, page, tmp_path):
     scene = {**SHINY, "image": {"background": BACKGROUND}}
     page = open_with(browser, scene_hash(scene))
@@ -285,6 +286,7 @@ def test_the_background_chosen_in_the_controls_shows_in_the_view(browser, page):
     assert np.abs(shot[4, 4].astype(int) - expected).max() <= 1, (shot[4, 4].tolist(), expected)
 
 
+@pytest.mark.opens_page
 def test_save_image_with_overlays_in_the_lesson_holds_its_title(browser, page, tmp_path):
     page = open_with(browser, "step=12")
     drawer(page)
