@@ -117,20 +117,29 @@ def test_the_history_is_bounded(browser, page):
 # ---------------------------------------------------------------------------------------------
 # Animation
 
-ANGLE = """() => { const s = window.lightingExplorer.scene, d = s.lights[0].direction;
-  return [performance.now(), Math.atan2(d[0], d[2]) * 180 / Math.PI, s.transform.rotate[1]]; }"""
+# The light's direction and the object's turn, sampled in animation frames just after the
+# animation's own tick (its callback was registered first for each frame, so it has already run), with
+# that frame's timestamp: the same clock the animation turns by. A busy machine gives fewer, longer
+# frames, not a wrong rate (view/animation.js turns by speed times each frame's interval, up to 1 s).
+ANGLE_IN_FRAMES = """(frames) => new Promise((done) => {
+  const out = [];
+  const sample = (time) => {
+    const s = window.lightingExplorer.scene, d = s.lights[0].direction;
+    out.push([time, Math.atan2(d[0], d[2]) * 180 / Math.PI, s.transform.rotate[1]]);
+    if (out.length > frames) done(out); else requestAnimationFrame(sample);
+  };
+  requestAnimationFrame(() => requestAnimationFrame(sample));
+})"""
 
 
-def angle_rate(page, which, wait_ms=900):
-    """Degrees per second of the light's direction (which=1) or the object's rotate[1] (which=2)."""
-    t0 = page.evaluate(ANGLE)
-    page.wait_for_timeout(wait_ms)
-    t1 = page.evaluate(ANGLE)
-    d = (t1[which] - t0[which] + 540) % 360 - 180
-    return d / ((t1[0] - t0[0]) / 1000)
+def angle_rate(page, which, frames=20):
+    """Degrees per second of the light's direction (which=1) or the object's rotate[1] (which=2),
+    over `frames` animation frames, by the frames' own timestamps."""
+    samples = page.evaluate(ANGLE_IN_FRAMES, frames)
+    turned = sum((b[which] - a[which] + 540) % 360 - 180 for a, b in zip(samples, samples[1:]))
+    return turned / ((samples[-1][0] - samples[0][0]) / 1000)
 
 
-@pytest.mark.opens_page
 def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):
     open_blurred(page)
     page.wait_for_timeout(100)                  # the URL of the opening written
@@ -162,8 +171,8 @@ def test_the_speed_control_sets_the_rate_and_the_object_can_turn_instead(browser
     slow = angle_rate(page, 1)
     page.locator("#turn-speed").fill("80")
     fast = angle_rate(page, 1)
-    print(f"light: {slow:.1f} and {fast:.1f} degrees/s at speeds 20 and 80")
-    assert abs(slow) > 0 and 3.0 < fast / slow < 5.0
+    print(f"light: {slow:.2f} and {fast:.2f} degrees/s at speeds 20 and 80")
+    assert abs(abs(slow) - 20) < 0.2 and abs(abs(fast) - 80) < 0.8      # the setting's degrees per second, within 1 %
     page.select_option("#turn", "object")
     lights = state(page)["lights"]
     turned = angle_rate(page, 2)
