@@ -98,3 +98,10 @@ def test_the_benchmark_pages_import_modules_that_exist():
     named = [(p.name, m.group(1)) for p in pages
              for m in re.finditer(r'from\s+"/js/([^"]+)"', p.read_text(encoding="utf-8"))]
     assert named and [(p, m) for p, m in named if m not in GRAPH] == []
+
+
+def test_one_way_to_copy_a_value():
+    """Deep copies are core/values.js's clone, not structuredClone or a JSON round trip typed again."""
+    copies = [m for m in GRAPH if m != "core/values.js"
+              and re.search(r"structuredClone\(|JSON\.parse\(JSON\.stringify\(", (JS / m).read_text(encoding="utf-8"))]
+    assert copies == []

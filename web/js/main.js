@@ -31,6 +31,7 @@ import { boundingSphere } from "./math/bounds.js";
 import { createHistory } from "./scene/history.js";
 import { createAnimation, setupAnimationControls } from "./view/animation.js";
 import { createPitfalls } from "./lesson/pitfalls.js";
+import { clone } from "./core/values.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -137,7 +138,7 @@ async function start() {
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close") });
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
-  $("#reset-scene").addEventListener("click", () => store.restoreScene(structuredClone(store.opened)));
+  $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
   // The key table's actions and places that are not the store's own (ui/keys.js).

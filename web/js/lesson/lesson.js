@@ -6,6 +6,7 @@
 // null outside the lesson), so it is in the URL like the others (scene/io.js).
 import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
 import { say } from "../ui/i18n.js";
+import { clone } from "../core/values.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
@@ -66,7 +67,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   function goTo(n) {
     if (!count) return;
     n = Math.max(1, Math.min(count, n));
-    store.loadScene(structuredClone(lesson.steps[n - 1].scene));
+    store.loadScene(clone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
     history.clear();          // the clicker's step is not an edit to undo: this step's edits are
     store.flush();            // the controls rebuilt and the view drawn before the probe looks

@@ -13,6 +13,7 @@ import { stepSettings } from "../lesson/lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "../mesh/open.js";
 import { snapshot } from "../view/snapshot.js";
 import { download } from "../ui/download.js";
+import { clone } from "../core/values.js";
 
 // The one call to the validator, on a scene's JSON text (its size and nesting checked first): always
 // a valid scene (the default wherever the text was wrong), `unreadable` when nothing of the text
@@ -41,7 +42,7 @@ export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
     const r = read(SETTING.step, { steps: lesson.steps.length });
     if (!r.problem) {
       ui = stepSettings(lesson, r.value);
-      if (sceneText === null) found = JSON.parse(JSON.stringify(lesson.steps[r.value - 1].scene));
+      if (sceneText === null) found = clone(lesson.steps[r.value - 1].scene);
     }
   }
   if (sceneText !== null) {
@@ -72,7 +73,7 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const lang = () => readSetting(SETTING.lang, decodeHash(location.hash).ui[SETTING.lang.url]).value ?? SETTING.lang.default;
   const file = new URLSearchParams(location.search).get("scene");
   if (!file && !location.hash && lesson.steps.length) {
-    return { scene: JSON.parse(JSON.stringify(lesson.steps[0].scene)), ui: stepSettings(lesson, 1), problems };
+    return { scene: clone(lesson.steps[0].scene), ui: stepSettings(lesson, 1), problems };
   }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
