@@ -6,7 +6,8 @@ import json
 
 import numpy as np
 
-from conftest import SERVER, open_all_groups
+from conftest import SERVER, drawer, open_all_groups
+from reference.scene import load_params
 
 
 def hook(page, name):
@@ -55,3 +56,104 @@ def open_en(browser, scene="all-terms.json", extra=""):
     page = browser.page
     open_all_groups(page)
     return page
+
+
+# ---------------------------------------------------------------------------------------------
+# A scene set through the controls, as a person sets it
+
+def leaves(value, spec, path):
+    """(path, field spec, value) of every leaf of a validated scene, in params.json order."""
+    if spec["type"] == "object":
+        for f in spec["fields"]:
+            yield from leaves(value[f["key"]], f, path + [f["key"]])
+    elif spec["type"] == "list":
+        for i, item in enumerate(value):
+            yield from leaves(item, spec["item"], path + [i])
+    else:
+        yield path, spec, value
+
+
+def set_number(page, key, value):
+    box = page.locator(f'[data-path="{key}"][data-role="number"]')
+    box.fill(repr(float(value)) if not float(value).is_integer() else str(int(value)))
+    box.blur()
+
+
+def set_through_controls(page, scene):
+    """Drive the page's controls until its state is `scene` (a validated scene)."""
+    drawer(page).select_option("#resolution", "scene")
+    lights = len(state(page)["lights"])
+    while lights < len(scene["lights"]):
+        drawer(page).click('[data-action="add-light"]')
+        lights += 1
+    while lights > len(scene["lights"]):
+        page.click(f'[data-action="remove-light-{lights - 1}"]')
+        lights -= 1
+    open_all_groups(page)
+    # the shape first: picking one places the camera and the light for it (scene/shape-view.js), as a
+    # person picks the object and then adjusts the view
+    first = lambda leaf: leaf[0] != ["mesh", "shape"]
+    for path, spec, value in sorted(leaves(scene, load_params()["scene"], []), key=first):
+        if path[-1] in ("file",) or (path[0] == "material" and path[-1] == "preset"):
+            continue
+        current = state(page)
+        for p in path:
+            current = current[p]
+        if current == value:
+            continue
+        key = ".".join(map(str, path))
+        if spec["type"] in ("number", "int"):
+            set_number(page, key, value)
+        elif spec["type"] in ("vec3", "rgb"):
+            for i, (c, v) in enumerate(zip(current, value)):
+                if c != v:
+                    set_number(page, f"{key}.{i}", v)
+        elif spec["type"] == "enum":
+            page.select_option(f'select[data-path="{key}"]', value)
+        elif spec["type"] == "bool":
+            page.locator(f'input[data-path="{key}"]').set_checked(value)
+
+
+# ---------------------------------------------------------------------------------------------
+# What a person reads
+
+VISIBLE_TEXT = """([skip, attributes]) => {
+  const out = [];
+  const seen = (e) => e && e.checkVisibility();
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const e = n.parentElement;
+    if (n.textContent.trim() && seen(e) && !e.closest(skip)) out.push(n.textContent.trim());
+  }
+  for (const o of document.querySelectorAll('select option')) out.push(o.textContent.trim());
+  for (const e of document.querySelectorAll(attributes.map((a) => `[${a}]`).join(', '))) {
+    if (!seen(e) && !e.closest('svg')) continue;
+    for (const a of attributes) if (e.getAttribute(a)) out.push(e.getAttribute(a));
+  }
+  return out.filter(Boolean);
+}"""
+
+
+def visible_texts(page, skip="script, style", attributes=("title", "aria-label", "alt")):
+    """Every text the page shows now: visible text nodes (outside `skip`), every menu option, and
+    the `attributes` of visible elements (or of SVG figures'), trimmed."""
+    return page.evaluate(VISIBLE_TEXT, [skip, list(attributes)])
+
+
+# ---------------------------------------------------------------------------------------------
+# Import graphs (tests/test_layout.py for reference/, tests/test_js_layout.py for web/js/)
+
+def assert_no_cycle(edges):
+    """edges: {module: set of modules it imports}; fails naming the first cycle found."""
+    state = {}
+
+    def visit(m, trail):
+        if state.get(m) == "done":
+            return
+        assert state.get(m) != "open", "import cycle: " + " -> ".join(trail + [m])
+        state[m] = "open"
+        for t in sorted(edges.get(m, ())):
+            visit(t, trail + [m])
+        state[m] = "done"
+    for m in sorted(edges):
+        visit(m, [])

@@ -4,7 +4,6 @@ validators side by side, and the page's URL state and import control; the bounds
 through the reference, the EGL app and the page. A failing case is written to output/fuzz/
 (replay: see tests/fuzz_cases.py)."""
 import json
-import math
 import subprocess
 import sys
 from collections import Counter

@@ -2,7 +2,7 @@
 collected in Italian mode and in English mode, over the lesson's steps with every panel open; a
 word that the two modes share is English left over, unless it is one of the few names used as
 they are (the issue's list) or a word Italian shares with English (below, each with its reason)."""
-from helpers import open_at
+from helpers import open_at, visible_texts
 import json
 import re
 
@@ -31,21 +31,6 @@ SHARED = {
     "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
 }
 
-COLLECT = """() => {
-  const out = [];
-  const seen = (e) => e && e.checkVisibility();
-  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
-  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-    const e = n.parentElement;
-    if (n.textContent.trim() && seen(e) && !e.closest('script, math')) out.push(n.textContent.trim());
-  }
-  for (const o of document.querySelectorAll('select option')) out.push(o.textContent.trim());
-  for (const e of document.querySelectorAll('[title]')) if (seen(e)) out.push(e.title);
-  for (const e of document.querySelectorAll('img[alt]')) if (seen(e)) out.push(e.alt);
-  return out.filter(Boolean);
-}"""
-
-
 def texts(browser, lang):
     """Everything a person reads in `lang`, over the lesson's steps with every panel open."""
     page, out = browser.page, []
@@ -54,7 +39,7 @@ def texts(browser, lang):
         page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
         open_all_groups(page)
         page.evaluate("document.querySelector('#bench-box').open = true")   # under the open drawer: read, not clicked
-        found = page.evaluate(COLLECT)
+        found = visible_texts(page, skip="script, math", attributes=("title", "alt"))
         devices = [page.evaluate("window.lightingExplorer.rendererName"),      # the devices' own names
                    json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]]
         for d in devices:

@@ -17,6 +17,7 @@ import re
 
 import pytest
 
+from helpers import assert_no_cycle
 from reference.paths import WEB
 
 JS = WEB / "js"
@@ -57,18 +58,7 @@ def test_every_import_names_a_module_that_exists():
 
 
 def test_there_is_no_import_cycle():
-    state = {}
-
-    def visit(m, trail):
-        if state.get(m) == "done":
-            return
-        assert state.get(m) != "open", "import cycle: " + " -> ".join(trail + [m])
-        state[m] = "open"
-        for t in sorted(set(GRAPH[m])):
-            visit(t, trail + [m])
-        state[m] = "done"
-    for m in sorted(GRAPH):
-        visit(m, [])
+    assert_no_cycle({m: set(deps) for m, deps in GRAPH.items()})
 
 
 def reach(m):

@@ -5,7 +5,6 @@ keeps."""
 import json
 import re
 
-import pytest
 
 from reference.contract import CONTRACT
 from reference.paths import WEB

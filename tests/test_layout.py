@@ -6,6 +6,7 @@ import re
 
 import pytest
 
+from helpers import assert_no_cycle
 from reference.paths import ROOT
 
 PACKAGE = ROOT / "reference"
@@ -47,19 +48,7 @@ GRAPH = {module_name(p): imports(p) for p in MODULES}
 
 def test_there_is_no_import_cycle():
     known = set(GRAPH)
-    edges = {m: {t for t, _ in deps if t in known and t != m} for m, deps in GRAPH.items()}
-    state = {}
-
-    def visit(m, trail):
-        if state.get(m) == "done":
-            return
-        assert state.get(m) != "open", "import cycle: " + " -> ".join(trail + [m])
-        state[m] = "open"
-        for t in sorted(edges[m]):
-            visit(t, trail + [m])
-        state[m] = "done"
-    for m in sorted(edges):
-        visit(m, [])
+    assert_no_cycle({m: {t for t, _ in deps if t in known and t != m} for m, deps in GRAPH.items()})
 
 
 def test_no_private_name_crosses_a_module():

@@ -2,7 +2,6 @@
 controls reopens every setting of the table and the same picture, and no other module holds a copy
 of the table."""
 import base64
-import json
 import re
 
 import numpy as np

@@ -1,7 +1,6 @@
 """The GLSL files, the uniforms the harness and the page set, and the parameter file agree."""
 import re
 
-import numpy as np
 import pytest
 
 from reference.tools import egl_app as gl

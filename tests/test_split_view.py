@@ -4,12 +4,12 @@ fragment shading side by side, held to the reference."""
 
 import numpy as np
 
-from conftest import drawer, open_all_groups
+from conftest import drawer
 import helpers
-from helpers import pixels, state
+from helpers import pixels, set_through_controls, state
 from reference.paths import SCENES
 from reference.render import COVERED
-from reference.scene import load_params, load_scene
+from reference.scene import load_scene
 from reference.tools.compare import compare, describe, golden_paths
 from reference.tools.images import read_png
 
@@ -81,59 +81,6 @@ def test_split_labels_are_the_pages_words(browser, page):
     assert page.locator(".panel-label").all_text_contents() == ["piatta (una volta per triangolo)", "per vertice (Gouraud)"]
     drawer(page).select_option("#language", "en")
     assert page.locator(".panel-label").all_text_contents() == ["flat (once per triangle)", "per vertex (Gouraud)"]
-
-
-def leaves(value, spec, path):
-    """(path, field spec, value) of every leaf of a validated scene, in params.json order."""
-    if spec["type"] == "object":
-        for f in spec["fields"]:
-            yield from leaves(value[f["key"]], f, path + [f["key"]])
-    elif spec["type"] == "list":
-        for i, item in enumerate(value):
-            yield from leaves(item, spec["item"], path + [i])
-    else:
-        yield path, spec, value
-
-
-def set_number(page, key, value):
-    box = page.locator(f'[data-path="{key}"][data-role="number"]')
-    box.fill(repr(float(value)) if not float(value).is_integer() else str(int(value)))
-    box.blur()
-
-
-def set_through_controls(page, scene):
-    """Drive the page's controls until its state is `scene` (a validated scene)."""
-    drawer(page).select_option("#resolution", "scene")
-    lights = len(state(page)["lights"])
-    while lights < len(scene["lights"]):
-        drawer(page).click('[data-action="add-light"]')
-        lights += 1
-    while lights > len(scene["lights"]):
-        page.click(f'[data-action="remove-light-{lights - 1}"]')
-        lights -= 1
-    open_all_groups(page)
-    # the shape first: picking one places the camera and the light for it (scene/shape-view.js), as a
-    # person picks the object and then adjusts the view
-    first = lambda leaf: leaf[0] != ["mesh", "shape"]
-    for path, spec, value in sorted(leaves(scene, load_params()["scene"], []), key=first):
-        if path[-1] in ("file",) or (path[0] == "material" and path[-1] == "preset"):
-            continue
-        current = state(page)
-        for p in path:
-            current = current[p]
-        if current == value:
-            continue
-        key = ".".join(map(str, path))
-        if spec["type"] in ("number", "int"):
-            set_number(page, key, value)
-        elif spec["type"] in ("vec3", "rgb"):
-            for i, (c, v) in enumerate(zip(current, value)):
-                if c != v:
-                    set_number(page, f"{key}.{i}", v)
-        elif spec["type"] == "enum":
-            page.select_option(f'select[data-path="{key}"]', value)
-        elif spec["type"] == "bool":
-            page.locator(f'input[data-path="{key}"]').set_checked(value)
 
 
 def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):

@@ -1,8 +1,6 @@
 """Where methods fail. Each case: the project's output is finite and within the core tolerance of
 the float64 reference, and the naive variant's failure is measured, not assumed."""
-import math
 
-import numpy as np
 import pytest
 
 from reference.tools import stability

@@ -9,6 +9,7 @@ import re
 import pytest
 
 from conftest import open_all_groups
+from helpers import visible_texts
 
 from reference.paths import WEB
 
@@ -168,21 +169,6 @@ def test_a_missing_key_is_an_error(page):
     assert "noSuchKey" in said
 
 
-COLLECT = """() => {
-  const out = [];
-  const seen = (e) => e && e.checkVisibility();
-  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
-  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-    const e = n.parentElement;
-    if (n.textContent.trim() && seen(e) && !e.closest('script, style')) out.push(n.textContent.trim());
-  }
-  for (const o of document.querySelectorAll('select option')) out.push(o.textContent.trim());
-  for (const e of document.querySelectorAll('[title], [aria-label], img[alt]')) {
-    if (!seen(e) && !e.closest('svg')) continue;
-    for (const a of ['title', 'aria-label', 'alt']) if (e.getAttribute(a)) out.push(e.getAttribute(a));
-  }
-  return out.filter(Boolean);
-}"""
 TOKEN = re.compile(r"[A-Za-zÀ-ÿ]{2,}")
 
 
@@ -216,7 +202,7 @@ def test_no_visible_text_comes_from_elsewhere(browser, lang):
             page.keyboard.press("h")                     # the help, generated from the key table
             assert page.locator("#help").is_visible()
         device = page.evaluate("window.lightingExplorer.rendererName")   # the devices' own names
-        for text in page.evaluate(COLLECT):
+        for text in visible_texts(page):
             text = text.replace(device, "").replace(bench, "")
             for t in TOKEN.findall(text):
                 if t not in known:
