@@ -84,6 +84,41 @@ def browser():
     PAGE_LOADS["session"] = b.loads
 
 
+@pytest.fixture(scope="session")
+def lesson_texts(browser):
+    """lesson_texts(lang): what a person reads over every lesson step in `lang`, with every panel of
+    the controls open, walked once for the session (tests/test_italian.py and tests/test_words.py
+    read the same walk): [{step, plain, labelled, device}], `plain` the visible text, menu options,
+    titles and alt texts outside formulas, `labelled` every visible text with the aria-labels
+    too, and at step 1 the help (opened by its key) as well; `device` the renderer's own name."""
+    from helpers import visible_texts
+    walks = {}
+
+    def walk(lang):
+        if lang in walks:
+            return walks[lang]
+        page, out = browser.page, []
+        page.set_viewport_size({"width": 1280, "height": 720})
+        steps = len(json.loads((WEB / "lesson" / "lesson.json").read_text())["steps"])
+        for step in range(1, steps + 1):
+            page.goto(browser.url + f"index.html#step={step}&lang={lang}")
+            page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+            open_all_groups(page)
+            page.evaluate("document.querySelector('#bench-box').open = true")   # under the open drawer: read, not clicked
+            plain = visible_texts(page, skip="script, math", attributes=("title", "alt"))
+            if step == 1:
+                page.keyboard.press("h")                 # the help, generated from the key table
+                assert page.locator("#help").is_visible()
+            labelled = visible_texts(page)
+            if step == 1:
+                page.click("#help-close")                # the help closed: the next step's controls in reach
+            out.append({"step": step, "plain": plain, "labelled": labelled,
+                        "device": page.evaluate("window.lightingExplorer.rendererName")})
+        walks[lang] = out
+        return out
+    return walk
+
+
 @pytest.fixture
 def open_page(browser):
     """The page factory: open_page(address="", width=1280, height=720) loads index.html + address

@@ -2,7 +2,6 @@
 collected in Italian mode and in English mode, over the lesson's steps with every panel open; a
 word that the two modes share is English left over, unless it is one of the few names used as
 they are (the issue's list) or a word Italian shares with English (below, each with its reason)."""
-from helpers import open_at, visible_texts
 import json
 import re
 
@@ -31,18 +30,13 @@ SHARED = {
     "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
 }
 
-def texts(browser, lang):
+def texts(lesson_texts, lang):
     """Everything a person reads in `lang`, over the lesson's steps with every panel open."""
-    page, out = browser.page, []
-    for step in range(1, 13):
-        page.goto(browser.url + f"index.html#step={step}&lang={lang}")
-        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
-        open_all_groups(page)
-        page.evaluate("document.querySelector('#bench-box').open = true")   # under the open drawer: read, not clicked
-        found = visible_texts(page, skip="script, math", attributes=("title", "alt"))
-        devices = [page.evaluate("window.lightingExplorer.rendererName"),      # the devices' own names
-                   json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]]
-        for d in devices:
+    bench = json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]
+    out = []
+    for seen in lesson_texts(lang):
+        found = seen["plain"]
+        for d in (seen["device"], bench):              # the devices' own names
             found = [t.replace(d, "") for t in found]
         out += found
     return out
@@ -53,9 +47,8 @@ def words(items):
 
 
 @pytest.fixture(scope="module")
-def both(browser):
-    browser.page.set_viewport_size({"width": 1280, "height": 720})
-    return texts(browser, "it"), texts(browser, "en")
+def both(lesson_texts):
+    return texts(lesson_texts, "it"), texts(lesson_texts, "en")
 
 
 def test_italian_mode_shows_no_english(both):
@@ -73,21 +66,29 @@ def test_the_lecture_words_are_there(both):
         assert w in shown, w
 
 
-def measured_words(browser, lang):
+@pytest.fixture(scope="module")
+def measured(browser):
+    """'Measure here' run once in Italian at the lesson's speed step: the verdict and the table as
+    a person reads them in Italian, then in English after the key `l` (the panel words its result
+    again), and the table's column heads in Italian."""
     page = browser.page
-    page.goto(browser.url + f"index.html#step=12&lang={lang}")
+    page.goto(browser.url + "index.html#step=12&lang=it")
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
     if page.get_attribute("#drawer-button", "aria-expanded") == "true":   # the drawer lies over the side column
         page.click("#drawer-button")
     page.click("#measure")
-    page.wait_for_function("document.querySelector('#speed-result').textContent.length > 0", timeout=120000)
+    page.wait_for_function("document.querySelectorAll('#speed-table th').length > 0", timeout=120000)
     device = page.evaluate("window.lightingExplorer.rendererName")
-    return [page.locator(s).inner_text().replace(device, "") for s in ("#speed-result", "#speed-table")]
+    read = lambda: [page.locator(s).inner_text().replace(device, "") for s in ("#speed-result", "#speed-table")]
+    it, heads = read(), page.evaluate("[...document.querySelectorAll('#speed-table th')].map((e) => e.textContent)")
+    page.keyboard.press("l")
+    page.wait_for_function("window.lightingExplorer.ui.lang === 'en'")
+    return {"it": it, "en": read(), "heads": heads}
 
 
-def test_the_speed_verdict_is_in_italian(browser):
+def test_the_speed_verdict_is_in_italian(measured):
     """'Measure here' says its choice in the page's language (it said 'fragment at detail 4')."""
-    it, en = measured_words(browser, "it"), measured_words(browser, "en")
+    it, en = measured["it"], measured["en"]
     allowed = {w.lower() for w in NAMES | SHARED}
     assert not (words(it) & words(en)) - allowed, ((words(it) & words(en)) - allowed, it)
     assert "dettaglio" in it[0]
@@ -100,14 +101,8 @@ def test_italian_methods_in_the_compare_menu_and_the_speed_table(page):
     assert not [o for o in options if re.search(r"(^|\| )(vertex|fragment)\b", o)], options
 
 
-@pytest.mark.opens_page
-def test_italian_methods_in_the_measured_table(page):
-    open_at(page, "step=12&lang=it")                  # the lesson's speed step, as tests/test_italian.py
-    if page.get_attribute("#drawer-button", "aria-expanded") == "true":
-        page.click("#drawer-button")
-    page.click("#measure")
-    page.wait_for_function("document.querySelectorAll('#speed-table th').length > 0", timeout=120000)
-    heads = page.evaluate("[...document.querySelectorAll('#speed-table th')].map((e) => e.textContent)")
+def test_italian_methods_in_the_measured_table(measured):
+    heads = measured["heads"]
     assert "per vertice: ms" in heads and "per fragment: ms" in heads, heads
     assert not [h for h in heads if re.match(r"^(vertex|fragment) ms$", h)], heads
 

@@ -8,9 +8,6 @@ import re
 
 import pytest
 
-from conftest import open_all_groups
-from helpers import visible_texts
-
 from reference.paths import WEB
 
 I18N = WEB / "i18n"
@@ -187,26 +184,14 @@ def vocabulary(lang):
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
-def test_no_visible_text_comes_from_elsewhere(browser, lang):
-    page = browser.page
-    page.set_viewport_size({"width": 1280, "height": 720})
+def test_no_visible_text_comes_from_elsewhere(lesson_texts, lang):
     known = vocabulary(lang)
     bench = json.loads((WEB / "bench" / "bench.json").read_text())["machine"]["renderer_full"]
     strays = {}
-    for step in range(1, len(LESSON["steps"]) + 1):
-        page.goto(browser.url + f"index.html#step={step}&lang={lang}")
-        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
-        open_all_groups(page)
-        page.evaluate("document.querySelector('#bench-box').open = true")
-        if step == 1:
-            page.keyboard.press("h")                     # the help, generated from the key table
-            assert page.locator("#help").is_visible()
-        device = page.evaluate("window.lightingExplorer.rendererName")   # the devices' own names
-        for text in visible_texts(page):
-            text = text.replace(device, "").replace(bench, "")
+    for seen in lesson_texts(lang):
+        for text in seen["labelled"]:
+            text = text.replace(seen["device"], "").replace(bench, "")
             for t in TOKEN.findall(text):
                 if t not in known:
                     strays.setdefault(t, text)
-        if step == 1:
-            page.click("#help-close")                    # the help closed: the next step's controls in reach
     assert not strays, strays
