@@ -5,6 +5,7 @@ correct shader, and beside the pitfall's pixel it showed the correct pixel's num
 import re
 
 import numpy as np
+import pytest
 
 from conftest import drawer
 from reference.contract import CONTRACT
@@ -132,3 +133,36 @@ def test_in_pitfall_and_correct_the_dialog_shows_each_halfs_program(page):
         assert ": #define PITFALL_NO_GATE\n" in programs[0][name]
         assert ": #define PITFALL_NO_GATE\n" not in programs[1][name]
     close_sources(page)
+
+
+# Tab reaches nothing of the page outside the open dialog (past its last control the focus may leave
+# the page for the browser's own bar, where document.activeElement is the body).
+TAB_STAYS = """(dialog) => { const box = document.querySelector(dialog), e = document.activeElement;
+  return !e || e === document.body || box.contains(e); }"""
+
+
+def whole_in_view(page, selector):
+    """The element is on screen and on top at its centre (nothing covers it, nothing scrolls it away)."""
+    return page.evaluate("""(s) => { const e = document.querySelector(s), r = e.getBoundingClientRect();
+      const x = r.left + r.width / 2, y = r.top + r.height / 2;
+      return r.top >= 0 && r.bottom <= innerHeight && e.contains(document.elementFromPoint(x, y)); }""", selector)
+
+
+@pytest.mark.parametrize("how", ["shader", "help"])
+def test_a_dialog_opens_at_its_top_with_its_close_button_in_sight_and_keeps_the_tab(page, how):
+    """At projector size, the shader's source (the drawer's button) and the help (its key) open with
+    their title and their close button on screen, and Tab stays inside them while they are open."""
+    if how == "shader":
+        drawer(page).click("#shader-button")
+        dialog, title, close = "#shader-source", "#shader-title", "#shader-close"
+    else:
+        page.keyboard.press("h")
+        dialog, title, close = "#help", "#help-title", "#help-close"
+    assert page.locator(dialog).is_visible()
+    assert whole_in_view(page, title), "the dialog's title is scrolled away"
+    assert whole_in_view(page, close), "the close button is off screen"
+    for _ in range(12):
+        page.keyboard.press("Tab")
+        assert page.evaluate(TAB_STAYS, dialog), page.evaluate("document.activeElement.outerHTML.slice(0, 80)")
+    page.click(close)
+    assert page.locator(dialog).is_hidden()

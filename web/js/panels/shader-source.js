@@ -6,6 +6,7 @@ import { assemble } from "../gl/shaders.js";
 import { numbered } from "../gl/program.js";
 import { panelDefines } from "../view/frame.js";
 import { say } from "../ui/i18n.js";
+import { setModal } from "../ui/modal.js";
 
 // The two stages and their words.
 const SOURCES = [["shade.vert", (lang) => say(lang, "shaderVertex")], ["shade.frag", (lang) => say(lang, "shaderFragment")]];
@@ -56,13 +57,14 @@ export function createShaderSource({ store, frame, dialog, files, button, closeB
   function open() {
     frame.flush();                                            // the panels as the store is now
     fill();
-    dialog.hidden = false;
-    closeButton.focus();
+    setModal(dialog, true);
+    dialog.querySelector(".help-box").scrollTop = 0;          // opened at its title
+    closeButton.focus({ preventScroll: true });               // the close button stays in sight (style.css)
   }
 
   function close() {
     if (dialog.hidden) return;
-    dialog.hidden = true;
+    setModal(dialog, false);
     button.focus();
   }
 

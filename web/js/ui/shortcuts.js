@@ -2,12 +2,16 @@
 // lists them, and full screen. A key is a change of the store, as the control it stands for.
 import { LANGUAGES } from "./i18n.js";
 import { setupKeys, showHelp } from "./keys.js";
+import { setModal } from "./modal.js";
 import { CONTRACT } from "../scene/contract.js";
 import { resetCamera } from "../view/orbit.js";
 
 export function toggleHelp(show) {
   const help = document.querySelector("#help");
-  help.hidden = show === undefined ? !help.hidden : !show;
+  const open = show === undefined ? help.hidden : show;
+  if (open === !help.hidden) return;                          // as it is already
+  setModal(help, open);
+  if (!help.hidden) document.querySelector("#help-close").focus({ preventScroll: true });
 }
 
 export function toggleFullscreen() {
