@@ -8,10 +8,6 @@ import { CONTRACT } from "./scene/contract.js";
 import { aimLight, showShape } from "./scene/shape-view.js";
 import { DEFAULT_UI, SETTING, keysWhere } from "./scene/settings.js";
 
-// The settings a page starts with (a URL's hash may say otherwise: scene/io.js): scene/settings.js.
-export { DEFAULT_UI };
-export const DIVIDER_RANGE = SETTING.divider.range;
-
 // Settings whose change makes the probed numbers stale.
 const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
 

@@ -7,13 +7,12 @@
 // canvas's pixels, for an image that includes them (view/snapshot.js).
 import { valueWords, wordsIn } from "../ui/i18n.js";
 import { CONTRACT } from "../scene/contract.js";
-import { DIVIDER_RANGE } from "../store.js";
+import { SETTING, redrawnBy } from "../scene/settings.js";
 import { panels, probeSegments } from "./views.js";
 import { invert4, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
 import { ARROW_SIZES, arrowGeometry, spreadLabels } from "./arrows.js";
-import { redrawnBy } from "../scene/settings.js";
 
 // The store's topics the overlays show.
 const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
@@ -166,7 +165,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
 
   divider.addEventListener("pointerdown", (e) => {
     e.preventDefault();
-    const [lo, hi] = DIVIDER_RANGE;
+    const [lo, hi] = SETTING.divider.range;
     followPointer((ev) => store.set({ divider: Math.min(hi, Math.max(lo, placeIn(canvas, ev)[0])) }));
   });
   store.subscribe(SHOWN, place);
