@@ -1,13 +1,12 @@
 """The page tests' helpers, once (as trimesh's tests/generic.py): the explorer's state and canvas
 read through its test hook (web/js/testhook.js), a real click on one pixel of the view, the page
 opened as a new document at an address. The fixtures are in conftest.py."""
-import base64
 import json
 
-import numpy as np
 
 from conftest import SERVER, drawer, open_all_groups
 from reference.scene import load_params
+from reference.tools.browser import canvas_pixels
 
 
 def hook(page, name):
@@ -22,8 +21,7 @@ def state(page):
 
 def pixels(page):
     """(h, w, 4) uint8 of the canvas as the store is now, row 0 at the top."""
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4).copy()
+    return canvas_pixels(page)
 
 
 def click_pixel(page, x, y, until=None, settle_ms=0):

@@ -5,7 +5,7 @@ import json
 import numpy as np
 
 from conftest import SCENES, open_all_groups
-from helpers import state
+from helpers import pixels, state
 from test_explorer import click_pixel
 from reference.geometry import build_mesh
 from reference.render import COVERED, render, world_flat
@@ -26,8 +26,7 @@ def test_import_of_a_scene_with_a_mesh_file_keeps_the_page(page, tmp_path):
     assert state(page)["shading"] == "flat"
     assert page.locator("#controls select").count() > 0                 # the panel is whole
     page.wait_for_timeout(200)
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    assert px["width"] > 0
+    assert pixels(page).shape[0] > 0
 
 
 def test_import_of_a_scene_whose_mesh_file_is_missing_says_so(page, tmp_path):

@@ -1,21 +1,15 @@
 """The page's settings (web/js/scene/settings.js, one table): a link made through the page's own
 controls reopens every setting of the table and the same picture, and no other module holds a copy
 of the table."""
-import base64
 import re
 
 import numpy as np
 
 from conftest import drawer
+from helpers import pixels
 from reference.paths import WEB
 
 SIZE = {"width": 1280, "height": 720}
-
-
-def pixels_of(page):
-    """(h, w, 4) uint8 of that page's canvas, row 0 at the top."""
-    px = page.evaluate("window.lightingExplorer.readPixels()")
-    return np.frombuffer(base64.b64decode(px["base64"]), np.uint8).reshape(px["height"], px["width"], 4)
 
 
 def copied_link(page):
@@ -46,7 +40,7 @@ def test_a_link_to_a_wipe_comparison_reopens_as_a_wipe(browser, page):
         assert fresh.evaluate("window.lightingExplorer.ui.split") == "wipe"
         assert fresh.locator("#split-layout").input_value() == "wipe"
         assert fresh.locator("#divider").is_visible()
-        assert np.array_equal(pixels_of(fresh), pixels_of(page))
+        assert np.array_equal(pixels(fresh), pixels(page))
         assert errors == []
     finally:
         context.close()
@@ -87,7 +81,7 @@ def drag_divider(page, share):
 def click_the_object(page):
     """A click on the object, left of the divider, near the middle of what it covers there."""
     close_drawer(page)
-    px = pixels_of(page)
+    px = pixels(page)
     h, w = px.shape[:2]
     ys, xs = np.nonzero(px[..., 3] == 255)
     left = xs < ui(page)["divider"] * w - 4
@@ -158,7 +152,7 @@ def test_every_setting_set_through_the_controls_comes_back_through_a_copied_link
             if s["key"] in rounds and s["url"]:
                 assert now[s["key"]] != s["default"], (s["key"], now[s["key"]])
         url = copied_link(page)
-        scene, picture = page.evaluate("JSON.stringify(window.lightingExplorer.scene)"), pixels_of(page)
+        scene, picture = page.evaluate("JSON.stringify(window.lightingExplorer.scene)"), pixels(page)
         context, fresh, errors = reopened(browser, url)
         try:
             again = ui(fresh)
@@ -166,7 +160,7 @@ def test_every_setting_set_through_the_controls_comes_back_through_a_copied_link
                 want = now[s["key"]] if s["url"] else s["default"]
                 assert again[s["key"]] == want, (s["key"], again[s["key"]], want, url)
             assert fresh.evaluate("JSON.stringify(window.lightingExplorer.scene)") == scene
-            assert np.array_equal(pixels_of(fresh), picture)
+            assert np.array_equal(pixels(fresh), picture)
             assert errors == []
         finally:
             context.close()

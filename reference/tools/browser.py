@@ -2,6 +2,7 @@
 import base64
 import os
 import shutil
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +17,14 @@ CHROMIUM_ARGS = ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-s
 
 class BrowserError(RuntimeError):
     pass
+
+
+def canvas_pixels(page):
+    """(h, w, 4) uint8 of the explorer's canvas in that Playwright page as its store is now, row 0
+    at the top (the test hook's readPixels, which sends it deflated)."""
+    px = page.evaluate("window.lightingExplorer.readPixels()")
+    data = np.frombuffer(zlib.decompress(base64.b64decode(px["deflated"]), -15), np.uint8)
+    return data.reshape(px["height"], px["width"], 4).copy()
 
 
 # Where a Browser adds a line "PID COUNT", the pages it loaded, when it closes (tests/conftest.py sets
@@ -87,9 +96,7 @@ class Browser:
 
     def pixels(self):
         """(h, w, 4) uint8 of the page's canvas as it is now, row 0 at the top."""
-        px = self.page.evaluate("window.lightingExplorer.readPixels()")
-        data = np.frombuffer(base64.b64decode(px["base64"]), np.uint8)
-        return data.reshape(px["height"], px["width"], 4).copy()
+        return canvas_pixels(self.page)
 
     def renderer_info(self):
         return self.page.evaluate("""() => { const gl = document.createElement('canvas').getContext('webgl2');

@@ -4,14 +4,17 @@
 import { log } from "./ui/messages.js";
 import { SETTINGS } from "./scene/settings.js";
 
-// RGBA of the canvas as the store is now, row 0 at the top, as base64 (a quarter-million
-// numbers cross to a test harness much faster as one string).
-function readPixels(frame) {
+// RGBA of the canvas as the store is now, row 0 at the top, deflated (the browser's own raw
+// deflate) and then base64: a drawing is mostly runs of one colour, so a 2.6-MB canvas crosses to a
+// test harness as tens of kilobytes (zlib.decompress(data, -15) in Python undoes it).
+async function readPixels(frame) {
   frame.drawNow();
   const p = frame.renderer.readPixels();
+  const deflated = new Blob([p.data]).stream().pipeThrough(new CompressionStream("deflate-raw"));
+  const bytes = new Uint8Array(await new Response(deflated).arrayBuffer());
   let bin = "";
-  for (let i = 0; i < p.data.length; i += 0x8000) bin += String.fromCharCode.apply(null, p.data.subarray(i, i + 0x8000));
-  return { width: p.width, height: p.height, base64: btoa(bin) };
+  for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+  return { width: p.width, height: p.height, deflated: btoa(bin) };
 }
 
 // rooms: {store, frame, meshes, probe, plots, speed, io} once the page is built, else null;
