@@ -140,6 +140,189 @@ def test_probe_draws_the_vectors(browser):
 
 
 
+# ---------------------------------------------------------------------------------------------
+# The probe keeps its pixel while the scene changes, and gives n, d and the spot's angle
+
+def next_frames(page):
+    page.evaluate("new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
+
+
+def fmt(x):
+    """A number as the readout writes it (four decimals, no trailing zeros)."""
+    return f"{x:.4f}".rstrip("0").rstrip(".")
+
+
+def probe_holds_the_canvas_pixel(page, x, y):
+    """The probe still at (x, y): its 8-bit colour (from the shader's float colour) is the canvas's
+    pixel there, and the readout shows it. Returns the probe."""
+    next_frames(page)
+    probe = helpers.hook(page, "probe")
+    assert probe is not None and probe["pixel"] == [x, y]
+    eight = np.round(255 * np.clip(probe["colour"], 0, 1)).astype(int)
+    canvas = helpers.pixels(page)[y, x, :3].astype(int)
+    assert np.abs(eight - canvas).max() <= 1, (eight, canvas)
+    assert "(" + ", ".join(str(v) for v in eight) + ")" in page.locator("#probe-values").text_content()
+    return probe
+
+
+def mid_tone_pixel(name):
+    """A pixel of scene NAME lit but not saturated (so each change below shows in its colour)."""
+    ref = render(load_scene(SCENES / f"{name}.json"))
+    c = ref["colour"]
+    ok = (ref["mask"] == COVERED) & (c.max(axis=2) < 0.8) & (c[..., 0] > 0.3)
+    ys, xs = np.nonzero(ok)
+    k = len(ys) // 2
+    return int(xs[k]), int(ys[k])
+
+
+def test_the_probe_keeps_its_pixel_through_a_key_a_slider_and_the_material(browser):
+    browser.console_errors.clear()
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    browser.open("light-spot.json")
+    page = browser.page
+    x, y = mid_tone_pixel("light-spot")
+    before = click_pixel(page, x, y)
+    assert before is not None
+    probe_holds_the_canvas_pixel(page, x, y)
+    page.keyboard.press("a")                                         # the ambient term off
+    after = probe_holds_the_canvas_pixel(page, x, y)
+    assert after["colour"] != before["colour"] and after["emission"] == before["emission"]
+    drawer(page)                                                     # the diffuse colour's intensity slider at 30 %
+    slider = page.locator('[data-path="material.diffuse"][data-role="intensity"]')
+    slider.scroll_into_view_if_needed()
+    box = slider.bounding_box()
+    slider.click(position={"x": box["width"] * 0.3, "y": box["height"] / 2})
+    moved = probe_holds_the_canvas_pixel(page, x, y)
+    assert moved["colour"] != after["colour"]
+    page.select_option('[data-path="material.preset"]', "ruby")      # another material
+    assert state(page)["material"]["shininess"] != load_scene(SCENES / "light-spot.json")["material"]["shininess"]
+    ruby = probe_holds_the_canvas_pixel(page, x, y)
+    assert ruby["colour"] != moved["colour"]
+    assert browser.console_errors == []
+
+
+def test_the_probe_gives_n_d_att_and_the_spot_angle_with_their_factors(browser):
+    browser.console_errors.clear()
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    browser.open("attenuation-quadratic.json")
+    page = browser.page
+    ref = render(load_scene(SCENES / "attenuation-quadratic.json"))
+    ys, xs = np.nonzero(ref["mask"] == COVERED)
+    x, y = int(xs[len(xs) // 2]), int(ys[len(ys) // 2])
+    click_pixel(page, x, y)
+    for round_ in ("point", "spot"):
+        probe = probe_holds_the_canvas_pixel(page, x, y)
+        scene, light, got = state(page), state(page)["lights"][0], probe["lights"][0]
+        readout, text = probe["readout"]["lights"][0], page.locator("#probe-values").text_content()
+        n = scene["material"]["shininess"]
+        dot = got["RdotV"] if scene["specular_model"] == "phong" else got["NdotH"]
+        name = "R·V" if scene["specular_model"] == "phong" else "N·H"
+        # n with the factor it makes: (R·V)^n = (value)^n = factor
+        assert probe["readout"]["n"] == n and f"n={fmt(n)}" in text
+        assert readout["factor"] == pytest.approx(max(dot, 0) ** n, abs=1e-4)
+        assert f"({name})n=({fmt(dot)}){fmt(n)}={fmt(readout['factor'])}" in text
+        # d, from the probed point to the light, with att = min(1/(c1 + c2 d + c3 d²), 1)
+        d = float(np.linalg.norm(np.asarray(light["position"]) - np.asarray(probe["P"])))
+        assert readout["d"] == pytest.approx(d, abs=1e-4) and f"d={fmt(readout['d'])}" in text
+        c1, c2, c3 = light["attenuation"]
+        assert readout["att"] == pytest.approx(min(1 / (c1 + c2 * d + c3 * d * d), 1), abs=1e-4)
+        assert f"att1={fmt(readout['att'])}" in text
+        if round_ == "point":
+            assert "γ" not in text and readout.get("angle") is None
+            drawer(page)                                             # the controls: the light made a spot with a cone
+            page.select_option('[data-path="lights.0.type"]', "spot")
+            set_number(page, "lights.0.cutoff", 40)
+            set_number(page, "lights.0.exponent", 8)
+            click_pixel(page, x, y)
+        else:
+            axis = np.asarray(light["direction"]) / np.linalg.norm(light["direction"])
+            angle = math.degrees(math.acos(float(np.clip(-np.dot(got["L"], axis), -1, 1))))
+            assert readout["angle"] == pytest.approx(angle, abs=0.05)
+            cos_s = math.cos(math.radians(angle))
+            spot = cos_s ** light["exponent"] if angle <= light["cutoff"] else 0.0
+            assert readout["spot"] == pytest.approx(spot, abs=1e-3) and 0 < spot < 1
+            assert f"γ={readout['angle']:.1f}°" in text and f"spot1={fmt(readout['spot'])}" in text
+    assert browser.console_errors == []
+
+
+def boxes_overlap(a, b):
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def segment_hits_box(p, q, box):
+    """Whether segment p-q passes through box (x0, y0, x1, y1): Liang-Barsky clipping."""
+    t0, t1 = 0.0, 1.0
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    for edge_p, edge_q in ((-dx, p[0] - box[0]), (dx, box[2] - p[0]), (-dy, p[1] - box[1]), (dy, box[3] - p[1])):
+        if edge_p == 0:
+            if edge_q < 0:
+                return False
+            continue
+        t = edge_q / edge_p
+        if edge_p < 0:
+            t0 = max(t0, t)
+        else:
+            t1 = min(t1, t)
+        if t0 > t1:
+            return False
+    return True
+
+
+# The arrows (from the line's start to the head's tip) and the labels' boxes, in one frame: the
+# diagram's in its SVG units, the view's in CSS pixels.
+DIAGRAM_MARKS = """() => {
+  const svg = document.querySelector('#probe-diagram-figure svg');
+  const box = (e) => { const b = e.getBBox(); return [b.x, b.y, b.x + b.width, b.y + b.height]; };
+  const arrows = [...svg.querySelectorAll('g[data-vector]')].map((g) => {
+    const l = g.querySelector('line'), tip = g.querySelector('polygon').points[0];
+    return { name: g.dataset.vector, from: [+l.getAttribute('x1'), +l.getAttribute('y1')], to: [tip.x, tip.y] };
+  });
+  const labels = [...svg.querySelectorAll('text[data-angle], text[data-label]')].map((t) => ({ name: t.dataset.angle || t.dataset.label, box: box(t) }));
+  return { arrows, labels };
+}"""
+VIEW_MARKS = """() => {
+  const svg = document.querySelector('.vector-arrows'), o = svg.getBoundingClientRect();
+  const arrows = [...svg.querySelectorAll('g[data-vector]')].map((g) => {
+    const l = g.querySelector('line'), tip = g.querySelector('polygon').points[0];
+    return { name: g.dataset.vector, from: [o.x + +l.getAttribute('x1'), o.y + +l.getAttribute('y1')], to: [o.x + tip.x, o.y + tip.y] };
+  });
+  const labels = [...document.querySelectorAll('.vector-label')].map((e) => {
+    const b = e.getBoundingClientRect();
+    return { name: e.textContent, box: [b.left, b.top, b.right, b.bottom] };
+  });
+  return { arrows, labels };
+}"""
+
+
+def assert_labels_clear(marks, where):
+    labels, arrows = marks["labels"], marks["arrows"]
+    assert len(arrows) == 5 and len(labels) >= 5, (where, marks)
+    for i, a in enumerate(labels):
+        for b in labels[i + 1:]:
+            assert not boxes_overlap(a["box"], b["box"]), (where, a, b)
+        for arrow in arrows:
+            assert not segment_hits_box(arrow["from"], arrow["to"], a["box"]), (where, a, arrow)
+
+
+def test_the_labels_stay_off_the_arrows_in_the_diagram_and_in_the_view_even_at_grazing_angles(browser):
+    browser.console_errors.clear()
+    browser.page.set_viewport_size({"width": 1280, "height": 720})
+    browser.open("light-point.json")
+    page = browser.page
+    ref = render(load_scene(SCENES / "light-point.json"))
+    covered = ref["mask"] == COVERED
+    row = covered.shape[0] // 2
+    cols = np.nonzero(covered[row])[0]
+    picks = {"grazing, left": (int(cols[0]) + 1, row), "grazing, right": (int(cols[-1]) - 1, row),
+             "middle": (int(cols[len(cols) // 2]), row)}
+    for where, (x, y) in picks.items():
+        assert click_pixel(page, x, y) is not None
+        next_frames(page)
+        assert_labels_clear(page.evaluate(DIAGRAM_MARKS), f"diagram, {where}")
+        assert_labels_clear(page.evaluate(VIEW_MARKS), f"view, {where}")
+    assert browser.console_errors == []
+
+
 def test_term_panels_and_shininess_row(browser, page):
     drawer(page).select_option("#resolution", "scene")
     set_through_controls(page, load_scene(SCENES / "all-terms.json"))

@@ -195,3 +195,21 @@ def test_no_visible_text_comes_from_elsewhere(lesson_texts, lang):
                 if t not in known:
                     strays.setdefault(t, text)
     assert not strays, strays
+
+
+# Italian a lecturer would not say (issue 17), each with what the lecture's Italian says instead.
+NOT_ITALIAN = {
+    "scegli da solo": "scelta automatica",              # "auto" read as "choose by yourself"
+    "trappol": "errore tipico / insidia",               # "pitfall"
+    "sonda": "ispeziona",                               # "probe the pixel"
+    "sondat": "ispezionato",
+    "a vari dettagli contro": "a vari livelli di dettaglio, rispetto a",
+    "a metà strada": "vettore half-way (H)",            # a calque of "half-way"
+    "muovili": "variali",                               # parameters are varied, not moved
+}
+
+
+def test_the_italian_labels_are_a_lecturers_italian():
+    it = word_files()["it"]
+    found = [(key, phrase) for key, text in it.items() for phrase in NOT_ITALIAN if phrase in text.lower()]
+    assert found == [], "; ".join(f"{k}: «{p}» (say {NOT_ITALIAN[p]})" for k, p in found)
