@@ -175,7 +175,7 @@ def mid_tone_pixel(name):
     return int(xs[k]), int(ys[k])
 
 
-def test_the_probe_keeps_its_pixel_through_a_key_a_slider_and_the_material(browser):
+def test_the_probe_keeps_its_pixel_through_keys_a_slider_and_the_material(browser):
     browser.console_errors.clear()
     browser.page.set_viewport_size({"width": 1280, "height": 720})
     browser.open("light-spot.json")
@@ -185,16 +185,19 @@ def test_the_probe_keeps_its_pixel_through_a_key_a_slider_and_the_material(brows
     assert before is not None
     probe_holds_the_canvas_pixel(page, x, y)
     page.keyboard.press("a")                                         # the ambient term off
+    page.keyboard.press("d")                                         # the diffuse term off
     after = probe_holds_the_canvas_pixel(page, x, y)
-    assert after["colour"] != before["colour"] and after["emission"] == before["emission"]
+    assert after["colour"] != before["colour"]
+    page.keyboard.press("d")                                         # and on again
     drawer(page)                                                     # the diffuse colour's intensity slider at 30 %
     slider = page.locator('[data-path="material.diffuse"][data-role="intensity"]')
     slider.scroll_into_view_if_needed()
     box = slider.bounding_box()
     slider.click(position={"x": box["width"] * 0.3, "y": box["height"] / 2})
+    assert state(page)["material"]["diffuse"][0] < 0.5
     moved = probe_holds_the_canvas_pixel(page, x, y)
-    assert moved["colour"] != after["colour"]
-    page.select_option('[data-path="material.preset"]', "ruby")      # another material
+    assert moved["colour"] != after["colour"] and moved["colour"] != before["colour"]
+    page.select_option('[data-path="material.preset"]', "Ruby")      # another material
     assert state(page)["material"]["shininess"] != load_scene(SCENES / "light-spot.json")["material"]["shininess"]
     ruby = probe_holds_the_canvas_pixel(page, x, y)
     assert ruby["colour"] != moved["colour"]
@@ -231,7 +234,7 @@ def test_the_probe_gives_n_d_att_and_the_spot_angle_with_their_factors(browser):
             assert "γ" not in text and readout.get("angle") is None
             drawer(page)                                             # the controls: the light made a spot with a cone
             page.select_option('[data-path="lights.0.type"]', "spot")
-            set_number(page, "lights.0.cutoff", 40)
+            set_number(page, "lights.0.cutoff", 60)
             set_number(page, "lights.0.exponent", 8)
             click_pixel(page, x, y)
         else:

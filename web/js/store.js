@@ -8,7 +8,8 @@ import { CONTRACT } from "./scene/contract.js";
 import { aimLight, showShape } from "./scene/shape-view.js";
 import { DEFAULT_UI, SETTING, keysWhere } from "./scene/settings.js";
 
-// Settings whose change makes the probed numbers stale.
+// Settings whose change makes the probed pixel meaningless (scene/settings.js dropsProbe); any other
+// change keeps the probe at its pixel, where panels/probe.js looks again.
 const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
 
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
@@ -75,8 +76,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
         showShape(s);                                      // a camera and a light that show it
       }
       if (path[0] === "lights" && path[2] === "type" && value !== "point") aimLight(s.lights[path[1]], s);
-      if (path[0] !== "camera") clearProbe();              // the probed numbers no longer hold
-      keepLight();
+      keepLight();                                         // the probe keeps its pixel (panels/probe.js looks again)
       note("scene", `scene.${path[0]}`);
     },
 
@@ -88,15 +88,14 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
       state.opened = clone(scene);
       state.frozen = null;
       state.ui.light = 0;
-      clearProbe();
+      clearProbe();                                        // another scene: another picture, no pixel kept
       note("scene", "scene:new", "frozen", "light", ...Object.keys(scene).map((k) => `scene.${k}`));
     },
 
     // Another whole scene in place of this one (undo, redo, reset scene): what was opened stays.
     restoreScene(scene) {
       beforeChange(null);
-      state.scene = scene;
-      clearProbe();
+      state.scene = scene;                                 // the probe keeps its pixel, as for an edit
       keepLight();
       note("scene", "scene:new", ...Object.keys(scene).map((k) => `scene.${k}`));
     },
@@ -125,7 +124,8 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
       store.set({ compare: "frozen" });
     },
 
-    // The probe at pixel [x, y]: result {panel, scene, values, pixel8}, or null where no surface is.
+    // The probe at pixel [x, y]: result {panel, scene, values, pixel8, readout (panels/probe-readout.js)},
+    // or null where no surface is.
     setProbe(pixel, result) {
       state.ui.probe = `${pixel[0]},${pixel[1]}`;
       state.probe = result;

@@ -1,6 +1,8 @@
 // panels/equation.js: the lighting equation in MathML, and the probed pixel's numbers term by term,
 // from the shader's own values (Renderer.probe) up to the 8-bit colour. Built with the DOM:
 // nothing is ever inserted as HTML.
+import { probeReadout } from "./probe-readout.js";
+
 const MML = "http://www.w3.org/1998/Math/MathML";
 
 function m(tag, ...children) {
@@ -66,8 +68,9 @@ export function probeSum(probe) {
   return sum;
 }
 
-// The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there.
-export function probeEquation(probe, scene, words, pixel8) {
+// The probe's numbers as MathML lines; `pixel8` the framebuffer's 8-bit colour there; `readout`
+// panels/probe-readout.js's (n, d, the spot's angle with the factors they make).
+export function probeEquation(probe, scene, words, pixel8, readout = probeReadout(probe, scene)) {
   const box = document.createElement("div");
   box.className = "probe-lines";
   const line = (...c) => box.append(math(...c));
@@ -83,9 +86,15 @@ export function probeEquation(probe, scene, words, pixel8) {
     line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
       ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
       mo(","), ...dotName(), mo("="), mn(num(dotValue)));
-    line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
-      mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
-      sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
+    const r = readout.lights[i];
+    // max(N·L, 0), then n with the factor it makes: (R·V)^n = (R·V's value)^n = the factor
+    line(mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
+      mi("n"), mo("="), mn(num(readout.n)), mo(","),
+      sup(paren(...dotName()), mi("n")), mo("="), sup(paren(mn(num(Math.max(r.dot, 0)))), mn(num(readout.n))), mo("="), mn(num(r.factor)));
+    // d with att (a positional light), the angle γ from the spot's axis with the spot factor
+    line(...(r.d === null ? [] : [mi("d"), mo("="), mn(num(r.d)), mo(",")]), m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","),
+      ...(r.angle === null ? [] : [mi("γ"), mo("="), mn(`${r.angle.toFixed(1)}°`), mo(",")]), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)));
+    if (r.angle !== null) note(words("probeSpotAngle", { cutoff: num(r.cutoff), exponent: num(r.exponent) }));
     line(mi(words("term.ambient")), mo("="), vec(l.I_ambient), mo(","), mi(words("term.diffuse")), mo("="), vec(l.I_diffuse), mo(","), mi(words("term.specular")), mo("="), vec(l.I_specular));
   });
   line(mi(words("sum")), mo("="), vec(sum), mo("→"), mi(words("clamped")), mo("="), vec(probe.colour), mo("→"), mi(words("eightBit")), mo("="),

@@ -1,11 +1,21 @@
 // panels/probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
 // the panel beside the view: the general equation of the scene's specular model, then the
-// probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js).
+// probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js). The probe keeps
+// its pixel while the scene or a setting changes and looks there again; what makes the pixel
+// meaningless (another view, resolution, split or scene; the canvas resized) drops it.
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, probeEquation, probeSum } from "./equation.js";
+import { probeReadout } from "./probe-readout.js";
 import { panelAt } from "../view/views.js";
+import { redrawnBy } from "../scene/settings.js";
+
+// What changes the picture under a kept pixel: the probe looks there again.
+const LOOKS_AGAIN = ["scene", "frozen", ...redrawnBy("frame")].filter((t) => t !== "probe");
 
 export function createProbePanel({ store, frame, meshes, valuesBox, equationBox }) {
+  let size = null;        // the canvas's size at the probe: another size, another pixel
+  let left = false;       // the kept pixel was on the object and is no longer
+
   // Probe pixel (px, py) of the canvas, in the panel that holds it.
   function probeAt(px, py) {
     frame.flush();                                  // the canvas as the store is now
@@ -20,17 +30,36 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     const pixels = renderer.readPixels();
     const k = 4 * (py * pixels.width + px);
     const pixel8 = [pixels.data[k], pixels.data[k + 1], pixels.data[k + 2]];
-    store.setProbe([px, py], values ? { panel: index, scene: panel.scene, values, pixel8 } : null);
+    size = [pixels.width, pixels.height];
+    left = false;
+    store.setProbe([px, py], values ? { panel: index, scene: panel.scene, values, pixel8, readout: probeReadout(values, panel.scene) } : null);
   }
+
+  // The kept pixel probed again, once the change's task is done (the canvas then as the store is).
+  let queued = false;
+  function lookAgain() {
+    queued = false;
+    if (!store.ui.probe) return;
+    const [x, y] = store.ui.probe.split(",").map(Number);
+    const was = store.probe !== null;
+    probeAt(x, y);
+    left = was && store.probe === null;
+  }
+  store.subscribe(LOOKS_AGAIN, () => {
+    if (store.ui.probe && !queued) { queued = true; queueMicrotask(lookAgain); }
+  });
+  frame.afterDraw(({ w, h }) => {
+    if (store.ui.probe && size && (w !== size[0] || h !== size[1])) store.clearProbe();
+  });
 
   function showValues() {
     const words = wordsIn(store.ui.lang);
     const probe = store.probe;
     if (probe) {
-      valuesBox.replaceChildren(probeEquation(probe.values, probe.scene, words, probe.pixel8).box);
+      valuesBox.replaceChildren(probeEquation(probe.values, probe.scene, words, probe.pixel8, probe.readout).box);
     } else {
       const hint = document.createElement("p");
-      hint.textContent = store.ui.probe ? words("noSurface") : words("probeHint");
+      hint.textContent = !store.ui.probe ? words("probeHint") : left ? words("probeLeftObject") : words("noSurface");
       valuesBox.replaceChildren(hint);
     }
   }
@@ -44,10 +73,10 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
 
   return {
     probeAt,
-    // What the probe found, for the test hook: the shader's numbers, the 8-bit colour, the sum.
+    // What the probe found, for the test hook: the shader's numbers, the 8-bit colour, the sum, the readout.
     get found() {
       const p = store.probe;
-      return p ? { ...p.values, pixel8: p.pixel8, scene: p.scene.shading, sum: probeSum(p.values) } : null;
+      return p ? { ...p.values, pixel8: p.pixel8, scene: p.scene.shading, sum: probeSum(p.values), readout: p.readout } : null;
     },
   };
 }

@@ -11,7 +11,8 @@ import { RESOLUTIONS, SPLIT_LAYOUTS } from "../view/views.js";
 // lights), "step" (a step of the lesson, 1-based); url null: not in a link.
 // redraws: "frame" (view/frame.js draws again), "overlays" (view/overlays.js places again), "toolbar"
 // (ui/toolbar.js shows it), "pitfall" (lesson/pitfalls.js measures again); dropsProbe: the probed
-// numbers no longer hold; stepResets: a lesson step sets it (to the step's value or the default);
+// pixel no longer means a place of the picture (other panels, another pixel grid, a pitfall's own
+// scene); any other change keeps the probe at its pixel, which looks again (panels/probe.js); stepResets: a lesson step sets it (to the step's value or the default);
 // always: written in every link, default or not; undoable: undo and redo give it back (none is:
 // the history holds the scene, scene/history.js).
 const UNDOABLE = false;
