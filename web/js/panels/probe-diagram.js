@@ -4,7 +4,7 @@
 // (between N and L) and α (between R and V for Phong, N and H for Blinn-Phong) as arcs, in
 // degrees. A button downloads it as an SVG file (opaque, with its own background).
 import { say, wordsIn } from "../ui/i18n.js";
-import { VECTOR_COLOURS, arrowGeometry, spreadLabels } from "../view/arrows.js";
+import { VECTOR_COLOURS, arrowGeometry, placeLabels } from "../view/arrows.js";
 import { cross, dot, length, normalize, scale, sub } from "../math/vectors.js";
 import { download } from "../ui/download.js";
 
@@ -71,15 +71,15 @@ export function probeDiagram(values, light, model, lang, large) {
   // The angles, true (in 3D), drawn as arcs between the drawn arrows.
   const theta = angleBetween(values.N, l.L);
   const [a, b, alpha] = model === "phong" ? ["R", "V", angleBetween(l.R, values.V)] : ["N", "H", angleBetween(values.N, l.H)];
+  const angleLabels = [];
   for (const [name, from, to, r, value] of [["theta", "N", "L", 34, theta], ["alpha", a, b, 56, alpha]]) {
     const arc = arcPath(direction(from), direction(to), r);
     root.append(svg("path", { d: arc.path, fill: "none", stroke: ARC, "stroke-width": stroke * 0.6, "data-arc": name }));
-    const lx = O[0] + (r + font) * Math.cos(arc.middle), ly = O[1] - (r + font) * Math.sin(arc.middle);
-    root.append(svg("text", { x: lx, y: ly + font * 0.35, "text-anchor": "middle", fill: ARC, "font-size": font, "data-angle": name, ...HALO },
-      `${name === "theta" ? "θ" : "α"} = ${value.toFixed(1)}°`));
+    const text = `${name === "theta" ? "θ" : "α"} = ${value.toFixed(1)}°`;
+    angleLabels.push({ x: O[0] + (r + font) * Math.cos(arc.middle), y: O[1] - (r + font) * Math.sin(arc.middle), w: text.length * font * 0.62, h: font * 1.2, name, text });
   }
   // The arrows, and their names beyond their tips (pushed apart where two would meet).
-  const labels = [];
+  const labels = [], segments = [[[10, O[1]], [W - 10, O[1]]]];   // the surface, then each arrow
   for (const name of ["N", "L", "R", "V", "H"]) {
     const [x, y] = flat[name];
     const tip = [O[0] + ARROW * x, O[1] - ARROW * y];
@@ -89,10 +89,16 @@ export function probeDiagram(values, light, model, lang, large) {
     g.append(svg("line", { x1: O[0], y1: O[1], x2: base[0], y2: base[1], stroke: colour, "stroke-width": stroke }),
       svg("polygon", { points: head.map((p) => p.join(",")).join(" "), fill: colour }));
     root.append(g);
-    labels.push({ x: O[0] + (ARROW + font) * x, y: O[1] - (ARROW + font) * y + font * 0.35, name, colour });
+    segments.push([O, tip]);
+    labels.push({ x: O[0] + (ARROW + font) * x, y: O[1] - (ARROW + font) * y, w: font * 0.9, h: font * 1.3, name, colour });
   }
-  for (const lab of spreadLabels(labels, font * 1.1)) {
-    root.append(svg("text", { x: lab.x, y: lab.y, "text-anchor": "middle", fill: lab.colour, "font-size": font * 1.1, "font-weight": 700, "data-label": lab.name, ...HALO }, lab.name));
+  // The names beyond the tips, then the angles by their arcs: each moved off the arrows and the others.
+  placeLabels([...labels, ...angleLabels], segments, { bounds: [0, 0, W, H] });
+  for (const lab of labels) {
+    root.append(svg("text", { x: lab.x, y: lab.y + font * 0.4, "text-anchor": "middle", fill: lab.colour, "font-size": font * 1.1, "font-weight": 700, "data-label": lab.name, ...HALO }, lab.name));
+  }
+  for (const lab of angleLabels) {
+    root.append(svg("text", { x: lab.x, y: lab.y + font * 0.35, "text-anchor": "middle", fill: ARC, "font-size": font, "data-angle": lab.name, ...HALO }, lab.text));
   }
   // The caption: the plane, the angles, and what was projected into the plane.
   const projected = ["V", "H"].filter((n) => outOf[n] >= OUT_OF_PLANE_DEG);

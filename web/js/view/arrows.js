@@ -1,5 +1,5 @@
 // view/arrows.js: the probe's vectors as drawn, over the view and in the diagram: their colours, the
-// arrows' sizes and shape, and their labels kept apart.
+// arrows' sizes and shape, and their labels kept apart and off the arrows.
 
 // The probe's arrows in CSS pixels: the shaft's width, the head's length and width (large text: thicker).
 export const ARROW_SIZES = { normal: { shaft: 4, head: 16, width: 14 }, large: { shaft: 6, head: 24, width: 20 } };
@@ -14,12 +14,42 @@ export function arrowGeometry(x0, y0, x1, y1, sizes) {
   return { base: [bx, by], head: [[x1, y1], [bx - uy * half, by + ux * half], [bx + uy * half, by - ux * half]] };
 }
 
-// Labels [{x, y}] moved down, in place, until no two are closer than `gap` pixels.
-export function spreadLabels(labels, gap) {
+// Whether boxes [x0, y0, x1, y1] a and b overlap.
+const overlap = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+
+// Whether segment [[x0, y0], [x1, y1]] crosses box b (Liang-Barsky clipping).
+function crosses([p, q], b) {
+  let t0 = 0, t1 = 1;
+  const dx = q[0] - p[0], dy = q[1] - p[1];
+  for (const [e, f] of [[-dx, p[0] - b[0]], [dx, b[2] - p[0]], [-dy, p[1] - b[1]], [dy, b[3] - p[1]]]) {
+    if (e === 0) { if (f < 0) return false; continue; }
+    const t = f / e;
+    if (e < 0) t0 = Math.max(t0, t); else t1 = Math.min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Labels [{x, y, w, h}] (x, y: the centre each would have) moved, in place, to the nearest centre
+// on rings about it where its box, `pad` wider, overlaps no label placed before it and crosses no
+// segment (the arrows: [[x0, y0], [x1, y1]]), inside `bounds` [x0, y0, x1, y1] where given.
+export function placeLabels(labels, segments, { pad = 2, bounds = null } = {}) {
   const placed = [];
-  for (const l of [...labels].sort((a, b) => a.y - b.y)) {
-    for (let tries = 0; tries < 12 && placed.some((p) => Math.abs(p.x - l.x) < gap * 1.5 && Math.abs(p.y - l.y) < gap); tries++) l.y += gap / 2;
-    placed.push(l);
+  const boxAt = (l, x, y) => [x - l.w / 2 - pad, y - l.h / 2 - pad, x + l.w / 2 + pad, y + l.h / 2 + pad];
+  const inside = (b) => !bounds || (b[0] >= bounds[0] && b[1] >= bounds[1] && b[2] <= bounds[2] && b[3] <= bounds[3]);
+  const free = (b) => inside(b) && !placed.some((p) => overlap(p, b)) && !segments.some((s) => crosses(s, b));
+  for (const l of labels) {
+    const step = Math.max(l.h, 6) / 2;
+    let at = null;
+    for (let ring = 0; ring <= 16 && !at; ring++) {
+      const around = ring ? 8 + 4 * ring : 1;
+      for (let k = 0; k < around && !at; k++) {
+        const a = (2 * Math.PI * k) / around, x = l.x + ring * step * Math.cos(a), y = l.y + ring * step * Math.sin(a);
+        if (free(boxAt(l, x, y))) at = [x, y];
+      }
+    }
+    if (at) [l.x, l.y] = at;
+    placed.push(boxAt(l, l.x, l.y));
   }
   return labels;
 }

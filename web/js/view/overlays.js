@@ -2,9 +2,9 @@
 // divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
 // the camera; only those inside the view are shown, a press on one that does not move probes the
 // pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
-// layer, thick enough for the back of a room, and their names (pushed apart where two would
-// overlap). Placed anew whenever what they show changes; `marks` keeps what was placed, in the
-// canvas's pixels, for an image that includes them (view/snapshot.js).
+// layer, thick enough for the back of a room, and their names (kept off the arrows and apart).
+// Placed anew whenever what they show changes; `marks` keeps what was placed, in the canvas's
+// pixels, for an image that includes them (view/snapshot.js).
 import { valueWords, wordsIn } from "../ui/i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 import { SETTING, redrawnBy } from "../scene/settings.js";
@@ -12,7 +12,7 @@ import { panels, probeSegments } from "./views.js";
 import { invert4, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
-import { ARROW_SIZES, arrowGeometry, spreadLabels } from "./arrows.js";
+import { ARROW_SIZES, arrowGeometry, placeLabels } from "./arrows.js";
 
 // The store's topics the overlays show.
 const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
@@ -114,7 +114,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     svg.setAttribute("width", String(w * sx));
     svg.setAttribute("height", String(h * sy));
     svg.setAttribute("aria-hidden", "true");
-    const labels = [];
+    const labels = [], segments = [];
     for (const s of probeSegments(probe.values, store.ui.light)) {
       const at = onScreen(vp, panel.rect, s.to);
       if (!at) continue;
@@ -123,15 +123,29 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       g.dataset.vector = s.name;
       svg.append(g);
       marks.arrows.push({ name: s.name, colour, x0: from[0], y0: from[1], x1: at[0], y1: at[1] });
-      if (at[0] >= 0 && at[1] >= 0 && at[0] <= w && at[1] <= h) labels.push({ x: at[0] * sx, y: at[1] * sy, s, colour });
+      segments.push([[from[0] * sx, from[1] * sy], [at[0] * sx, at[1] * sy]]);
+      if (at[0] >= 0 && at[1] >= 0 && at[0] <= w && at[1] <= h) labels.push({ tip: [at[0] * sx, at[1] * sy], from: [from[0] * sx, from[1] * sy], s, colour });
     }
     overlay.append(svg);
-    const gap = 1.3 * parseFloat(getComputedStyle(overlay).fontSize) * (store.ui.large ? 1.25 : 1);
-    for (const { x, y, s, colour } of spreadLabels(labels, gap)) {
-      const d = element("vector-label", s.name, x, y);
-      d.style.color = colour;
-      overlay.append(d);
-      marks.labels.push({ kind: "vector", text: s.name, x: x / sx, y: y / sy, colour });
+    // Each name beyond its arrow's tip, moved off every arrow and the other names (at grazing
+    // angles the arrows crowd the point). The class's transform sets a label's box 1.2 of its
+    // height above its anchor: its centre is 0.7 of a height above.
+    for (const l of labels) {
+      l.d = element("vector-label", l.s.name, 0, 0);
+      l.d.style.color = l.colour;
+      overlay.append(l.d);
+      const box = l.d.getBoundingClientRect();
+      [l.w, l.h] = [box.width, box.height];
+      const dx = l.tip[0] - l.from[0], dy = l.tip[1] - l.from[1], len = Math.hypot(dx, dy) || 1;
+      const reach = len > 1 ? Math.max(l.w, l.h) / 2 + 4 : 0;
+      [l.x, l.y] = [l.tip[0] + (dx / len) * reach, l.tip[1] + (dy / len) * reach];
+    }
+    placeLabels(labels, segments, { bounds: [0, 0, w * sx, h * sy] });
+    for (const l of labels) {
+      const x = l.x, y = l.y + 0.7 * l.h;   // the anchor of the box centred at (l.x, l.y)
+      l.d.style.left = `${x}px`;
+      l.d.style.top = `${y}px`;
+      marks.labels.push({ kind: "vector", text: l.s.name, x: x / sx, y: y / sy, colour: l.colour });
     }
   }
 
