@@ -333,7 +333,7 @@ def test_the_help_lists_the_new_keys_in_both_languages(page):
     assert "Phong" in it["n"] and "b" not in it
     assert "nero" in it["b, ."]
     assert "lezione" in it["PageDown / PageUp"]
-    assert it["clic sull'oggetto"] == "sonda il pixel"
+    assert it["clic sull'oggetto"] == "ispeziona il pixel"
     assert it["v"] == "per fragment / per vertice / piatta"
     page.keyboard.press("l")
     en = entries()

@@ -27,7 +27,7 @@ SHARED = {
     "GPU",                # an acronym, as RGB
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
-    "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
+    "cutoff",             # the lecture's term, beside its Italian: "angolo di taglio dello spot (cutoff: ...)"
 }
 
 def texts(lesson_texts, lang):
@@ -130,7 +130,7 @@ def test_the_spot_cutoff_is_labelled_in_the_lectures_words(browser, page):
     page.select_option("[data-path='lights.0.type']", "spot")
     label = page.locator(".light[data-light='0'] [data-field='cutoff'] label").first
     assert label.is_visible()
-    assert label.text_content().startswith("angolo di apertura dello spot (cutoff)")
+    assert label.text_content().startswith("angolo di taglio dello spot (cutoff")
     page.select_option("#language", "en")
     open_all_groups(page)
     assert page.locator(".light[data-light='0'] [data-field='cutoff'] label").first.text_content().startswith("spot cone angle (cutoff)")

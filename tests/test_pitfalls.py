@@ -54,10 +54,10 @@ def test_each_pitfall_opens_its_scene_split_and_measured_in_both_languages(brows
         choose(page, key)
         assert page.locator("#view-mode").input_value() == "split"
         assert page.locator("#compare").input_value() == "pitfall"
-        assert page.locator("#compare option:checked").text_content() == "trappola | corretto"
+        assert page.locator("#compare option:checked").text_content() == "errore tipico | corretto"
         raw = json.loads((WEB / "pitfalls" / f"{key}.json").read_text(encoding="utf-8"))
         assert page.evaluate("window.lightingExplorer.scene.mesh.shape") == raw["mesh"]["shape"]
-        assert page.locator(".panel-label").all_text_contents() == [f"con la trappola: {spec['label']['it']}", "corretto"]
+        assert page.locator(".panel-label").all_text_contents() == [f"con l'errore tipico: {spec['label']['it']}", "corretto"]
         it = page.locator(LINE).text_content()
         assert it.startswith(spec["explain"]["it"] + " Su questo dispositivo "), it   # what and why, then the figures
         _, _, diff = halves(browser)
@@ -105,7 +105,7 @@ def test_other_comparisons_draw_neither_half_with_the_pitfall(browser, page):
     left, _, _ = halves(browser)
     assert np.array_equal(left, correct)
     text = page.locator(LINE).text_content()
-    assert "nessuna delle due metà disegna la trappola" in text
+    assert "nessuna delle due metà disegna l'errore tipico" in text
     assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]
     page.select_option("#view-mode", "single")
     assert "disegnata in tutta la vista" in page.locator(LINE).text_content()
