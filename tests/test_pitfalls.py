@@ -108,7 +108,7 @@ def test_other_comparisons_draw_neither_half_with_the_pitfall(browser, page):
     assert "nessuna delle due metà disegna l'errore tipico" in text
     assert page.locator(".panel-label").all_text_contents() == ["Phong", "Blinn-Phong"]
     page.select_option("#view-mode", "single")
-    assert "disegnata in tutta la vista" in page.locator(LINE).text_content()
+    assert "disegnato in tutta la vista" in page.locator(LINE).text_content()
 
 
 def test_each_pitfall_line_says_what_and_why_before_the_figures(page):
