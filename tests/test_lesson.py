@@ -70,7 +70,9 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
         first = page.locator("#lesson-controls [data-path]").evaluate_all("es => es.map((e) => e.dataset.path)")
         for path in step["controls"]:
             assert any(p == path or p.startswith(path + ".") for p in first), (n, path, first)
-        if step["panel"]:                                 # its figure beside the caption
+        if step["panel"] == "materials":                  # the lecture's slide, over the view's left
+            assert page.locator("#material-slide table").is_visible()
+        elif step["panel"]:                               # its figure beside the caption
             assert page.locator("#lesson-figure").is_visible()
             assert page.locator("#lesson-figure svg, #lesson-figure math").count() > 0
         view = page.locator("#view").bounding_box()
@@ -234,3 +236,113 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# Step 8, the lecture's slide "Materiali...": its twelve rows in the slide's order (the slide's
+# "Polished Brass" is the source's Polished Bronze), written out here from the lecture by hand.
+SLIDE = ["Emerald", "Jade", "Obsidian", "Pearl", "Ruby", "Turquoise", "Black Plastic", "Black Rubber",
+         "Brass", "Bronze", "Polished Bronze", "Chrome"]
+# The coloured plastics and rubbers of the same classic set, with their names in both languages.
+NEW_PRESETS = {"Cyan Plastic": "plastica ciano", "Green Plastic": "plastica verde", "Red Plastic": "plastica rossa",
+               "White Plastic": "plastica bianca", "Yellow Plastic": "plastica gialla", "Cyan Rubber": "gomma ciano",
+               "Green Rubber": "gomma verde", "Red Rubber": "gomma rossa", "White Rubber": "gomma bianca",
+               "Yellow Rubber": "gomma gialla"}
+
+
+def material_rows():
+    """{name: row} of the contract's material table (web/data/materials.tsv), read as a file."""
+    lines = [line for line in (WEB / "data" / "materials.tsv").read_text("utf-8").splitlines()
+             if line.strip() and not line.startswith("#")]
+    head = lines[0].split("\t")
+    return {r["name"]: r for r in (dict(zip(head, line.split("\t"))) for line in lines[1:])}
+
+
+@pytest.mark.opens_page
+def test_step_8_shows_the_lectures_table_with_its_numbers(page):
+    """Step 8 named the twelve materials but never showed the slide's numbers, and the slide's
+    transcription errors were explained only in a data file. The step shows the table as the
+    slide does (material, k_a, k_d, k_s as R, G, B, and n, in the slide's order), each number the
+    contract's, readable at 1280x720, with a line on where the slide's copy differs."""
+    open_at(page, "step=8")
+    table = page.locator("#material-slide table.material-table")
+    assert table.is_visible()
+    rows = table.locator("tbody tr").evaluate_all(
+        "rs => rs.map((r) => [r.dataset.material, ...[...r.cells].map((c) => c.innerText.trim())])")
+    assert [r[0] for r in rows] == SLIDE
+    contract = material_rows()
+    for name, shown, ka, kd, ks, n in rows:
+        want = contract[name]
+        assert want["seed"] == "yes", name
+        for cell, key in ((ka, "ambient"), (kd, "diffuse"), (ks, "specular")):
+            assert [float(v) for v in cell.split()] == [float(want[f"{key}_{c}"]) for c in "rgb"], (name, key, cell)
+        assert float(n) == float(want["shininess"]), (name, n)
+    assert rows[0][1] == "smeraldo" and rows[10][1] == "bronzo lucido"          # the names in Italian
+    heads = table.locator("thead th").all_inner_texts()
+    assert [h.replace("\n", "").strip() for h in heads] == ["materiale", "ka", "kd", "ks", "n"]
+    # readable: the whole slide inside the view, nothing cut, no smaller than 11 px
+    slide, view = page.locator("#material-slide").bounding_box(), page.locator("#view").bounding_box()
+    assert slide["x"] >= view["x"] and slide["y"] >= view["y"], (slide, view)
+    assert slide["x"] + slide["width"] <= view["x"] + view["width"] and slide["y"] + slide["height"] <= view["y"] + view["height"]
+    assert page.evaluate("(e => e.scrollWidth <= e.clientWidth && e.scrollHeight <= e.clientHeight)(document.querySelector('#material-slide'))")
+    assert min(table.locator("td").evaluate_all("cs => cs.map((c) => parseFloat(getComputedStyle(c).fontSize))")) >= 11
+    # beside the object, not over it: at most 3 % of the object's pixels under the slide
+    px = pixels(page)
+    covered = px[..., 3] == 255
+    h, w = covered.shape
+    right = int((slide["x"] + slide["width"] - view["x"]) * w / view["width"]) + 1
+    bottom = int((slide["y"] + slide["height"] - view["y"]) * h / view["height"]) + 1
+    assert covered[:bottom, :right].sum() <= 0.03 * covered.sum(), (covered[:bottom, :right].sum(), covered.sum())
+    note = page.locator("#material-slide .material-slide-note").inner_text()
+    for words in ("Polished Brass", "0.744597", "0.774597", "11.204", "11.264"):
+        assert words in note, (words, note)
+
+
+def highlight_saturations(page, preset):
+    """The preset picked in the step's own controls; (saturation of the brightest pixel, of that
+    pixel with the specular term off (key s), of the specular term alone's brightest pixel (keys
+    a and d off)): 0 for white or grey, 1 for a pure colour."""
+    drawer(page).locator('#lesson-controls select[data-path="material.preset"]').select_option(preset)
+    page.keyboard.press("Escape")
+    page.locator("#view").focus()
+    assert state(page)["material"]["preset"] == preset
+    sat = lambda px: float((px.max() - px.min()) / max(px.max(), 1))
+    full = pixels(page)[..., :3].astype(float)
+    peak = np.unravel_index(full.sum(-1).argmax(), full.shape[:2])
+    page.keyboard.press("s")
+    body = pixels(page)[..., :3].astype(float)[peak]
+    page.keyboard.press("s")
+    page.keyboard.press("a")
+    page.keyboard.press("d")
+    spec = pixels(page)[..., :3].astype(float)
+    page.keyboard.press("a")
+    page.keyboard.press("d")
+    assert state(page)["terms"] == {"ambient": True, "diffuse": True, "specular": True, "emission": True}
+    return sat(full[peak]), sat(body), sat(spec[np.unravel_index(spec.sum(-1).argmax(), spec.shape[:2])])
+
+
+@pytest.mark.opens_page
+def test_step_8_plastic_has_a_white_highlight_and_metal_a_tinted_one(page):
+    """"Make it plastic, then metal" failed: the lecture's only plastic is black. The coloured
+    plastics of the same classic set are in the step's preset menu, named in both languages, and
+    picked there a red plastic's highlight is white (k_s grey: the light's colour) while polished
+    copper's keeps the metal's colour (k_s coloured)."""
+    open_at(page, "step=8")
+    menu = page.locator('#lesson-controls select[data-path="material.preset"]')
+    assert page.locator('#lesson-controls [data-path]').first.get_attribute("data-path") == "material.preset"
+    named = lambda: dict(menu.locator("option").evaluate_all("os => os.map((o) => [o.value, o.textContent])"))
+    italian = named()
+    for name, words in NEW_PRESETS.items():
+        assert italian[name] == words, (name, italian.get(name))
+    assert set(NEW_PRESETS) <= set(material_rows())
+    caption = page.locator("#lesson-caption").inner_text()
+    assert "plastica rossa" in caption and "rame lucido" in caption and "n alto" in caption
+    full, body, alone = highlight_saturations(page, "Red Plastic")
+    assert alone < 0.2, alone                     # the specular term alone: white
+    assert full < 0.5 * body, (full, body)        # the highlight whitens the red
+    full, body, alone = highlight_saturations(page, "Polished Copper")
+    assert alone > 0.6, alone                     # the specular term alone: copper-coloured
+    assert full > 0.8 * body, (full, body)        # the highlight keeps the metal's colour
+    page.keyboard.press("l")                      # English
+    english = named()
+    for name in NEW_PRESETS:
+        assert english[name] == name, (name, english[name])

@@ -13,8 +13,9 @@ LECTURE = ["Emerald", "Jade", "Obsidian", "Pearl", "Ruby", "Turquoise", "Brass",
 
 def test_material_table():
     table = load_materials()
-    assert len(table) == 19
+    assert len(table) == 29
     assert [n for n, m in table.items() if m["lecture"]] == LECTURE
+    assert sorted(load_params()["contract"]["material_table"]["slide"]) == sorted(LECTURE)   # the slide's order
     for name, m in table.items():
         for key in ("ambient", "diffuse", "specular"):
             assert len(m[key]) == 3 and all(0 <= v <= 1 for v in m[key]), name
@@ -23,6 +24,9 @@ def test_material_table():
     assert table["Ruby"]["ambient"][1] == 0.01175
     assert table["Jade"]["diffuse"] == [0.54, 0.89, 0.63]
     assert table["Chrome"]["specular"][0] == 0.774597
+    # the coloured plastics and rubbers of the same set: a grey k_s (plastic), a coloured k_s (rubber)
+    assert table["Red Plastic"]["diffuse"] == [0.5, 0, 0] and table["Red Plastic"]["specular"] == [0.7, 0.6, 0.6]
+    assert table["Cyan Plastic"]["specular"] == [0.50196078] * 3 and table["Yellow Rubber"]["shininess"] == 10
 
 
 def test_defaults():

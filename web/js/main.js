@@ -15,6 +15,7 @@ import { setupOrbit } from "./view/orbit.js";
 import { createProbePanel } from "./panels/probe.js";
 import { createProbeDiagram } from "./panels/probe-diagram.js";
 import { createPlotsPanel } from "./panels/plots.js";
+import { createMaterialTable } from "./panels/material-table.js";
 import { createSpeedPanel } from "./panels/speed.js";
 import { createShaderSource } from "./panels/shader-source.js";
 import { setupToolbar } from "./ui/toolbar.js";
@@ -122,6 +123,7 @@ async function start() {
     measureButton: $("#measure"), autoButton: $("#auto"),
     busy: $("#measure-busy"), progress: $("#measure-progress"), step: $("#measure-step"), cancelButton: $("#measure-cancel") } });
   frame.afterDraw(speed.showFrameTime);
+  createMaterialTable({ store, box: $("#material-slide") });
   createPitfalls({ store, frame, meshes, select: $("#pitfall"), line: $("#pitfall-line") });
   const shaderSource = createShaderSource({ store, frame, dialog: $("#shader-source"), files: $("#shader-files"), button: $("#shader-button"), closeButton: $("#shader-close") });
   const size = $("#drawing-size");

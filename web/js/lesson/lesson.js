@@ -11,8 +11,9 @@ import { clone } from "../core/values.js";
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
 // The plots move as their live box; the step's own plot alone is shown (style.css, by data-plot).
+// The materials' slide moves nowhere: it is shown over the view's left, beside the object (style.css).
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
-  lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"] };
+  lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"], materials: [] };
 // What a step sets (to its own value or the default); it leaves the rest (the language, the text size,
 // the resolution, the tennis balls) as they were.
 const STEP_RESETS = keysWhere((s) => s.stepResets);
