@@ -28,6 +28,8 @@ SHARED = {
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
     "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
+    "slide",              # Italian lecturers say "la slide" (the lecture's slide of materials, step 8)
+    "Polished", "Brass",  # the slide's own row name, quoted as it is written there (step 8: «Polished Brass»)
 }
 
 def texts(lesson_texts, lang):
