@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import open_at, pixels, state
+from helpers import click_pixel, open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -234,3 +234,150 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# ---------------------------------------------------------------------------------------------
+# Steps 9 and 11: the light's geometry drawn over the view (the L field, the spot's cone)
+
+def canvas_css(page):
+    """(drawing-buffer w, h, CSS width, CSS height) of the view."""
+    return page.evaluate("(() => { const c = document.getElementById('view'), b = c.getBoundingClientRect();"
+                         " return [c.width, c.height, b.width, b.height]; })()")
+
+
+def projected(page, point, w=1.0):
+    """A world point (w = 1) or direction (w = 0, its vanishing point) on the view, in CSS pixels
+    from the canvas's top left, through the reference's own camera matrices."""
+    from reference.transforms import projection_matrix, view_matrix
+    camera = state(page)["camera"]
+    bw, bh, cw, ch = canvas_css(page)
+    clip = projection_matrix(camera, bw, bh) @ view_matrix(camera) @ np.array([*point, w], float)
+    ndc = clip[:2] / clip[3]
+    return np.array([(ndc[0] + 1) / 2 * cw, (1 - ndc[1]) / 2 * ch])
+
+
+def field_shafts(page):
+    """The L field's arrows as drawn: [(x0, y0, x1, y1)] of each shaft (CSS pixels)."""
+    return np.array(page.eval_on_selector_all(
+        ".light-guides [data-field] line:last-of-type",
+        "ls => ls.map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => Number(l.getAttribute(a))))"), float).reshape(-1, 4)
+
+
+def distances_to(shafts, point):
+    """Each shaft's line's distance to a point, pixels (shafts shorter than 4 px left out)."""
+    d = shafts[:, 2:] - shafts[:, :2]
+    length = np.hypot(d[:, 0], d[:, 1])
+    keep = length > 4
+    d, p0 = d[keep] / length[keep, None], shafts[keep, :2]
+    r = point - p0
+    return np.abs(r[:, 0] * d[:, 1] - r[:, 1] * d[:, 0])
+
+
+def contrast(a, b):
+    """WCAG contrast ratio of two sRGB colours (0-255)."""
+    def lum(c):
+        c = np.asarray(c, float) / 255
+        c = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+        return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]
+    hi, lo = sorted([lum(a), lum(b)], reverse=True)
+    return (hi + 0.05) / (lo + 0.05)
+
+
+def rgba(text):
+    """'rgb(r, g, b)' or 'rgba(r, g, b, a)' -> (r, g, b, a)."""
+    parts = [float(x) for x in text[text.index("(") + 1:-1].split(",")]
+    return (*parts[:3], parts[3] if len(parts) == 4 else 1.0)
+
+
+@pytest.mark.opens_page
+def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays_readable(page):
+    """Step 9 showed one probe at a time; its point light has no attenuation, unsaid; turned
+    directional, the plane went flat white and the status line unreadable over it. Now a field of
+    L arrows over the plane converges on the point light and turns parallel (one vanishing point)
+    with the type menu; the caption says the fall-off is N·L alone; the plane is not saturated
+    and the status line keeps 7:1 over any picture."""
+    open_at(page, "step=9")
+    caption = page.locator("#lesson-caption").inner_text()
+    assert "N·L" in caption and "attenuazione" in caption
+    assert state(page)["lights"][0]["attenuation"] == [1, 0, 0]          # what the caption says
+    shafts = field_shafts(page)
+    assert len(shafts) >= 16
+    bulb = projected(page, state(page)["lights"][0]["position"])
+    assert distances_to(shafts, bulb).max() < 2.0                       # they meet at the bulb
+    drawer(page)
+    page.locator('#lesson-controls select[data-path="lights.0.type"]').select_option("directional")
+    page.keyboard.press("Escape")
+    page.wait_for_timeout(100)
+    light = state(page)["lights"][0]
+    shafts = field_shafts(page)
+    assert len(shafts) >= 16
+    towards = -np.array(light["direction"], float)
+    assert distances_to(shafts, projected(page, towards, 0.0)).max() < 2.0   # parallel in the world
+    assert distances_to(shafts, projected(page, light["position"])).max() > 20   # not at a point
+    lit = pixels(page)
+    covered = lit[..., 3] == 255
+    assert (lit[covered][:, :3].max(axis=1) < 250).mean() > 0.5, "the plane saturates under the sun"
+    text = page.evaluate("getComputedStyle(document.getElementById('status')).color")
+    back = page.evaluate("getComputedStyle(document.getElementById('status')).backgroundColor")
+    fg, bg = rgba(text), rgba(back)
+    for under in ((0, 0, 0), (255, 255, 255)):                           # over any picture
+        seen = [bg[3] * bg[i] + (1 - bg[3]) * under[i] for i in range(3)]
+        assert contrast(fg[:3], seen) >= 7.0, (text, back, under)
+    page.screenshot(path=str(SCREENSHOTS / "step-09-directional.png"))
+    page.locator('#lesson-controls select[data-path="lights.0.type"]').select_option("point")
+    page.wait_for_timeout(100)
+    bulb = projected(page, state(page)["lights"][0]["position"])
+    assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
+
+
+def cone_rim(page):
+    """The spot cone's rim as drawn: (k, 2) points, CSS pixels."""
+    d = page.get_attribute(".light-guides .spot-rim", "points")
+    return np.array([[float(v) for v in p.split(",")] for p in d.split()], float)
+
+
+@pytest.mark.opens_page
+def test_step_11_draws_the_cone_and_the_probe_gives_and_marks_the_angle(page):
+    """Step 11 drew no cone and its probe no angle; its caption said "angolo di taglio" and its
+    control "angolo di apertura". The cone's rim follows the cutoff and the direction, the probe
+    gives the angle between -L and the axis and the spot plot marks it, one word for the cutoff."""
+    open_at(page, "step=11")
+    caption = page.locator("#lesson-caption").inner_text()
+    word = "angolo di taglio (semi-apertura del cono)"
+    assert word in caption and "muovili" not in caption and "variali" in caption
+    drawer(page)
+    control = page.locator("#lesson-controls .ctl", has=page.locator('[data-path="lights.0.cutoff"]')).first
+    assert word in control.inner_text()
+    rim = cone_rim(page)
+    width = np.ptp(rim[:, 0])
+    centre = rim.mean(axis=0)
+    box = page.locator('#lesson-controls [data-path="lights.0.cutoff"][data-role="number"]')
+    box.fill("35")
+    box.blur()
+    page.wait_for_timeout(100)
+    assert state(page)["lights"][0]["cutoff"] == 35
+    wider = cone_rim(page)
+    assert np.ptp(wider[:, 0]) > 1.2 * width                              # the rim grows with the cutoff
+    aim = page.locator('#lesson-controls [data-path="lights.0.direction.0"][data-role="number"]')
+    aim.fill("-0.3")
+    aim.blur()
+    page.wait_for_timeout(100)
+    assert np.linalg.norm(cone_rim(page).mean(axis=0) - wider.mean(axis=0)) > 20   # and the axis
+    page.keyboard.press("Escape")
+    page.wait_for_timeout(300)
+    bw, bh, cw, ch = canvas_css(page)
+    spot = state(page)["lights"][0]
+    hit = projected(page, np.array(spot["position"]) + 1.6 * np.array(spot["direction"]))   # inside the cone
+    probe = click_pixel(page, int(hit[0] * bw / cw), int(hit[1] * bh / ch))
+    assert probe is not None
+    axis = np.array(spot["direction"], float) / np.linalg.norm(spot["direction"])
+    angle = np.degrees(np.arccos(np.dot(-np.array(probe["lights"][0]["L"]), axis)))
+    assert 0 < angle < spot["cutoff"]
+    assert f"{angle:.1f}°" in page.locator("#probe-values").inner_text()
+    plot = page.locator('[data-plot="spot"] svg')
+    frame = {k: float(plot.locator("rect.frame").get_attribute(k)) for k in ("x", "width")}
+    top = float(plot.locator("text.tick-label").evaluate_all(
+        "ts => Math.max(...ts.map((t) => Number(t.textContent)).filter((v) => v > 1))"))
+    mark = float(plot.locator(".probe-mark").first.get_attribute("x1"))
+    assert abs(mark - (frame["x"] + angle / top * frame["width"])) < 0.5   # at that angle on the plot
+    page.screenshot(path=str(SCREENSHOTS / "step-11-cone.png"))
