@@ -323,8 +323,9 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     for under in ((0, 0, 0), (255, 255, 255)):                           # over any picture
         seen = [bg[3] * bg[i] + (1 - bg[3]) * under[i] for i in range(3)]
         assert contrast(fg[:3], seen) >= 7.0, (text, back, under)
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / "step-09-directional.png"))
-    page.locator('#lesson-controls select[data-path="lights.0.type"]').select_option("point")
+    drawer(page).locator('#lesson-controls select[data-path="lights.0.type"]').select_option("point")
     page.wait_for_timeout(100)
     bulb = projected(page, state(page)["lights"][0]["position"])
     assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
@@ -380,4 +381,5 @@ def test_step_11_draws_the_cone_and_the_probe_gives_and_marks_the_angle(page):
         "ts => Math.max(...ts.map((t) => Number(t.textContent)).filter((v) => v > 1))"))
     mark = float(plot.locator(".probe-mark").first.get_attribute("x1"))
     assert abs(mark - (frame["x"] + angle / top * frame["width"])) < 0.5   # at that angle on the plot
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / "step-11-cone.png"))

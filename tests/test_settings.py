@@ -126,6 +126,7 @@ ROUNDS = [
      "lang": lambda p: drawer(p).select_option("#language", "en"),
      "large": lambda p: p.click("#large-text"),
      "handles": lambda p: drawer(p).uncheck("#show-handles"),
+     "guides": lambda p: drawer(p).check("#show-guides"),
      "wire": lambda p: drawer(p).check("#show-wire"),
      "light": add_a_light_and_plot_it,
      "tennis": lambda p: slider_up(p, "#tennis-n"),

@@ -59,6 +59,13 @@ export function generalEquation(model, terms = {}) {
 
 const add = (a, b) => a.map((x, i) => x + b[i]);
 
+// The angle between -L and a spot's axis D, degrees: acos(-L · D/|D|) (L a unit vector).
+export function spotAngle(L, direction) {
+  const d = Math.hypot(...direction);
+  const c = -(L[0] * direction[0] + L[1] * direction[1] + L[2] * direction[2]) / d;
+  return (Math.acos(Math.min(1, Math.max(-1, c))) * 180) / Math.PI;
+}
+
 // The probe's sum before the clamp: k_e + I_ga k_a + the sum over the lights of their three terms.
 export function probeSum(probe) {
   let sum = add(probe.emission, probe.globalAmbient);
@@ -86,6 +93,12 @@ export function probeEquation(probe, scene, words, pixel8) {
     line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
       sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
+    const light = scene.lights[i];
+    if (light && light.type === "spot") {      // the spot factor's angle: -L against the axis D
+      const a = spotAngle(l.L, light.direction);
+      line(mo("−"), mi("L"), mo("·"), m("msub", mi("D"), mn(k)), mo("="), mn(num(Math.cos((a * Math.PI) / 180))), mo(","),
+        mi(words("spotAngle")), mo("="), mn(`${a.toFixed(1)}°`), mo(","), m("msub", mi("θ"), mi("c")), mo("="), mn(`${light.cutoff}°`));
+    }
     line(mi(words("term.ambient")), mo("="), vec(l.I_ambient), mo(","), mi(words("term.diffuse")), mo("="), vec(l.I_diffuse), mo(","), mi(words("term.specular")), mo("="), vec(l.I_specular));
   });
   line(mi(words("sum")), mo("="), vec(sum), mo("→"), mi(words("clamped")), mo("="), vec(probe.colour), mo("→"), mi(words("eightBit")), mo("="),

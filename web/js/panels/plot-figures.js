@@ -33,8 +33,9 @@ function legend(root, items) {
   });
 }
 
-// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr.
-function chart(name, xr, yr, xlabel, series, ticks = {}) {
+// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr; mark: a point [x, y]
+// marked by a vertical line and a dot (the probed pixel's value), or null.
+function chart(name, xr, yr, xlabel, series, ticks = {}, mark = null) {
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
   const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
   const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
@@ -56,6 +57,10 @@ function chart(name, xr, yr, xlabel, series, ticks = {}) {
     const d = s.points.map(([x, y], i) => `${i ? "L" : "M"}${sx(x).toFixed(2)},${sy(Math.min(Math.max(y, yr[0] - 1), yr[1] + 1)).toFixed(2)}`).join("");
     root.append(svg("path", { d, class: `series ${s.class}`, "clip-path": `url(#${clip})` }));
   }
+  if (mark && mark[0] >= xr[0] && mark[0] <= xr[1]) {
+    root.append(svg("line", { x1: sx(mark[0]), x2: sx(mark[0]), y1: M.t, y2: H - M.b, class: "probe-mark" }));
+    root.append(svg("circle", { cx: sx(mark[0]), cy: sy(mark[1]), r: 3.5, class: "probe-mark-dot" }));
+  }
   const named = series.filter((s) => s.legend);
   if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
   return titled(root, name);
@@ -73,7 +78,8 @@ export function attenuationPlot(light, words) {
   ], { x: [0, 2, 4, 6, 8, 10], y: [0, 0.5, 1] });
 }
 
-export function spotPlot(light, words) {
+// angle: the probed pixel's angle from the spot's axis, degrees (marked), or null.
+export function spotPlot(light, words, angle = null) {
   const cutoff = light.cutoff, e = light.exponent;
   const max = cutoff === 180 ? 180 : 90;
   const f = (a) => {
@@ -84,7 +90,7 @@ export function spotPlot(light, words) {
   };
   const as = range(0, max, 360);
   return chart(words("spotPlot"), [0, max], [0, 1.1], `${words("angle")} (°)`, [{ points: as.map((a) => [a, f(a)]), class: "main" }],
-    { x: max === 180 ? [0, 45, 90, 135, 180] : [0, 30, 60, 90], y: [0, 0.5, 1] });
+    { x: max === 180 ? [0, 45, 90, 135, 180] : [0, 30, 60, 90], y: [0, 0.5, 1] }, angle === null ? null : [angle, f(angle)]);
 }
 
 // The specular lobe as a polar plot: r(theta) = cos(theta)^n about the mirror direction.

@@ -3,6 +3,7 @@
 import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 import { rangeOf } from "../scene/settings.js";
+import { spotAngle } from "./equation.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
   let tennis = null;   // {received, expected} of the figure shown
@@ -27,7 +28,10 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
     const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
-    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
+    // the probed pixel's angle from the spot's axis, where the plotted light is a spot
+    const probed = store.probe && store.probe.values.lights[store.ui.light];
+    const angle = probed && light && light.type === "spot" ? spotAngle(probed.L, light.direction) : null;
+    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words, angle), "spot"));
     figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
   }
 
@@ -47,7 +51,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "light", "lang", "probe"], showPlots);
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();

@@ -38,6 +38,8 @@ export const SETTINGS = [
     redraws: ["frame", "toolbar", "pitfall"], dropsProbe: true, stepResets: true },   // "" for none
   { key: "handles", url: "handles", format: "boolean", default: true,
     redraws: ["overlays", "toolbar"] },                   // the lights' handles over the view
+  { key: "guides", url: "guides", format: "boolean", default: false,
+    redraws: ["overlays", "toolbar"], stepResets: true }, // the light's geometry over the view: L over the plane, a spot's cone
   { key: "wire", url: "wire", format: "boolean", default: false,
     redraws: ["frame", "toolbar"], stepResets: true },    // the mesh's triangle edges over the shading
   { key: "split", url: "split", format: "choice", allowed: SPLIT_LAYOUTS, default: "side",

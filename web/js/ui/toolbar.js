@@ -15,6 +15,7 @@ export function setupToolbar({ store, io }) {
   on("#freeze", "click", () => store.freeze());
   on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
   on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
+  on("#show-guides", "change", (e) => store.set({ guides: e.target.checked }));
   on("#show-wire", "change", (e) => store.set({ wire: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
   // #pitfall: lesson/pitfalls.js (a pitfall opens its own scene and comparison)
@@ -37,6 +38,7 @@ export function setupToolbar({ store, io }) {
     $("#split-layout").value = ui.split;
     $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
     $("#show-handles").checked = ui.handles;
+    $("#show-guides").checked = ui.guides;
     $("#show-wire").checked = ui.wire;
     $("#large-text").setAttribute("aria-pressed", String(ui.large));
     $("#resolution").value = ui.res;

@@ -3,6 +3,8 @@
 
 // The probe's arrows in CSS pixels: the shaft's width, the head's length and width (large text: thicker).
 export const ARROW_SIZES = { normal: { shaft: 4, head: 16, width: 14 }, large: { shaft: 6, head: 24, width: 20 } };
+// The L field's arrows (view/overlays.js guides): thinner, many at once.
+export const FIELD_SIZES = { shaft: 2, head: 9, width: 8 };
 
 // An arrow from (x0, y0) to (x1, y1): its shaft's end (the head's base) and its head's three
 // corners. The head shrinks on an arrow shorter than it.

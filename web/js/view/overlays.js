@@ -3,38 +3,81 @@
 // the camera; only those inside the view are shown, a press on one that does not move probes the
 // pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
 // layer, thick enough for the back of a room, and their names (pushed apart where two would
-// overlap). Placed anew whenever what they show changes; `marks` keeps what was placed, in the
+// overlap); and, where the settings table's `guides` is on, the chosen light's geometry: its L over
+// the plane (parallel for a directional light, converging on a point light) or a spot's cone. Placed anew whenever what they show changes; `marks` keeps what was placed, in the
 // canvas's pixels, for an image that includes them (view/snapshot.js).
 import { valueWords, wordsIn } from "../ui/i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 import { SETTING, redrawnBy } from "../scene/settings.js";
 import { panels, probeSegments } from "./views.js";
-import { invert4, projectPoint, viewProjection } from "../math/matrices.js";
-import { add, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
+import { invert4, modelMatrix, normalMatrix, projectPoint, viewProjection } from "../math/matrices.js";
+import { add, cross, dot, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
-import { ARROW_SIZES, arrowGeometry, spreadLabels } from "./arrows.js";
+import { ARROW_SIZES, FIELD_SIZES, VECTOR_COLOURS, arrowGeometry, spreadLabels } from "./arrows.js";
 
 // The store's topics the overlays show.
 const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
 const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 const SVG_NS = "http://www.w3.org/2000/svg";
+const FIELD = 7;               // the L field: FIELD x FIELD arrows over the plane
+const FIELD_LENGTH = 0.3;      // each this long, world units, along L
+const RIM_POINTS = 48;         // the spot cone's rim, a polygon of this many corners
+
+const svgElement = (name, attributes) => {
+  const e = document.createElementNS(SVG_NS, name);
+  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, String(v));
+  return e;
+};
 
 // The arrow as an SVG group: a shaft over a black outline, and a head outlined in black, to
 // stand out on any shading.
 function arrowShape(x0, y0, x1, y1, colour, sizes) {
   const { base, head } = arrowGeometry(x0, y0, x1, y1, sizes);
-  const svgElement = (name, attributes) => {
-    const e = document.createElementNS(SVG_NS, name);
-    for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, String(v));
-    return e;
-  };
   const line = { x1: x0, y1: y0, x2: base[0], y2: base[1], "stroke-linecap": "round" };
   const g = svgElement("g", {});
   g.append(svgElement("line", { ...line, stroke: "#000", "stroke-width": sizes.shaft + 2 }),
     svgElement("line", { ...line, stroke: colour, "stroke-width": sizes.shaft }),
     svgElement("polygon", { points: head.map((p) => p.join(",")).join(" "), fill: colour, stroke: "#000", "stroke-width": 1.5 }));
   return g;
+}
+
+// The plane shape's surface in world space: {at(x, z) (a point of its [-1, 1]^2), up (its unit
+// normal)}; null for another shape (the guides lie on the plane).
+function planeOf(scene) {
+  if (scene.mesh.shape !== "plane" || scene.mesh.file) return null;
+  const m = modelMatrix(scene.transform), n = normalMatrix(m);
+  const at = (x, z) => [0, 1, 2].map((i) => m[i][0] * x + m[i][2] * z + m[i][3]);
+  return { at, up: normalize([n[0][1], n[1][1], n[2][1]]) };
+}
+
+// A spot's cone: {rim, axis}: the world points where rays at the cutoff half-angle theta_c from
+// the axis D meet the plane (or, where one misses it, as far along as the object's centre), and
+// where the axis itself does.
+function cone(light, scene, plane) {
+  const axis = normalize(light.direction), pos = light.position;
+  const u = normalize(cross(axis, Math.abs(axis[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0])), v = cross(axis, u);
+  const c = (light.cutoff * Math.PI) / 180;
+  const far = Math.max(length(sub(scene.transform.translate, pos)), 0.5);
+  const reach = (dir) => {
+    const t = plane ? dot(sub(plane.at(0, 0), pos), plane.up) / dot(dir, plane.up) : -1;
+    return add(pos, scale(dir, t > 0 && t < 4 * far ? t : far));
+  };
+  const rim = Array.from({ length: RIM_POINTS }, (_, k) => {
+    const phi = (2 * Math.PI * k) / RIM_POINTS;
+    return reach(add(scale(axis, Math.cos(c)), scale(add(scale(u, Math.cos(phi)), scale(v, Math.sin(phi))), Math.sin(c))));
+  });
+  return { rim, axis: reach(axis) };
+}
+
+// The two rim points (screen [x, y]) the cone's sides touch as seen from its apex: the rays from
+// the apex at the least and the greatest angle from the one to the axis' end; [] where the apex
+// looks down the cone (it lies inside the rim on screen).
+function coneSides(apex, rim, end) {
+  const ref = Math.atan2(end[1] - apex[1], end[0] - apex[0]);
+  const turn = rim.map(([x, y]) => { let a = Math.atan2(y - apex[1], x - apex[0]) - ref; while (a > Math.PI) a -= 2 * Math.PI; while (a < -Math.PI) a += 2 * Math.PI; return a; });
+  const lo = Math.min(...turn), hi = Math.max(...turn);
+  return hi - lo < Math.PI ? [rim[turn.indexOf(lo)], rim[turn.indexOf(hi)]] : [];
 }
 
 // Where a light's handles sit: {main, aim?} in world space.
@@ -98,8 +141,49 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
         }
       });
     }
+    if ((store.ui.view === "single" || wipe) && store.ui.guides) showGuides(w, h, sx, sy);
     const probe = store.probe;
     if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe, w, h, sx, sy);
+  }
+
+  // The chosen light's geometry, in an SVG layer under the probe's: a spot's cone (its rim on the
+  // plane, lines from the light to it, the axis dashed); for the other types a field of L (unit,
+  // towards the light) over the plane, the same everywhere for a directional light, converging on
+  // a point light.
+  function showGuides(w, h, sx, sy) {
+    const scene = store.scene, lights = scene.lights;
+    const light = lights[Math.min(store.ui.light, lights.length - 1)];
+    if (!light) return;
+    const vp = viewProjection(scene.camera, w, h);
+    const css = (p) => { const at = onScreen(vp, [0, 0, w, h], p); return at && [at[0] * sx, at[1] * sy]; };
+    const svg = svgElement("svg", { class: "light-guides", width: w * sx, height: h * sy, "aria-hidden": "true" });
+    const plane = planeOf(scene);
+    if (light.type === "spot" && light.cutoff < 180) {
+      const apex = css(light.position), shape = cone(light, scene, plane);
+      const rim = shape.rim.map(css), end = css(shape.axis);
+      if (rim.every(Boolean)) {
+        svg.append(svgElement("polygon", { class: "spot-rim", points: rim.map((p) => p.map((x) => x.toFixed(1)).join(",")).join(" ") }));
+        if (apex && end) {
+          for (const [x, y] of coneSides(apex, rim, end)) svg.append(svgElement("line", { class: "spot-edge", x1: apex[0], y1: apex[1], x2: x, y2: y }));
+          svg.append(svgElement("line", { class: "spot-axis", x1: apex[0], y1: apex[1], x2: end[0], y2: end[1] }));
+        }
+      }
+    } else if (plane) {
+      const colour = `rgb(${VECTOR_COLOURS.L.map((c) => Math.round(255 * c)).join(",")})`;
+      for (let i = 0; i < FIELD; i++) {
+        for (let j = 0; j < FIELD; j++) {
+          const p = plane.at(-1 + (2 * (i + 0.5)) / FIELD, -1 + (2 * (j + 0.5)) / FIELD);
+          const towards = light.type === "directional" ? scale(light.direction, -1) : sub(light.position, p);
+          if (!(length(towards) > 1e-6)) continue;
+          const a = css(p), b = css(add(p, scale(normalize(towards), FIELD_LENGTH)));
+          if (!a || !b) continue;
+          const g = arrowShape(a[0], a[1], b[0], b[1], colour, FIELD_SIZES);
+          g.dataset.field = "L";
+          svg.append(g);
+        }
+      }
+    }
+    overlay.append(svg);
   }
 
   // The probe's vectors from the probed point: an arrow each, in an SVG layer over the canvas
@@ -109,11 +193,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     const from = onScreen(vp, panel.rect, probe.values.P);
     if (!from) return;
     const sizes = ARROW_SIZES[store.ui.large ? "large" : "normal"];
-    const svg = document.createElementNS(SVG_NS, "svg");
-    svg.setAttribute("class", "vector-arrows");
-    svg.setAttribute("width", String(w * sx));
-    svg.setAttribute("height", String(h * sy));
-    svg.setAttribute("aria-hidden", "true");
+    const svg = svgElement("svg", { class: "vector-arrows", width: w * sx, height: h * sy, "aria-hidden": "true" });
     const labels = [];
     for (const s of probeSegments(probe.values, store.ui.light)) {
       const at = onScreen(vp, panel.rect, s.to);
