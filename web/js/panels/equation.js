@@ -94,9 +94,9 @@ export function probeEquation(probe, scene, words, pixel8) {
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
       sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
     const light = scene.lights[i];
-    if (light && light.type === "spot") {      // the spot factor's angle: -L against the axis D
+    if (light && light.type === "spot") {      // the spot factor's angle: -L against the unit axis D^
       const a = spotAngle(l.L, light.direction);
-      line(mo("−"), mi("L"), mo("·"), m("msub", mi("D"), mn(k)), mo("="), mn(num(Math.cos((a * Math.PI) / 180))), mo(","),
+      line(mo("−"), mi("L"), mo("·"), m("msub", m("mover", mi("D"), mo("^")), mn(k)), mo("="), mn(num(Math.cos((a * Math.PI) / 180))), mo(","),
         mi(words("spotAngle")), mo("="), mn(`${a.toFixed(1)}°`), mo(","), m("msub", mi("θ"), mi("c")), mo("="), mn(`${light.cutoff}°`));
     }
     line(mi(words("term.ambient")), mo("="), vec(l.I_ambient), mo(","), mi(words("term.diffuse")), mo("="), vec(l.I_diffuse), mo(","), mi(words("term.specular")), mo("="), vec(l.I_specular));
