@@ -130,7 +130,7 @@ def test_the_spot_cutoff_is_labelled_in_the_lectures_words(browser, page):
     page.select_option("[data-path='lights.0.type']", "spot")
     label = page.locator(".light[data-light='0'] [data-field='cutoff'] label").first
     assert label.is_visible()
-    assert label.text_content().startswith("angolo di apertura dello spot (cutoff)")
+    assert label.text_content().startswith("angolo di taglio (semi-apertura del cono)")   # the caption's word (issue 17)
     page.select_option("#language", "en")
     open_all_groups(page)
-    assert page.locator(".light[data-light='0'] [data-field='cutoff'] label").first.text_content().startswith("spot cone angle (cutoff)")
+    assert page.locator(".light[data-light='0'] [data-field='cutoff'] label").first.text_content().startswith("cutoff angle (half-angle of the cone)")
