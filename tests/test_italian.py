@@ -27,7 +27,7 @@ SHARED = {
     "GPU",                # an acronym, as RGB
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
-    "cutoff",             # the lecture's term, the lecture's spot_cutoff_Angle
+    "cutoff",             # the lecture's term (its spot_cutoff_Angle)
 }
 
 def texts(lesson_texts, lang):
