@@ -27,7 +27,10 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
     const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
-    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
+    // the probed pixel's angle from the spot's axis, where the plotted light is a spot
+    const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
+    const angle = probed && light && light.type === "spot" ? probed.angle : null;
+    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words, angle), "spot"));
     figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
   }
 
@@ -47,7 +50,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "light", "lang", "probe"], showPlots);
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();
