@@ -25,6 +25,7 @@ SHARED = {
     "min", "cos",         # the formula's functions
     "formula", "zero", "tennis",  # Italian words too (una formula, zero, palline da tennis)
     "GPU",                # an acronym, as RGB
+    "OpenGL",             # a name, as WebGL (I_ga, OpenGL's global scene ambient)
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
     "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"

@@ -234,3 +234,79 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# The lighting equation as the lecture builds it up (issue 17, step 2): what each step shows, in the
+# lecture's words and symbols. msub "base_sub" of the equation, its words, its sums over the lights.
+EQUATION_PARTS = """() => {
+  const eq = document.querySelector("#equation");
+  return { subs: [...eq.querySelectorAll("msub")].map((e) => e.children[0].textContent + "_" + e.children[1].textContent),
+           words: [...eq.querySelectorAll("mtext")].map((e) => e.textContent),
+           sums: eq.querySelectorAll("munder").length,
+           notes: [...eq.querySelectorAll(".note")].map((e) => e.textContent) };
+}"""
+AMBIENT, DIFFUSE, SPECULAR = {"I_a", "k_a"}, {"I_d", "k_d"}, {"I_s", "k_s"}
+TOTAL = AMBIENT | DIFFUSE | SPECULAR | {"k_e", "I_ga"}      # the page's sum: OpenGL's I_ga k_a too
+# step: (the symbols, the words, whether the sum over the lights is shown), as the lecture teaches them
+TAUGHT = {
+    1: (set(), set(), False),                                   # Lambert's question: no equation yet
+    2: (set(), {"luce finale", "ambiente", "riflessione", "emissione"}, False),
+    3: (AMBIENT, {"luce finale", "riflessione", "emissione"}, False),
+    4: (AMBIENT | DIFFUSE, {"luce finale", "riflessione speculare", "emissione"}, False),
+    5: (AMBIENT | DIFFUSE | SPECULAR, {"luce finale", "emissione"}, False),
+    6: (AMBIENT | DIFFUSE | SPECULAR, {"luce finale", "emissione"}, False),
+    7: (TOTAL, set(), True), 8: (TOTAL, set(), True), 9: (TOTAL, set(), True),
+    10: (TOTAL | {"att_i"}, set(), True),
+    11: (TOTAL | {"att_i", "spot_i"}, set(), True), 12: (TOTAL | {"att_i", "spot_i"}, set(), True),
+}
+
+
+def test_the_equation_builds_up_as_the_lecture_teaches_it(page):
+    """From step 2 the equation showed att_i, spot_i and a global ambient I_ga the lecture never
+    names, before attenuation and spots are taught: at each step (reached by the clicker's PageDown)
+    it has the terms taught so far; where I_ga first appears one line says it is OpenGL's scene
+    ambient; outside the lesson the whole equation, as before."""
+    assert len(TAUGHT) == len(STEPS)
+    page.locator("body").click(position={"x": 5, "y": 5})
+    for n in range(1, len(STEPS) + 1):
+        assert hook(page, "step") == n
+        shown = page.evaluate(EQUATION_PARTS)
+        subs, words, summed = TAUGHT[n]
+        assert set(shown["subs"]) == subs, (n, shown)
+        assert set(shown["words"]) == words, (n, shown)
+        assert (shown["sums"] > 0) == summed, (n, shown)
+        if n == 7:                                        # I_ga's first step: said to be OpenGL's
+            assert len(shown["notes"]) == 1 and "OpenGL" in shown["notes"][0], shown
+            assert page.locator("#equation .note").is_visible()
+        else:
+            assert shown["notes"] == [], (n, shown)
+        page.keyboard.press("PageDown")
+    page.click("#lesson-exit")                            # the free explorer: the whole equation
+    shown = page.evaluate(EQUATION_PARTS)
+    assert set(shown["subs"]) == TOTAL | {"att_i", "spot_i"} and shown["words"] == [] and shown["notes"] == [], shown
+
+
+def test_step_3_is_the_lecture_s_without_and_with_side_by_side(page):
+    """The lecture's slide is "senza | con" side by side; the step showed one view and a key. The
+    step opens split, ambient off on the left, on on the right, each half says which, and the
+    caption says why ambient alone is flat (a constant: neither N, L nor V)."""
+    page.locator("body").click(position={"x": 5, "y": 5})
+    page.keyboard.press("PageDown")
+    page.keyboard.press("PageDown")
+    assert hook(page, "step") == 3
+    ui = hook(page, "ui")
+    assert ui["view"] == "split" and ui["split"] == "side"
+    assert page.locator("#compare option:checked").text_content() == "senza | con ambiente"
+    labels = page.locator("#overlay .panel-label").all_inner_texts()
+    assert labels == ["senza ambiente", "con ambiente"], labels
+    px = pixels(page)[..., :3].astype(int)
+    half = px.shape[1] // 2
+    left, right = px[:, :half], px[:, half:2 * half]
+    black_left = (left.max(axis=-1) == 0) & (right.min(axis=-1) >= 10)    # the shadowed side, dark | dim
+    assert black_left.sum() > 0.02 * black_left.size, black_left.sum()
+    lit = left.max(axis=-1) > 0
+    assert np.all(right[lit].sum(axis=-1) >= left[lit].sum(axis=-1))     # the ambient only adds
+    caption = page.locator("#lesson-caption").inner_text()
+    assert "grossolan" in caption and "grezz" not in caption
+    for said in ("senza", "con", "N", "L", "V", "costante"):
+        assert said in caption, (said, caption)

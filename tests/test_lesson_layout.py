@@ -160,7 +160,7 @@ def test_a_heading_whose_content_moved_is_hidden_and_comes_back(browser, page):
     for _ in range(5):
         page.keyboard.press("PageUp")
     assert page.evaluate("window.lightingExplorer.step") == 1
-    assert not tennis.is_visible() and equation.is_visible()
+    assert not tennis.is_visible() and not equation.is_visible()   # no equation taught yet: no heading
     page.click("#lesson-exit")                           # out of the lesson everything is in its place
     assert tennis.is_visible() and equation.is_visible() and visible_empty_headings(page) == []
 

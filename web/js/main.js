@@ -21,7 +21,7 @@ import { setupToolbar } from "./ui/toolbar.js";
 import { setupShortcuts } from "./ui/shortcuts.js";
 import { createIo, readStart, validated } from "./scene/io.js";
 import { setupMeshOpen } from "./mesh/open.js";
-import { loadLesson, setupLesson } from "./lesson/lesson.js";
+import { loadLesson, setupLesson, taughtAt } from "./lesson/lesson.js";
 import { statusText } from "./ui/status-line.js";
 import { setupBlackout } from "./ui/blackout.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./ui/messages.js";
@@ -102,7 +102,8 @@ async function start() {
   setupMeshOpen({ store, meshes, input: $("#open-mesh"), dropTarget: canvas });
   setupToolbar({ store, io });      // before the overlays: the page's words and text size settle first
   setupControls(store);
-  const probe = createProbePanel({ store, frame, meshes, valuesBox: $("#probe-values"), equationBox: $("#equation") });
+  const probe = createProbePanel({ store, frame, meshes, valuesBox: $("#probe-values"), equationBox: $("#equation"),
+    taught: () => taughtAt(lesson, store.ui.step) });
   createProbeDiagram({ store, box: $("#probe-diagram") });
   overlays = createOverlays({ store, frame, canvas, overlay: $("#overlay"), divider: $("#divider"), onClick: probe.probeAt });
   let sphere = { key: "", value: null };     // the object's bounding sphere, for the scene as it is

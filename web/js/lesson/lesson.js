@@ -56,6 +56,14 @@ export function stepSettings(lesson, n) {
   return ui;
 }
 
+// The parts of the equation the lesson has taught by step n (its steps' "teaches", in order; drawn
+// by panels/equation.js lessonEquation): {taught: up to step n, now: at step n}, null outside the lesson.
+export function taughtAt(lesson, n) {
+  if (!n || !lesson.steps[n - 1]) return null;
+  const parts = (s) => s.teaches || [];
+  return { taught: new Set(lesson.steps.slice(0, n).flatMap(parts)), now: new Set(parts(lesson.steps[n - 1])) };
+}
+
 // The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
 // probeAt(x, y): the probe (panels/probe.js); canvas: the view; history: undo and redo
 // (scene/history.js), which a step begins afresh.

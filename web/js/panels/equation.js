@@ -40,21 +40,62 @@ function math(...c) {
 }
 const BREAK = Symbol("break");   // a joint math() may break at, inside a bracket the eye keeps
 
-// The general equation, as the scene's specular model writes it; a term switched off in `terms`
-// (scene.terms) is dimmed and struck through (class "term-off"), each term marked data-term.
-export function generalEquation(model, terms = {}) {
-  const term = (name, ...c) => {
+// A term of the equation, marked data-term; switched off in `terms` (scene.terms), it is dimmed
+// and struck through (class "term-off").
+function termOf(terms) {
+  return (name, ...c) => {
     const r = row(...c);
     r.dataset.term = name;
     if (terms[name] === false) r.setAttribute("class", "term-off");
     return r;
   };
-  const spec = model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n"));
+}
+const specularFactor = (model) => (model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n")));
+const diffuseTerm = (term) => term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")));
+
+// The general equation, as the scene's specular model writes it; a term switched off in `terms`
+// (scene.terms) is dimmed and struck through (class "term-off"), each term marked data-term.
+export function generalEquation(model, terms = {}) {
+  const term = termOf(terms);
   return math(mi("I"), mo("="), term("emission", sub("k", "e")), BREAK, mo("+"), term("ambient", sub("I", "ga"), sub("k", "a")), mo("+"),
     m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("), BREAK,
     term("ambient", sub("I", "a"), sub("k", "a")), mo("+"),
-    term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0"))),
-    mo("+"), term("specular", sub("I", "s"), sub("k", "s"), spec), mo(")"));
+    diffuseTerm(term),
+    mo("+"), term("specular", sub("I", "s"), sub("k", "s"), specularFactor(model)), mo(")"));
+}
+
+// The equation as the lesson has built it up by its step, in the lecture's order (ambient +
+// reflection + emission; the attenuation and the spot factor, once taught, on the sum over the
+// lights): `taught` the parts taught up to the step, `now` the step's own (lesson/lesson.js
+// taughtAt; the parts: model, ambient, diffuse, specular, sum, global_ambient, attenuation, spot).
+// A part not yet taught is the lecture's word ("luce finale = ambiente + riflessione + emissione");
+// where I_ga first appears, one line says it is OpenGL's. The nodes to show: none before "model".
+export function lessonEquation(model, terms, { taught, now }, words) {
+  if (!taught.has("model")) return [];
+  const has = (part) => taught.has(part), term = termOf(terms), word = (key) => m("mtext", words(key));
+  const ambient = term("ambient", ...(has("ambient") ? [sub("I", "a"), sub("k", "a")] : [word("term.ambient")]));
+  const diffuse = has("diffuse") ? diffuseTerm(term) : term("diffuse", word("term.diffuse"));
+  const specular = term("specular", ...(has("specular") ? [sub("I", "s"), sub("k", "s"), specularFactor(model)] : [word("term.specular")]));
+  const emission = term("emission", has("sum") ? sub("k", "e") : word("term.emission"));
+  let line;
+  if (!has("sum")) {
+    // one light, no sum yet: "riflessione" until one of its two kinds is taught
+    const reflection = has("diffuse") || has("specular") ? [diffuse, mo("+"), specular]
+      : [term("reflection", word("reflection"))];
+    if (terms.diffuse === false && terms.specular === false && reflection.length === 1) reflection[0].setAttribute("class", "term-off");
+    const equals = mo("=");
+    equals.setAttribute("lspace", "0.28em");       // after a word as after a symbol
+    line = math(word("finalLight"), equals, ambient, mo("+"), ...reflection, mo("+"), emission);
+  } else {
+    line = math(mi("I"), mo("="), ...(has("global_ambient") ? [term("ambient", sub("I", "ga"), sub("k", "a")), mo("+")] : []),
+      m("munder", mo("∑"), mi("i")), ...(has("attenuation") ? [sub("att", "i")] : []), ...(has("spot") ? [sub("spot", "i")] : []),
+      mo("("), BREAK, ambient, mo("+"), diffuse, mo("+"), specular, mo(")"), mo("+"), emission);
+  }
+  if (!now.has("global_ambient")) return [line];
+  const note = document.createElement("p");
+  note.className = "note";
+  note.append(m("math", sub("I", "ga")), ` ${words("globalAmbientNote")}`);
+  return [line, note];
 }
 
 const add = (a, b) => a.map((x, i) => x + b[i]);

@@ -1,11 +1,14 @@
 // panels/probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
-// the panel beside the view: the general equation of the scene's specular model, then the
+// the panel beside the view: the general equation of the scene's specular model (in the lesson, as
+// far as its step has taught it), then the
 // probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js).
 import { wordsIn } from "../ui/i18n.js";
-import { generalEquation, probeEquation, probeSum } from "./equation.js";
+import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { panelAt } from "../view/views.js";
 
-export function createProbePanel({ store, frame, meshes, valuesBox, equationBox }) {
+// taught(): the parts of the equation the lesson has taught by its step, null outside the lesson
+// (lesson/lesson.js taughtAt): the equation shown is then the lesson's so far.
+export function createProbePanel({ store, frame, meshes, valuesBox, equationBox, taught = () => null }) {
   // Probe pixel (px, py) of the canvas, in the panel that holds it.
   function probeAt(px, py) {
     frame.flush();                                  // the canvas as the store is now
@@ -35,10 +38,13 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     }
   }
 
-  const showEquation = () => equationBox.replaceChildren(generalEquation(store.scene.specular_model, store.scene.terms));
+  const showEquation = () => {
+    const lesson = taught(), { specular_model: model, terms } = store.scene;
+    equationBox.replaceChildren(...(lesson ? lessonEquation(model, terms, lesson, wordsIn(store.ui.lang)) : [generalEquation(model, terms)]));
+  };
 
   store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model", "scene.terms"], showEquation);
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang"], showEquation);
   showValues();
   showEquation();
 

@@ -78,7 +78,8 @@ export function comparedSetting(compare) {
 
 // Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
 // scene drawn on its side of the divider ("wipe"). Each side is labelled in the page's words. Only
-// "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it.
+// "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it;
+// "without | with ambient" switches the ambient term off on the left.
 export const SPLIT_LAYOUTS = ["side", "wipe"];
 function splitPanels(s, ui, frozen, w, h, words) {
   let left = s, right = frozen || s, label = () => "";
@@ -90,6 +91,11 @@ function splitPanels(s, ui, frozen, w, h, words) {
     left = variant(s, (v) => { v[key] = values[0]; });
     right = variant(s, (v) => { v[key] = values[1]; });
     label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
+  } else if (ui.compare === "ambient") {
+    // the lecture's "senza | con": the ambient term off on the left, on on the right
+    left = variant(s, (v) => { v.terms.ambient = false; });
+    right = variant(s, (v) => { v.terms.ambient = true; });
+    label = (scene) => (scene === left ? words("withoutAmbient") : words("withAmbient"));
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
     label = (scene) => (scene === left ? `${words("pitfallSide")}: ${pitfall ? words(`pitfall.${pitfall.key}`) : words("pitfallNone")}` : words("correctSide"));
