@@ -114,6 +114,7 @@ def test_large_text_scales_what_a_room_reads(browser, page):
                tick: px('#plots-figures .tick-label') * scale, title: px('#plots-figures .plot-title'),
                legend: px('#plots-figures .legend') * scale, math: px('#equation math'), label: px('.vector-label') };
     }"""
+    page.keyboard.press("PageDown")                     # step 2: the lesson's first equation
     box = page.locator("#view").bounding_box()
     page.mouse.click(box["x"] + box["width"] * 0.45, box["y"] + box["height"] * 0.45)
     normal = page.evaluate(sizes)
@@ -182,6 +183,7 @@ def test_black_screen_keeps_the_lesson_step(page):
 
 
 def test_a_term_off_is_said_in_the_status_line_and_dimmed_in_the_equation(page):
+    page.click("#lesson-exit")                          # the whole equation, as the free explorer shows it
     status = page.locator("#status")
     specular = page.locator('#equation [data-term="specular"]')
     assert "spenti" not in status.inner_text()

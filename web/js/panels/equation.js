@@ -72,20 +72,20 @@ export function generalEquation(model, terms = {}) {
 // where I_ga first appears, one line says it is OpenGL's. The nodes to show: none before "model".
 export function lessonEquation(model, terms, { taught, now }, words) {
   if (!taught.has("model")) return [];
-  const has = (part) => taught.has(part), term = termOf(terms), word = (key) => m("mtext", words(key));
-  const ambient = term("ambient", ...(has("ambient") ? [sub("I", "a"), sub("k", "a")] : [word("term.ambient")]));
-  const diffuse = has("diffuse") ? diffuseTerm(term) : term("diffuse", word("term.diffuse"));
-  const specular = term("specular", ...(has("specular") ? [sub("I", "s"), sub("k", "s"), specularFactor(model)] : [word("term.specular")]));
-  const emission = term("emission", has("sum") ? sub("k", "e") : word("term.emission"));
+  const has = (part) => taught.has(part), term = termOf(terms), word = (text) => m("mtext", text);
+  const ambient = term("ambient", ...(has("ambient") ? [sub("I", "a"), sub("k", "a")] : [word(words("term.ambient"))]));
+  const diffuse = has("diffuse") ? diffuseTerm(term) : term("diffuse", word(words("term.diffuse")));
+  const specular = term("specular", ...(has("specular") ? [sub("I", "s"), sub("k", "s"), specularFactor(model)] : [word(words("term.specular"))]));
+  const emission = term("emission", has("sum") ? sub("k", "e") : word(words("term.emission")));
   let line;
   if (!has("sum")) {
     // one light, no sum yet: "riflessione" until one of its two kinds is taught
     const reflection = has("diffuse") || has("specular") ? [diffuse, mo("+"), specular]
-      : [term("reflection", word("reflection"))];
+      : [term("reflection", word(words("reflection")))];
     if (terms.diffuse === false && terms.specular === false && reflection.length === 1) reflection[0].setAttribute("class", "term-off");
-    const equals = mo("=");
-    equals.setAttribute("lspace", "0.28em");       // after a word as after a symbol
-    line = math(word("finalLight"), equals, ambient, mo("+"), ...reflection, mo("+"), emission);
+    const gap = m("mspace");
+    gap.setAttribute("width", "0.28em");            // "=" as far from a word as from a symbol
+    line = math(word(words("finalLight")), gap, mo("="), ambient, mo("+"), ...reflection, mo("+"), emission);
   } else {
     line = math(mi("I"), mo("="), ...(has("global_ambient") ? [term("ambient", sub("I", "ga"), sub("k", "a")), mo("+")] : []),
       m("munder", mo("∑"), mi("i")), ...(has("attenuation") ? [sub("att", "i")] : []), ...(has("spot") ? [sub("spot", "i")] : []),
