@@ -1,10 +1,11 @@
 // panels/probe.js: the probe, the shader's own numbers at a clicked pixel (Renderer.probe), and
-// the panel beside the view: the general equation of the scene's specular model, then the
-// probed pixel's numbers term by term, up to the 8-bit colour (panels/equation.js). The probe keeps
-// its pixel while the scene or a setting changes and looks there again; what makes the pixel
-// meaningless (another view, resolution, split or scene; the canvas resized) drops it.
+// the panel beside the view: the general equation of the scene's specular model (in the lesson, as
+// far as its step has taught it), then the probed pixel's numbers term by term, up to the 8-bit
+// colour (panels/equation.js). The probe keeps its pixel while the scene or a setting changes and
+// looks there again; what makes the pixel meaningless (another view, resolution, split or scene;
+// the canvas resized) drops it.
 import { wordsIn } from "../ui/i18n.js";
-import { generalEquation, probeEquation, probeSum } from "./equation.js";
+import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { probeReadout } from "./probe-readout.js";
 import { panelAt } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
@@ -12,7 +13,9 @@ import { redrawnBy } from "../scene/settings.js";
 // What changes the picture under a kept pixel: the probe looks there again.
 const LOOKS_AGAIN = ["scene", "frozen", ...redrawnBy("frame")].filter((t) => t !== "probe");
 
-export function createProbePanel({ store, frame, meshes, valuesBox, equationBox }) {
+// taught(): the parts of the equation the lesson has taught by its step, null outside the lesson
+// (lesson/lesson.js taughtAt): the equation shown is then the lesson's so far.
+export function createProbePanel({ store, frame, meshes, valuesBox, equationBox, taught = () => null }) {
   let size = null;        // the canvas's size at the probe: another size, another pixel
   let left = false;       // the kept pixel was on the object and is no longer
 
@@ -64,10 +67,13 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     }
   }
 
-  const showEquation = () => equationBox.replaceChildren(generalEquation(store.scene.specular_model, store.scene.terms));
+  const showEquation = () => {
+    const lesson = taught(), { specular_model: model, terms } = store.scene;
+    equationBox.replaceChildren(...(lesson ? lessonEquation(model, terms, lesson, wordsIn(store.ui.lang)) : [generalEquation(model, terms)]));
+  };
 
   store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model", "scene.terms"], showEquation);
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang"], showEquation);
   showValues();
   showEquation();
 
