@@ -3,6 +3,8 @@
 view, caption and first controls; the step in the URL; and the page served from a copy of web/
 by a plain static server (no route of the project's own)."""
 import json
+import math
+import re
 import shutil
 import socket
 import subprocess
@@ -14,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import open_at, pixels, state
+from helpers import click_pixel, open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -234,3 +236,124 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# ---------------------------------------------------------------------------------------------
+# Step 1, Lambert's question: the tennis balls tied to the sphere
+
+THETA_SHOWN = re.compile(r"θ = (-?[\d.]+)°")
+DOT_SHOWN = re.compile(r"N·L[^=]*= (-?[\d.]+)")
+
+
+def inside(mask, r=3):
+    """(h, w) bool: the pixels of `mask` whose every neighbour within r pixels is in it too."""
+    out = mask.copy()
+    for dy in range(-r, r + 1):
+        for dx in range(-r, r + 1):
+            out &= np.roll(np.roll(mask, dy, 0), dx, 1)
+    return out
+
+
+def sphere_pixels(page):
+    """(lit, dark): (x, y) of a pixel of the sphere the light reaches (about halfway in brightness)
+    and one beyond the terminator (at the object's darkest colour, the ambient alone), each well
+    inside its region, found in the canvas as drawn."""
+    px = pixels(page)
+    covered = px[..., 3] == 255
+    level = px[..., :3].astype(int).sum(-1)
+    floor = level[covered].min()
+    dark = inside(covered & (level == floor))
+    lit = inside(covered & (level > floor + 60))
+    assert dark.any() and lit.any()
+    ys, xs = np.nonzero(dark)
+    k = len(ys) // 2
+    dark_at = (int(xs[k]), int(ys[k]))
+    ys, xs = np.nonzero(lit)
+    k = int(np.argmin(np.abs(level[ys, xs] - np.median(level[ys, xs]))))
+    return (int(xs[k]), int(ys[k])), dark_at
+
+
+def drawn_angle(figure):
+    """The angle in degrees between the figure's drawn N and L arrows (their shafts' directions)."""
+    def direction(name):
+        line = figure.locator(f'[data-vector="{name}"] line')
+        x1, y1, x2, y2 = (float(line.get_attribute(a)) for a in ("x1", "y1", "x2", "y2"))
+        return np.array([x2 - x1, y2 - y1]) / math.hypot(x2 - x1, y2 - y1)
+    return math.degrees(math.acos(float(np.clip(direction("N") @ direction("L"), -1, 1))))
+
+
+def probe_readout_dot(page):
+    """N·L of light 1 as the probe's own readout (#probe-values) writes it."""
+    text = page.locator("#probe-values").text_content().replace("\u2062", "")
+    return float(re.search(r"N·L=(-?[\d.]+)", text.replace(" ", "")).group(1))
+
+
+def test_step_1_the_tennis_figure_takes_the_probed_pixels_angle(page):
+    """Step 1's figure drew neither N nor θ, was not tied to the sphere, and stopped at 90°: it
+    draws N, L and θ; a click on the sphere tilts it to that pixel's θ (the arccos of the probe's own
+    N·L) and shows its count beside that N·L; a pixel beyond the terminator, or the tilt slider past
+    90°, receives 0 balls, said in the lecture's words (oggetto in ombra di se stesso)."""
+    assert hook(page, "step") == 1
+    figure = page.locator("#lesson-figure #tennis-figure svg")
+    readout = lambda: figure.locator("text").first.text_content()
+    for name in ("N", "L"):                                     # the normal and the light, drawn and named
+        assert figure.locator(f'[data-vector="{name}"] line').count() == 1
+        assert figure.locator(f'text[data-label="{name}"]').text_content() == name
+    assert figure.locator('[data-arc="theta"]').count() == 1
+    assert figure.locator('text[data-angle="theta"]').text_content() == "θ"
+    assert drawn_angle(figure) == pytest.approx(30, abs=0.01)  # the tilt it opens with
+    rays = int(page.locator("#tennis-n").input_value())
+    lit, dark = sphere_pixels(page)
+
+    probe = click_pixel(page, *lit)
+    n_dot_l = probe["lights"][0]["NdotL"]
+    assert 0.05 < n_dot_l < 0.95
+    assert probe_readout_dot(page) == pytest.approx(n_dot_l, abs=5e-5)   # the probe's readout says it too
+    theta = math.degrees(math.acos(n_dot_l))
+    shown = float(THETA_SHOWN.search(readout()).group(1))
+    assert abs(shown - theta) <= 0.05 + 1e-6                    # the figure's θ, written to 0.1°
+    assert abs(drawn_angle(figure) - theta) <= 0.05 + 1e-3     # and drawn between N and L
+    assert page.locator("#tennis-tilt-value").inner_text() == f"{shown:g}°"
+    assert abs(float(DOT_SHOWN.search(readout()).group(1)) - n_dot_l) <= 5e-4   # the pixel's N·L beside the count
+    got = hook(page, "tennis")
+    assert got["expected"] == pytest.approx(rays * n_dot_l, abs=1e-6)          # N cos θ with the pixel's N·L
+    assert abs(got["received"] - rays * n_dot_l) <= 1
+    assert f"riceve: {got['received']} / {rays};" in readout()
+    assert "in ombra di se stesso" not in readout()
+
+    probe = click_pixel(page, *dark)                            # beyond the terminator
+    n_dot_l = probe["lights"][0]["NdotL"]
+    assert n_dot_l < -0.02
+    theta = math.degrees(math.acos(n_dot_l))
+    assert abs(float(THETA_SHOWN.search(readout()).group(1)) - theta) <= 0.05 + 1e-6
+    assert abs(drawn_angle(figure) - theta) <= 0.05 + 1e-3
+    assert hook(page, "tennis")["received"] == 0 and hook(page, "tennis")["expected"] == 0
+    assert f"riceve: 0 / {rays};" in readout() and "in ombra di se stesso" in readout()
+
+    page.locator("#tennis-tilt").fill("40")                    # the figure's own tilt: the pixel's N·L no longer its
+    assert "in ombra di se stesso" not in readout() and DOT_SHOWN.search(readout()) is None
+    page.locator("#tennis-tilt").fill("120")                   # the slider past 90°
+    assert page.locator("#tennis-tilt-value").inner_text() == "120°"
+    assert "θ = 120°" in readout() and drawn_angle(figure) == pytest.approx(120, abs=0.01)
+    assert hook(page, "tennis")["received"] == 0
+    assert f"riceve: 0 / {rays};" in readout() and "in ombra di se stesso" in readout()
+    assert figure.locator("circle.ball.hit").count() == 0
+
+
+def test_the_last_step_names_the_way_on(open_page):
+    """The lesson just stopped at step 12: its caption names what comes next, the free explorer,
+    by the page's own button that leaves the lesson, and says the exercises are still to come."""
+    page = open_page("#step=12")
+    for lang, words in (("it", ("esploratore libero", "esercizi")), ("en", ("free explorer", "exercises"))):
+        if lang != "it":
+            page.click("#drawer-button")
+            page.select_option("#language", lang)
+            page.keyboard.press("Escape")
+        caption = page.locator("#lesson-caption").inner_text()
+        assert caption == STEPS[11]["caption"][lang]
+        button = page.locator("#lesson-exit").inner_text()
+        assert f"«{button}»" in caption or f"“{button}”" in caption, (button, caption)
+        for word in words:
+            assert word in caption, (word, caption)
+    page.click("#lesson-exit")                                 # the button the caption names leaves the lesson
+    assert hook(page, "step") is None and page.locator("#lesson").is_hidden()

@@ -178,14 +178,14 @@ def test_large_text_cuts_nothing_in_steps_1_and_7(browser, lang):
     m = page.evaluate(MEASURE)
     assert m["overflowing"] == [], m["overflowing"]
     assert page.evaluate(READOUT) == [True] * 4
-    assert "N cos θ" in page.locator("#lesson-figure #tennis-figure svg text").text_content()
+    assert "N cos θ" in page.locator("#lesson-figure #tennis-figure svg text").first.text_content()
     rays = page.locator("#lesson-figure #tennis-n")
     assert page.locator("#tennis-n-value").inner_text() == rays.input_value() == "12"
     rays.focus()
     page.keyboard.press("ArrowRight")                    # the slider's own key moves it, not the step
     assert page.locator("#tennis-n-value").inner_text() == "13"
     assert page.evaluate("window.lightingExplorer.step") == 1
-    assert "/ 13;" in page.locator("#lesson-figure #tennis-figure svg text").text_content()
+    assert "/ 13;" in page.locator("#lesson-figure #tennis-figure svg text").first.text_content()
     for _ in range(6):
         page.keyboard.press("PageDown")
     assert page.evaluate("window.lightingExplorer.step") == 7

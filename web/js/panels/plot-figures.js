@@ -1,7 +1,10 @@
 // panels/plot-figures.js: small SVG figures beside the controls, redrawn live: the attenuation factor against
 // distance (next to the physical 1/d^2), the spot factor against angle, the specular lobe cos^n,
 // and the lecture's tennis balls (Lambert's cosine law).
+import { VECTOR_COLOURS, arrowGeometry } from "../view/arrows.js";
+
 const NS = "http://www.w3.org/2000/svg";
+const rgb = (c) => `rgb(${c.map((x) => Math.round(255 * x)).join(",")})`;
 
 function svg(tag, attrs = {}, text) {
   const e = document.createElementNS(NS, tag);
@@ -103,31 +106,63 @@ export function lobePlot(n, words) {
   return titled(root, name);
 }
 
-// N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees: the patch
-// catches about N cos(tilt) of them. Returns {svg, received}.
-export function tennisBalls(n, tilt, words) {
-  const TH = H + 20;      // room under the patch for the readout's two lines (it fits in large text)
+// N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees, θ between
+// its normal N and the light's direction L (up): the patch receives about N cos θ of them, and
+// none past 90°, where it turns its back to the light (the lecture: "else 0, oggetto in ombra di se
+// stesso"). pixel: {NdotL} of the probed pixel the tilt was set from (panels/plots.js), or null;
+// then the count is N times that N·L, shown beside it. Returns {svg, received, expected}.
+export function tennisBalls(n, tilt, words, pixel = null) {
+  const shadow = tilt > 90;
+  const lines = 2 + shadow + Boolean(pixel), LINE = 18;
+  const TH = H + 20 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text)
   const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.
   const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
   const cx = W / 2;
-  const half = (patch / 2) * Math.cos((tilt * Math.PI) / 180);
-  const dy = (patch / 2) * Math.sin((tilt * Math.PI) / 180);
+  const t = (tilt * Math.PI) / 180, c = Math.cos(t), s = Math.sin(t);
+  const half = (patch / 2) * Math.abs(c);     // the patch's half-width as the rays see it
   let received = 0;
   for (let i = 0; i < n; i++) {
     const x = cx - patch / 2 + (patch * (i + 0.5)) / n;        // one ray per 1/N of the untilted patch
-    const hit = Math.abs(x - cx) <= half;
+    const onPatch = Math.abs(x - cx) <= half;
+    const hit = onPatch && !shadow && tilt < 90;               // its front, the side N points to, receives it
     received += hit;
-    const yHit = hit ? y0 - ((x - cx) / half) * dy : bottom + 6;
+    const yHit = onPatch ? y0 - (x - cx) * (s / c) : bottom + 6;   // past 90° the ray stops on the patch's back
     root.append(svg("line", { x1: x, x2: x, y1: 8, y2: yHit, class: hit ? "ray hit" : "ray miss" }));
-    root.append(svg("circle", { cx: x, cy: hit ? yHit - 3 : bottom + 6, r: 2.5, class: hit ? "ball hit" : "ball miss" }));
+    root.append(svg("circle", { cx: x, cy: onPatch ? yHit - 3 : bottom + 6, r: 2.5, class: hit ? "ball hit" : "ball miss" }));
   }
-  root.append(svg("line", { x1: cx - half, y1: y0 + dy, x2: cx + half, y2: y0 - dy, class: "patch" }));
-  const expected = n * Math.cos((tilt * Math.PI) / 180);
-  const readout = svg("text", { x: 6, y: TH - 22, class: "axis-label" });
-  readout.append(svg("tspan", { x: 6 }, `θ = ${tilt}°; ${words("received")}: ${received} / ${n};`),
-    svg("tspan", { x: 6, y: TH - 4 }, `N cos θ = ${expected.toFixed(2)}`));
+  root.append(svg("line", { x1: cx - (patch / 2) * c, y1: y0 + (patch / 2) * s, x2: cx + (patch / 2) * c, y2: y0 - (patch / 2) * s, class: "patch" }));
+  const cosTheta = pixel ? pixel.NdotL : c;
+  const expected = n * Math.max(cosTheta, 0);
+  const shown = Number(tilt.toFixed(1));
+  const readout = svg("text", { x: 6, y: H - 2, class: "axis-label" });   // the first text: the readout
+  readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°; ${words("received")}: ${received} / ${n};`),
+    svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
+  if (shadow) readout.append(svg("tspan", { x: 6, dy: LINE }, words("selfShadow")));
+  if (pixel) readout.append(svg("tspan", { x: 6, dy: LINE }, `${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`));
   root.append(readout);
+  // N (the patch's normal) and L (towards the light, up) from the patch's centre, θ between them.
+  const R = 44, sizes = { shaft: 2, head: 8, width: 7 };
+  const N = [-s, -c], L = [0, -1];          // figure coordinates, y down
+  for (const [name, d] of [["L", L], ["N", N]]) {
+    const tip = [cx + R * d[0], y0 + R * d[1]];
+    const { base, head } = arrowGeometry(cx, y0, tip[0], tip[1], sizes);
+    const colour = rgb(VECTOR_COLOURS[name]);
+    const g = svg("g", { "data-vector": name });
+    g.append(svg("line", { x1: cx, y1: y0, x2: base[0], y2: base[1], stroke: colour, "stroke-width": sizes.shaft }),
+      svg("polygon", { points: head.map((p) => p.join(",")).join(" "), fill: colour }));
+    root.append(g);
+  }
+  const arcR = 20, at = (a, r) => [cx - r * Math.sin(a), y0 - r * Math.cos(a)];   // a: from L towards N
+  const steps = Math.max(2, Math.ceil(tilt / 3));
+  const arc = range(0, t, steps).map((a, i) => `${i ? "L" : "M"}${at(a, arcR).map((v) => v.toFixed(2)).join(",")}`).join("");
+  root.append(svg("path", { d: arc, class: "angle-arc", "data-arc": "theta" }));
+  // the names beyond the tips (L to the right of its tip, N beyond its own), θ beside its arc, off the arrows
+  const [nx, ny] = [cx + (R + 9) * N[0], y0 + (R + 9) * N[1]];
+  const thetaAt = at(tilt < 24 ? t + (14 * Math.PI) / 180 : t / 2, arcR + 9);
+  root.append(svg("text", { x: cx + 6, y: y0 - R + 6, class: "vector-name", fill: rgb(VECTOR_COLOURS.L), "data-label": "L" }, "L"),
+    svg("text", { x: nx, y: ny + 4, class: "vector-name", fill: rgb(VECTOR_COLOURS.N), "text-anchor": "middle", "data-label": "N" }, "N"),
+    svg("text", { x: thetaAt[0], y: thetaAt[1] + 4, class: "angle-name", "text-anchor": "middle", "data-angle": "theta" }, "θ"));
   return { svg: root, received, expected };
 }

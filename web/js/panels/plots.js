@@ -1,8 +1,9 @@
 // panels/plots.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
-// spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
+// spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch, tilted to
+// the probed pixel's θ.
 import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
-import { rangeOf } from "../scene/settings.js";
+import { SETTING, rangeOf } from "../scene/settings.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
   let tennis = null;   // {received, expected} of the figure shown
@@ -31,12 +32,26 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
   }
 
+  // The probed pixel's N·L for the plots' light, null where nothing is probed; its θ = arccos(N·L) in
+  // degrees, as the tilt setting holds it (to its digits).
+  function probedDot() {
+    const lights = store.probe ? store.probe.values.lights : [];
+    return lights.length ? lights[Math.min(store.ui.light, lights.length - 1)].NdotL : null;
+  }
+  const thetaOf = (dot) => Number(((Math.acos(Math.max(-1, Math.min(1, dot))) * 180) / Math.PI).toFixed(SETTING.tilt.digits));
+  // A probe on the object tilts the patch to that pixel's θ (the figure then counts with its N·L).
+  function followProbe() {
+    const dot = probedDot();
+    if (dot !== null) store.set({ tilt: thetaOf(dot) });
+  }
+
   function showTennis() {
     raysInput.value = String(store.ui.tennis);
     tiltInput.value = String(store.ui.tilt);
     document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
     document.querySelector("#tennis-n-value").textContent = String(store.ui.tennis);  // the rays, beside theirs
-    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, wordsIn(store.ui.lang));
+    const dot = probedDot(), tied = dot !== null && thetaOf(dot) === store.ui.tilt;   // the tilt is still the pixel's
+    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, wordsIn(store.ui.lang), tied ? { NdotL: dot } : null);
     tennisBox.replaceChildren(svg);
     tennis = { received, expected };
   }
@@ -48,7 +63,8 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
   store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
-  store.subscribe(["tennis", "tilt", "lang"], showTennis);
+  store.subscribe(["probe", "light"], followProbe);
+  store.subscribe(["tennis", "tilt", "lang", "probe", "light"], showTennis);
   showLightChoice();
   showPlots();
   showTennis();
