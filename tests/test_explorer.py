@@ -531,7 +531,7 @@ def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, 
     assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
 
 
-@pytest.mark.parametrize("tilt", [0, 45, 90])
+@pytest.mark.parametrize("tilt", [0, 45, 90, 150])
 def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(browser, page, tilt):
     """Defect 8: at a steep tilt the patch ran out of the figure over its caption."""
     page = open_en(browser)
@@ -540,11 +540,11 @@ def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(brows
     fig = page.locator("#tennis-figure svg")
     inside = fig.evaluate("""svg => {
         const box = svg.viewBox.baseVal, caption = svg.querySelector('text').getBBox();
-        return [...svg.querySelectorAll('line.patch, circle, line.ray')].every((e) => {
+        return [...svg.querySelectorAll('line.patch, circle, line.ray, [data-vector] *, [data-label], [data-arc]')].every((e) => {
           const b = e.getBBox();
           return b.x >= box.x && b.y >= box.y && b.x + b.width <= box.x + box.width
             && b.y + b.height <= caption.y;
         });
     }""")
     assert inside
-    assert f"θ = {tilt}°" in fig.locator("text").text_content()
+    assert f"θ = {tilt}°" in fig.locator("text").first.text_content()
