@@ -63,8 +63,8 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
   store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
-  store.subscribe(["probe", "light"], followProbe);
-  store.subscribe(["tennis", "tilt", "lang", "probe", "light"], showTennis);
+  store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); });   // tied to the pixel, or no longer
+  store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();
   showTennis();
