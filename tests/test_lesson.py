@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import open_at, pixels, state
+from helpers import click_pixel, open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -234,3 +234,147 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# ---------------------------------------------------------------------------------------------
+# Every step's own controls act on what the step shows
+
+def move(page, ctl):
+    """One control of the step moved as a person moves it: a slider to its far end (by its Home or
+    End key), a menu to its first other option, a checkbox flipped. Returns what was moved, for a
+    message."""
+    for sel in ("input[type=range]", "select", "input[type=checkbox]"):
+        found = ctl.locator(sel)
+        if found.count():
+            e = found.first
+            break
+    else:
+        raise AssertionError("a step's control with nothing to move")
+    if sel == "select":
+        options = e.evaluate("(e) => [...e.options].map((o) => o.value)")
+        e.select_option([o for o in options if o != e.input_value()][0])
+    elif sel == "input[type=checkbox]":
+        e.click()
+    else:
+        value, lo, hi = e.evaluate("(e) => [Number(e.value), Number(e.min), Number(e.max)]")
+        e.focus()
+        page.keyboard.press("Home" if value - lo > hi - value else "End")
+    return e.get_attribute("data-path") or e.get_attribute("id")
+
+
+def test_every_control_of_a_step_changes_what_the_step_shows(open_page):
+    """Step 5 put "shininess n" first while its four spheres each have their own n: the slider left
+    the view pixel-identical. Each control "In questo passo", moved through the control itself,
+    changes the step's view, at every step."""
+    page = open_page("#step=1")
+    drawer(page)
+    still = []
+    for n in range(1, len(STEPS) + 1):
+        assert hook(page, "step") == n
+        count = page.locator("#lesson-controls .ctl").count()
+        assert count > 0 or not STEPS[n - 1]["controls"], n
+        for i in range(count):
+            before = pixels(page)
+            moved = move(page, page.locator("#lesson-controls .ctl").nth(i))
+            if np.array_equal(pixels(page), before):
+                still.append((n, moved))
+            # the step afresh: away and back, by the clicker's keys (the drawer covers the buttons)
+            page.keyboard.press("PageDown" if n == 1 else "PageUp")
+            page.keyboard.press("PageUp" if n == 1 else "PageDown")
+        page.keyboard.press("PageDown")
+    assert still == [], f"controls that leave their step's view unchanged: {still}"
+
+
+ROW = [1, 5, 10, 100]           # the lecture's slide: n = 1, 5, 10, 100 (params.json shininess_row)
+
+
+def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page):
+    """Step 5's lobe plot drew one lobe, "n = 10", beside four spheres of n = 1, 5, 10, 100, and
+    its caption named L, N, R, V while nothing drew them. Now: the four lobes, each labelled and
+    each narrower than the one before; at each sphere's highlight the arrows N, L, R, V, at its
+    edge (where the probe reads half the peak: (R·V)^n about 1/2), the angle α between R and V
+    smaller as n grows; and at each highlight's brightest pixel the probe reads the specular term
+    k_s·I_s (within 5 %) at every n: the peak stays, the spot shrinks."""
+    page = open_page("#step=5")
+    lobe = page.locator("#lesson-figure [data-plot=lobe]")
+    curves = lobe.locator("path.series")
+    assert curves.count() == len(ROW)
+    widths = [curves.nth(i).bounding_box()["width"] for i in range(len(ROW))]
+    assert all(a > b + 2 for a, b in zip(widths, widths[1:])), widths
+    texts = lobe.locator("text").all_text_contents()
+    assert all(f"n = {n}" in texts for n in ROW), texts
+    caption = page.locator("#lesson-caption").inner_text()
+    assert "k_s·I_s" in caption and "R" in caption and "V" in caption
+    groups = page.locator(".vector-arrows")
+    assert groups.count() == len(ROW)                              # one set per sphere, no click needed
+    scene = state(page)
+    peak = np.array(scene["material"]["specular"]) * np.array(scene["lights"][0]["specular"])
+    px = pixels(page)
+    w = px.shape[1]
+    angles = []
+    for i, n in enumerate(ROW):
+        svg = groups.nth(i)
+        assert sorted(svg.locator("g[data-vector]").evaluate_all("gs => gs.map((g) => g.dataset.vector)")) == ["L", "N", "R", "V"]
+        x0, y0 = svg.locator("g[data-vector=R] line").first.evaluate("(l) => [Number(l.getAttribute('x1')), Number(l.getAttribute('y1'))]")
+        box, sbox = page.locator("#view").bounding_box(), svg.bounding_box()
+        page.mouse.click(sbox["x"] + x0, sbox["y"] + y0)          # a real click where the arrows start
+        page.wait_for_function("window.lightingExplorer.probe !== null")
+        probe = hook(page, "probe")
+        assert int((sbox["x"] + x0 - box["x"]) / box["width"] * 4) == i   # on this sphere
+        assert 0.25 < probe["lights"][0]["specular"] < 0.75, (n, probe["lights"][0])
+        angles.append(np.degrees(np.arccos(probe["lights"][0]["RdotV"])))
+        # the highlight's peak: from the brightest pixels' centre (at n = 1 a wide white blob,
+        # diffuse and specular clamped together), uphill in what the probe reads
+        band = px[:, i * w // 4:(i + 1) * w // 4, :3].astype(int).sum(axis=2)
+        ys, xs = np.nonzero(band >= band.max() - 3)
+        at = (i * w // 4 + int(xs.mean()), int(ys.mean()))
+        read = lambda x, y: (click_pixel(page, x, y, until=f"window.lightingExplorer.ui.probe === '{x},{y}'") or
+                             {"lights": [{"I_specular": [0]}]})["lights"][0]["I_specular"][0]
+        best = read(*at)
+        for step in (8, 4, 2, 1, 1):
+            for dx, dy in ((step, 0), (-step, 0), (0, step), (0, -step)):
+                value = read(at[0] + dx, at[1] + dy)
+                if value > best:
+                    best, at = value, (at[0] + dx, at[1] + dy)
+        assert abs(best - peak[0]) < 0.05 * peak[0], (n, best, peak)
+    assert all(a > b for a, b in zip(angles, angles[1:])), angles
+
+
+def highlight_sizes(px, threshold=160):
+    """The pixels of each half of a side-by-side split brighter than `threshold` in red: the
+    sphere's red is 0.2 k_d, so these are the highlight's. Returns [left, right]."""
+    w = px.shape[1]
+    red = px[..., 0]
+    return [int((red[:, :w // 2] > threshold).sum()), int((red[:, w // 2:] > threshold).sum())]
+
+
+def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(open_page):
+    """Step 6's Phong half showed (N·H)^n when probed, and its caption said "similar results"
+    while Blinn-Phong's highlight was clearly larger at the same n. Probed, each half shows its own
+    formula; the caption says why (N·H's angle about half R·V's) and that n about 4 times larger
+    matches; the view bar's "n × 4" box sets the Blinn half's n to 4 n, and the two highlights'
+    sizes (pixels over a threshold) come within 25 % of each other, from over 2 times apart. (The
+    step's light came from behind, grazing: there 4 n halved the Phong highlight; it is in front now,
+    where the bench's best factor is near 4.)"""
+    page = open_page("#step=6")
+    italic = {"R": "\N{MATHEMATICAL ITALIC CAPITAL R}", "H": "\N{MATHEMATICAL ITALIC CAPITAL H}"}
+    px = pixels(page)
+    w = px.shape[1]
+    for half, own, other in ((0, "R", "H"), (1, "H", "R")):
+        band = px[:, half * w // 2:(half + 1) * w // 2, :3].astype(int).sum(axis=2)
+        y, x = np.unravel_index(np.argmax(band), band.shape)
+        x += half * w // 2
+        click_pixel(page, x, y, until=f"window.lightingExplorer.ui.probe === '{x},{y}'")
+        equation = page.locator("#equation").inner_text()
+        values = page.locator("#probe-values").inner_text()
+        assert italic[own] in equation and italic[other] not in equation, (half, equation)
+        assert italic[own] in values and italic[other] not in values, (half, values)
+    caption = page.locator("#lesson-caption").inner_text()
+    assert "risultati simili" in caption and "metà" in caption and "3,55" in caption and "4" in caption
+    left, right = highlight_sizes(pixels(page))
+    assert right > 2 * left, (left, right)
+    page.locator("#blinn-match").check()                           # the view bar's "n × 4"
+    assert hook(page, "ui")["blinnMatch"] is True
+    left, right = highlight_sizes(pixels(page))
+    assert abs(right - left) < 0.25 * left, (left, right)
+    assert page.locator(".panel-label").all_text_contents()[1].endswith("n × 4 = 120")

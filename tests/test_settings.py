@@ -136,7 +136,9 @@ ROUNDS = [
      "divider": lambda p: drag_divider(p, 0.3),
      "probe": click_the_object},
     {"step": lambda p: (p.click("#lesson-next"), p.click("#lesson-next"),
-                        p.wait_for_function("window.lightingExplorer.ui.step === 3"))},
+                        p.wait_for_function("window.lightingExplorer.ui.step === 3")),
+     "blinnMatch": lambda p: (p.select_option("#view-mode", "split"), p.select_option("#compare", "phong-blinn"),
+                              p.check("#blinn-match"))},
 ]
 
 

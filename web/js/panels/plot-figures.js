@@ -1,5 +1,5 @@
 // panels/plot-figures.js: small SVG figures beside the controls, redrawn live: the attenuation factor against
-// distance (next to the physical 1/d^2), the spot factor against angle, the specular lobe cos^n,
+// distance (next to the physical 1/d^2), the spot factor against angle, the specular lobes cos^n,
 // and the lecture's tennis balls (Lambert's cosine law).
 const NS = "http://www.w3.org/2000/svg";
 
@@ -87,19 +87,29 @@ export function spotPlot(light, words) {
     { x: max === 180 ? [0, 45, 90, 135, 180] : [0, 30, 60, 90], y: [0, 0.5, 1] });
 }
 
-// The specular lobe as a polar plot: r(theta) = cos(theta)^n about the mirror direction.
-export function lobePlot(n, words) {
-  const name = `${words("lobePlot")}, n = ${Number(n.toPrecision(4))}`;
+// The specular lobes as a polar plot: r(theta) = cos(theta)^n about the mirror direction, one
+// for each n of `ns` (the shininess row's four, or the scene's one), each in its colour and named
+// in a legend at the top left, clear of the widest lobe (n = 1: a circle of diameter r).
+export function lobePlot(ns, words) {
+  const shown = ns.map((n) => Number(n.toPrecision(4)));
+  const name = `${words("lobePlot")}, n = ${shown.join(", ")}`;
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
   const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
   root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
   root.append(svg("line", { x1: cx, x2: cx, y1: cy, y2: cy - r, class: "tick" }));
-  const pts = range(-90, 90, 360).map((deg) => {
-    const a = (deg * Math.PI) / 180, c = Math.cos(a);
-    const v = n === 0 ? 1 : c <= 0 ? 0 : c ** n;
-    return [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
+  ns.forEach((n, k) => {
+    const pts = range(-90, 90, 360).map((deg) => {
+      const a = (deg * Math.PI) / 180, c = Math.cos(a);
+      const v = n === 0 ? 1 : c <= 0 ? 0 : c ** n;
+      return [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
+    });
+    const colour = ns.length > 1 ? `lobe-${k}` : "main";
+    root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: `series ${colour}`, "data-n": String(shown[k]) }));
+    if (ns.length < 2) return;
+    const y = M.t + 14 + 16 * k;
+    root.append(svg("line", { x1: 4, x2: 16, y1: y - 4, y2: y - 4, class: `series ${colour}` }));
+    root.append(svg("text", { x: 19, y, class: "legend" }, `n = ${shown[k]}`));
   });
-  root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: "series main" }));
   return titled(root, name);
 }
 

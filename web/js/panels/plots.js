@@ -1,8 +1,9 @@
 // panels/plots.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
-// spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch.
+// spot factor, the material's specular lobe (the shininess row's four); and the tennis balls, N rays on a tilted patch.
 import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 import { rangeOf } from "../scene/settings.js";
+import { CONTRACT } from "../scene/contract.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
   let tennis = null;   // {received, expected} of the figure shown
@@ -28,7 +29,9 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     figures.replaceChildren();
     const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
     if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
-    figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
+    // the shininess row draws its own four n: the plot draws their four lobes
+    const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
+    figures.append(shown(lobePlot(ns, words), "lobe"));
   }
 
   function showTennis() {
@@ -47,7 +50,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "light", "lang", "view"], showPlots);
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();

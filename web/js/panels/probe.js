@@ -35,10 +35,14 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     }
   }
 
-  const showEquation = () => equationBox.replaceChildren(generalEquation(store.scene.specular_model, store.scene.terms));
+  // the probed half's own equation where a split draws two models (Phong | Blinn-Phong)
+  const showEquation = () => {
+    const scene = store.probe ? store.probe.scene : store.scene;
+    equationBox.replaceChildren(generalEquation(scene.specular_model, scene.terms));
+  };
 
   store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model", "scene.terms"], showEquation);
+  store.subscribe(["scene.specular_model", "scene.terms", "probe"], showEquation);
   showValues();
   showEquation();
 

@@ -20,6 +20,8 @@ export const SETTINGS = [
     redraws: ["frame", "overlays", "toolbar", "pitfall"], dropsProbe: true, stepResets: true },
   { key: "compare", url: "cmp", format: "choice", allowed: CONTRACT.compares, default: "vertex-fragment", always: true,
     redraws: ["frame", "overlays", "toolbar", "pitfall"], stepResets: true },   // for the split view
+  { key: "blinnMatch", url: "bn", format: "boolean", default: false, redraws: ["frame", "overlays", "toolbar"],
+    dropsProbe: true, stepResets: true },   // Phong | Blinn-Phong: the Blinn half's n times contract.blinn_match.factor
   { key: "divider", url: "div", format: "number", range: [0.05, 0.95], digits: 3, default: 0.5, always: true,
     redraws: ["frame", "overlays"], stepResets: true },   // where the split view divides, a share of the width
   { key: "lang", url: "lang", format: "choice", allowed: LANGUAGES, default: "it", always: true,

@@ -1,10 +1,12 @@
 // ui/toolbar.js: the page's own controls in the header and the view's bar (language, link, files,
-// image, large text, full screen, help; view, compare, freeze, resolution, pitfall, camera). Each
+// image, large text, full screen, help; view, compare, Blinn-Phong's n x 4, freeze, resolution, pitfall, camera). Each
 // is a change of the store, and each shows the store's value, however it was changed.
 import { resetCamera } from "../view/orbit.js";
 import { toggleFullscreen, toggleHelp } from "./shortcuts.js";
 import { showPageText } from "./page-text.js";
 import { redrawnBy } from "../scene/settings.js";
+import { CONTRACT } from "../scene/contract.js";
+import { say } from "./i18n.js";
 
 export function setupToolbar({ store, io }) {
   const $ = (sel) => document.querySelector(sel);
@@ -14,6 +16,7 @@ export function setupToolbar({ store, io }) {
   on("#compare", "change", (e) => (e.target.value === "frozen" ? store.freeze() : store.set({ compare: e.target.value })));
   on("#freeze", "click", () => store.freeze());
   on("#split-layout", "change", (e) => store.set({ split: e.target.value }));
+  on("#blinn-match", "change", (e) => store.set({ blinnMatch: e.target.checked }));
   on("#show-handles", "change", (e) => store.set({ handles: e.target.checked }));
   on("#show-wire", "change", (e) => store.set({ wire: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
@@ -35,6 +38,9 @@ export function setupToolbar({ store, io }) {
     $("#compare").value = ui.compare;
     $("#compare-box").hidden = ui.view !== "split";
     $("#split-layout").value = ui.split;
+    $("#blinn-match-box").hidden = ui.compare !== "phong-blinn";   // the Blinn half's n times the contract's factor
+    $("#blinn-match").checked = ui.blinnMatch;
+    $("#blinn-match-label").textContent = say(ui.lang, "blinnMatch", { factor: CONTRACT.blinn_match.factor });
     $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
     $("#show-handles").checked = ui.handles;
     $("#show-wire").checked = ui.wire;

@@ -3,12 +3,13 @@
 // the camera; only those inside the view are shown, a press on one that does not move probes the
 // pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
 // layer, thick enough for the back of a room, and their names (pushed apart where two would
-// overlap). Placed anew whenever what they show changes; `marks` keeps what was placed, in the
-// canvas's pixels, for an image that includes them (view/snapshot.js).
+// overlap); in the shininess row, the same vectors at each sphere's highlight. Placed anew whenever
+// what they show changes; `marks` keeps what was placed, in the canvas's pixels, for an image that
+// includes them (view/snapshot.js).
 import { valueWords, wordsIn } from "../ui/i18n.js";
 import { CONTRACT } from "../scene/contract.js";
 import { SETTING, redrawnBy } from "../scene/settings.js";
-import { panels, probeSegments } from "./views.js";
+import { highlightEdge, panels, probeSegments } from "./views.js";
 import { invert4, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
@@ -98,15 +99,22 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
         }
       });
     }
+    // the shininess row: N, L, R, V at each sphere's highlight, on its edge (view/views.js)
+    if (store.ui.view === "shininess") {
+      for (const p of list) {
+        const edge = highlightEdge(p.scene, store.ui.light);
+        if (edge) showVectors(p, edge, w, h, sx, sy, ["N", "L", "R", "V"]);
+      }
+    }
     const probe = store.probe;
-    if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe, w, h, sx, sy);
+    if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe.values, w, h, sx, sy);
   }
 
-  // The probe's vectors from the probed point: an arrow each, in an SVG layer over the canvas
-  // (CSS pixels), and its name at its tip.
-  function showVectors(panel, probe, w, h, sx, sy) {
+  // The vectors of a point (the probe's values, or a highlight's) from that point: an arrow each,
+  // in an SVG layer over the canvas (CSS pixels), and its name at its tip; `names`: those drawn.
+  function showVectors(panel, values, w, h, sx, sy, names) {
     const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
-    const from = onScreen(vp, panel.rect, probe.values.P);
+    const from = onScreen(vp, panel.rect, values.P);
     if (!from) return;
     const sizes = ARROW_SIZES[store.ui.large ? "large" : "normal"];
     const svg = document.createElementNS(SVG_NS, "svg");
@@ -115,7 +123,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     svg.setAttribute("height", String(h * sy));
     svg.setAttribute("aria-hidden", "true");
     const labels = [];
-    for (const s of probeSegments(probe.values, store.ui.light)) {
+    for (const s of probeSegments(values, store.ui.light, names)) {
       const at = onScreen(vp, panel.rect, s.to);
       if (!at) continue;
       const colour = `rgb(${s.colour.map((c) => Math.round(255 * c)).join(",")})`;

@@ -6,6 +6,8 @@ import { clone } from "../core/values.js";
 import { CONTRACT, pitfallDefines } from "../scene/contract.js";
 import { valueWords } from "../ui/i18n.js";
 import { VECTOR_COLOURS } from "./arrows.js";
+import { modelMatrix } from "../math/matrices.js";
+import { add, dot, length, normalize, scale, sub } from "../math/vectors.js";
 
 export const RESOLUTIONS = ["fit", "scene"];
 const VECTOR_LENGTH = 0.5;
@@ -90,6 +92,12 @@ function splitPanels(s, ui, frozen, w, h, words) {
     left = variant(s, (v) => { v[key] = values[0]; });
     right = variant(s, (v) => { v[key] = values[1]; });
     label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
+    // "n x 4": the Blinn half's n about 4 times the Phong half's gives about the same highlight
+    if (ui.compare === "phong-blinn" && ui.blinnMatch) {
+      const factor = CONTRACT.blinn_match.factor, n = Number((s.material.shininess * factor).toPrecision(6));
+      right.material.shininess = n;
+      label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT) + (scene === right ? `, n × ${factor} = ${n}` : `, n = ${s.material.shininess}`);
+    }
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
     label = (scene) => (scene === left ? `${words("pitfallSide")}: ${pitfall ? words(`pitfall.${pitfall.key}`) : words("pitfallNone")}` : words("correctSide"));
@@ -122,11 +130,42 @@ export function panelAt(list, px, py) {
   return list.findIndex(({ scissor: [x, y, w, h] }) => px >= x && px < x + w && py >= y && py < y + h);
 }
 
-// The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`.
-export function probeSegments(values, light) {
+// The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`
+// (`names`: those drawn).
+export function probeSegments(values, light, names = ["N", "V", "L", "R", "H"]) {
   const seg = (name, dir) => ({ from: values.P, to: values.P.map((x, i) => x + VECTOR_LENGTH * dir[i]), colour: VECTOR_COLOURS[name], name });
   const l = values.lights[Math.min(light, values.lights.length - 1)];
   const segments = [seg("N", values.N), seg("V", values.V)];
   if (l) segments.push(seg("L", l.L), seg("R", l.R), seg("H", l.H));
-  return segments;
+  return segments.filter((s) => names.includes(s.name));
+}
+
+// The vectors at a sphere's highlight, on its edge: the point where Phong's (R·V)^n falls to half
+// its peak, cos α = (1/2)^(1/n), found from the peak (R = V, N along L + V) along the sphere
+// toward the eye. {P, N, V, lights: [{L, R, H}]} as the probe gives them (light `light` alone),
+// or null where the object is not a sphere of one radius, or the edge is out of sight or unlit.
+export function highlightEdge(scene, light) {
+  const l = scene.lights[Math.min(light, scene.lights.length - 1)];
+  const { scale: sc } = scene.transform, n = scene.material.shininess;
+  if (!l || scene.mesh.shape !== "sphere" || !(n > 0) || !sc.every((x) => Math.abs(Math.abs(x) - Math.abs(sc[0])) < 1e-9)) return null;
+  const m = modelMatrix(scene.transform);
+  const c = [0, 1, 2].map((r) => m[r][3]), rho = Math.abs(sc[0]);
+  const toLight = (p) => (l.type === "directional" ? normalize(scale(l.direction, -1)) : normalize(sub(l.position, p)));
+  const toEye = (p) => normalize(sub(scene.camera.eye, p));
+  const at = (N) => add(c, scale(N, rho));
+  let N = normalize(add(toLight(c), toEye(c)));                      // the peak: N halfway between L and V
+  for (let i = 0; i < 20; i++) N = normalize(add(toLight(at(N)), toEye(at(N))));
+  const V0 = toEye(at(N)), u0 = sub(V0, scale(N, dot(V0, N)));
+  if (length(u0) < 1e-6) return null;
+  const u = normalize(u0), edge = 0.5 ** (1 / n);                    // the edge's cos α
+  const values = (b) => {
+    const Nb = add(scale(N, Math.cos(b)), scale(u, Math.sin(b))), P = at(Nb), L = toLight(P), V = toEye(P);
+    const R = sub(scale(Nb, 2 * dot(Nb, L)), L);
+    return { P, N: Nb, V, lights: [{ L, R, H: normalize(add(L, V)) }], RdotV: dot(R, V), lit: dot(Nb, L) > 0 && dot(Nb, V) > 0 };
+  };
+  let lo = 0, hi = Math.PI / 2;                                      // R·V falls from 1 as the point leaves the peak
+  if (values(hi).RdotV > edge) return null;
+  for (let i = 0; i < 40; i++) { const mid = (lo + hi) / 2; if (values(mid).RdotV > edge) lo = mid; else hi = mid; }
+  const v = values(lo);
+  return v.lit ? v : null;
 }
