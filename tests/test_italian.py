@@ -28,6 +28,7 @@ SHARED = {
     "mesh",               # Italian computer graphics says "la mesh" (params.json's own "file della mesh")
     "file",               # Italian says "il file" ("file della mesh", "il file della scena")
     "cutoff",             # the lecture's term, beside its Italian: "angolo di apertura dello spot (cutoff)"
+    "half",               # the lecture's term: il vettore «half-way» (H), as the slide writes it
 }
 
 def texts(lesson_texts, lang):

@@ -241,8 +241,8 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
 
 def move(page, ctl):
     """One control of the step moved as a person moves it: a slider to its far end (by its Home or
-    End key), a menu to its first other option, a checkbox flipped. Returns what was moved, for a
-    message."""
+    End key), a menu to its first other option (not a "none", which keeps what is there), a
+    checkbox flipped. Returns what was moved, for a message."""
     for sel in ("input[type=range]", "select", "input[type=checkbox]"):
         found = ctl.locator(sel)
         if found.count():
@@ -252,7 +252,7 @@ def move(page, ctl):
         raise AssertionError("a step's control with nothing to move")
     if sel == "select":
         options = e.evaluate("(e) => [...e.options].map((o) => o.value)")
-        e.select_option([o for o in options if o != e.input_value()][0])
+        e.select_option([o for o in options if o not in (e.input_value(), "")][0])
     elif sel == "input[type=checkbox]":
         e.click()
     else:

@@ -131,13 +131,13 @@ export function panelAt(list, px, py) {
 }
 
 // The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`
-// (`names`: those drawn).
-export function probeSegments(values, light, names = ["N", "V", "L", "R", "H"]) {
+// (`names`: those drawn, null for all).
+export function probeSegments(values, light, names = null) {
   const seg = (name, dir) => ({ from: values.P, to: values.P.map((x, i) => x + VECTOR_LENGTH * dir[i]), colour: VECTOR_COLOURS[name], name });
   const l = values.lights[Math.min(light, values.lights.length - 1)];
   const segments = [seg("N", values.N), seg("V", values.V)];
   if (l) segments.push(seg("L", l.L), seg("R", l.R), seg("H", l.H));
-  return segments.filter((s) => names.includes(s.name));
+  return names ? segments.filter((s) => names.includes(s.name)) : segments;
 }
 
 // The vectors at a sphere's highlight, on its edge: the point where Phong's (R·V)^n falls to half
