@@ -1,9 +1,10 @@
 // panels/plots.js: the plots beside the view (panels/plot-figures.js), live: the chosen light's attenuation and
-// spot factor, the material's specular lobe; and the tennis balls, N rays on a tilted patch, tilted to
-// the probed pixel's θ.
+// spot factor, the material's specular lobe (the shininess row's four); and the tennis balls, N rays
+// on a tilted patch, tilted to the probed pixel's θ.
 import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 import { SETTING, rangeOf } from "../scene/settings.js";
+import { CONTRACT } from "../scene/contract.js";
 
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
   let tennis = null;   // {received, expected} of the figure shown
@@ -32,7 +33,9 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
     const angle = probed && light && light.type === "spot" ? probed.angle : null;
     if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words, angle), "spot"));
-    figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
+    // the shininess row draws its own four n: the plot draws their four lobes
+    const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
+    figures.append(shown(lobePlot(ns, words), "lobe"));
   }
 
   // The probed pixel's N·L for the plots' light, null where nothing is probed; its θ = arccos(N·L) in
@@ -65,7 +68,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang", "probe"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "light", "lang", "probe", "view"], showPlots);
   store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); });   // tied to the pixel, or no longer
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();

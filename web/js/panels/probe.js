@@ -67,13 +67,15 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     }
   }
 
+  // the lesson's equation so far (or the whole one outside it), of the probed half's own model
+  // where a split draws two (Phong | Blinn-Phong)
   const showEquation = () => {
-    const lesson = taught(), { specular_model: model, terms } = store.scene;
+    const lesson = taught(), { specular_model: model, terms } = store.probe ? store.probe.scene : store.scene;
     equationBox.replaceChildren(...(lesson ? lessonEquation(model, terms, lesson, wordsIn(store.ui.lang)) : [generalEquation(model, terms)]));
   };
 
   store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang"], showEquation);
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe"], showEquation);
   showValues();
   showEquation();
 
