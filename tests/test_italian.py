@@ -31,6 +31,7 @@ SHARED = {
     "cutoff",             # the lecture's term, beside its Italian: "angolo di taglio dello spot (cutoff: ...)"
     "slide",              # Italian lecturers say "la slide" (the lecture's slide of materials, step 8)
     "Polished", "Brass",  # the slide's own row name, quoted as it is written there (step 8: «Polished Brass»)
+    "all",                # Italian's elided "alla" before a vowel: «porta all'esploratore libero» (step 12)
     "half",               # the lecture's term: il vettore «half-way» (H), as the slide writes it
 }
 
