@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import open_at, pixels, state
+from helpers import click_pixel, open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -234,3 +234,143 @@ def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",
                   "phong-blinn": "specular_model"}.get((s.get("ui") or {}).get("compare"))
         assert forced not in s["controls"], (n, forced)
+
+
+# ---------------------------------------------------------------------------------------------
+# Step 10: the physical 1/d^2 beside the lecture's min(1/(c1 + c2 d + c3 d^2), 1)
+
+STEP_10 = STEPS[9]
+GAP = 0.15        # the least difference in att the two curves keep at the scene's distances
+
+
+def step_10_distances():
+    """(light (3,), d_min, d_max) of step 10's scene, from its file: the light's distance to the
+    object's nearest and farthest points (the object is a flat plane with the light above it)."""
+    from reference.geometry import build_mesh
+    from reference.transforms import model_matrix
+    scene = load_scene(LESSON / STEP_10["scene"])
+    mesh = build_mesh(scene["mesh"])
+    p = np.c_[mesh["positions"], np.ones(len(mesh["positions"]))] @ model_matrix(scene["transform"]).T
+    p = p[:, :3]
+    light = np.array(scene["lights"][0]["position"], float)
+    assert np.ptp(p[:, 1]) == 0                               # flat, at y = p[0, 1]
+    assert p[:, 0].min() <= light[0] <= p[:, 0].max() and p[:, 2].min() <= light[2] <= p[:, 2].max()
+    d_min = abs(light[1] - p[0, 1])                            # the foot of the perpendicular is on it
+    d_max = np.sqrt(((p - light) ** 2).sum(1)).max()          # a vertex is the farthest point
+    return scene, light, d_min, d_max
+
+
+def lecture_att(d, c):
+    return np.minimum(1.0 / np.maximum(c[0] + c[1] * d + c[2] * d * d, 1e-300), 1.0)
+
+
+def read_plot(fig):
+    """The attenuation plot's curves and marks as numbers, read off its SVG: the axes from the
+    tick labels' positions and texts, each path's points and each mark's centre mapped back."""
+    data = fig.evaluate("""f => {
+      const svg = f.querySelector('svg');
+      const labels = [...svg.querySelectorAll('text.tick-label')].map((t) => ({
+        x: +t.getAttribute('x'), y: +t.getAttribute('y'), anchor: t.getAttribute('text-anchor'), v: +t.textContent }));
+      const paths = Object.fromEntries([...svg.querySelectorAll('path.series')].map((p) =>
+        [p.classList.contains('physical') ? 'physical' : 'lecture', p.getAttribute('d')]));
+      const marks = [...svg.querySelectorAll('.probe-mark')].map((m) => ({
+        cls: m.getAttribute('class'), cx: +m.getAttribute('cx'), cy: +m.getAttribute('cy') }));
+      return { labels, paths, marks };
+    }""")
+    xs = [t for t in data["labels"] if t["anchor"] == "middle"]
+    ys = [t for t in data["labels"] if t["anchor"] == "end"]
+    ax = np.polyfit([t["x"] for t in xs], [t["v"] for t in xs], 1)
+    ay = np.polyfit([t["y"] - 3 for t in ys], [t["v"] for t in ys], 1)     # a y label sits 3 below its tick
+    to_d, to_f = (lambda x: np.polyval(ax, x)), (lambda y: np.polyval(ay, y))
+    curves = {}
+    for name, d in data["paths"].items():
+        pts = np.array([[float(v) for v in seg.split(",")] for seg in d.replace("M", "L").split("L") if seg])
+        curves[name] = np.c_[to_d(pts[:, 0]), to_f(pts[:, 1])]
+    marks = [{**m, "d": to_d(m["cx"]), "f": to_f(m["cy"])} for m in data["marks"]]
+    return {"x_range": (min(t["v"] for t in xs), max(t["v"] for t in xs)), "y_top": max(t["v"] for t in ys),
+            "curves": curves, "marks": marks}
+
+
+def half_rays(scene, w, h):
+    """The rays of the split's right half (w / 2 x h): the whole view's camera, its field of view
+    widened until the half's width spans the whole view's (the half shows the whole, smaller)."""
+    from reference.transforms import camera_rays
+    half = w // 2
+    camera = dict(scene["camera"])
+    camera["fov_y"] = np.degrees(2 * np.arctan(np.tan(np.radians(camera["fov_y"]) / 2) * w / half))
+    return camera_rays(camera, half, h), half
+
+
+@pytest.mark.opens_page
+def test_step_10_shows_the_physical_law_beside_the_lectures_and_plots_both(page):
+    """Step 10 left "1/d^2 is too abrupt" unshown: c = (0.2, 0.4, 0.8) made the lecture's curve
+    almost 1/d^2, one view, the plot from 0 to 10 while the scene's distances are 0.6-2.9. Now the
+    split shows 1/d^2 | min(1/(c1+c2d+c3d^2),1), the two curves differ by at least GAP at the
+    scene's distances (checked against the formulas computed here), and the plot's d range is
+    the scene's."""
+    open_at(page, "step=10")
+    scene, light, d_min, d_max = step_10_distances()
+    c = scene["lights"][0]["attenuation"]
+    ui = hook(page, "ui")
+    assert ui["view"] == "split" and ui["compare"] == STEP_10["ui"]["compare"]
+    assert page.locator("#compare option:checked").inner_text() == "1/d² | min(1/(c₁+c₂d+c₃d²), 1)"
+    # the two halves, pixel beside pixel
+    px = pixels(page)[..., :3].astype(float)
+    half = px.shape[1] // 2
+    left, right = px[:, :half], px[:, half:2 * half]
+    differs = np.abs(left - right).max(-1) >= 16
+    assert differs.mean() > 0.10, differs.mean()
+    # the plot: both curves, as the formulas say
+    fig = page.locator('#lesson-figure [data-plot="attenuation"]')
+    assert fig.is_visible()
+    plot = read_plot(fig)
+    lo, hi = plot["x_range"]
+    assert lo <= d_min and hi >= d_max, (lo, hi, d_min, d_max)
+    assert (hi - lo) <= (d_max - d_min) + 1.0, (lo, hi)          # not far more than the scene's
+    lecture, physical = plot["curves"]["lecture"], plot["curves"]["physical"]
+    assert np.allclose(lecture[:, 1], lecture_att(lecture[:, 0], c), atol=2e-3)
+    inside = 1 / physical[:, 0] ** 2 <= plot["y_top"]
+    assert np.allclose(physical[inside, 1], 1 / physical[inside, 0] ** 2, atol=2e-3)
+    assert physical[~inside, 1].min() >= plot["y_top"]           # above the top, where 1/d^2 > it
+    # at the scene's distances: under the light 1/d^2 burns (above the cap), in the farther half
+    # of the scene's distances the lecture's curve keeps the light that 1/d^2 has lost
+    at = lambda curve, d: np.interp(d, curve[:, 0], curve[:, 1])
+    assert at(physical, d_min) >= at(lecture, d_min) + GAP
+    assert 1 / d_min ** 2 >= lecture_att(d_min, c) + GAP
+    far = np.linspace((d_min + d_max) / 2, d_max, 25)
+    assert (at(lecture, far) - at(physical, far) >= GAP).all(), at(lecture, far) - at(physical, far)
+    assert (lecture_att(far, c) - 1 / far ** 2 >= GAP).all()
+    # what c1, c2, c3 each do, said
+    caption = page.locator("#lesson-caption").inner_text()
+    for word in ("c₁", "c₂", "c₃", "costante", "lineare", "quadratic"):
+        assert word in caption, word
+    assert "accanto" not in caption and "sotto" in caption       # the plot is below the caption
+    box, plot_box = page.locator("#lesson-caption").bounding_box(), fig.bounding_box()
+    assert plot_box["y"] >= box["y"] + box["height"] - 1
+
+
+@pytest.mark.opens_page
+def test_step_10s_probe_gives_d_and_marks_it_on_both_curves(page):
+    """The probe gave att but not d. A click on the lecture's half gives d, the light's distance
+    to the probed point (computed here from the camera and the plane), and marks it on both curves."""
+    open_at(page, "step=10")
+    scene, light, _, _ = step_10_distances()
+    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    (eye, rays), half = half_rays(scene, w, h)
+    x, y = half // 2 + half // 5, int(h * 0.62)
+    ray = rays[y, x]
+    t = -eye[1] / ray[1]                                         # the plane y = 0
+    point = eye + t * ray
+    assert abs(point[0]) <= 2 and abs(point[2]) <= 2
+    d = float(np.linalg.norm(point - light))
+    probe = click_pixel(page, half + x, y, until="window.lightingExplorer.probe", settle_ms=200)
+    assert abs(probe["lights"][0]["d"] - d) < 1e-3, (probe["lights"][0]["d"], d)
+    fig = page.locator('#lesson-figure [data-plot="attenuation"]')
+    plot = read_plot(fig)
+    assert len(plot["marks"]) == 2
+    c = scene["lights"][0]["attenuation"]
+    for m in plot["marks"]:
+        assert abs(m["d"] - d) < 0.01, (m, d)
+        expected = 1 / d ** 2 if "physical" in m["cls"] else lecture_att(d, c)
+        assert abs(m["f"] - min(expected, plot["y_top"])) < 0.01, (m, expected)
+    assert f"d = {d:.3f}" in fig.inner_text()
