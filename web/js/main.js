@@ -116,7 +116,8 @@ async function start() {
   };
   setupOrbit({ canvas, store, onClick: probe.probeAt, sphere: objectSphere });
   const plots = createPlotsPanel({ store, lightSelect: $("#plot-light"), figures: $("#plots-figures"),
-    tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt") });
+    tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt"),
+    objectMesh: () => { meshes.ensure(frame.renderer, store.scene); return meshes.get(meshes.keyOf(store.scene)); } });
   const speed = createSpeedPanel({ store, frame, meshes, boxes: { table: $("#speed-table"), result: $("#speed-result"),
     machine: $("#bench-machine"), charts: $("#bench-charts"), frameTime: $("#frame-time"),
     measureButton: $("#measure"), autoButton: $("#auto"),

@@ -83,7 +83,8 @@ export function probeEquation(probe, scene, words, pixel8) {
     line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
       ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
       mo(","), ...dotName(), mo("="), mn(num(dotValue)));
-    line(m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
+    line(...(l.d === undefined ? [] : [m("msub", mi("d"), mn(k)), mo("="), mn(num(l.d)), mo(",")]),   // the light's distance
+      m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)), mo(","),
       mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
       sup(paren(...dotName()), mi("n")), mo("="), mn(num(l.specular)));
     line(mi(words("term.ambient")), mo("="), vec(l.I_ambient), mo(","), mi(words("term.diffuse")), mo("="), vec(l.I_diffuse), mo(","), mi(words("term.specular")), mo("="), vec(l.I_specular));

@@ -24,17 +24,19 @@ function titled(root, text) {
   return fig;
 }
 
-// A legend at the plot area's top right: [{text, class}], a short line of each series' style.
+// A legend at the plot area's bottom left: [{text, class}], a short line of each series' style (the
+// one plot with a legend, the attenuation's, falls from the top left: its bottom left stays clear).
 function legend(root, items) {
   items.forEach((item, i) => {
-    const y = M.t + 0.3 * (H - M.t - M.b) + i * 16, x = W - M.r - 6;   // right, below the top: clear of most curves
-    root.append(svg("line", { x1: x - 22, x2: x - 4, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
-    root.append(svg("text", { x: x - 26, y, class: "legend", "text-anchor": "end" }, item.text));
+    const y = H - M.b - 8 - (items.length - 1 - i) * 16, x = M.l + 6;
+    root.append(svg("line", { x1: x, x2: x + 18, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
+    root.append(svg("text", { x: x + 22, y, class: "legend", "text-anchor": "start" }, item.text));
   });
 }
 
-// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr.
-function chart(name, xr, yr, xlabel, series, ticks = {}) {
+// A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr; marks [{x, y, class}]:
+// a dot on a curve (class "probe-mark ..."), with a dashed vertical line at each x.
+function chart(name, xr, yr, xlabel, series, ticks = {}, marks = []) {
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
   const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
   const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
@@ -56,6 +58,10 @@ function chart(name, xr, yr, xlabel, series, ticks = {}) {
     const d = s.points.map(([x, y], i) => `${i ? "L" : "M"}${sx(x).toFixed(2)},${sy(Math.min(Math.max(y, yr[0] - 1), yr[1] + 1)).toFixed(2)}`).join("");
     root.append(svg("path", { d, class: `series ${s.class}`, "clip-path": `url(#${clip})` }));
   }
+  for (const x of new Set(marks.map((mk) => mk.x))) {
+    root.append(svg("line", { x1: sx(x), x2: sx(x), y1: M.t, y2: H - M.b, class: "probe-line" }));
+  }
+  for (const mk of marks) root.append(svg("circle", { cx: sx(mk.x).toFixed(2), cy: sy(Math.min(mk.y, yr[1])).toFixed(2), r: 3.5, class: mk.class }));
   const named = series.filter((s) => s.legend);
   if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
   return titled(root, name);
@@ -63,14 +69,38 @@ function chart(name, xr, yr, xlabel, series, ticks = {}) {
 
 const range = (a, b, n) => Array.from({ length: n + 1 }, (_, i) => a + ((b - a) * i) / n);
 
-export function attenuationPlot(light, words) {
+// Ticks for [lo, hi]: the roundest step (0.25, 0.5, 1, 2, 5, 10, ...) that gives at most 7,
+// and the range widened to whole steps: {range: [a, b], ticks}.
+export function niceRange(lo, hi) {
+  const span = Math.max(hi - lo, 1e-6);
+  let step = 0.25;
+  for (let k = 0; span / step > 6; k++) step = [0.5, 1, 2][k % 3] * 10 ** Math.floor(k / 3);
+  const a = Math.floor(lo / step + 1e-9) * step, b = Math.max(Math.ceil(hi / step - 1e-9) * step, a + step);
+  const ticks = range(a, b, Math.round((b - a) / step)).map((x) => Number(x.toFixed(6)));
+  return { range: [ticks[0], ticks[ticks.length - 1]], ticks };
+}
+
+// The lecture's two attenuations against d over `ds` ([d_min, d_max], the scene's distances from
+// the light): min(1/(c1 + c2 d + c3 d^2), 1) and the physical 1/(c d^2), c = physical's c3
+// (view/views.js INVERSE_SQUARE). probedD: the probed pixel's d, marked on both curves, or null.
+export function attenuationPlot(light, words, ds, physical, probedD = null) {
   const [c1, c2, c3] = light.attenuation;
   const att = (d) => { const den = c1 + c2 * d + c3 * d * d; return den <= 1 ? 1 : 1 / den; };
-  const ds = range(0, 10, 200);
-  return chart(words("attenuationPlot"), [0, 10], [0, 1.1], words("distance"), [
-    { points: ds.map((d) => [d, att(d)]), class: "main", legend: words("legendLecture") },
-    { points: ds.slice(1).map((d) => [d, 1 / (d * d)]), class: "physical", legend: words("legendPhysical") },
-  ], { x: [0, 2, 4, 6, 8, 10], y: [0, 0.5, 1] });
+  const inverseSquare = (d) => 1 / (physical[0] + physical[1] * d + physical[2] * d * d);
+  const { range: xr, ticks } = niceRange(ds[0], ds[1]);
+  const xs = range(xr[0], xr[1], 200).filter((d) => d > 0);
+  const marks = probedD === null ? [] : [{ x: probedD, y: att(probedD), class: "probe-mark main" },
+    { x: probedD, y: inverseSquare(probedD), class: "probe-mark physical" }];
+  const fig = chart(words("attenuationPlot"), xr, [0, 1.1], words("distance"), [
+    { points: xs.map((d) => [d, att(d)]), class: "main", legend: words("legendLecture") },
+    { points: xs.map((d) => [d, inverseSquare(d)]), class: "physical", legend: words("legendPhysical") },
+  ], { x: ticks, y: [0, 0.5, 1] }, marks);
+  const readout = document.createElement("p");
+  readout.className = "plot-readout";
+  readout.textContent = probedD === null ? words("plotProbeHint")
+    : words("plotProbe", { d: probedD.toFixed(3), physical: inverseSquare(probedD).toFixed(3), lecture: att(probedD).toFixed(3) });
+  fig.append(readout);
+  return fig;
 }
 
 export function spotPlot(light, words) {

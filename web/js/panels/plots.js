@@ -3,9 +3,19 @@
 import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 import { rangeOf } from "../scene/settings.js";
+import { distanceRange } from "../math/bounds.js";
+import { INVERSE_SQUARE } from "../view/views.js";
 
-export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
+// objectMesh(): the scene's mesh as drawn ({positions, faces}), for the distances the plot spans.
+export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput, objectMesh }) {
   let tennis = null;   // {received, expected} of the figure shown
+  let distances = { key: "", value: null };   // [d_min, d_max] from the light to the object, for the scene as it is
+  const distancesOf = (light) => {
+    const mesh = objectMesh();
+    const key = JSON.stringify([store.scene.mesh, store.scene.transform, light.position, mesh.positions.length]);
+    if (key !== distances.key) distances = { key, value: distanceRange(mesh.positions, mesh.faces, store.scene.transform, light.position) };
+    return distances.value;
+  };
 
   let choiceShown = "";   // "count:lang" of the options shown
   function showLightChoice() {
@@ -27,7 +37,10 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
     const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
-    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words), "spot"));
+    // the probed pixel's d: its distance from the light (the shader's P; panels/probe.js)
+    const probed = store.probe && store.probe.values.lights[store.ui.light];
+    if (light) figures.append(shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
+      shown(spotPlot(light, words), "spot"));
     figures.append(shown(lobePlot(store.scene.material.shininess, words), "lobe"));
   }
 
@@ -47,7 +60,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "scene.mesh", "scene.transform", "light", "lang", "probe"], showPlots);
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();

@@ -4,6 +4,9 @@
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, probeEquation, probeSum } from "./equation.js";
 import { panelAt } from "../view/views.js";
+import { length, sub } from "../math/vectors.js";
+
+const distance = (a, b) => length(sub(a, b));
 
 export function createProbePanel({ store, frame, meshes, valuesBox, equationBox }) {
   // Probe pixel (px, py) of the canvas, in the panel that holds it.
@@ -17,6 +20,8 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox 
     const key = meshes.ensure(renderer, panel.scene);
     // with the panel's own defines: the pitfall's where that panel draws it
     const values = renderer.probe(panel.scene, key, panel.rect[2], panel.rect[3], px - panel.rect[0], py - panel.rect[1], panel.defines);
+    // d = |light position - P|, the distance the attenuation is of (P the shader's own)
+    if (values) values.lights.forEach((l, i) => { l.d = distance(panel.scene.lights[i].position, values.P); });
     const pixels = renderer.readPixels();
     const k = 4 * (py * pixels.width + px);
     const pixel8 = [pixels.data[k], pixels.data[k + 1], pixels.data[k + 2]];

@@ -76,20 +76,32 @@ export function comparedSetting(compare) {
   return null;
 }
 
+// "inverse-square": the lecture's physical law f = 1/(c d_L^2), c = 1, on the left (c1 = c2 = 0,
+// c3 = 1, drawn without the cap: the shader's uncapped form), the scene's min(1/(c1 + c2 d + c3 d^2), 1)
+// on the right; a directional light has no attenuation, and stays as it is.
+export const INVERSE_SQUARE = { attenuation: [0, 0, 1], defines: pitfallDefines("uncapped") };
+const inverseSquare = (s) => variant(s, (v) => { for (const l of v.lights) l.attenuation = INVERSE_SQUARE.attenuation.slice(); });
+
 // Two scenes: two whole copies side by side (ui.split "side"), or one object wiped across, each
 // scene drawn on its side of the divider ("wipe"). Each side is labelled in the page's words. Only
-// "pitfall | correct" draws the pitfall, on its left; the other comparisons draw neither side with it.
+// "pitfall | correct" draws the pitfall, on its left ("1/d² | min(...)" its left uncapped, as the
+// physical law is); the other comparisons draw neither side with it.
 export const SPLIT_LAYOUTS = ["side", "wipe"];
 function splitPanels(s, ui, frozen, w, h, words) {
   let left = s, right = frozen || s, label = () => "";
   const pitfall = CONTRACT.pitfalls.find((p) => p.key === ui.pitfall);
-  const leftDefines = ui.compare === "pitfall" ? pitfallDefines(ui.pitfall) : [];
+  let leftDefines = ui.compare === "pitfall" ? pitfallDefines(ui.pitfall) : [];
   const setting = comparedSetting(ui.compare);
   if (setting) {
     const { key, values } = setting;
     left = variant(s, (v) => { v[key] = values[0]; });
     right = variant(s, (v) => { v[key] = values[1]; });
     label = (scene) => valueWords(ui.lang, key, scene[key], CONTRACT);
+  } else if (ui.compare === "inverse-square") {
+    left = inverseSquare(s);
+    right = s;
+    leftDefines = INVERSE_SQUARE.defines;
+    label = (scene) => words(scene === left ? "legendPhysical" : "legendLecture");
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
     label = (scene) => (scene === left ? `${words("pitfallSide")}: ${pitfall ? words(`pitfall.${pitfall.key}`) : words("pitfallNone")}` : words("correctSide"));
