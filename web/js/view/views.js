@@ -101,7 +101,7 @@ function splitPanels(s, ui, frozen, w, h, words) {
     left = inverseSquare(s);
     right = s;
     leftDefines = INVERSE_SQUARE.defines;
-    label = (scene) => words(scene === left ? "legendPhysical" : "legendLecture");
+    label = (scene) => (scene === left ? words("legendPhysical") : words("legendLecture"));
   } else if (ui.compare === "pitfall") {
     right = variant(s, () => {});                // the same scene, drawn without the pitfall
     label = (scene) => (scene === left ? `${words("pitfallSide")}: ${pitfall ? words(`pitfall.${pitfall.key}`) : words("pitfallNone")}` : words("correctSide"));
