@@ -11,7 +11,8 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   let tennis = null;   // {received, expected} of the figure shown
   let distances = { key: "", value: null };   // [d_min, d_max] from the light to the object, for the scene as it is
   const distancesOf = (light) => {
-    const mesh = objectMesh();
+    let mesh;
+    try { mesh = objectMesh(); } catch { return [0, 10]; }     // a mesh file not yet loaded: a plain range until it is
     const key = JSON.stringify([store.scene.mesh, store.scene.transform, light.position, mesh.positions.length]);
     if (key !== distances.key) distances = { key, value: distanceRange(mesh.positions, mesh.faces, store.scene.transform, light.position) };
     return distances.value;
