@@ -5,9 +5,20 @@ import { wordsIn } from "../ui/i18n.js";
 import { attenuationPlot, lobePlot, spotPlot, tennisBalls } from "./plot-figures.js";
 import { SETTING, rangeOf } from "../scene/settings.js";
 import { CONTRACT } from "../scene/contract.js";
+import { distanceRange } from "../math/bounds.js";
+import { INVERSE_SQUARE } from "../view/views.js";
 
-export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput }) {
+// objectMesh(): the scene's mesh as drawn ({positions, faces}), for the distances the plot spans.
+export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput, objectMesh }) {
   let tennis = null;   // {received, expected} of the figure shown
+  let distances = { key: "", value: null };   // [d_min, d_max] from the light to the object, for the scene as it is
+  const distancesOf = (light) => {
+    let mesh;
+    try { mesh = objectMesh(); } catch { return [0, 10]; }     // a mesh file not yet loaded: a plain range until it is
+    const key = JSON.stringify([store.scene.mesh, store.scene.transform, light.position, mesh.positions.length]);
+    if (key !== distances.key) distances = { key, value: distanceRange(mesh.positions, mesh.faces, store.scene.transform, light.position) };
+    return distances.value;
+  };
 
   let choiceShown = "";   // "count:lang" of the options shown
   function showLightChoice() {
@@ -29,10 +40,11 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     figures.replaceChildren();
     const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
-    // the probed pixel's angle from the spot's axis, where the plotted light is a spot
+    // the probed pixel's d (its distance from the light) and its angle from a spot's axis
     const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
     const angle = probed && light && light.type === "spot" ? probed.angle : null;
-    if (light) figures.append(shown(attenuationPlot(light, words), "attenuation"), shown(spotPlot(light, words, angle), "spot"));
+    if (light) figures.append(shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
+      shown(spotPlot(light, words, angle), "spot"));
     // the shininess row draws its own four n: the plot draws their four lobes
     const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
     figures.append(shown(lobePlot(ns, words), "lobe"));
@@ -68,7 +80,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
   store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "light", "lang", "probe", "view"], showPlots);
+  store.subscribe(["scene.lights", "scene.material", "scene.mesh", "scene.transform", "light", "lang", "probe", "view"], showPlots);
   store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); });   // tied to the pixel, or no longer
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
