@@ -206,10 +206,23 @@ NOT_ITALIAN = {
     "a vari dettagli contro": "a vari livelli di dettaglio, rispetto a",
     "a metà strada": "vettore half-way (H)",            # a calque of "half-way"
     "muovili": "variali",                               # parameters are varied, not moved
+    "modo grezzo": "grossolanamente",                   # the lecture: «modella (grossolanamente)»
+    "cala": "l'intensità diminuisce",                   # light does not "fall"
+    "grafico accanto": "il grafico dove davvero sta (qui sotto)",
+    "si fa ombra da solo": "oggetto in ombra di se stesso",   # the lecture's words
 }
 
 
+def italian_texts():
+    """{where: text} of every Italian word the page shows: the word file's and the lesson's."""
+    lesson = json.loads((WEB / "lesson" / "lesson.json").read_text())["steps"]
+    out = dict(word_files()["it"])
+    for i, step in enumerate(lesson, 1):
+        out.update({f"lesson step {i} {part}": step[part]["it"] for part in ("title", "caption")})
+    return out
+
+
 def test_the_italian_labels_are_a_lecturers_italian():
-    it = word_files()["it"]
-    found = [(key, phrase) for key, text in it.items() for phrase in NOT_ITALIAN if phrase in text.lower()]
+    found = [(key, phrase) for key, text in italian_texts().items() for phrase in NOT_ITALIAN
+             if re.search(r"\b" + re.escape(phrase), text.lower())]
     assert found == [], "; ".join(f"{k}: «{p}» (say {NOT_ITALIAN[p]})" for k, p in found)
