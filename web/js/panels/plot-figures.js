@@ -126,7 +126,9 @@ export function spotPlot(light, words, angle = null) {
 // The specular lobes as a polar plot: r(theta) = cos(theta)^n about the mirror direction, one
 // for each n of `ns` (the shininess row's four, or the scene's one), each in its colour and named
 // in a legend at the top left, clear of the widest lobe (n = 1: a circle of diameter r).
-export function lobePlot(ns, words) {
+// probed: {n, dot} of the probed pixel (its n and R·V or N·H), marked on its lobe at its angle α
+// from R (or N) with its (cos α)^n, or null.
+export function lobePlot(ns, words, probed = null) {
   const shown = ns.map((n) => Number(n.toPrecision(4)));
   const name = `${words("lobePlot")}, n = ${shown.join(", ")}`;
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
@@ -146,6 +148,12 @@ export function lobePlot(ns, words) {
     root.append(svg("line", { x1: 4, x2: 16, y1: y - 4, y2: y - 4, class: `series ${colour}` }));
     root.append(svg("text", { x: 19, y, class: "legend" }, `n = ${shown[k]}`));
   });
+  if (probed) {          // the probed pixel: α = arccos(R·V), its (cos α)^n along that direction
+    const a = Math.acos(Math.max(-1, Math.min(1, probed.dot))), v = probed.dot <= 0 ? 0 : probed.dot ** probed.n;
+    const [x, y] = [cx + r * Math.sin(a), cy - r * Math.cos(a)], [mx, my] = [cx + r * v * Math.sin(a), cy - r * v * Math.cos(a)];
+    root.append(svg("line", { x1: cx, y1: cy, x2: x, y2: y, class: "probe-line" }));
+    root.append(svg("circle", { cx: mx.toFixed(2), cy: my.toFixed(2), r: 3.5, class: "probe-mark main" }));
+  }
   return titled(root, name);
 }
 

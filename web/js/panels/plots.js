@@ -47,7 +47,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
       shown(spotPlot(light, words, angle), "spot"));
     // the shininess row draws its own four n: the plot draws their four lobes
     const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
-    figures.append(shown(lobePlot(ns, words), "lobe"));
+    figures.append(shown(lobePlot(ns, words, probed && { n: store.probe.readout.n, dot: probed.dot }), "lobe"));
   }
 
   // The probed pixel's N·L for the plots' light, null where nothing is probed; its θ = arccos(N·L) in
