@@ -672,9 +672,9 @@ def test_step_1_the_tennis_figure_takes_the_probed_pixels_angle(page):
 
 def test_the_last_step_names_the_way_on(open_page):
     """The lesson just stopped at step 12: its caption names what comes next, the free explorer,
-    by the page's own button that leaves the lesson, and says the exercises are still to come."""
+    by the page's own button that leaves the lesson (it promises nothing the page does not have)."""
     page = open_page("#step=12")
-    for lang, words in (("it", ("esploratore libero", "esercizi")), ("en", ("free explorer", "exercises"))):
+    for lang, words in (("it", ("esploratore libero",)), ("en", ("free explorer",))):
         if lang != "it":
             page.click("#drawer-button")
             page.select_option("#language", lang)
@@ -975,3 +975,18 @@ def test_step_10s_probe_gives_d_and_marks_it_on_both_curves(page):
         expected = 1 / d ** 2 if "physical" in m["cls"] else lecture_att(d, c)
         assert abs(m["f"] - min(expected, plot["y_top"])) < 0.01, (m, expected)
     assert f"d = {d:.3f}" in fig.inner_text()
+
+
+def test_the_probe_speaks_of_n_only_where_something_is_specular(open_page):
+    """Step 4 (diffuse alone, k_s = 0) probed read "n = 0, (N·H)^0 = 1" (a lecturer's trial): a
+    factor of a term the scene does not have. Where k_s is zero or the term is off, the probe's
+    numbers leave n out; at step 5 (specular) they give it."""
+    page = open_page("#step=4&lang=it")
+    w, h = page.evaluate("[window.lightingExplorer.renderer.gl.drawingBufferWidth, window.lightingExplorer.renderer.gl.drawingBufferHeight]")
+    assert click_pixel(page, w // 2, h // 2) is not None
+    text = re.sub(r"\s+", "", page.locator("#probe-values").text_content())
+    assert "max(" in text and not re.search(r"(?<![A-Za-z])n=", text), text
+    page.keyboard.press("PageDown")
+    page.wait_for_function("window.lightingExplorer.step === 5")
+    assert click_pixel(page, w // 8, h // 2) is not None          # the first sphere, n = 1
+    assert re.search(r"(?<![A-Za-z])n=1,", re.sub(r"\s+", "", page.locator("#probe-values").text_content()))

@@ -128,10 +128,12 @@ export function probeEquation(probe, scene, words, pixel8, readout = probeReadou
       ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
       mo(","), ...dotName(), mo("="), mn(num(dotValue)));
     const r = readout.lights[i];
-    // max(N·L, 0), then n with the factor it makes: (R·V)^n = (R·V's value)^n = the factor
-    line(mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)), mo(","),
-      mi("n"), mo("="), mn(num(readout.n)), mo(","),
-      sup(paren(...dotName()), mi("n")), mo("="), sup(paren(mn(num(Math.max(r.dot, 0)))), mn(num(readout.n))), mo("="), mn(num(r.factor)));
+    // max(N·L, 0), then n with the factor it makes: (R·V)^n = (R·V's value)^n = the factor, where
+    // the scene has a specular term at all (k_s not zero, the term on)
+    const specular = scene.terms.specular !== false && scene.material.specular.some((c) => c > 0);
+    line(mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")), mo("="), mn(num(l.diffuse)),
+      ...(specular ? [mo(","), mi("n"), mo("="), mn(num(readout.n)), mo(","),
+        sup(paren(...dotName()), mi("n")), mo("="), sup(paren(mn(num(Math.max(r.dot, 0)))), mn(num(readout.n))), mo("="), mn(num(r.factor))] : []));
     // d with att (a positional light), the angle γ from the spot's axis with the spot factor
     line(...(r.d === null ? [] : [mi("d"), mo("="), mn(num(r.d)), mo(",")]), m("msub", mi("att"), mn(k)), mo("="), mn(num(l.att)), mo(","),
       ...(r.angle === null ? [] : [mi("γ"), mo("="), mn(`${r.angle.toFixed(1)}°`), mo(",")]), m("msub", mi("spot"), mn(k)), mo("="), mn(num(l.spot)));
