@@ -914,7 +914,7 @@ def test_step_10_shows_the_physical_law_beside_the_lectures_and_plots_both(page)
     c = scene["lights"][0]["attenuation"]
     ui = hook(page, "ui")
     assert ui["view"] == "split" and ui["compare"] == STEP_10["ui"]["compare"]
-    assert page.locator("#compare option:checked").inner_text() == "1/d² | min(1/(c₁+c₂d+c₃d²), 1)"
+    assert page.locator("#compare option:checked").inner_text() == "1/d² | min(…, 1)"
     # the two halves, pixel beside pixel
     px = pixels(page)[..., :3].astype(float)
     half = px.shape[1] // 2

@@ -119,7 +119,8 @@ async function start() {
   setupOrbit({ canvas, store, onClick: probe.probeAt, sphere: objectSphere });
   const plots = createPlotsPanel({ store, lightSelect: $("#plot-light"), figures: $("#plots-figures"),
     tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt"),
-    objectMesh: () => { meshes.ensure(frame.renderer, store.scene); return meshes.get(meshes.keyOf(store.scene)); } });
+    objectMesh: () => { if (meshes.large(store.scene)) return null; meshes.ensure(frame.renderer, store.scene); return meshes.get(meshes.keyOf(store.scene)); } });
+  frame.afterDraw(plots.meshDrawn);
   const speed = createSpeedPanel({ store, frame, meshes, boxes: { table: $("#speed-table"), result: $("#speed-result"),
     machine: $("#bench-machine"), charts: $("#bench-charts"), frameTime: $("#frame-time"),
     measureButton: $("#measure"), autoButton: $("#auto"),

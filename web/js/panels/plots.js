@@ -8,13 +8,18 @@ import { CONTRACT } from "../scene/contract.js";
 import { distanceRange } from "../math/bounds.js";
 import { INVERSE_SQUARE } from "../view/views.js";
 
-// objectMesh(): the scene's mesh as drawn ({positions, faces}), for the distances the plot spans.
+// objectMesh(): the scene's mesh as drawn ({positions, faces}), for the distances the plot spans, or
+// null while a large mesh waits for the frame to build it (the page says so first: view/frame.js);
+// meshDrawn(), called after each frame, redraws the plots once it is there.
 export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysInput, tiltInput, objectMesh }) {
   let tennis = null;   // {received, expected} of the figure shown
   let distances = { key: "", value: null };   // [d_min, d_max] from the light to the object, for the scene as it is
+  let waiting = false;  // the plots show a plain range until the frame has built the mesh
   const distancesOf = (light) => {
     let mesh;
-    try { mesh = objectMesh(); } catch { return [0, 10]; }     // a mesh file not yet loaded: a plain range until it is
+    try { mesh = objectMesh(); } catch { mesh = null; }     // a mesh file not yet loaded: as a mesh not yet built
+    waiting = !mesh;
+    if (!mesh) return [0, 10];
     const key = JSON.stringify([store.scene.mesh, store.scene.transform, light.position, mesh.positions.length]);
     if (key !== distances.key) distances = { key, value: distanceRange(mesh.positions, mesh.faces, store.scene.transform, light.position) };
     return distances.value;
@@ -87,5 +92,5 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   showPlots();
   showTennis();
 
-  return { get tennis() { return tennis; } };
+  return { get tennis() { return tennis; }, meshDrawn: () => { if (waiting) showPlots(); } };
 }

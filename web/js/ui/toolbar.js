@@ -41,7 +41,10 @@ export function setupToolbar({ store, io }) {
     $("#split-layout").value = ui.split;
     $("#blinn-match-box").hidden = ui.compare !== "phong-blinn";   // the Blinn half's n times the contract's factor
     $("#blinn-match").checked = ui.blinnMatch;
-    $("#blinn-match-label").textContent = say(ui.lang, "blinnMatch", { factor: CONTRACT.blinn_match.factor });
+    // short on the top bar (one row even in large text), said whole to a screen reader and a pointer
+    $("#blinn-match-label").textContent = `n × ${CONTRACT.blinn_match.factor}`;
+    $("#blinn-match-box").title = say(ui.lang, "blinnMatch", { factor: CONTRACT.blinn_match.factor });
+    $("#blinn-match").setAttribute("aria-label", $("#blinn-match-box").title);
     $("#freeze").hidden = ui.compare !== "frozen";      // choosing "before | after" freezes; this freezes again
     $("#show-handles").checked = ui.handles;
     $("#show-guides").checked = ui.guides;
