@@ -7,6 +7,7 @@
     python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
     python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
+    python3 build.py bundle [--out output/lighting-explorer.html]   the page as one file, for file://
 
 Only the standard library is imported up here, so that `serve` works on a bare machine; the
 other commands re-run themselves inside .venv/, which they create from requirements.txt.
@@ -171,6 +172,13 @@ def cmd_serve(args):
         say("stopped")
 
 
+def cmd_bundle(args):
+    from reference.tools.bundle import bundle_command, write_file_note
+    if write_file_note():
+        say(f"wrote {ROOT / 'web' / 'index.html'} (its file note, from web/i18n/*.json)")
+    say(f"wrote {bundle_command(args.out)} (one file: open it by double-click, offline)")
+
+
 def cmd_render(args):
     from reference.tools.commands import render_command
     ensure_debian(browser=args.engine == "browser")
@@ -216,6 +224,9 @@ def parser():
     s.add_argument("--port", type=int, default=8000)
     s.add_argument("--host", default="127.0.0.1")
     s.set_defaults(func=cmd_serve, needs_venv=False)
+    u = sub.add_parser("bundle", help="write the page as one self-contained HTML file that works from file://")
+    u.add_argument("--out", default=str(ROOT / "output" / "lighting-explorer.html"))
+    u.set_defaults(func=cmd_bundle, needs_venv=False)
     r = sub.add_parser("render", help="draw one scene with one engine")
     r.add_argument("scene")
     r.add_argument("--engine", choices=["reference", "app", "browser", "truth"], default="reference",
