@@ -61,7 +61,8 @@ def test_index_html_from_a_file_says_how_to_open_it(browser, locale, lang):
         note.wait_for(state="visible", timeout=10000)
         assert note.inner_text().strip() == WORDS[lang]["fileNote"]
         assert "python3 build.py serve" in note.inner_text() and "python3 build.py bundle" in note.inner_text()
-        assert note.bounding_box()["height"] < 3 * 24          # one line at 1280 px (two at most, wrapped)
+        lines = note.evaluate("(e) => { const r = document.createRange(); r.selectNodeContents(e); return r.getClientRects().length; }")
+        assert lines == 1, lines                                 # one line at 1280 px
         # the page's own hash language wins over the browser's
         other = "en" if lang == "it" else "it"
         page.goto((WEB / "index.html").as_uri() + f"#lang={other}")

@@ -46,7 +46,7 @@ def file_note_block(web=WEB):
     const note = document.getElementById("file-note");
     note.textContent = words[lang];
     note.hidden = false;
-    document.getElementById("status").hidden = true;
+    for (const part of document.querySelectorAll("header, main")) part.style.display = "none";   // nothing there runs
   }});
   </script>
   {NOTE_END}"""
