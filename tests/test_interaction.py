@@ -4,6 +4,7 @@ light that show it (defect 5). Everything through the page's real controls: keys
 mouse, touch events sent as a touch screen sends them."""
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -448,3 +449,130 @@ def test_shortcuts_work_after_a_menu_or_a_slider_but_not_in_a_text_box(browser, 
     box.focus()
     page.keyboard.press("v")                                             # a letter typed in a box
     assert state(page)["shading"] == "vertex"
+
+
+# ---------------------------------------------------------------------------------------------
+# The light's handle under the hand (issue 18): by mouse and by touch, along several paths, the
+# handle's centre stays within 10 px of the pointer at every move, inside the view, 44x44 to touch
+
+NEAR = 10          # px: the most the handle's centre may be from the pointer or the finger
+HIT = 44           # px: the least the handle's hit box is wide and high (WCAG 2.5.5)
+LIGHTS = {
+    "directional": {"type": "directional", "direction": [-0.4, -0.5, -0.8]},
+    "point": {"type": "point", "position": [0.8, 0.6, 2.0]},
+}
+MAIN = '.gizmo[data-light="0"][data-role="main"]'
+# The handle's box once the page has drawn what the last event changed: [cx, cy, w, h] or None.
+HANDLE_BOX = """(sel) => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => {
+  const e = document.querySelector(sel); const b = e && e.getBoundingClientRect();
+  done(b ? [b.x + b.width / 2, b.y + b.height / 2, b.width, b.height] : null);
+})))"""
+
+
+@pytest.fixture(scope="module")
+def touch_page(browser):
+    """One page of a touch screen (it takes the mouse too), at 1280x720, for the handle's drags."""
+    context = browser.new_context(has_touch=True, viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    errors = []
+    page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    yield page, context.new_cdp_session(page), errors
+    context.close()
+
+
+def handle_paths(view, start):
+    """Three paths from the handle's centre `start`, [(x, y)] per move, inside the view: left and
+    down, straight to the view's centre, and a circle through the handle and the centre."""
+    x0, y0, x1, y1 = view["x"] + 30, view["y"] + 30, view["x"] + view["width"] - 30, view["y"] + view["height"] - 30
+    cx, cy = view["x"] + view["width"] / 2, view["y"] + view["height"] / 2
+    sx, sy = start
+    end = (min(max(sx - 160, x0), x1), min(max(sy + 130, y0), y1))
+    left_down = [(sx + (end[0] - sx) * i / 16, sy + (end[1] - sy) * i / 16) for i in range(1, 17)]
+    mx, my, r = (sx + cx) / 2, (sy + cy) / 2, math.dist((sx, sy), (cx, cy)) / 2
+    a0 = math.atan2(sy - my, sx - mx)
+    circle = [(mx + r * math.cos(a0 + 2 * math.pi * i / 32), my + r * math.sin(a0 + 2 * math.pi * i / 32)) for i in range(1, 33)]
+    return {"left-down": left_down, "to-centre": [(sx + (cx - sx) * i / 16, sy + (cy - sy) * i / 16) for i in range(1, 17)],
+            "circle": circle}
+
+
+def drag_along(page, cdp, by, path_name):
+    """Press the light's handle at its centre, move along the named path, let go; each move's
+    [pointer, handle's centre, handle's box]."""
+    view = page.locator("#view").bounding_box()
+    b = page.evaluate(HANDLE_BOX, MAIN)
+    assert b is not None, "no handle to grab"
+    start = (b[0], b[1])
+    path = handle_paths(view, start)[path_name]
+    if by == "mouse":
+        page.mouse.move(*start)
+        page.mouse.down()
+    else:
+        touch(cdp, "touchStart", [start])
+    seen = []
+    for p in path:
+        if by == "mouse":
+            page.mouse.move(*p)
+        else:
+            touch(cdp, "touchMove", [p])
+        seen.append((p, page.evaluate(HANDLE_BOX, MAIN)))
+    if by == "mouse":
+        page.mouse.up()
+    else:
+        touch(cdp, "touchEnd", [])
+    return view, seen
+
+
+@pytest.mark.parametrize("by", ["mouse", "touch"])
+@pytest.mark.parametrize("kind", ["directional", "point"])
+def test_the_handle_stays_under_the_pointer_along_every_path(browser, touch_page, by, kind):
+    page, cdp, errors = touch_page
+    scene = json.dumps({"lights": [LIGHTS[kind]]}, separators=(",", ":"))
+    open_blurred(page, "#s=" + scene.replace('"', "%22") + "&lang=en")
+    errors.clear()
+    before = state(page)["lights"][0]
+    for name in ("left-down", "to-centre", "circle"):
+        view, seen = drag_along(page, cdp, by, name)
+        for i, (pointer, box) in enumerate(seen):
+            assert box is not None, f"{name}, move {i}: the handle left the view"
+            assert box[2] >= HIT and box[3] >= HIT, f"the handle's hit box is {box[2]:.0f}x{box[3]:.0f} px"
+            assert view["x"] <= box[0] <= view["x"] + view["width"] and view["y"] <= box[1] <= view["y"] + view["height"]
+            miss = math.dist(pointer, box[:2])
+            assert miss <= NEAR, f"{by}, {name}, move {i}: the handle is {miss:.0f} px from the pointer"
+    after = state(page)["lights"][0]
+    assert after != before                                                 # the light moved with it
+    assert after["type"] == kind and page.evaluate("window.lightingExplorer.probe") is None
+    assert errors == []
+
+
+def test_a_press_just_beside_the_handle_grabs_it_and_lambert_s_step_shows_one(browser, touch_page):
+    page, cdp, _ = touch_page
+    open_blurred(page, "#step=1&lang=it")
+    view = page.locator("#view").bounding_box()
+    b = page.evaluate(HANDLE_BOX, MAIN)
+    assert b is not None, "Lambert's step shows no handle"
+    assert view["x"] <= b[0] <= view["x"] + view["width"] and view["y"] <= b[1] <= view["y"] + view["height"]
+    eye, light = state(page)["camera"]["eye"], state(page)["lights"][0]["direction"]
+    x, y = b[0] + 14, b[1] + 14                                            # a finger 14 px off its centre
+    touch(cdp, "touchStart", [(x, y)])
+    for i in range(1, 9):
+        touch(cdp, "touchMove", [(x - 8 * i, y + 6 * i)])
+    touch(cdp, "touchEnd", [])
+    assert state(page)["camera"]["eye"] == eye                             # no orbit
+    assert state(page)["lights"][0]["direction"] != light                  # the light turned
+
+
+def test_every_step_where_the_light_is_a_control_shows_its_handle(browser, touch_page):
+    page, _, _ = touch_page
+    lesson = json.loads((Path(__file__).parent.parent / "web/lesson/lesson.json").read_text())
+    lit = [n for n, s in enumerate(lesson["steps"], 1) if any(c.startswith("lights.") for c in s.get("controls", []))]
+    assert 1 in lit
+    open_blurred(page, "#step=1&lang=it")
+    missing = []
+    for n in range(1, len(lesson["steps"]) + 1):
+        if n > 1:
+            page.keyboard.press("PageDown")
+            page.wait_for_function(f"window.lightingExplorer.ui.step === {n}")
+        if n in lit and page.evaluate(HANDLE_BOX, MAIN) is None:
+            missing.append(n)
+    assert missing == []
