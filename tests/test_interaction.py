@@ -483,13 +483,15 @@ def touch_page(browser):
 
 def handle_paths(view, start):
     """Three paths from the handle's centre `start`, [(x, y)] per move, inside the view: left and
-    down, straight to the view's centre, and a circle through the handle and the centre."""
+    down, straight to the view's centre, and a circle from the handle towards the centre."""
     x0, y0, x1, y1 = view["x"] + 30, view["y"] + 30, view["x"] + view["width"] - 30, view["y"] + view["height"] - 30
     cx, cy = view["x"] + view["width"] / 2, view["y"] + view["height"] / 2
     sx, sy = start
     end = (min(max(sx - 160, x0), x1), min(max(sy + 130, y0), y1))
     left_down = [(sx + (end[0] - sx) * i / 16, sy + (end[1] - sy) * i / 16) for i in range(1, 17)]
-    mx, my, r = (sx + cx) / 2, (sy + cy) / 2, math.dist((sx, sy), (cx, cy)) / 2
+    d = math.dist((sx, sy), (cx, cy))
+    r, ux, uy = max(d / 2, 60), *(((cx - sx) / d, (cy - sy) / d) if d > 1 else (-1, 0))
+    mx, my = sx + r * ux, sy + r * uy                           # a circle of at least 60 px, inwards
     a0 = math.atan2(sy - my, sx - mx)
     circle = [(mx + r * math.cos(a0 + 2 * math.pi * i / 32), my + r * math.sin(a0 + 2 * math.pi * i / 32)) for i in range(1, 33)]
     return {"left-down": left_down, "to-centre": [(sx + (cx - sx) * i / 16, sy + (cy - sy) * i / 16) for i in range(1, 17)],
@@ -531,7 +533,7 @@ def test_the_handle_stays_under_the_pointer_along_every_path(browser, touch_page
     open_blurred(page, "#s=" + scene.replace('"', "%22") + "&lang=en")
     errors.clear()
     before = state(page)["lights"][0]
-    for name in ("left-down", "to-centre", "circle"):
+    for name in ("left-down", "circle", "to-centre"):
         view, seen = drag_along(page, cdp, by, name)
         for i, (pointer, box) in enumerate(seen):
             assert box is not None, f"{name}, move {i}: the handle left the view"

@@ -1,7 +1,9 @@
 // view/overlays.js: what sits over the canvas as page elements: the panels' labels, the split view's
-// divider (dragged to move it), the lights' handles (dragged in the plane through them that faces
-// the camera; only those inside the view are shown, a press on one that does not move probes the
-// pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
+// divider (dragged to move it), the lights' handles in each panel that shows the live lights (each
+// stays under the pointer or the finger: a point or spot light's in the plane through it that faces
+// the camera, a directional light's on a sphere about the target that fits in the panel, its
+// direction from the handle to the target; one off the view waits at the view's edge; a press on
+// one that does not move probes the pixel under it, and a switch hides them all) and the probe's vectors: arrows with heads in an SVG
 // layer, thick enough for the back of a room, and their names (pushed apart where two would
 // overlap); in the shininess row, the same vectors at each sphere's highlight; and, where the
 // settings table's `guides` is on, the chosen light's geometry: its L over the plane (parallel for a
@@ -19,7 +21,7 @@ import { ARROW_SIZES, FIELD_SIZES, VECTOR_COLOURS, arrowGeometry, placeLabels } 
 
 // The store's topics the overlays show.
 const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
-const HANDLE_DISTANCE = 2.2;   // a directional light's handle: this far from the target, upstream
+const HANDLE_REACH = 0.85;     // a directional light's sphere fills this much of the panel's shorter half
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 const SVG_NS = "http://www.w3.org/2000/svg";
 const FIELD = 7;               // the L field: FIELD x FIELD arrows over the plane
@@ -82,9 +84,17 @@ function coneSides(apex, rim, end) {
   return hi - lo < Math.PI ? [rim[turn.indexOf(lo)], rim[turn.indexOf(hi)]] : [];
 }
 
-// Where a light's handles sit: {main, aim?} in world space.
-function handlePoints(light, camera) {
-  if (light.type === "directional") return { main: sub(camera.target, scale(light.direction, HANDLE_DISTANCE / length(light.direction))) };
+// The radius of a directional light's handle sphere about the camera's target: seen from the eye,
+// the sphere's outline (angular radius asin(R / d)) fills HANDLE_REACH of the panel's shorter half.
+function handleRadius(camera, rect) {
+  const d = length(sub(camera.eye, camera.target));
+  return d * Math.sin(Math.atan(HANDLE_REACH * Math.tan((camera.fov_y * Math.PI) / 360) * Math.min(1, rect[2] / rect[3])));
+}
+
+// Where a light's handles sit in a panel of `rect`: {main, aim?} in world space; a directional
+// light's upstream of the target, on its handle sphere: target - R D / |D|.
+function handlePoints(light, camera, rect) {
+  if (light.type === "directional") return { main: sub(camera.target, scale(light.direction, handleRadius(camera, rect) / length(light.direction))) };
   const out = { main: light.position };
   if (light.type === "spot") out.aim = add(light.position, scale(light.direction, AIM_LENGTH / length(light.direction)));
   return out;
@@ -101,6 +111,14 @@ function element(className, text, x, y) {
 
 const CLICK_SLOP = 4;   // pixels a press on a handle may move and still be a click (a probe)
 
+// Where the ray o + t d (d unit) meets the sphere |X - c| = R first; where it passes by, its point
+// nearest c (beyond the outline, the handle keeps to the plane through c that the ray crosses).
+function onSphere(o, d, c, R) {
+  const b = dot(d, sub(o, c)), disc = b * b - (dot(sub(o, c), sub(o, c)) - R * R);
+  const t = disc >= 0 ? (-b - Math.sqrt(disc) > 0 ? -b - Math.sqrt(disc) : -b + Math.sqrt(disc)) : -b;
+  return add(o, scale(d, t));
+}
+
 // onClick(px, py): a click at that pixel of the canvas's drawing buffer (the probe).
 export function createOverlays({ store, frame, canvas, overlay, divider, onClick = () => {} }) {
   // A world point in the canvas's w x h pixels, through a panel's [x, y, w, h]; null behind the eye.
@@ -110,6 +128,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
   };
 
   let marks = { sx: 1, sy: 1, labels: [], arrows: [] };
+  let held = null;   // the handle being dragged: {panel, light, role, point}, its world point under the pointer
   function place() {
     const { w, h } = frame.applyLayout();
     const box = canvas.getBoundingClientRect();
@@ -126,21 +145,13 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     const wipe = store.ui.view === "split" && store.ui.split === "wipe";
     divider.hidden = !wipe;
     divider.style.left = `${store.ui.divider * 100}%`;
-    const inView = (at) => at && at[0] >= 0 && at[1] >= 0 && at[0] <= w && at[1] <= h;
-    if ((store.ui.view === "single" || wipe) && store.ui.handles) {
-      const camera = store.scene.camera;
-      const vp = viewProjection(camera, w, h);
-      store.scene.lights.forEach((light, i) => {
-        for (const [role, point] of Object.entries(handlePoints(light, camera))) {
-          const at = onScreen(vp, [0, 0, w, h], point);
-          if (!inView(at)) continue;
-          const g = element(`gizmo ${light.type} ${role}`, role === "main" ? String(i + 1) : "→", at[0] * sx, at[1] * sy);
-          g.dataset.light = String(i);
-          g.dataset.role = role;
-          g.title = `${words("light")} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
-          g.addEventListener("pointerdown", (e) => dragHandle(e, i, role, point));
-          overlay.append(g);
-        }
+    if (store.ui.handles) {
+      const rects = [];
+      list.forEach((p, k) => {
+        // not on a frozen "before", and once where two panels share a rectangle (the wipe)
+        if (p.still || rects.some((r) => r.every((v, j) => v === p.rect[j]))) return;
+        rects.push(p.rect);
+        showHandles(p, k, sx, sy, words);
       });
     }
     if ((store.ui.view === "single" || wipe) && store.ui.guides) showGuides(w, h, sx, sy);
@@ -153,6 +164,28 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     }
     const probe = store.probe;
     if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe.values, w, h, sx, sy);
+  }
+
+  // The live lights' handles over panel k, each clamped into its scissor (class "outside" where it was off it).
+  function showHandles(panel, k, sx, sy, words) {
+    const camera = panel.scene.camera, rect = panel.rect, [x0, y0, cw, ch] = panel.scissor;
+    const vp = viewProjection(camera, rect[2], rect[3]);
+    store.scene.lights.forEach((light, i) => {
+      for (const [role, point] of Object.entries(handlePoints(light, camera, rect))) {
+        const here = held && held.panel === k && held.light === i && held.role === role ? held.point : point;
+        const at = onScreen(vp, rect, here);
+        if (!at) continue;                                     // behind the eye
+        const x = Math.min(x0 + cw, Math.max(x0, at[0])), y = Math.min(y0 + ch, Math.max(y0, at[1]));
+        const outside = x !== at[0] || y !== at[1] ? " outside" : "";
+        const g = element(`gizmo ${light.type} ${role}${outside}`, role === "main" ? String(i + 1) : "→", x * sx, y * sy);
+        g.dataset.light = String(i);
+        g.dataset.role = role;
+        g.dataset.panel = String(k);
+        g.title = `${words("light")} ${i + 1} (${valueWords(store.ui.lang, "type", light.type, CONTRACT)})`;
+        g.addEventListener("pointerdown", (e) => dragHandle(e, panel, k, i, role, point));
+        overlay.append(g);
+      }
+    });
   }
 
   // The chosen light's geometry, in an SVG layer under the probe's: a spot's cone (its rim on the
@@ -240,32 +273,38 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     }
   }
 
-  // Drag handle `role` of light i, which starts at world point `start`.
-  function dragHandle(e, i, role, start) {
+  // Drag handle `role` of light i in panel k, which starts at world point `start`: each move puts
+  // the handle's world point on the ray through the pointer (kept inside the panel).
+  function dragHandle(e, panel, k, i, role, start) {
+    if (e.button !== 0) return;
     e.preventDefault();
     e.stopPropagation();
-    const camera = store.scene.camera;
-    const inv = invert4(viewProjection(camera, canvas.width, canvas.height));
+    const camera = panel.scene.camera, rect = panel.rect, [x0, y0, cw, ch] = panel.scissor;
+    const inv = invert4(viewProjection(camera, rect[2], rect[3]));
     const forward = normalize(sub(camera.target, camera.eye));
     let moved = false;
     followPointer((ev) => {
       if (!moved && Math.hypot(ev.clientX - e.clientX, ev.clientY - e.clientY) < CLICK_SLOP) return;
       moved = true;
       const [u, v] = placeIn(canvas, ev);
-      const nx = u * 2 - 1, ny = 1 - v * 2;
+      const px = Math.min(x0 + cw, Math.max(x0, u * canvas.width)), py = Math.min(y0 + ch, Math.max(y0, v * canvas.height));
+      const nx = ((px - rect[0]) / rect[2]) * 2 - 1, ny = 1 - ((py - rect[1]) / rect[3]) * 2;
       const near = projectPoint(inv, [nx, ny, -1]).ndc, far = projectPoint(inv, [nx, ny, 1]).ndc;
-      const p = rayPlane(near, sub(far, near), start, forward);
-      if (!p) return;
       const light = store.scene.lights[i];
+      const p = light.type === "directional" ? onSphere(near, normalize(sub(far, near)), camera.target, handleRadius(camera, rect))
+        : rayPlane(near, sub(far, near), start, forward);
+      if (!p) return;
+      held = { panel: k, light: i, role, point: p };
       const aim = (d) => { if (length(d) > 1e-6) store.editScene(["lights", i, "direction"], d); };
       if (light.type === "directional") aim(sub(camera.target, p));
       else if (role === "main") store.editScene(["lights", i, "position"], p);
       else aim(sub(p, light.position));
-    }, (ev) => {
-      if (moved) return;
+    }, (ev, cancelled) => {
+      held = null;
+      if (moved || cancelled) { place(); return; }
       const [u, v] = placeIn(canvas, ev);     // a click: the handle does not hide the surface
       if (u >= 0 && u < 1 && v >= 0 && v < 1) onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
-    });
+    }, e.pointerId);
   }
 
   divider.addEventListener("pointerdown", (e) => {

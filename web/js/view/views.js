@@ -122,16 +122,17 @@ function splitPanels(s, ui, frozen, w, h, words) {
   } else {
     label = (scene) => (scene === left ? words("after") : words("before"));
   }
+  const still = Boolean(frozen) && right === frozen;           // the frozen "before": no handles on it
   if (ui.split === "side") {
     const half = Math.floor(w / 2);
     const a = [0, 0, half, h], b = [half, 0, half, h];        // two halves of one size: pixel beside pixel
     const [l, r] = [left, right].map((scene) => wholeInHalf(scene, w, half));
     return [{ scene: l, rect: a, scissor: a, label: label(left), defines: leftDefines },
-      { scene: r, rect: b, scissor: b, label: label(right), defines: [] }];
+      { scene: r, rect: b, scissor: b, label: label(right), defines: [], still }];
   }
   const x = Math.round(w * ui.divider);
   return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left), defines: leftDefines },
-    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [] }];
+    { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [], still }];
 }
 
 // A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
