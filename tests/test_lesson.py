@@ -202,6 +202,37 @@ def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
     assert page.evaluate("window.lightingExplorer.step") == 5
 
 
+def test_an_imported_scene_a_mesh_or_a_scene_link_leaves_the_lesson_and_undo_brings_it_back(page, tmp_path):
+    """An imported scene kept step 1's card (its title, the tennis balls); PageDown then PageUp
+    destroyed it and Ctrl+Z did not bring it back. Importing, opening a mesh and a scene link leave
+    the lesson; coming back is an undo step: Ctrl+Z gives the imported scene back, outside the lesson."""
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    drawer(page).set_input_files("#import-scene", str(SCENES / "flat-cube.json"))
+    page.wait_for_function("window.lightingExplorer.scene.mesh.shape === 'cube'")
+    imported = state(page)
+    assert page.evaluate("window.lightingExplorer.step") is None
+    assert page.locator("#lesson").is_hidden() and page.locator("#lesson-figure #tennis-figure").count() == 0
+    page.click("#drawer-close")
+    page.keyboard.press("PageDown")                      # the clicker: back at the step it was left at
+    page.keyboard.press("PageDown")
+    page.keyboard.press("PageUp")
+    assert page.evaluate("window.lightingExplorer.step") == 1 and state(page) != imported
+    page.keyboard.press("Control+z")                     # the scene the lesson replaced, outside it
+    assert state(page) == imported
+    assert page.evaluate("window.lightingExplorer.step") is None and page.locator("#lesson").is_hidden()
+    page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    (tmp_path / "square.obj").write_bytes(b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
+    page.set_input_files("#open-mesh", str(tmp_path / "square.obj"))
+    page.wait_for_function("window.lightingExplorer.scene.mesh.file === 'square.obj'")
+    assert page.evaluate("window.lightingExplorer.step") is None
+    page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    page.evaluate("""() => { const p = new URLSearchParams(location.hash.slice(1));   // a scene link, no step
+      p.delete("step"); location.hash = p.toString(); }""")
+    page.wait_for_function("window.lightingExplorer.step === null")
+
+
 @pytest.mark.opens_page
 def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step(page):
     """Step 9 asks to change the light's type and compare: the directional light came in along

@@ -147,7 +147,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
   $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
   $("#lesson-start").addEventListener("click", () => goTo(left || 1));
-  $("#lesson-exit").addEventListener("click", () => { left = step(); store.set({ step: null }); });
+  $("#lesson-exit").addEventListener("click", () => store.set({ step: null }));
+  // Left however it was (the button, a scene imported, a mesh opened, a scene link, a pitfall, undo):
+  // the clicker and the drawer's button resume at the step it was left at.
+  let was = step();
+  store.subscribe(["step"], () => { if (was && !step()) left = was; was = step(); });
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
   store.subscribe(["step", "lang", "scene:new"], putControlsFirst);

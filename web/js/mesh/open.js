@@ -65,6 +65,7 @@ export function setupMeshOpen({ store, meshes, input, dropTarget }) {
     const hash = await readMesh(store, meshes, await file.arrayBuffer(), file.name);
     if (hash === null) return;
     store.editScene(["mesh"], { shape: null, detail: null, file: file.name, hash });
+    store.set({ step: null });                       // the lesson left: no step's card over another object
     notify({ key: "meshLocal" });
   }
   input.addEventListener("change", () => { if (input.files[0]) open(input.files[0]); input.value = ""; });

@@ -4,8 +4,12 @@
 // COALESCE_MS apart (a slider moved by keys) join the step before them. Camera orbits are steps
 // too: undo gives back exactly the scene before, view included. At most LIMIT steps are kept.
 // A lesson step begins a history of its own (lesson/lesson.js): undo never brings back another step's
-// scene under this step's card.
+// scene under this step's card. A step holds the undoable settings with the scene (the lesson's step:
+// undo of the lesson's coming back gives the scene it replaced back, outside the lesson).
 import { clone } from "../core/values.js";
+import { keysWhere } from "./settings.js";
+
+const UNDOABLE = keysWhere((s) => s.undoable);
 
 export const LIMIT = 100;
 export const COALESCE_MS = 500;
@@ -14,6 +18,9 @@ export const COALESCE_MS = 500;
 export function createHistory(store, buttons = {}) {
   const past = [], future = [];
   let last = { key: null, time: -Infinity }, quiet = false, held = false;
+
+  // The scene and the undoable settings as they are now: {scene, ui}.
+  const current = () => ({ scene: clone(store.scene), ui: Object.fromEntries(UNDOABLE.map((k) => [k, store.ui[k]])) });
 
   function showButtons() {
     if (buttons.undo) buttons.undo.disabled = past.length === 0;
@@ -27,7 +34,7 @@ export function createHistory(store, buttons = {}) {
     const joins = key !== null && key === last.key && (held || now - last.time < COALESCE_MS);
     last = { key, time: now };
     if (joins) return;
-    past.push(clone(store.scene));
+    past.push(current());
     if (past.length > LIMIT) past.shift();
     future.length = 0;
     showButtons();
@@ -36,9 +43,10 @@ export function createHistory(store, buttons = {}) {
   // Move the scene from one list to the other (undo: past -> future).
   function move(from, to) {
     if (!from.length) return;
-    to.push(clone(store.scene));
+    to.push(current());
+    const back = from.pop();
     quiet = true;
-    try { store.restoreScene(from.pop()); } finally { quiet = false; }
+    try { store.restoreScene(back.scene); store.set(back.ui); } finally { quiet = false; }
     last = { key: null, time: -Infinity };
     showButtons();
   }
@@ -58,8 +66,14 @@ export function createHistory(store, buttons = {}) {
     quietly(fn) { quiet = true; try { fn(); } finally { quiet = false; } },
     // The scene as it is now, as a step of its own (the start of an animation).
     checkpoint() { record(null); last = { key: null, time: -Infinity }; },
-    // Nothing to undo or redo (a lesson step begun).
-    clear() { past.length = 0; future.length = 0; last = { key: null, time: -Infinity }; showButtons(); },
+    // Nothing to undo or redo (a lesson step begun), but the scene the lesson replaced when it was
+    // come back to (the last step made outside the lesson): the lesson never destroys a scene for good.
+    clear() {
+      const outside = past.filter((s) => s.ui.step === null).pop();
+      past.length = 0; future.length = 0;
+      if (outside) past.push(outside);
+      last = { key: null, time: -Infinity }; showButtons();
+    },
     get steps() { return { undo: past.length, redo: future.length }; },
   };
   return history;

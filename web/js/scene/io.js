@@ -138,7 +138,8 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
       return;
     }
     if (read.scene) store.loadScene(read.scene);
-    store.set(read.ui);
+    // a scene link without a step leaves the lesson: no step's card over another scene
+    store.set(typed.sceneText !== null && typed.ui[SETTING.step.url] === undefined ? { ...read.ui, step: null } : read.ui);
     for (const p of read.problems) notify(p, "error");
   });
   store.subscribe(["scene", ...keysWhere((s) => s.url), "playing"], writeUrlSoon);
@@ -175,6 +176,7 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
         }
       }
       store.loadScene(r.scene);
+      store.set({ step: null });                      // the lesson left: no step's card over the file's scene
     },
     // The picture as an opaque PNG; with `overlays`, the arrows, the labels and the lesson's words too.
     saveImage({ overlays = false } = {}) {

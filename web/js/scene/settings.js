@@ -13,8 +13,8 @@ import { RESOLUTIONS, SPLIT_LAYOUTS } from "../view/views.js";
 // (ui/toolbar.js shows it), "pitfall" (lesson/pitfalls.js measures again); dropsProbe: the probed
 // pixel no longer means a place of the picture (other panels, another pixel grid, a pitfall's own
 // scene); any other change keeps the probe at its pixel, which looks again (panels/probe.js); stepResets: a lesson step sets it (to the step's value or the default);
-// always: written in every link, default or not; undoable: undo and redo give it back (none is:
-// the history holds the scene, scene/history.js).
+// always: written in every link, default or not; undoable: undo and redo give it back with the scene
+// (scene/history.js: the lesson's step alone, so that undo never shows a scene under another's card).
 const UNDOABLE = false;
 export const SETTINGS = [
   { key: "view", url: "view", format: "choice", allowed: CONTRACT.views, default: "single", always: true,
@@ -48,7 +48,7 @@ export const SETTINGS = [
     redraws: ["frame", "toolbar"], stepResets: true },    // the mesh's triangle edges over the shading
   { key: "split", url: "split", format: "choice", allowed: SPLIT_LAYOUTS, default: "side",
     redraws: ["frame", "overlays", "toolbar", "pitfall"], dropsProbe: true },   // two whole copies, or one wiped across
-  { key: "step", url: "step", format: "step", default: null, redraws: [] },   // the lesson's step (lesson/lesson.js), null outside
+  { key: "step", url: "step", format: "step", default: null, redraws: [], undoable: true },   // the lesson's step (lesson/lesson.js), null outside
   { key: "playing", url: null, format: "boolean", default: false, redraws: [] },   // the animation (a link opens still)
   { key: "turn", url: "turn", format: "choice", allowed: ["light", "object"], default: "light", redraws: [] },   // what the
   // animation turns (view/animation.js): the light, about the vertical through the target, or the object
