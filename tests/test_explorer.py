@@ -463,6 +463,18 @@ def test_plots_follow_the_controls(browser, page):
     assert page.locator("#plots-figures path.series.physical").count() == 1     # 1/d^2 beside it
 
 
+
+def test_the_plots_show_only_what_the_light_has(page):
+    """A directional light showed an attenuation curve and a spot curve, which it has neither of:
+    its plots say so instead; a point light has the attenuation curve and no spot curve; a spot both."""
+    plot = lambda name: page.locator(f"#plots-figures [data-plot={name}] svg").count()
+    note = lambda name: page.locator(f"#plots-figures [data-plot={name}].plot-note")
+    for kind, att, spot in [("directional", 0, 0), ("point", 1, 0), ("spot", 1, 1), ("directional", 0, 0)]:
+        drawer(page).select_option('select[data-path="lights.0.type"]', kind)
+        assert (plot("attenuation"), plot("spot"), plot("lobe")) == (att, spot, 1), kind
+        assert note("attenuation").count() == 1 - att and note("spot").count() == 1 - spot, kind
+    assert "direzionale" in note("attenuation").inner_text() and "spot" in note("spot").inner_text()
+
 @pytest.mark.parametrize("rays, tilt", [(12, 0), (12, 60), (20, 45), (40, 80)])
 def test_tennis_balls_follow_the_cosine_law(browser, page, rays, tilt):
     page.locator("#tennis-n").fill(str(rays))

@@ -124,10 +124,10 @@ def test_each_step_shows_its_own_plot(browser, lang):
         else:
             assert plots == [], (n, plots)
         page.keyboard.press("PageDown")
-    # back in the side column after the lesson, all three
+    # back in the side column after the lesson, all three (step 12's point light: its note in the spot's place)
     page.click("#lesson-exit")
-    assert page.locator(".side .plots #plots-figures figure.plot-box").count() == 3
-    assert all(page.locator(".side .plots #plots-figures figure.plot-box").nth(i).is_visible() for i in range(3))
+    assert page.locator(".side .plots #plots-figures [data-plot]").count() == 3
+    assert all(page.locator(".side .plots #plots-figures [data-plot]").nth(i).is_visible() for i in range(3))
 
 
 def visible_empty_headings(page):

@@ -43,8 +43,11 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     // the probed pixel's d (its distance from the light) and its angle from a spot's axis
     const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
     const angle = probed && light && light.type === "spot" ? probed.angle : null;
-    if (light) figures.append(shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
-      shown(spotPlot(light, words, angle), "spot"));
+    // only what the light has: a directional light no attenuation (no distance) and no cone, a point light no cone
+    const note = (key) => { const p = document.createElement("p"); p.className = "plot-note"; p.textContent = words(key); return p; };
+    if (light) figures.append(light.type === "directional" ? shown(note("plotNoAttenuation"), "attenuation")
+      : shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
+    light.type === "spot" ? shown(spotPlot(light, words, angle), "spot") : shown(note("plotNoSpot"), "spot"));
     // the shininess row draws its own four n: the plot draws their four lobes
     const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
     figures.append(shown(lobePlot(ns, words, probed && { n: store.probe.readout.n, dot: probed.dot }), "lobe"));
