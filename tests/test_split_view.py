@@ -67,7 +67,11 @@ def test_split_view_shows_two_whole_labelled_copies(browser, page):
         rows = (half > 20).any(1).nonzero()[0]
         assert 0 < cols[0] and cols[-1] < w // 2 - 1 and 0 < rows[0] and rows[-1] < h - 1
     page.select_option("#compare", "frozen")
-    assert page.locator(".panel-label").all_text_contents() == ["dopo (ora)", "prima (bloccata)"]
+    labels = page.locator(".panel-label").all_text_contents()
+    assert labels == ["dopo (ora)", "prima (bloccata)"]
+    # the menu names the halves in the order the screen shows them (it said "prima | dopo")
+    named = page.locator("#compare option[value=frozen]").inner_text().split(" (")[0].split(" | ")
+    assert len(named) == 2 and all(label.startswith(name) for label, name in zip(labels, named)), (named, labels)
     page.select_option("#split-layout", "wipe")
     assert page.locator("#divider").is_visible()
     assert len(page.locator(".panel-label").all_text_contents()) == 2
