@@ -407,6 +407,28 @@ def test_the_wheel_scrolls_the_page_and_zooms_only_when_asked(browser):
     assert browser.console_errors == []
 
 
+def test_where_the_page_does_not_scroll_the_wheel_zooms_and_a_click_draws_no_focus_ring(page):
+    """At 1280x720 (nothing to scroll) the wheel over the view did nothing until the view had the
+    focus, and clicking it to focus it set a probe and framed it in a thick outline (shown again at
+    the clicker's next key). The wheel zooms there; the outline is the keyboard's alone (Tab)."""
+    assert page.evaluate("document.scrollingElement.scrollHeight <= innerHeight")   # nothing to scroll
+    box = page.locator("#view").bounding_box()
+    eye0 = state(page)["camera"]["eye"]
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.wheel(0, 400)
+    page.wait_for_timeout(200)
+    assert page.evaluate("document.activeElement.id") != "view"
+    assert math.dist(state(page)["camera"]["eye"], [0, 0, 0]) > math.dist(eye0, [0, 0, 0])
+    ring = lambda: page.evaluate("getComputedStyle(document.querySelector('#view')).outlineWidth")
+    thin = ring()
+    page.mouse.click(box["x"] + 10, box["y"] + 10)
+    assert page.evaluate("document.activeElement.id") == "view" and ring() == thin
+    page.keyboard.press("PageDown")                                     # the clicker, the view still focused
+    assert page.evaluate("document.activeElement.id") == "view" and ring() == thin
+    page.keyboard.press("Shift+Tab")
+    page.keyboard.press("Tab")                                          # the keyboard's focus is shown
+    assert page.evaluate("document.activeElement.id") == "view" and ring() != thin
+
 def test_zooming_in_never_enters_the_object(browser, page):
     box = page.locator("#view").bounding_box()
     page.mouse.click(box["x"] + 10, box["y"] + 10)                      # the view takes the focus

@@ -1,6 +1,7 @@
 // view/orbit.js: the camera by the pointer. Drag on the view to orbit the eye about the target; the
-// wheel zooms only with Ctrl held (a touchpad's pinch) or while the view has the focus (clicked
-// or reached by Tab), so that the wheel scrolls the page everywhere else; a press that does not
+// wheel zooms where it has nothing to scroll (the presentation layout), else only with Ctrl held (a
+// touchpad's pinch) or while the view has the focus (clicked or reached by Tab), so that the wheel
+// scrolls the page; a press that does not
 // move is a click (the probe). On a touch screen: one finger orbits, two fingers pinch to zoom,
 // a tap probes. The eye never enters the object's bounding sphere (math/bounds.js).
 // "Reset camera" goes back to the scene's own camera.
@@ -74,6 +75,16 @@ function setupTouch(canvas, { orbit: turn, zoom, tap }) {
   canvas.addEventListener("pointercancel", lift);
 }
 
+// Whether the wheel over `element` would scroll something: the page, or a box around it.
+function scrolls(element) {
+  const page = document.scrollingElement;
+  if (page.scrollHeight > page.clientHeight + 1) return true;
+  for (let e = element.parentElement; e && e !== page; e = e.parentElement) {
+    if (e.scrollHeight > e.clientHeight + 1 && /auto|scroll/.test(getComputedStyle(e).overflowY)) return true;
+  }
+  return false;
+}
+
 // onClick(px, py): a click at that pixel of the canvas's drawing buffer; sphere(): the object's
 // bounding sphere now.
 export function setupOrbit({ canvas, store, onClick, sphere }) {
@@ -98,8 +109,11 @@ export function setupOrbit({ canvas, store, onClick, sphere }) {
       orbit(store, -dx * RADIANS_PER_PIXEL, dy * RADIANS_PER_PIXEL, 1, sphere);
     }, (ev) => { if (!moved) click(ev); });
   });
+  // A press focuses the view without the keyboard's outline (layout.css), even at the next key; Tab shows it.
+  canvas.addEventListener("pointerdown", () => { canvas.dataset.pressed = ""; });
+  canvas.addEventListener("blur", () => { delete canvas.dataset.pressed; });
   canvas.parentElement.addEventListener("wheel", (e) => {    // over the view and its handles alike
-    if (!e.ctrlKey && document.activeElement !== canvas) return;    // the page scrolls
+    if (!e.ctrlKey && document.activeElement !== canvas && scrolls(canvas)) return;    // the page scrolls
     e.preventDefault();
     orbit(store, 0, 0, Math.exp(e.deltaY * ZOOM_PER_WHEEL), sphere);
   }, { passive: false });
