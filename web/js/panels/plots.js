@@ -44,10 +44,10 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
     const angle = probed && light && light.type === "spot" ? probed.angle : null;
     // only what the light has: a directional light no attenuation (no distance) and no cone, a point light no cone
-    const note = (key) => { const p = document.createElement("p"); p.className = "plot-note"; p.textContent = words(key); return p; };
-    if (light) figures.append(light.type === "directional" ? shown(note("plotNoAttenuation"), "attenuation")
+    const note = (text) => { const p = document.createElement("p"); p.className = "plot-note"; p.textContent = text; return p; };
+    if (light) figures.append(light.type === "directional" ? shown(note(words("plotNoAttenuation")), "attenuation")
       : shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
-    light.type === "spot" ? shown(spotPlot(light, words, angle), "spot") : shown(note("plotNoSpot"), "spot"));
+    light.type === "spot" ? shown(spotPlot(light, words, angle), "spot") : shown(note(words("plotNoSpot")), "spot"));
     // the shininess row draws its own four n: the plot draws their four lobes
     const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
     figures.append(shown(lobePlot(ns, words, probed && { n: store.probe.readout.n, dot: probed.dot }), "lobe"));
