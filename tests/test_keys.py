@@ -94,6 +94,9 @@ def test_every_key_that_does_something_is_in_the_help(page):
             page.keyboard.press("p")                     # the animation stopped (it changes the scene)
         if page.evaluate("Boolean(document.fullscreenElement)"):
             page.evaluate("document.exitFullscreen()")
+        for other in page.context.pages:                 # the presenter's window (t) closed again
+            if other != page:
+                other.close()
         if key in ("ArrowRight", "PageDown") and js(page, "lightingExplorer.step") > 2:
             page.click("#lesson-prev")
         body_focus(page)
@@ -190,6 +193,44 @@ def step_by(by):
         page.keyboard.press(key)
         assert js(page, "lightingExplorer.step") == before + by, key
     return check
+
+
+def to_end(page, key, row):
+    """Home: the lesson's first step; End: its last (from a step in the middle)."""
+    page.click("#lesson-next")
+    page.click("#lesson-next")
+    body_focus(page)
+    count = len(json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))["steps"])
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.step") == {"Home": 1, "End": count}[key], key
+    if key == "End":
+        page.click("#lesson-prev")                       # a step on exists again for the next checks
+
+
+def jump(page, key, row):
+    """A step's number typed outside a text box, then Enter: that step (12: two digits)."""
+    for typed, step in (("7", 7), ("12", 12), ("3", 3)):
+        body_focus(page)
+        page.keyboard.type(typed)
+        page.keyboard.press(key)
+        assert js(page, "lightingExplorer.step") == step, typed
+    page.keyboard.press(key)                             # Enter alone: nothing typed, nothing moves
+    assert js(page, "lightingExplorer.step") == 3
+
+
+def presenter(page, key, row):
+    """The presenter's window opens, on the step shown, with its notes."""
+    for other in page.context.pages:                     # none open yet (the key reuses an open one)
+        if other != page:
+            other.close()
+    with page.context.expect_page() as opened:
+        page.keyboard.press(key)
+    view = opened.value
+    view.wait_for_function("document.querySelector('#now-title').textContent.length > 0", timeout=10000)
+    n = js(page, "lightingExplorer.step")
+    assert view.locator("#now-title").inner_text().startswith(f"{n}. ")
+    assert view.locator("#notes").inner_text().strip()
+    view.close()
 
 
 def undo(page, key, row):
@@ -289,6 +330,7 @@ CHECKS = {
     "animate": toggled("lightingExplorer.ui.playing"),
     "escape": escape, "closeDrawer": close_drawer, "closeShaderSource": close_shader_source, "blackout": blackout, "unblack": unblack,
     "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
+    "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter,
 }
 
 

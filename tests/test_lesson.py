@@ -128,6 +128,58 @@ def test_a_link_reopens_the_step_and_its_probe(browser, page):
     assert page.locator("#lesson-caption").is_visible()
 
 
+ARRIVAL = """JSON.stringify({ step: lightingExplorer.step, scene: lightingExplorer.scene, ui: lightingExplorer.ui,
+  probe: lightingExplorer.probe, caption: document.querySelector('#lesson-caption').textContent,
+  figure: document.querySelector('#lesson-figure').innerText, values: document.querySelector('#probe-values').innerText })"""
+
+
+def test_a_bare_step_link_opens_the_step_as_pagedown_does(open_page):
+    """#step=7, typed or shared without anything else, is step 7 as PageDown arrives at it: the same
+    scene, settings, figure and probed pixel (with its numbers)."""
+    page = open_page("#step=6")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    page.keyboard.press("PageDown")
+    arrived = json.loads(page.evaluate(ARRIVAL))
+    assert arrived["step"] == 7 and arrived["probe"] is not None
+    page = open_page("#step=7")
+    assert json.loads(page.evaluate(ARRIVAL)) == arrived
+
+
+def test_the_presenter_view_shows_the_notes_and_follows_the_main_window_both_ways(open_page):
+    """The presenter's button opens a second window with the step shown, the next one, its notes and a
+    clock; PageDown in the main window moves it, PageDown and PageUp in it move the main window."""
+    page = open_page("#step=3")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    title = lambda n: f"{n}. {STEPS[n - 1]['title']['it']}"
+
+    def shows(n):
+        view.wait_for_function(f"document.querySelector('#now-title').textContent === {json.dumps(title(n))}", timeout=10000)
+        assert view.locator("#notes").inner_text().strip() == STEPS[n - 1]["notes"]["it"].strip()
+        if n < len(STEPS):
+            assert view.locator("#next-title").inner_text() == title(n + 1)
+    shows(3)
+    assert re.search(r"\d+:\d\d", view.locator("#clock").inner_text())
+    page.bring_to_front()
+    page.locator("body").click(position={"x": 5, "y": 5})
+    page.keyboard.press("PageDown")
+    shows(4)
+    view.bring_to_front()
+    view.keyboard.press("PageDown")
+    page.wait_for_function("lightingExplorer.step === 5", timeout=10000)
+    shows(5)
+    view.keyboard.press("PageUp")
+    page.wait_for_function("lightingExplorer.step === 4", timeout=10000)
+    view.close()
+
+
+def test_every_step_has_notes_for_the_lecturer_in_both_languages():
+    for s in STEPS:
+        assert set(s["notes"]) == {"it", "en"} and all(len(t) > 80 for t in s["notes"].values()), s["scene"]
+        assert "?" in s["notes"]["it"] and "?" in s["notes"]["en"], s["scene"]   # the question to ask the room
+
+
 def test_a_bad_step_in_the_url_is_said_and_the_rest_kept(browser):
     browser.console_errors.clear()
     error = browser.open("all-terms.json#step=99&lang=en")

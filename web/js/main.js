@@ -23,6 +23,7 @@ import { setupShortcuts } from "./ui/shortcuts.js";
 import { createIo, readStart, validated } from "./scene/io.js";
 import { setupMeshOpen } from "./mesh/open.js";
 import { loadLesson, setupLesson, taughtAt } from "./lesson/lesson.js";
+import { setupPresenter } from "./lesson/presenter.js";
 import { statusText } from "./ui/status-line.js";
 import { setupBlackout } from "./ui/blackout.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./ui/messages.js";
@@ -145,11 +146,13 @@ async function start() {
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
+  const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open") });
   // The key table's actions and places that are not the store's own (ui/keys.js).
   setupShortcuts(store, {
     actions: { closeShaderSource: () => shaderSource.close(), drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },
       animate: animation.toggle, blackout: blackout.show, unblack: blackout.hide, undo: history.undo, redo: history.redo,
-      nextStep: lessonBar.next, previousStep: lessonBar.previous },
+      nextStep: lessonBar.next, previousStep: lessonBar.previous, firstStep: lessonBar.first, lastStep: lessonBar.last,
+      jumpToStep: lessonBar.jumpTo, presenter: presenter.open },
     states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown,
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
   });
@@ -161,7 +164,7 @@ async function start() {
   if (/^\d+,\d+$/.test(opening.probe || "")) {
     const [x, y] = opening.probe.split(",").map(Number);
     if (x < canvas.width && y < canvas.height) probe.probeAt(x, y);
-  }
+  } else if (opening.bareStep) lessonBar.probeStep();     // #step=7 as PageDown arrives there: its pixel probed
   showStatus();
   markFirstFrame(frame.renderer.gl);
   if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");

@@ -80,7 +80,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     store.set(stepSettings(lesson, n));
     history.clear();          // the clicker's step is not an edit to undo: this step's edits are
     store.flush();            // the controls rebuilt and the view drawn before the probe looks
-    const probe = lesson.steps[n - 1].probe;
+    probeStep();
+  }
+  // The step's own pixel probed, if it has one (a step arrived at, or opened by a bare #step=N link).
+  function probeStep() {
+    const probe = step() && lesson.steps[step() - 1].probe;
     if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
   }
 
@@ -157,7 +161,10 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
   const move = (by) => goTo(step() ? step() + by : left);
   return {
-    goTo, next: () => move(1), previous: () => move(-1),
+    goTo, next: () => move(1), previous: () => move(-1), probeStep,
+    first: () => goTo(1), last: () => goTo(count),
+    // a typed step number (ui/keys.js "number"): that step, where the lesson has it
+    jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) goTo(n); },
     get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; },
   };
 }

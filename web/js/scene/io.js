@@ -56,13 +56,15 @@ export function readHash(hash, ctx, scene, lesson = { steps: [] }) {
     const r = read(s, { lights: (found || scene).lights.length });
     if (!r.problem && s.format !== "pixel") ui[s.key] = r.value;
   }
-  return { scene: found, ui, probe: given[SETTING.probe.url], meshUrl: given.mesh, problems };
+  // bareStep: a step and no scene nor probe of its own: the step opens as the clicker arrives at it, its pixel probed
+  const bareStep = given[SETTING.step.url] !== undefined && sceneText === null && given[SETTING.probe.url] === undefined;
+  return { scene: found, ui, probe: given[SETTING.probe.url], meshUrl: given.mesh, bareStep, problems };
 }
 
 // A mesh problem at start-up, said once with what the page does about it.
 const withDefault = (problem) => (lang) => `${textOf(problem, lang)}; ${say(lang, "meshDefault")}`;
 
-// What the page opens with: {scene, ui, probe ("x,y" or undefined), problems}. With neither a
+// What the page opens with: {scene, ui, probe ("x,y" or undefined), bareStep (a lesson step as the clicker opens it), problems}. With neither a
 // scene file nor a hash, the lesson's first step (a class starts there; lesson/lesson.js). A scene that
 // names a mesh file has it fetched (relative to the scene file's URL, or from the hash's mesh=
 // setting) into `meshes`; where it cannot be, one message says why and the page opens the default.
@@ -73,7 +75,7 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const lang = () => readSetting(SETTING.lang, decodeHash(location.hash).ui[SETTING.lang.url]).value ?? SETTING.lang.default;
   const file = new URLSearchParams(location.search).get("scene");
   if (!file && !location.hash && lesson.steps.length) {
-    return { scene: clone(lesson.steps[0].scene), ui: stepSettings(lesson, 1), problems };
+    return { scene: clone(lesson.steps[0].scene), ui: stepSettings(lesson, 1), bareStep: true, problems };
   }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
@@ -106,7 +108,7 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
       if (got.problem) { problems.push(withDefault(got.problem)); found = fallback; }
     }
   }
-  return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, problems };
+  return { scene: found || scene, ui: { ...ui, ...hash.ui }, probe: hash.probe, bareStep: hash.bareStep && !file, problems };
 }
 
 // marks(): what the overlays placed over the view (view/overlays.js), for an image that includes them.

@@ -7,7 +7,8 @@
 //   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
-//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "lessonOrLeft" (a step shown, or a lesson left)
+//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "lessonOrLeft" (a step shown, or a lesson left),
+//            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's)
 //   box      what it does while a text box has the focus (ui/text-box.js isTextBox): "typed" (the
 //            letter is typed, the key ignored), "works" (it acts there too), "own" (the box's own:
 //            its undo), "control" (in any input, menu or text area the control's own: a slider's arrows)
@@ -53,6 +54,12 @@ export const KEYS = [
   // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at.
   { keys: ["PageDown", "PageUp"], action: ["nextStep", "previousStep"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
   { keys: ["ArrowRight", "ArrowLeft"], action: ["nextStep", "previousStep"], words: "keyArrows", when: "lesson", box: "control" },
+  // Home and End: the lesson's first and last step (in a slider or a menu its own ends)
+  { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },
+  // a step's number typed, then Enter: that step (the digits 1-4 still choose a view on the way)
+  { keys: ["Enter"], label: "keyJumpLabel", action: "jumpToStep", words: "keyJump", when: "number", box: "typed" },
+  // the presenter's window: this step, the next, its notes and a clock (lesson/presenter.js)
+  { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonOrLeft", box: "typed" },
   { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
 ];
 
@@ -77,12 +84,15 @@ function parse(key) {
   return { key: last.toLowerCase(), ctrl: parts.includes("Ctrl"), shift: parts.includes("Shift"), alt: parts.includes("Alt") };
 }
 
-// The bindings, each key of each row apart: {row, key: parsed, action}; Shift matters to a key only
-// where the table binds it with Shift too (so "A" is "a", and "?" needs no Shift named).
-const BINDINGS = KEYS.flatMap((row) => row.keys.map((k, i) => ({ row, key: parse(k), action: Array.isArray(row.action) ? row.action[i] : row.action })));
-const SHIFTED = new Set(BINDINGS.filter((b) => b.key.shift).map((b) => `${b.key.ctrl}${b.key.key}`));
+// The bindings of a table, each key of each row apart: {row, key: parsed, action, shifted}; Shift
+// matters to a key only where the table binds it with Shift too (so "A" is "a", and "?" needs no Shift named).
+function bindingsOf(table) {
+  const bindings = table.flatMap((row) => row.keys.map((k, i) => ({ row, key: parse(k), action: Array.isArray(row.action) ? row.action[i] : row.action })));
+  const shifted = new Set(bindings.filter((b) => b.key.shift).map((b) => `${b.key.ctrl}${b.key.key}`));
+  return bindings.map((b) => ({ ...b, shifted }));
+}
 
-function matches({ key }, e) {
+function matches({ key, shifted: SHIFTED }, e) {
   if (key.key === "*") return true;
   if (key.key !== (e.key || "").toLowerCase() || key.ctrl !== (e.ctrlKey || e.metaKey) || key.alt !== e.altKey) return false;
   return !SHIFTED.has(`${key.ctrl}${key.key}`) || key.shift === e.shiftKey;
@@ -96,19 +106,26 @@ function allowed(row, target) {
 }
 
 // The one keydown listener. actions: {name: (arg) => ...} for every action the table names;
-// states: {name: (event) => bool} for every `when` but "page". Caught first (capture, on window).
-export function setupKeys({ actions, states }) {
+// states: {name: (event) => bool} for every `when` but "page" and "number". Caught first (capture, on window).
+// table: KEYS, or a window's own few rows of it (the presenter's window, lesson/presenter-view.js).
+export function setupKeys({ actions, states, table = KEYS }) {
+  const BINDINGS = bindingsOf(table);
+  let typed = "", number = null;   // the digits typed since the last other key, outside a text box; their number before this key
+  states = { ...states, number: () => number !== null };
   const missing = [...new Set(BINDINGS.map((b) => b.action).filter((a) => !actions[a]))];
-  const unknown = [...new Set(KEYS.filter((r) => r.keys.length && r.when !== "page" && !states[r.when]).map((r) => r.when))];
+  const unknown = [...new Set(table.filter((r) => r.keys.length && r.when !== "page" && !states[r.when]).map((r) => r.when))];
   if (missing.length || unknown.length) throw new Error(`keys without an action: ${[...missing, ...unknown].join(", ")}`);
   const holds = (row, e) => row.when === "page" || states[row.when](e);
   window.addEventListener("keydown", (e) => {
     const black = states.black(e);
+    number = typed === "" ? null : Number(typed);
+    const digit = /^[0-9]$/.test(e.key) && !e.ctrlKey && !e.metaKey && !e.altKey && !black && !isTextBox(e.target);
+    typed = digit ? (typed + e.key).slice(-3) : (["Shift", "Control", "Alt", "Meta"].includes(e.key) ? typed : "");
     for (const b of BINDINGS) {
       if ((b.row.when === "black") !== black || !matches(b, e) || !holds(b.row, e) || !allowed(b.row, e.target)) continue;
       e.preventDefault();
       if (black) e.stopImmediatePropagation();
-      if (!(black && e.repeat)) actions[b.action](b.row.arg);
+      if (!(black && e.repeat)) actions[b.action](b.row.when === "number" ? number : b.row.arg);
       return;
     }
   }, true);

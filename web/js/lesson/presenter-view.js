@@ -1,0 +1,64 @@
+// lesson/presenter-view.js: the presenter's window (presenter.html; opened by lesson/presenter.js): the
+// step the class sees, the next one, the step's notes (lesson.json's "notes": what to say, the question
+// for the room) and a clock; its clicker keys move the main window, which tells it where it is.
+import { say } from "../ui/i18n.js";
+import { KEYS, setupKeys } from "../ui/keys.js";
+import { PRESENTER_CHANNEL } from "./presenter.js";
+
+const $ = (sel) => document.querySelector(sel);
+const channel = new BroadcastChannel(PRESENTER_CHANNEL);
+let shown = { step: null, left: null, lang: document.documentElement.lang || "it", steps: [] };
+const opened = Date.now();
+
+// A step's words in `lang`, in English where the lesson has none in it.
+const inLang = (words, lang) => (words && (words[lang] || words.en)) || "";
+const titleOf = (n, lang) => `${n}. ${inLang(shown.steps[n - 1].title, lang)}`;
+
+function show() {
+  const { step, left, lang, steps } = shown;
+  document.documentElement.lang = lang;
+  document.title = say(lang, "presenterTitle");
+  $("#now-label").textContent = say(lang, "presenterNow");
+  $("#next-label").textContent = say(lang, "presenterNext");
+  $("#notes-label").textContent = say(lang, "presenterNotes");
+  $("#clock-label").textContent = say(lang, "presenterClock");
+  $("#presenter-prev").textContent = say(lang, "lessonPrev");
+  $("#presenter-next").textContent = say(lang, "lessonNext");
+  const n = step || left;
+  $("#now-title").textContent = n ? titleOf(n, lang) : "";
+  $("#now-count").textContent = n ? say(lang, "lessonCount", { n, count: steps.length }) : say(lang, "presenterWaiting");
+  $("#now-caption").textContent = n ? inLang(steps[n - 1].caption, lang) : "";
+  $("#notes").textContent = n ? inLang(steps[n - 1].notes, lang) : "";
+  $("#next-title").textContent = n && n < steps.length ? titleOf(n + 1, lang) : say(lang, "presenterLast");
+  $("#next-caption").textContent = n && n < steps.length ? inLang(steps[n].caption, lang) : "";
+  $("#presenter-prev").disabled = !n || n <= 1;
+  $("#presenter-next").disabled = !n || n >= steps.length;
+}
+
+// The clock: the time of day and the time since this window opened (the class's length so far).
+function tick() {
+  const two = (v) => String(v).padStart(2, "0");
+  const now = new Date(), s = Math.floor((Date.now() - opened) / 1000);
+  $("#clock").textContent = `${two(now.getHours())}:${two(now.getMinutes())}`;
+  $("#elapsed").textContent = `${Math.floor(s / 60)}:${two(s % 60)}`;
+}
+
+channel.addEventListener("message", ({ data }) => {
+  if (data.steps) { shown = data; show(); }
+});
+const go = (message) => channel.postMessage(message);
+$("#presenter-prev").addEventListener("click", () => go({ by: -1 }));
+$("#presenter-next").addEventListener("click", () => go({ by: 1 }));
+// The main page's clicker rows, here moving the main window (its other keys act on the view, not here).
+const MOVES = new Set(["nextStep", "firstStep", "jumpToStep"]);
+const table = KEYS.filter((r) => [r.action].flat().some((a) => MOVES.has(a)));
+setupKeys({
+  table,
+  actions: { nextStep: () => go({ by: 1 }), previousStep: () => go({ by: -1 }), firstStep: () => go({ go: 1 }),
+    lastStep: () => go({ go: shown.steps.length }), jumpToStep: (n) => go({ go: n }) },
+  states: { black: () => false, lesson: () => true, lessonOrLeft: () => true },
+});
+show();
+tick();
+setInterval(tick, 1000);
+go({ hello: true });

@@ -1,0 +1,27 @@
+// lesson/presenter.js: the presenter's window (presenter.html, lesson/presenter-view.js), as Reveal.js's
+// speaker view: the step shown, the next one, its notes and a clock on the lecturer's laptop while the
+// projector shows the class's view. The two windows talk through one BroadcastChannel (same origin):
+// this page tells the step, the language and the steps' words; the presenter's window asks to move.
+export const PRESENTER_CHANNEL = "lighting-explorer-presenter";
+
+// The words a step gives the presenter's window (its scene stays here).
+const wordsOf = (s) => ({ title: s.title, caption: s.caption, notes: s.notes || {} });
+
+// lesson: the lesson's card and moves (lesson/lesson.js setupLesson); button: the one that opens the window.
+export function setupPresenter({ store, lesson, button }) {
+  const channel = new BroadcastChannel(PRESENTER_CHANNEL);
+  const tell = () => channel.postMessage({ step: store.ui.step, left: lesson.left, lang: store.ui.lang, steps: lesson.steps.map(wordsOf) });
+  store.subscribe(["step", "lang"], tell);
+  // hello: a presenter's window opened (or reloaded); go: a step by its number; by: a step on (+1) or back (-1)
+  channel.addEventListener("message", ({ data }) => {
+    if (data.hello) tell();
+    else if (data.go) lesson.goTo(data.go);
+    else if (data.by) (data.by > 0 ? lesson.next : lesson.previous)();
+  });
+  const open = () => {
+    const w = window.open("presenter.html", "lighting-explorer-presenter", "popup,width=960,height=640");
+    if (w) w.focus();
+  };
+  button.addEventListener("click", open);
+  return { open };
+}
