@@ -94,6 +94,8 @@ def test_every_key_that_does_something_is_in_the_help(page):
             page.keyboard.press("p")                     # the animation stopped (it changes the scene)
         if page.evaluate("Boolean(document.fullscreenElement)"):
             page.evaluate("document.exitFullscreen()")
+        if page.locator("#overview").is_visible():
+            page.click("#overview-close")                # the overview (o) closed again
         for other in page.context.pages:                 # the presenter's window (t) closed again
             if other != page:
                 other.close()
@@ -233,6 +235,33 @@ def presenter(page, key, row):
     view.close()
 
 
+def overview(page, key, row):
+    """o: every step's title, the one shown marked; a click on one goes there; Esc closes it."""
+    count = len(json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))["steps"])
+    at = js(page, "lightingExplorer.step")
+    page.keyboard.press(key)
+    buttons = page.locator("#overview-list button")
+    assert page.locator("#overview").is_visible() and buttons.count() == count
+    assert buttons.nth(at - 1).get_attribute("aria-current") == "step"
+    buttons.nth(8).click()
+    assert js(page, "lightingExplorer.step") == 9 and page.locator("#overview").is_hidden()
+    body_focus(page)
+    page.keyboard.press(key)
+    assert page.locator("#overview").is_visible()
+    page.keyboard.press("Escape")
+    assert page.locator("#overview").is_hidden() and js(page, "lightingExplorer.step") == 9
+
+
+def close_overview(page, key, row):
+    """Esc in the overview closes it alone: the probed pixel stays."""
+    probe_object(page)
+    page.keyboard.press("o")
+    assert page.locator("#overview").is_visible()
+    page.keyboard.press(key)
+    assert page.locator("#overview").is_hidden()
+    assert js(page, "lightingExplorer.probe") is not None
+
+
 def undo(page, key, row):
     ambient = js(page, "lightingExplorer.scene.terms.ambient")
     page.keyboard.press("a")
@@ -330,12 +359,12 @@ CHECKS = {
     "animate": toggled("lightingExplorer.ui.playing"),
     "escape": escape, "closeDrawer": close_drawer, "closeShaderSource": close_shader_source, "blackout": blackout, "unblack": unblack,
     "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
-    "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter,
+    "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter, "overview": overview, "closeOverview": close_overview,
 }
 
 
 # The checks that probe the object: on the page as it opens (the others' keys change the mesh and the terms).
-FRESH = {"escape", "closeDrawer", None}
+FRESH = {"escape", "closeDrawer", "closeOverview", None}
 
 
 def test_each_key_in_the_help_does_what_it_says(browser, page):

@@ -152,8 +152,8 @@ async function start() {
     actions: { closeShaderSource: () => shaderSource.close(), drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },
       animate: animation.toggle, blackout: blackout.show, unblack: blackout.hide, undo: history.undo, redo: history.redo,
       nextStep: lessonBar.next, previousStep: lessonBar.previous, firstStep: lessonBar.first, lastStep: lessonBar.last,
-      jumpToStep: lessonBar.jumpTo, presenter: presenter.open },
-    states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown,
+      jumpToStep: lessonBar.jumpTo, presenter: presenter.open, overview: lessonBar.overview, closeOverview: lessonBar.closeOverview },
+    states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown, overview: () => lessonBar.overviewShown,
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
   });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui));

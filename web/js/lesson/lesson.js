@@ -7,6 +7,8 @@
 import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
 import { say } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
+import { setModal } from "../ui/modal.js";
+import { toggleHelp } from "../ui/shortcuts.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
@@ -75,6 +77,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
 
   function goTo(n) {
     if (!count) return;
+    toggleOverview(false);
     n = Math.max(1, Math.min(count, n));
     store.loadScene(clone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
@@ -148,6 +151,28 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $("#lesson-next").disabled = n >= count;
   }
 
+  // The overview (o, as Reveal.js's): every step's title, a button each; the one shown (or left) marked
+  // and focused; a click (or Enter on it) goes there; o again, Esc or "close" close it.
+  const overview = $("#overview");
+  function toggleOverview(open = overview.hidden) {
+    if (open === !overview.hidden) return;
+    if (open) {
+      const lang = store.ui.lang, at = step() || left || 1, list = $("#overview-list");
+      list.replaceChildren(...lesson.steps.map((s, i) => {
+        const li = document.createElement("li"), b = document.createElement("button");
+        b.type = "button";
+        b.textContent = `${i + 1}. ${s.title[lang] || s.title.en}`;
+        if (i + 1 === at) b.setAttribute("aria-current", "step");
+        b.addEventListener("click", () => goTo(i + 1));
+        li.append(b);
+        return li;
+      }));
+      toggleHelp(false);          // one dialog at a time (the help's would leave this one inert)
+      setModal(overview, true);
+      list.children[at - 1].firstChild.focus({ preventScroll: true });
+    } else setModal(overview, false);
+  }
+  $("#overview-close").addEventListener("click", () => toggleOverview(false));
   $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
   $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
   $("#lesson-start").addEventListener("click", () => goTo(left || 1));
@@ -162,9 +187,9 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   const move = (by) => goTo(step() ? step() + by : left);
   return {
     goTo, next: () => move(1), previous: () => move(-1), probeStep,
-    first: () => goTo(1), last: () => goTo(count),
+    first: () => goTo(1), last: () => goTo(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
     // a typed step number (ui/keys.js "number"): that step, where the lesson has it
     jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) goTo(n); },
-    get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; },
+    get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; }, get overviewShown() { return !overview.hidden; },
   };
 }

@@ -7,7 +7,7 @@
 //   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
-//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "lessonOrLeft" (a step shown, or a lesson left),
+//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "lessonOrLeft" (a step shown, or a lesson left),
 //            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's)
 //   box      what it does while a text box has the focus (ui/text-box.js isTextBox): "typed" (the
 //            letter is typed, the key ignored), "works" (it acts there too), "own" (the box's own:
@@ -42,6 +42,8 @@ export const KEYS = [
   { keys: ["Escape"], action: "closeShaderSource", words: "keyCloseShader", when: "shaderSource", box: "works" },
   // Esc in the drawer closes it alone (the focus back on its button); elsewhere it closes the rest.
   { keys: ["Escape"], action: "closeDrawer", words: "keyCloseDrawer", when: "drawer", box: "works" },
+  // Esc in the lesson's overview closes it alone (the probe stays)
+  { keys: ["Escape"], action: "closeOverview", words: "keyCloseOverview", when: "overview", box: "works" },
   { keys: ["Escape"], action: "escape", words: "keyEscape", when: "page", box: "works" },
   { keys: ["c"], action: "drawer", words: "keyDrawer", when: "page", box: "typed" },
   { keys: ["k"], action: "handles", words: "keyLightHandles", when: "page", box: "typed" },
@@ -58,6 +60,8 @@ export const KEYS = [
   { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },
   // a step's number typed, then Enter: that step (the digits 1-4 still choose a view on the way)
   { keys: ["Enter"], label: "keyJumpLabel", action: "jumpToStep", words: "keyJump", when: "number", box: "typed" },
+  // the overview (as Reveal.js's o): the steps' titles, one to pick; Esc closes it
+  { keys: ["o"], action: "overview", words: "keyOverview", when: "lessonOrLeft", box: "typed" },
   // the presenter's window: this step, the next, its notes and a clock (lesson/presenter.js)
   { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonOrLeft", box: "typed" },
   { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
