@@ -7,6 +7,8 @@
 import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
 import { say } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
+import { setModal } from "../ui/modal.js";
+import { toggleHelp } from "../ui/shortcuts.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
@@ -75,12 +77,17 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
 
   function goTo(n) {
     if (!count) return;
+    toggleOverview(false);
     n = Math.max(1, Math.min(count, n));
     store.loadScene(clone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
     history.clear();          // the clicker's step is not an edit to undo: this step's edits are
     store.flush();            // the controls rebuilt and the view drawn before the probe looks
-    const probe = lesson.steps[n - 1].probe;
+    probeStep();
+  }
+  // The step's own pixel probed, if it has one (a step arrived at, or opened by a bare #step=N link).
+  function probeStep() {
+    const probe = step() && lesson.steps[step() - 1].probe;
     if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
   }
 
@@ -144,6 +151,28 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $("#lesson-next").disabled = n >= count;
   }
 
+  // The overview (o, as Reveal.js's): every step's title, a button each; the one shown (or left) marked
+  // and focused; a click (or Enter on it) goes there; o again, Esc or "close" close it.
+  const overview = $("#overview");
+  function toggleOverview(open = overview.hidden) {
+    if (open === !overview.hidden) return;
+    if (open) {
+      const lang = store.ui.lang, at = step() || left || 1, list = $("#overview-list");
+      list.replaceChildren(...lesson.steps.map((s, i) => {
+        const li = document.createElement("li"), b = document.createElement("button");
+        b.type = "button";
+        b.textContent = `${i + 1}. ${s.title[lang] || s.title.en}`;
+        if (i + 1 === at) b.setAttribute("aria-current", "step");
+        b.addEventListener("click", () => goTo(i + 1));
+        li.append(b);
+        return li;
+      }));
+      toggleHelp(false);          // one dialog at a time (the help's would leave this one inert)
+      setModal(overview, true);
+      list.children[at - 1].firstChild.focus({ preventScroll: true });
+    } else setModal(overview, false);
+  }
+  $("#overview-close").addEventListener("click", () => toggleOverview(false));
   $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
   $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
   $("#lesson-start").addEventListener("click", () => goTo(left || 1));
@@ -161,7 +190,10 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
   const move = (by) => goTo(step() ? step() + by : left);
   return {
-    goTo, next: () => move(1), previous: () => move(-1),
-    get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; },
+    goTo, next: () => move(1), previous: () => move(-1), probeStep,
+    first: () => goTo(1), last: () => goTo(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
+    // a typed step number (ui/keys.js "number"): that step, where the lesson has it
+    jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) goTo(n); },
+    get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; }, get overviewShown() { return !overview.hidden; },
   };
 }
