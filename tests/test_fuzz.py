@@ -138,7 +138,7 @@ def test_python_and_javascript_validators_agree(browser, page):
 
 PAGE_STATE = """() => ({scene: window.lightingExplorer.scene, messages: window.lightingExplorer.messages.length,
   status: document.querySelector('#status').classList.contains('error') ? document.querySelector('#status').textContent : null,
-  injected: document.querySelectorAll('[onerror], [onload], img[src=x], script:not([type=module])').length + (window.hacked ? 1 : 0)})"""
+  injected: document.querySelectorAll('[onerror], [onload], img[src=x], script:not([type=module]):not(#file-note-script)').length + (window.hacked ? 1 : 0)})"""
 WAIT_FOR_CHANGE = """([scene, messages]) => window.lightingExplorer.scene !== window.__before
   || window.lightingExplorer.messages.length > messages"""
 

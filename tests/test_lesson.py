@@ -280,6 +280,7 @@ def test_an_imported_scene_a_mesh_or_a_scene_link_leaves_the_lesson_and_undo_bri
     assert page.evaluate("window.lightingExplorer.step") is None
     page.keyboard.press("PageDown")
     assert page.evaluate("window.lightingExplorer.step") == 1
+    page.wait_for_function("/(^#|&)step=1(&|$)/.test(location.hash)")   # the page has written its link (50 ms later)
     page.evaluate("""() => { const p = new URLSearchParams(location.hash.slice(1));   // a scene link, no step
       p.delete("step"); location.hash = p.toString(); }""")
     page.wait_for_function("window.lightingExplorer.step === null")
