@@ -68,12 +68,18 @@ def click_pixel(page, x, y):
     return helpers.click_pixel(page, x, y, until="window.lightingExplorer.probe !== undefined")
 
 
-@pytest.mark.parametrize("name", ["several-lights", "light-spot", "specular-phong", "attenuation-capped"])
-def test_probe_shows_the_reference_values(browser, name):
+def open_scene(browser, name):
+    """The golden scene `name` of web/scenes/ opened at projector size (1280x720), the console's
+    errors counted from here (the test asserts none at its end)."""
     browser.console_errors.clear()
     browser.page.set_viewport_size({"width": 1280, "height": 720})
-    browser.open(f"{name}.json")
-    page = browser.page
+    browser.open(name)
+    return browser.page
+
+
+@pytest.mark.parametrize("name", ["several-lights", "light-spot", "specular-phong", "attenuation-capped"])
+def test_probe_shows_the_reference_values(browser, name):
+    page = open_scene(browser, f"{name}.json")
     scene = load_scene(SCENES / f"{name}.json")
     ref = render(scene)
     ys, xs = np.nonzero(ref["mask"] == COVERED)
@@ -176,10 +182,7 @@ def mid_tone_pixel(name):
 
 
 def test_the_probe_keeps_its_pixel_through_keys_a_slider_and_the_material(browser):
-    browser.console_errors.clear()
-    browser.page.set_viewport_size({"width": 1280, "height": 720})
-    browser.open("light-spot.json")
-    page = browser.page
+    page = open_scene(browser, "light-spot.json")
     x, y = mid_tone_pixel("light-spot")
     before = click_pixel(page, x, y)
     assert before is not None
@@ -205,10 +208,7 @@ def test_the_probe_keeps_its_pixel_through_keys_a_slider_and_the_material(browse
 
 
 def test_the_probe_gives_n_d_att_and_the_spot_angle_with_their_factors(browser):
-    browser.console_errors.clear()
-    browser.page.set_viewport_size({"width": 1280, "height": 720})
-    browser.open("attenuation-quadratic.json")
-    page = browser.page
+    page = open_scene(browser, "attenuation-quadratic.json")
     ref = render(load_scene(SCENES / "attenuation-quadratic.json"))
     ys, xs = np.nonzero(ref["mask"] == COVERED)
     x, y = int(xs[len(xs) // 2]), int(ys[len(ys) // 2])
@@ -308,10 +308,7 @@ def assert_labels_clear(marks, where):
 
 
 def test_the_labels_stay_off_the_arrows_in_the_diagram_and_in_the_view_even_at_grazing_angles(browser):
-    browser.console_errors.clear()
-    browser.page.set_viewport_size({"width": 1280, "height": 720})
-    browser.open("light-point.json")
-    page = browser.page
+    page = open_scene(browser, "light-point.json")
     ref = render(load_scene(SCENES / "light-point.json"))
     covered = ref["mask"] == COVERED
     row = covered.shape[0] // 2
