@@ -10,6 +10,7 @@ cycle, and the drawing and the maths never reaching the interface.
     panels/  the side panels: probe, diagram, equation, plots, speed
     ui/      controls, toolbar, keys, drawer, status line, messages, words
     lesson/  the lesson and the pitfalls
+    exercises/  the student's exercises: match the target, compute the pixel, write the shader
 and at the top main.js (the start), store.js (the one state) and testhook.js (the one test hook).
 """
 import posixpath
@@ -22,7 +23,7 @@ from reference.paths import WEB
 
 JS = WEB / "js"
 IMPORT = re.compile(r'^\s*(?:import|export)\s[^;]*?from\s+"(\.\.?/[^"]+)"|^\s*import\s+"(\.\.?/[^"]+)"', re.M)
-FOLDERS = {"core", "math", "scene", "mesh", "gl", "view", "panels", "ui", "lesson"}
+FOLDERS = {"core", "math", "scene", "mesh", "gl", "view", "panels", "ui", "lesson", "exercises"}
 TOP = {"main.js", "store.js", "testhook.js"}
 # What each low folder may import (itself included): the drawing and the maths never the interface.
 MAY_IMPORT = {"core": {"core"}, "math": {"core", "math"}, "gl": {"core", "math", "gl", "scene/contract.js"}}

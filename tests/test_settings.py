@@ -134,6 +134,9 @@ ROUNDS = [
                         p.wait_for_function("window.lightingExplorer.ui.step === 3")),
      "blinnMatch": lambda p: (p.select_option("#view-mode", "split"), p.select_option("#compare", "phong-blinn"),
                               p.check("#blinn-match"))},
+    # an exercise leaves the lesson; opening one draws the seed that its link then carries
+    {"exercise": lambda p: (p.click("#exercises-button"), p.click("#exercise-tab-compute")),
+     "seed": lambda p: p.wait_for_function("window.lightingExplorer.ui.seed > 0")},
 ]
 
 

@@ -55,6 +55,8 @@ def table_keys():
         "pitfallExplain.": {p["key"] for p in CONTRACT["pitfalls"]},
         "view.": set(CONTRACT["views"]),
         "compare.": set(CONTRACT["compares"]),
+        "exercise.": set(re.search(r"EXERCISES = (\[[^\]]*\])", (WEB / "js" / "exercises" / "kinds.js").read_text()).group(1)
+                         .replace("[", "").replace("]", "").replace('"', "").replace(" ", "").split(",")),
         "term.": set(CONTRACT["terms"]),
         "method.": set(CONTRACT["shading_methods"]),
         "value.": {f"{k}.{v}" for k, vs in enums.items() for v in vs},

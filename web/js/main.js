@@ -34,6 +34,7 @@ import { createHistory } from "./scene/history.js";
 import { createAnimation, setupAnimationControls } from "./view/animation.js";
 import { createPitfalls } from "./lesson/pitfalls.js";
 import { clone } from "./core/values.js";
+import { setupExercises } from "./exercises/exercises.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -147,6 +148,7 @@ async function start() {
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
+  const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
   const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open") });
   // The key table's actions and places that are not the store's own (ui/keys.js).
   setupShortcuts(store, {
@@ -169,7 +171,7 @@ async function start() {
   showStatus();
   markFirstFrame(frame.renderer.gl);
   if (!frame.renderer.fragmentHighp) notify({ key: "highpMissing" }, "error");
-  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar, history };
+  return { store, frame, meshes, probe, plots, speed, io, lesson: lessonBar, history, exercises };
 }
 
 exposeHook();

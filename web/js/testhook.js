@@ -22,7 +22,7 @@ async function readPixels(frame) {
 export function exposeHook(rooms = null, ready = false) {
   const entries = { ready: () => ready, error: () => log.error, messages: () => log.texts, settings: () => SETTINGS };
   if (rooms) {
-    const { store, frame, meshes, probe, plots, speed, io, lesson, history } = rooms;
+    const { store, frame, meshes, probe, plots, speed, io, lesson, history, exercises } = rooms;
     Object.assign(entries, {
       scene: () => store.scene,
       uniforms: () => frame.uniforms,
@@ -45,6 +45,7 @@ export function exposeHook(rooms = null, ready = false) {
       lesson: () => lesson.steps.map((s) => ({ file: s.file, panel: s.panel, controls: s.controls, ui: s.ui, title: s.title })),
       status: () => document.querySelector("#status").textContent,
       history: () => history.steps,
+      exercises: () => exercises.kinds,   // each kind's room (exercises/<kind>.js): what it exposes to a test
     });
   }
   const hook = {};

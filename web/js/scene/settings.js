@@ -5,6 +5,7 @@
 import { CONTRACT } from "./contract.js";
 import { LANGUAGES } from "../ui/i18n.js";
 import { RESOLUTIONS, SPLIT_LAYOUTS } from "../view/views.js";
+import { EXERCISES } from "../exercises/kinds.js";
 
 // URL formats: "choice" (one of `allowed`), "number" (in `range`, written with `digits` decimals),
 // "integer" (in `range`), "boolean" (1 or 0), "pixel" ("x,y"), "light" (an index of the scene's
@@ -52,6 +53,10 @@ export const SETTINGS = [
   { key: "playing", url: null, format: "boolean", default: false, redraws: [] },   // the animation (a link opens still)
   { key: "turn", url: "turn", format: "choice", allowed: ["light", "object"], default: "light", redraws: [] },   // what the
   // animation turns (view/animation.js): the light, about the vertical through the target, or the object
+  { key: "exercise", url: "ex", format: "choice", allowed: ["", ...EXERCISES], default: "",
+    redraws: ["frame", "overlays", "toolbar"], dropsProbe: true },   // the exercise open (exercises/), "" for none
+  { key: "seed", url: "seed", format: "integer", range: [0, 999999], default: 0,
+    redraws: [] },   // the exercises' seed: one link gives every student the same targets; 0 until one is drawn
   { key: "speed", url: "speed", format: "integer", range: [5, 120], step: 5, default: 30, redraws: [] },   // degrees per second
 ].map((s) => ({ dropsProbe: false, stepResets: false, always: false, undoable: UNDOABLE, ...s }));
 
