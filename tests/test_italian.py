@@ -139,3 +139,35 @@ def test_the_spot_cutoff_is_labelled_in_the_lectures_words(browser, page):
     page.select_option("#language", "en")
     open_all_groups(page)
     assert page.locator(".light[data-light='0'] [data-field='cutoff'] label").first.text_content().startswith("cutoff angle (half-angle of the cone)")
+
+
+def test_a_first_visit_follows_the_browsers_language_and_a_choice_or_a_link_wins(browser):
+    """A student abroad: the first visit opens in the browser's language where the page has it; the
+    language chosen on the top bar is kept for the next visit; a link's lang= still wins."""
+    context = browser.new_context(locale="en-US")
+    try:
+        page = context.new_page()
+        open_here = lambda address: (page.goto(browser.url + address),
+                                     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready"))
+        open_here("index.html")
+        assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
+        assert page.locator("#lesson-prev").text_content().endswith("previous")
+        # the switch is on the top bar, in sight without opening the drawer
+        switch = page.locator("header.top #language")
+        assert switch.is_visible()
+        switch.select_option("it")
+        page.goto("about:blank")
+        open_here("index.html")                              # the next visit: the chosen language
+        assert page.evaluate("window.lightingExplorer.ui.lang") == "it"
+        open_here("index.html#step=2&lang=en")             # a link's language wins over the choice
+        assert page.evaluate("window.lightingExplorer.ui.lang") == "en"
+    finally:
+        context.close()
+    other = browser.new_context(locale="de-DE")             # a language the page does not have: the lecture's
+    try:
+        page = other.new_page()
+        page.goto(browser.url + "index.html")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
+        assert page.evaluate("window.lightingExplorer.ui.lang") == "it"
+    finally:
+        other.close()

@@ -172,9 +172,10 @@ TOKEN = re.compile(r"[A-Za-zÀ-ÿ]{2,}")
 
 
 def vocabulary(lang):
-    """The words a text in `lang` may be made of: its word file's, the lesson's, the languages' names."""
+    """The words a text in `lang` may be made of: its word file's, the lesson's, the languages' names
+    and codes (the top bar's switch shows each language in its own words)."""
     files = word_files()
-    texts = list(files[lang].values()) + [w["languageName"] for w in files.values()]
+    texts = list(files[lang].values()) + [w[k] for w in files.values() for k in ("languageName", "languageCode")]
     texts += [s[part][lang] for s in LESSON["steps"] for part in ("title", "caption")]
     texts += [f["symbol"] for _, f in fields(PARAMS["scene"], []) if "symbol" in f]   # the equation's symbols
     texts += ["att"]    # the equation's att_k (panels/equation.js), a symbol as spot_k, N or L

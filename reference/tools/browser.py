@@ -32,6 +32,10 @@ def canvas_pixels(page):
 LOADS_FILE = "LIGHTING_PAGE_LOADS"
 
 
+# Run before the page's own scripts at each load of the tests' tab: no language remembered.
+FIRST_VISIT = "try { localStorage.removeItem('lighting-explorer.lang'); } catch (e) { /* no storage */ }"
+
+
 class Browser:
     """`with Browser(scenes_dir) as b: b.render("NAME.json")`; collects console errors. The page
     finds scenes_dir at scenes/, so a mesh file a scene names relative to itself is served too.
@@ -51,7 +55,11 @@ class Browser:
         self.url = self._server.__enter__()
         self._pw = sync_playwright().start()
         self._browser = self._pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
-        self.page = self._browser.new_page()
+        # The page opens in the browser's language (ui/i18n.js preferredLanguage): the tests' browser is
+        # an Italian one, as the lecture's class, and forgets a language chosen on an earlier load, so
+        # that every test opens the page as a first visit does (tests/test_italian.py checks both).
+        self.page = self._browser.new_page(locale="it-IT")
+        self.page.add_init_script(FIRST_VISIT)
         self._count_loads(self.page)
         self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
         self.page.on("pageerror", lambda e: self.console_errors.append(str(e)))
@@ -72,7 +80,7 @@ class Browser:
     def new_context(self, **options):
         """A fresh browser context (its own pages, storage and init scripts) in the same Chromium:
         for a test that must change what the page finds before it starts. The caller closes it."""
-        context = self._browser.new_context(**options)
+        context = self._browser.new_context(**{"locale": "it-IT", **options})
         context.on("page", self._count_loads)
         return context
 

@@ -6,7 +6,7 @@ import { decodeHash, encodeHash, sceneToFile } from "./url-state.js";
 import { validate } from "./scene.js";
 import { parseText } from "./scene-text.js";
 import { formatError } from "../ui/scene-wording.js";
-import { say } from "../ui/i18n.js";
+import { preferredLanguage, say } from "../ui/i18n.js";
 import { SETTING, SETTINGS, keysWhere, readSetting, writeSettings } from "./settings.js";
 import { notify, textOf } from "../ui/messages.js";
 import { stepSettings } from "../lesson/lesson.js";
@@ -72,10 +72,12 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const problems = [], ui = {};
   const fallback = validate({}, ctx).scene;
   let scene = fallback;
-  const lang = () => readSetting(SETTING.lang, decodeHash(location.hash).ui[SETTING.lang.url]).value ?? SETTING.lang.default;
+  const lang = () => readSetting(SETTING.lang, decodeHash(location.hash).ui[SETTING.lang.url]).value ?? preferredLanguage() ?? SETTING.lang.default;
   const file = new URLSearchParams(location.search).get("scene");
+  const preferred = preferredLanguage();            // a link's lang= wins over it
+  if (preferred) ui.lang = preferred;
   if (!file && !location.hash && lesson.steps.length) {
-    return { scene: clone(lesson.steps[0].scene), ui: stepSettings(lesson, 1), bareStep: true, problems };
+    return { scene: clone(lesson.steps[0].scene), ui: { ...stepSettings(lesson, 1), ...ui }, bareStep: true, problems };
   }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image

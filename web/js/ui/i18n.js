@@ -14,6 +14,21 @@ const WORDS = Object.fromEntries(await Promise.all(FILES.map(async (href) => {
 
 export const LANGUAGES = Object.keys(WORDS);
 
+// The language a visit opens in where its link says none: the one chosen on an earlier visit (kept
+// in this browser), else the first of the browser's languages the page has, else null (the
+// settings' default: the lecture's Italian). Storage may be refused (a private window, file://).
+const CHOSEN = "lighting-explorer.lang";
+export function preferredLanguage() {
+  let chosen = null;
+  try { chosen = localStorage.getItem(CHOSEN); } catch { /* no storage: the browser's language */ }
+  if (LANGUAGES.includes(chosen)) return chosen;
+  const asked = (navigator.languages || [navigator.language]).map((l) => String(l).slice(0, 2).toLowerCase());
+  return asked.find((l) => LANGUAGES.includes(l)) || null;
+}
+export function rememberLanguage(lang) {
+  try { localStorage.setItem(CHOSEN, lang); } catch { /* kept for this visit only */ }
+}
+
 // The page's words for `key` in `lang`, with each {name} replaced by args[name]. A key missing is
 // a fault of the page (tests/test_words.py holds every language to every key used), never shown.
 export function say(lang, key, args = {}) {

@@ -23,7 +23,10 @@ export function showPageText(lang) {
   for (const e of document.querySelectorAll("[data-t-label]")) e.setAttribute("aria-label", say(lang, e.dataset.tLabel));
   fill(document.querySelector("#view-mode"), CONTRACT.views.map((v) => [v, say(lang, `view.${v}`)]));
   fill(document.querySelector("#compare"), CONTRACT.compares.map((c) => [c, say(lang, `compare.${c}`)]));
-  fill(document.querySelector("#language"), LANGUAGES.map((l) => [l, say(l, "languageName")]));
+  // the top bar's switch: each language by its code, named whole in its own words to a pointer and a screen reader
+  const language = document.querySelector("#language");
+  fill(language, LANGUAGES.map((l) => [l, say(l, "languageCode")]));
+  for (const o of language.options) { o.title = say(o.value, "languageName"); o.setAttribute("aria-label", o.title); o.lang = o.value; }
   for (const o of document.querySelectorAll("#resolution option")) o.textContent = o.value === "scene" ? say(lang, "sceneSize") : say(lang, "fit");
   for (const o of document.querySelectorAll("#split-layout option")) o.textContent = o.value === "wipe" ? say(lang, "splitWipe") : say(lang, "splitSide");
   document.querySelector("#view").setAttribute("aria-label", say(lang, "viewLabel"));

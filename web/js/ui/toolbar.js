@@ -6,12 +6,12 @@ import { toggleFullscreen, toggleHelp } from "./shortcuts.js";
 import { showPageText } from "./page-text.js";
 import { redrawnBy } from "../scene/settings.js";
 import { CONTRACT } from "../scene/contract.js";
-import { say } from "./i18n.js";
+import { rememberLanguage, say } from "./i18n.js";
 
 export function setupToolbar({ store, io }) {
   const $ = (sel) => document.querySelector(sel);
   const on = (sel, type, fn) => $(sel).addEventListener(type, fn);
-  on("#language", "change", (e) => store.set({ lang: e.target.value }));
+  on("#language", "change", (e) => { store.set({ lang: e.target.value }); rememberLanguage(e.target.value); });   // the next visit's too
   on("#view-mode", "change", (e) => store.set({ view: e.target.value }));
   on("#compare", "change", (e) => (e.target.value === "frozen" ? store.freeze() : store.set({ compare: e.target.value })));
   on("#freeze", "click", () => store.freeze());
