@@ -2,6 +2,7 @@
 read through its test hook (web/js/testhook.js), a real click on one pixel of the view, the page
 opened as a new document at an address. The fixtures are in conftest.py."""
 import json
+import subprocess
 
 
 from conftest import SERVER, drawer, open_all_groups
@@ -44,6 +45,32 @@ def open_at(page, hash_text):
     page.goto(SERVER["url"] + "index.html#" + hash_text)
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
     return page
+
+
+def explorer_document(browser):
+    """The tab at the explorer (any address of index.html from the session's server, ready), for a
+    test that only calls the page's own modules (import('./js/...')): opened afresh only where the
+    tab shows another document, so a run of such tests shares one page load."""
+    page = browser.page
+    if not (page.url.startswith(browser.url + "index.html")
+            and page.evaluate("!!(window.lightingExplorer && window.lightingExplorer.ready)")):
+        browser.open()
+    return page
+
+
+def run_here(capsys, *args):
+    """build.main(argv) in this process (already inside .venv: nothing re-executed), as
+    subprocess.run gives a process's answer: (status, stdout, stderr). An exception other than the exit escapes: the
+    traceback a user would have seen fails the test."""
+    import build
+    assert build.inside_venv()
+    capsys.readouterr()
+    try:
+        status = build.main([str(a) for a in args]) or 0
+    except SystemExit as e:
+        status = e.code
+    out = capsys.readouterr()
+    return subprocess.CompletedProcess(args, status, out.out, out.err)
 
 
 def open_en(browser, scene="all-terms.json", extra=""):

@@ -7,6 +7,7 @@ import time
 
 import pytest
 
+from helpers import explorer_document
 from reference.contract import CONTRACT
 from reference.paths import OUTPUT, ROOT, WEB
 from reference.tools.bench import choose, pareto
@@ -132,7 +133,7 @@ def test_auto_takes_the_least_model_among_equal_costs():
 def test_page_auto_agrees_with_python(browser):
     """web/js/panels/speed-measure.js chooses as reference/bench.py does, on the same numbers."""
     pts = [point("vertex", 2, 0.2, 30), point("vertex", 6, 0.9, 1), point("fragment", 3, 0.4, 1)]
-    browser.open()
+    explorer_document(browser)        # one page for the tests that only import its modules
     got = browser.page.evaluate("async (pts) => (await import('./js/panels/speed-measure.js')).choose(pts)", pts)
     assert got["best"]["detail"] == 3
     assert got["why"] == choose(pts)[1].replace("fragment blinn-phong", "fragment")

@@ -4,6 +4,7 @@ import json
 import numpy as np
 import pytest
 
+from helpers import explorer_document
 from reference import geometry
 from reference.scene import format_error, validate
 from reference.tolerance import TOL
@@ -13,7 +14,7 @@ SHAPES = [("sphere", 0), ("sphere", 3), ("plane", 2), ("cube", 1), ("torus", 2),
 
 @pytest.mark.parametrize("shape, detail", SHAPES, ids=[f"{s}-{d}" for s, d in SHAPES])
 def test_javascript_meshes_equal_python_meshes(browser, shape, detail):
-    browser.open()
+    explorer_document(browser)        # one page for the tests that only import its modules
     js = browser.page.evaluate("""async ([shape, detail]) => {
         const g = await import('./js/mesh/shapes.js');
         const teapot = g.parseTeapot(await (await fetch('data/utah-teapot.txt')).text());
@@ -54,7 +55,7 @@ def test_page_rejects_bad_scenes_as_the_reference_does(browser, tmp_path, raw):
     same valid rest; the page words each error in Italian and English as the reference does."""
     scene, errors = validate(raw)
     assert errors
-    browser.open()
+    explorer_document(browser)        # one page for the tests that only import its modules
     page = browser.page.evaluate("""async (raw) => {
         const s = await import('./js/scene/scene.js');
         const ctx = await s.loadContext();

@@ -11,6 +11,7 @@ import urllib.request
 import numpy as np
 import pytest
 
+from helpers import run_here
 from reference.paths import ROOT, SCENES
 
 BUILD = [sys.executable, str(ROOT / "build.py")]
@@ -18,21 +19,6 @@ BUILD = [sys.executable, str(ROOT / "build.py")]
 
 def run(*args, cwd=ROOT):
     return subprocess.run(BUILD + [str(a) for a in args], cwd=cwd, capture_output=True, text=True, timeout=600)
-
-
-def run_here(capsys, *args):
-    """build.main(argv) in this process (already inside .venv: nothing re-executed), as `run` gives
-    a process's answer: (status, stdout, stderr). An exception other than the exit escapes: the
-    traceback a user would have seen fails the test."""
-    import build
-    assert build.inside_venv()
-    capsys.readouterr()
-    try:
-        status = build.main([str(a) for a in args]) or 0
-    except SystemExit as e:
-        status = e.code
-    out = capsys.readouterr()
-    return subprocess.CompletedProcess(args, status, out.out, out.err)
 
 
 BAD = {

@@ -5,6 +5,7 @@ import re
 
 import pytest
 
+from helpers import explorer_document
 from reference.contract import CONTRACT, glsl_defines
 from reference.paths import ROOT, WEB
 
@@ -141,7 +142,7 @@ def test_the_detectors_catch_a_copy():
 
 def test_glsl_gets_the_contract_from_both_assemblers(browser):
     """The page's and the harness's shader assembly prepend the same generated block."""
-    browser.open()
+    explorer_document(browser)        # one page for the tests that only import its modules
     page = browser.page.evaluate("async () => (await import('./js/scene/contract.js')).glslDefines()")
     assert page == glsl_defines()
     numbers = dict(d.split(" ", 1) for d in page)
@@ -159,7 +160,7 @@ def test_the_shape_builders_are_the_contracts_shapes():
 def test_the_pages_shape_table_is_the_contracts_shapes(browser):
     """One table in mesh/shapes.js builds each shape and counts its triangles (no switch over
     the names): its shapes are the contract's, and its count is what it builds."""
-    browser.open()
+    explorer_document(browser)        # one page for the tests that only import its modules
     page = browser.page.evaluate("""async () => {
         const g = await import('./js/mesh/shapes.js');
         const teapot = g.parseTeapot(await (await fetch('data/utah-teapot.txt')).text());
