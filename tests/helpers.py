@@ -77,6 +77,7 @@ def open_en(browser, scene="all-terms.json", extra=""):
     """The explorer on a golden scene file in English (extra: more hash settings), errors cleared,
     every group of the controls open."""
     browser.console_errors.clear()
+    browser.page.goto("about:blank")          # a new document, not a hash change of the old one
     assert browser.open(f"{scene}#lang=en{extra}") is None
     page = browser.page
     open_all_groups(page)

@@ -75,6 +75,7 @@ def test_every_control_is_reached_by_tab_with_a_visible_focus(browser, page):
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
+@pytest.mark.opens_page
 def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_source, lang):
     page = open_lang(browser, lang)
     page.click("#drawer-button")

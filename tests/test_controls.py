@@ -54,6 +54,7 @@ def not_cut(locator):
 
 
 @pytest.mark.parametrize("large", [False, True])
+@pytest.mark.opens_page
 def test_number_boxes_show_every_digit_of_the_value_in_use(browser, page, large):
     """Defect 4: Gold's 0.60648 showed '0.60'; in large text Ruby's 0.04136 showed '0.0'."""
     page = open_en(browser, extra="&large=1" if large else "")
@@ -67,6 +68,7 @@ def test_number_boxes_show_every_digit_of_the_value_in_use(browser, page, large)
         assert not_cut(box(page, key)), key
 
 
+@pytest.mark.opens_page
 def test_a_clamped_number_box_shows_what_is_used_and_says_so(browser, page):
     """Defect 4: 1e6 stayed in the box while 10000 was used; -3 while 0 was."""
     page = open_en(browser)
@@ -91,6 +93,7 @@ def visible_fields(page):
         "es => es.filter((e) => e.checkVisibility()).map((e) => e.dataset.field)")
 
 
+@pytest.mark.opens_page
 def test_a_light_shows_what_its_type_uses(browser, page):
     """Defect 11: attenuation's boxes said x/y/z, and every field showed for every type."""
     page = open_en(browser, "light-point.json")

@@ -222,6 +222,7 @@ def status(page):
     return page.locator("#status").inner_text()
 
 
+@pytest.mark.opens_page
 def test_status_line_follows_the_state(browser, page):
     """Defect 3: it said 'sphere, fragment, blinn-phong' while a teapot was drawn per vertex."""
     page = open_en(browser)
