@@ -147,6 +147,31 @@ def page(request, browser, open_page):
     return browser.page
 
 
+@pytest.fixture
+def kept_page(browser, open_page):
+    """kept_page(address="", reset=None): the page as open_page(address) gives it, but a run of
+    consecutive tests that ask for the same address shares one document (one page load): the next
+    test gets it as the last one left it, after `reset` (a hash typed into the address bar: the
+    page's own hashchange path, no reload) where one is given. For tests whose assertions do not
+    depend on what an earlier test changed: they set every input they read, or only call the page's
+    modules. Any other test in between makes the next one load afresh. No console error and no
+    uncaught exception may happen in a test that uses it (open_page's check)."""
+    def get(address="", reset=None):
+        kept = SERVER.pop("kept_document", None)
+        if kept == (address, browser.page.url.split("#")[0]) and \
+                browser.page.evaluate("!!(window.lightingExplorer && window.lightingExplorer.ready)"):
+            if reset:
+                if browser.page.evaluate("location.hash") == reset:
+                    browser.page.evaluate(SCENE_HASH, "#-")        # a hash the page ignores: the reset is a change
+                browser.page.evaluate(SCENE_HASH, reset)
+        else:
+            open_page(address)
+        assert browser.page.evaluate("window.lightingExplorer.error") is None
+        SERVER["kept_document"] = (address, browser.page.url.split("#")[0])
+        return browser.page
+    yield get
+
+
 SCENE_HASH = """(h) => new Promise((done) => {
   window.addEventListener("hashchange", () => setTimeout(done, 0), { once: true });   // after the page's own
   location.hash = h;
@@ -177,9 +202,16 @@ def scene_page(browser):
     yield draw
 
 
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    if (yield).get_result().failed:
+        SERVER.pop("kept_document", None)      # a failed test may have left the page anyhow
+
+
 def pytest_runtest_teardown(item):
-    if "scene_page" not in getattr(item, "fixturenames", ()):
-        SERVER.pop("scene_document", None)     # another test may have changed what the page shows
+    for fixture, kept in (("scene_page", "scene_document"), ("kept_page", "kept_document")):
+        if fixture not in getattr(item, "fixturenames", ()):
+            SERVER.pop(kept, None)     # another test may have changed what the page shows
 
 
 # ---------------------------------------------------------------------------------------------

@@ -33,7 +33,8 @@ def check_pixels(browser, name, engine):
 
 
 @pytest.mark.parametrize("name", CONTROL_SCENES)
-def test_controls_reproduce_the_golden(browser, page, name):
+def test_controls_reproduce_the_golden(browser, kept_page, name):
+    page = kept_page(reset="#step=1")       # one page for the run: each scene set from the page's opening one
     scene = load_scene(SCENES / f"{name}.json")
     set_through_controls(page, scene)
     got = state(page)
@@ -473,7 +474,8 @@ def test_the_plots_show_only_what_the_light_has(page):
     assert "direzionale" in note("attenuation").inner_text() and "spot" in note("spot").inner_text()
 
 @pytest.mark.parametrize("rays, tilt", [(12, 0), (12, 60), (20, 45), (40, 80)])
-def test_tennis_balls_follow_the_cosine_law(browser, page, rays, tilt):
+def test_tennis_balls_follow_the_cosine_law(browser, kept_page, rays, tilt):
+    page = kept_page()                       # one page for the run: each case sets both inputs it reads
     page.locator("#tennis-n").fill(str(rays))
     page.locator("#tennis-tilt").fill(str(tilt))
     got = page.evaluate("window.lightingExplorer.tennis")
@@ -727,9 +729,10 @@ def test_a_typed_hash_wins_over_the_pages_own_write_due_at_that_moment(browser, 
 
 
 @pytest.mark.parametrize("tilt", [0, 45, 90, 150])
-def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(browser, page, tilt):
+def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(browser, kept_page, tilt):
     """Defect 8: at a steep tilt the patch ran out of the figure over its caption."""
-    page = open_en(browser)
+    page = kept_page("?scene=scenes/all-terms.json#lang=en")     # open_en's page, one for the run of tilts
+    open_all_groups(page)
     page.locator("#tennis-tilt").fill(str(tilt))
     assert page.locator("#tennis-tilt-value").inner_text() == f"{tilt}°"
     fig = page.locator("#tennis-figure svg")

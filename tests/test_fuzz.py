@@ -13,6 +13,7 @@ from urllib.parse import quote
 import numpy as np
 import pytest
 
+from helpers import run_here
 from tests.fuzz_cases import EXTREMES, ROOT, bound_cases, cases, python_answer, write_failure
 from reference.scene import format_error, parse_text, validate
 
@@ -59,18 +60,27 @@ CLI_KINDS = ("drop_key", "non_finite", "huge", "deep", "non_utf8", "truncated", 
 CLI_SAMPLE = [next(c for c in CASES if c["kind"] == kind) for kind in CLI_KINDS]
 
 
+# Two run as a user runs them, a process of their own; the rest through build.main in this process.
+AS_PROCESS = {"non_utf8", "deep"}
+
+
 @pytest.mark.gl
-def test_command_line_refuses_in_one_line_and_writes_nothing(tmp_path):
-    def run(case):
+def test_command_line_refuses_in_one_line_and_writes_nothing(tmp_path, capsys):
+    def args(case):
         scene_file = tmp_path / f"{case['name']}.json"
         scene_file.write_bytes(case["data"])
-        out = tmp_path / f"{case['name']}.png"
-        p = subprocess.run([sys.executable, str(ROOT / "build.py"), "render", str(scene_file), "--engine", "reference",
-                            "--out", str(out)], capture_output=True, text=True, errors="replace", timeout=60, cwd=ROOT)
-        return case, p, out
+        return ["render", str(scene_file), "--engine", "reference", "--out", str(tmp_path / f"{case['name']}.png")]
+
+    def run(case):
+        p = subprocess.run([sys.executable, str(ROOT / "build.py"), *args(case)],
+                           capture_output=True, text=True, errors="replace", timeout=60, cwd=ROOT)
+        return case, p, tmp_path / f"{case['name']}.png"
 
     with ThreadPoolExecutor(2) as pool:
-        runs = {case["name"]: (p, out) for case, p, out in pool.map(run, CLI_SAMPLE)}
+        runs = {case["name"]: (p, out) for case, p, out in pool.map(run, [c for c in CLI_SAMPLE if c["kind"] in AS_PROCESS])}
+    for case in CLI_SAMPLE:
+        if case["kind"] not in AS_PROCESS:
+            runs[case["name"]] = (run_here(capsys, *args(case)), tmp_path / f"{case['name']}.png")
 
     def check(case):
         p, out = runs[case["name"]]
@@ -322,7 +332,8 @@ def test_regression_deep_nesting_in_the_url(browser, where):
 
 
 @pytest.mark.parametrize("digits", ["1" + "0" * 400, "9" * 5000, "-" + "1" * 400])
-def test_regression_huge_integer_literal_is_not_finite(browser, page, digits):
+def test_regression_huge_integer_literal_is_not_finite(browser, kept_page, digits):
+    page = kept_page()          # the page's modules only: one page for these and the odd keys below
     text = '{"camera": {"fov_y": %s}}' % digits
     raw, read = parse_text(text)
     errors = validate(raw)[1]
@@ -333,7 +344,8 @@ def test_regression_huge_integer_literal_is_not_finite(browser, page, digits):
 
 
 @pytest.mark.parametrize("key", ["a\nb", "", "\u2028", "\t"])
-def test_regression_odd_key_keeps_the_message_on_one_line(browser, page, key):
+def test_regression_odd_key_keeps_the_message_on_one_line(browser, kept_page, key):
+    page = kept_page()
     raw = {"material": {key: 1}}
     e = validate(raw)[1][0]
     assert format_error(e).startswith(f"material.{json.dumps(key, ensure_ascii=False)}: unknown key")
