@@ -2,7 +2,7 @@
 // page's settings (ui), and what the view derives from them (the frozen scene of a before | after
 // split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
 // with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
-// scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen".
+// scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen", "target".
 import { clone, setAt } from "./core/values.js";
 import { CONTRACT } from "./scene/contract.js";
 import { aimLight, showShape } from "./scene/shape-view.js";
@@ -15,7 +15,7 @@ const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
   const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), opened: clone(scene),
-    frozen: null, probe: null };
+    frozen: null, probe: null, target: null };
   const subscribers = [];
   const watchers = [];   // fn(path) before each change of the scene (path null: the whole scene; scene/history.js)
   const beforeChange = (path) => { for (const fn of watchers) fn(path); };
@@ -59,6 +59,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     get ui() { return state.ui; },
     get frozen() { return state.frozen; },
     get probe() { return state.probe; },
+    get target() { return state.target; },      // the match exercise's hidden scene, drawn beside (exercises/match.js)
     get initialCamera() { return state.initialCamera; },
     get opened() { return state.opened; },      // the scene as it was opened ("reset scene")
 
@@ -122,6 +123,12 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
       state.frozen = clone(state.scene);
       note("frozen");
       store.set({ compare: "frozen" });
+    },
+
+    // The match exercise's target, drawn in the right half beside the scene (null: no target).
+    setTarget(scene) {
+      state.target = scene;
+      note("target");
     },
 
     // The probe at pixel [x, y]: result {panel, scene, values, pixel8, readout (panels/probe-readout.js)},

@@ -10,7 +10,7 @@ import { canvasLayout, panels } from "./views.js";
 import { redrawnBy } from "../scene/settings.js";
 
 // The store's topics that change the picture.
-const DRAWN = ["scene", "frozen", ...redrawnBy("frame")];
+const DRAWN = ["scene", "frozen", "target", ...redrawnBy("frame")];
 
 // The #defines a panel is drawn with: the scene's, specialized (gl/uniforms.js), and the pitfall's
 // where the panel draws it (view/views.js panels).

@@ -20,7 +20,7 @@ import { followPointer, placeIn } from "./drag.js";
 import { ARROW_SIZES, FIELD_SIZES, VECTOR_COLOURS, arrowGeometry, placeLabels } from "./arrows.js";
 
 // The store's topics the overlays show.
-const SHOWN = ["scene", "frozen", ...redrawnBy("overlays")];
+const SHOWN = ["scene", "frozen", "target", ...redrawnBy("overlays")];
 const HANDLE_REACH = 0.85;     // a directional light's sphere fills this much of the panel's shorter half
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 const SVG_NS = "http://www.w3.org/2000/svg";

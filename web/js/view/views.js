@@ -36,6 +36,7 @@ function variant(scene, change) { const s = clone(scene); change(s); return s; }
 // the pitfall's (contract.pitfalls) where the panel draws it.
 export function panels(state, w, h, words) {
   const { ui } = state;
+  if (state.target) return matchPanels(state.scene, state.target, w, h, words);
   if (ui.view === "split") return splitPanels(state.scene, ui, state.frozen, w, h, words);
   // Outside the split view every panel draws the pitfall (there is nothing beside it to mislead).
   const defines = pitfallDefines(ui.pitfall);
@@ -133,6 +134,15 @@ function splitPanels(s, ui, frozen, w, h, words) {
   const x = Math.round(w * ui.divider);
   return [{ scene: left, rect: [0, 0, w, h], scissor: [0, 0, x, h], label: label(left), defines: leftDefines },
     { scene: right, rect: [0, 0, w, h], scissor: [x, 0, w - x, h], label: label(right), defines: [], still }];
+}
+
+// The match exercise (exercises/match.js): the student's scene on the left, the target on the
+// right, two halves of one size, each the whole view smaller, so pixel (x, y) of one is (x + w/2, y) of the other.
+function matchPanels(s, target, w, h, words) {
+  const half = Math.floor(w / 2);
+  const a = [0, 0, half, h], b = [half, 0, half, h];
+  return [{ scene: wholeInHalf(s, w, half), rect: a, scissor: a, label: words("match.yours"), defines: [] },
+    { scene: wholeInHalf(target, w, half), rect: b, scissor: b, label: words("match.target"), defines: [], still: true }];
 }
 
 // A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
