@@ -1,0 +1,208 @@
+"""Match the target (issue 19 §2, web/js/exercises/match.js), played through the real controls: at
+every level the target's own values, set with the level's sliders (keyboard) and menus, match; one
+step off gives the distance, marked, and no match; the scores go 2, 1, 0 (PhET's), are kept in the
+browser, exported as a file and reset; one seed gives the same target in two fresh browsers; the
+game is playable with the keyboard alone. One page load serves most of the file."""
+import json
+
+import numpy as np
+import pytest
+
+from helpers import hook, pixels
+
+SEED = 4242
+LEVELS = range(1, 8)
+
+
+@pytest.fixture(scope="module")
+def game(browser):
+    """The explorer with the match exercise open (English, seed SEED), its scores cleared."""
+    page = browser.page
+    page.set_viewport_size({"width": 1280, "height": 720})
+    page.goto("about:blank")
+    page.goto(browser.url + f"index.html#lang=en&ex=match&seed={SEED}")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.evaluate("localStorage.removeItem('lightingExplorer.match')")
+    browser.console_errors.clear()
+    yield page
+    assert browser.console_errors == []
+
+
+def room(page):
+    return json.loads(page.evaluate("""JSON.stringify((({ level, answer, params, last, threshold }) =>
+        ({ level, answer, params, last, threshold }))(window.lightingExplorer.exercises.match))"""))
+
+
+def open_level(page, level):
+    page.select_option("#match-level", str(level))
+    page.wait_for_function(f"window.lightingExplorer.exercises.match.level === {level}")
+    return room(page)
+
+
+def set_param(page, param, value):
+    """One of the level's controls set as a person does: a menu picked, a slider moved by its keys."""
+    control = page.locator(f'#match-controls [data-param="{param["id"]}"]')
+    if isinstance(value, str):
+        control.select_option(value)
+        return
+    control.focus()
+    page.keyboard.press("Home")
+    for _ in range(param["values"].index(value)):
+        page.keyboard.press("ArrowRight")
+
+
+def set_values(page, r, values):
+    for p, v in zip(r["params"], values):
+        set_param(page, p, v)
+
+
+def check(page):
+    page.click("#match-check")
+    page.wait_for_function("window.lightingExplorer.exercises.match.last !== null")
+    return room(page)["last"], page.inner_text("#match-result")
+
+
+def one_step_off(param, value):
+    """The value next to `value` among the parameter's steps (or, in a menu, another entry)."""
+    values = param["values"]
+    k = values.index(value)
+    return values[k + 1] if k + 1 < len(values) else values[k - 1]
+
+
+@pytest.mark.parametrize("level", LEVELS)
+def test_the_targets_own_values_match(game, level):
+    r = open_level(game, level)
+    set_values(game, r, r["answer"])
+    shown = {p["id"]: game.evaluate(f"(e => e.value)(document.querySelector('#match-controls [data-param=\"{p['id']}\"]'))")
+             for p in r["params"]}
+    last, text = check(game)
+    assert last["match"] and last["distance"] <= r["threshold"], (last, shown)
+    assert last["pixels"] > 1000                  # the object was compared, not an empty view
+    assert last["points"] == 2 and "Matches the target" in text and "+2 points" in text
+    assert game.locator(".match-mark").count() == 0
+
+
+@pytest.mark.parametrize("level", LEVELS)
+def test_one_step_off_gives_the_distance_and_no_match(game, level):
+    r = open_level(game, level)
+    values = list(r["answer"])
+    values[0] = one_step_off(r["params"][0], values[0])
+    set_values(game, r, values)
+    last, text = check(game)
+    assert not last["match"] and last["distance"] > r["threshold"], last
+    assert f"distance {last['distance']}/255" in text and f"threshold is {r['threshold']}/255" in text
+    # the largest difference marked on both halves, at the same place in each
+    marks = game.locator(".match-mark")
+    assert marks.count() == 2
+    a, b = (marks.nth(k).bounding_box() for k in range(2))
+    view = game.locator("#view").bounding_box()
+    assert abs(a["y"] - b["y"]) < 1 and abs((b["x"] - a["x"]) - view["width"] / 2) < 2
+    x, y = last["pixel"]
+    w = game.evaluate("document.getElementById('view').width")
+    assert abs(a["x"] + a["width"] / 2 - view["x"] - (x + 0.5) * view["width"] / w) < 2
+
+
+def test_points_two_one_none_kept_exported_and_reset(game, browser):
+    game.click("#match-reset")
+    assert "score: 0 of 14" in game.inner_text("#match-score")
+    # level 1: a miss, then the match at the second try: 1 point
+    r = open_level(game, 1)
+    p = r["params"][0]
+    set_param(game, p, one_step_off(p, r["answer"][0]))
+    last, text = check(game)
+    assert not last["match"] and "Try again" in text and game.locator("#match-show").is_hidden()
+    set_param(game, p, r["answer"][0])
+    last, text = check(game)
+    assert last["match"] and "+1 point" in text
+    assert game.locator("#match-next").is_visible()
+    # level 2: two misses, then the answer shown: no point, the answer in the controls
+    game.click("#match-next")
+    r = open_level(game, 2)
+    off = [one_step_off(q, v) for q, v in zip(r["params"], r["answer"])]
+    set_values(game, r, off)
+    check(game)
+    last, text = check(game)
+    assert not last["match"] and "No points left" in text
+    game.click("#match-show")
+    last, text = check(game)
+    assert last["match"] and last["points"] is None            # matched, but the level is over
+    # level 3 at the first try: 2 points
+    r = open_level(game, 3)
+    set_values(game, r, r["answer"])
+    check(game)
+    assert "score: 3 of 14" in game.inner_text("#match-score")
+    with game.expect_download() as d:
+        game.click("#match-export")
+    exported = json.loads(open(d.value.path(), encoding="utf-8").read())
+    assert d.value.suggested_filename == f"match-seed-{SEED}.json"
+    assert exported["seed"] == SEED and exported["points"] == 3 and exported["max"] == 14
+    assert [e["points"] for e in exported["levels"][:3]] == [1, 0, 2]
+    assert [e["tries"] for e in exported["levels"][:3]] == [2, 2, 1]
+    # kept in the browser: the same link, reloaded, has the same score
+    game.reload()
+    game.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    assert "score: 3 of 14" in game.inner_text("#match-score")
+    assert "(+1 point)" in game.inner_text("#match-level")
+    game.click("#match-reset")
+    assert "score: 0 of 14" in game.inner_text("#match-score")
+    assert json.loads(game.evaluate("localStorage.getItem('lightingExplorer.match')")).get(str(SEED)) is None
+
+
+def target_half(page):
+    """(h, w/2, 4) uint8: the right half of the view, the target as drawn."""
+    img = pixels(page)
+    return img[:, img.shape[1] // 2:]
+
+
+def test_the_seed_gives_the_same_target_in_two_fresh_browsers(browser):
+    seen = []
+    for seed in (777, 777, 778):
+        context = browser.new_context(viewport={"width": 1280, "height": 720})
+        try:
+            page = context.new_page()
+            page.goto(browser.url + f"index.html#lang=en&ex=match&seed={seed}")
+            page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+            answers = []
+            for level in LEVELS:
+                answers.append(open_level(page, level)["answer"])
+            open_level(page, 3)
+            seen.append((answers, target_half(page)))
+        finally:
+            context.close()
+    (a1, img1), (a2, img2), (a3, _) = seen
+    assert a1 == a2 and np.array_equal(img1, img2)
+    assert a1 != a3                                    # another seed, other targets
+
+
+def test_playable_with_the_keyboard_alone(browser, open_page):
+    page = open_page("#lang=en&seed=99")
+    page.evaluate("localStorage.removeItem('lightingExplorer.match')")
+
+    def tab_to(selector, limit=120):
+        for _ in range(limit):
+            page.keyboard.press("Tab")
+            if page.evaluate(f"document.activeElement === document.querySelector('{selector}')"):
+                return
+        raise AssertionError(f"Tab never reached {selector}")
+
+    page.locator("body").focus()
+    tab_to("#exercises-button")
+    page.keyboard.press("Enter")
+    page.wait_for_selector("#exercise-match:not([hidden])")
+    r = room(page)
+    assert r["level"] == 1
+    tab_to('#match-controls [data-param="n"]')
+    page.keyboard.press("Home")
+    for _ in range(r["params"][0]["values"].index(r["answer"][0])):
+        page.keyboard.press("ArrowRight")
+    tab_to("#match-check")
+    page.keyboard.press("Enter")
+    page.wait_for_function("window.lightingExplorer.exercises.match.last !== null")
+    assert room(page)["last"]["match"] and "+2 points" in page.inner_text("#match-result")
+    tab_to("#match-next")
+    page.keyboard.press("Enter")
+    page.wait_for_function("window.lightingExplorer.exercises.match.level === 2")
+    assert page.evaluate("document.activeElement.id") == "match-level"
+    page.keyboard.press("ArrowDown")                   # the menu, by its keys: level 3
+    page.wait_for_function("window.lightingExplorer.exercises.match.level === 3")
+    assert hook(page, "ui.exercise") == "match"
