@@ -82,3 +82,18 @@ def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_s
     page.wait_for_selector("#shader-source:not([hidden])")
     found = violations(page, axe_source)
     assert found == [], json.dumps(found, indent=1)
+
+
+@pytest.mark.parametrize("lang", ["it", "en"])
+@pytest.mark.opens_page
+def test_axe_finds_no_violation_in_the_match_exercise(browser, page, axe_source, lang):
+    page.goto("about:blank")
+    page.goto(browser.url + f"index.html#lang={lang}&ex=match&seed=5")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.evaluate("localStorage.removeItem('lightingExplorer.match')")
+    page.select_option("#match-level", "3")            # a menu and two sliders among its controls
+    page.click("#match-check")
+    page.click("#match-check")                         # two misses: the distance, the marks, "show the answer"
+    page.wait_for_selector("#match-show:not([hidden])")
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)

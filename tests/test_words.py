@@ -41,6 +41,12 @@ def materials():
 
 
 # The keys the code builds from a table, by the prefix it writes: prefix -> the table's keys.
+def match_levels():
+    """The match exercise's levels, "1" to "7": one entry of its LEVELS each."""
+    levels = (WEB / "js" / "exercises" / "match.js").read_text().split("export const LEVELS = [", 1)[1].split("\n];", 1)[0]
+    return {str(i) for i in range(1, 1 + len(re.findall(r"^  \{ scene: ", levels, re.M)))}
+
+
 def table_keys():
     bench = json.loads((WEB / "bench" / "bench.json").read_text())
     messages_codes = json.loads((I18N / "en.json").read_text()) if (I18N / "en.json").is_file() else {}
@@ -57,6 +63,8 @@ def table_keys():
         "compare.": set(CONTRACT["compares"]),
         "exercise.": set(re.search(r"EXERCISES = (\[[^\]]*\])", (WEB / "js" / "exercises" / "kinds.js").read_text()).group(1)
                          .replace("[", "").replace("]", "").replace('"', "").replace(" ", "").split(",")),
+        # the match exercise's levels (exercises/match.js LEVELS, one "{ scene:" each) and its points
+        "match.name.": match_levels(), "match.goal.": match_levels(), "match.points.": {"0", "1", "2"},
         "term.": set(CONTRACT["terms"]),
         "method.": set(CONTRACT["shading_methods"]),
         "value.": {f"{k}.{v}" for k, vs in enums.items() for v in vs},

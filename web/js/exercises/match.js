@@ -21,9 +21,12 @@ import { seeded } from "./random.js";
 export const THRESHOLD = 2;
 const STORAGE = "lightingExplorer.match";      // localStorage: {seed: {level: {tries, points, done}}}
 const POINTS = [2, 1];                         // at the first try, at the second; then none
-const N_VALUES = [1, 2, 5, 10, 20, 50, 100, 200];   // the lecture's n = 1, 5, 10, 100, and between
+// n's steps: the lecture's own (its picture of the shininess row) and between, about doubling
+const N_VALUES = [...new Set([...CONTRACT.shininess_row, 2, 20, 50, 200])].sort((a, b) => a - b);
 const steps = (lo, hi, step) => Array.from({ length: Math.round((hi - lo) / step) + 1 }, (_, i) => Number((lo + i * step).toFixed(6)));
 const KD_HUE = [1, 0.55, 0.3];                 // k_d's colour; its slider is its intensity (largest channel, as ui/controls.js)
+// level 3's types: the lecture's directional and positional lights (those without a spot's cone)
+const LEVEL3_TYPES = CONTRACT.light_types.filter((t) => !CONTRACT.light_fields.applies_to.cutoff.includes(t));
 const LIGHT_Z = 3;                             // level 3: the light at (x, y, 3), or arriving from there
 
 // The level's scenes, as scene files hold them (completed by the validator, camera by the shape's view).
@@ -48,7 +51,7 @@ export const LEVELS = [
     param("kd", "material.diffuse", steps(0.1, 1, 0.1), 0.5, (s) => greyOf(s.material.diffuse), (s, v) => { s.material.diffuse = KD_HUE.map((c) => Number((v * c).toFixed(6))); }),
     param("ks", "material.specular", steps(0, 1, 0.1), 0.5, (s) => greyOf(s.material.specular), (s, v) => { s.material.specular = [v, v, v]; })] },
   { scene: { ...SPHERE, lights: [{ type: "point" }] }, params: [
-    param("type", "lights.type", ["directional", "point"], "point", (s) => light(s).type, (s, v) => { light(s).type = v; }),
+    param("type", "lights.type", LEVEL3_TYPES, "point", (s) => light(s).type, (s, v) => { light(s).type = v; }),
     param("x", "lights.position", steps(-3, 3, 1), 0, (s) => light(s).position[0], (s, v) => position(s, v, light(s).position[1]), " x"),
     param("y", "lights.position", steps(-3, 3, 1), 0, (s) => light(s).position[1], (s, v) => position(s, light(s).position[0], v), " y")],
   prepare: (s) => position(s, 0, 0) },
