@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from helpers import hook, pixels
+from helpers import click_pixel, hook, pixels
 
 SEED = 4242
 LEVELS = range(1, 8)
@@ -100,6 +100,14 @@ def test_one_step_off_gives_the_distance_and_no_match(game, level):
     x, y = last["pixel"]
     w = game.evaluate("document.getElementById('view').width")
     assert abs(a["x"] + a["width"] / 2 - view["x"] - (x + 0.5) * view["width"] / w) < 2
+
+
+def test_the_target_cannot_be_probed(game):
+    """The probe's numbers on the target would tell its hidden values: a click there shows none."""
+    open_level(game, 1)
+    w, h = game.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    assert click_pixel(game, 3 * w // 4, h // 2, settle_ms=200) is None
+    assert click_pixel(game, w // 4, h // 2, until="window.lightingExplorer.probe !== null") is not None
 
 
 def test_points_two_one_none_kept_exported_and_reset(game, browser):

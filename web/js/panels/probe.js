@@ -24,7 +24,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     frame.flush();                                  // the canvas as the store is now
     const list = frame.panels;
     const index = panelAt(list, px, py);
-    if (index < 0) return;
+    if (index < 0 || list[index].secret) return;    // the match exercise's target: its numbers would tell the answer
     const panel = list[index];
     const renderer = frame.renderer;
     const key = meshes.ensure(renderer, panel.scene);

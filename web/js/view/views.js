@@ -137,12 +137,13 @@ function splitPanels(s, ui, frozen, w, h, words) {
 }
 
 // The match exercise (exercises/match.js): the student's scene on the left, the target on the
-// right, two halves of one size, each the whole view smaller, so pixel (x, y) of one is (x + w/2, y) of the other.
+// right, two halves of one size, each the whole view smaller, so pixel (x, y) of one is (x + w/2, y) of the other;
+// the target is secret (no probe: its numbers would tell the answer) and still (no handles).
 function matchPanels(s, target, w, h, words) {
   const half = Math.floor(w / 2);
   const a = [0, 0, half, h], b = [half, 0, half, h];
   return [{ scene: wholeInHalf(s, w, half), rect: a, scissor: a, label: words("match.yours"), defines: [] },
-    { scene: wholeInHalf(target, w, half), rect: b, scissor: b, label: words("match.target"), defines: [], still: true }];
+    { scene: wholeInHalf(target, w, half), rect: b, scissor: b, label: words("match.target"), defines: [], still: true, secret: true }];
 }
 
 // A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
