@@ -42,7 +42,8 @@ const light = (s) => s.lights[0];
 const param = (id, field, values, start, get, set, suffix = "") => ({ id, field, values, start, get, set, suffix });
 const greyOf = (c) => Math.max(...c);
 const position = (s, x, y) => { light(s).position = [x, y, LIGHT_Z]; light(s).direction = [-x, -y, -LIGHT_Z]; };
-const attenuation = (i) => param(`c${i + 1}`, "lights.attenuation", i === 0 ? steps(1, 3, 0.5) : i === 1 ? steps(0, 1, 0.25) : steps(0, 0.5, 0.1),
+// c1 from 1 (below it the cap min(., 1) hides a step), in steps of 0.5, each a visible change
+const attenuation = (i) => param(`c${i + 1}`, "lights.attenuation", i === 0 ? steps(1, 2, 0.5) : steps(0, 1, 0.5),
   i === 0 ? 1 : 0, (s) => light(s).attenuation[i], (s, v) => { light(s).attenuation[i] = v; }, ` c${i + 1}`);
 
 export const LEVELS = [
@@ -56,7 +57,7 @@ export const LEVELS = [
     param("y", "lights.position", steps(-3, 3, 1), 0, (s) => light(s).position[1], (s, v) => position(s, light(s).position[0], v), " y")],
   prepare: (s) => position(s, 0, 0) },
   { scene: { ...PLANE, lights: [{ type: "point" }] }, params: [0, 1, 2].map(attenuation),
-    prepare: (s) => { light(s).position = [0.6, 1.2, 0.6]; } },
+    prepare: (s) => { light(s).position = [0.6, 1, 0.6]; } },
   { scene: { ...PLANE, lights: [{ type: "spot", position: [0, 1.6, 0], direction: [0, -1, 0] }] }, params: [
     param("cutoff", "lights.cutoff", steps(15, 40, 5), 30, (s) => light(s).cutoff, (s, v) => { light(s).cutoff = v; }),
     param("exponent", "lights.exponent", [0, 2, 5, 10, 20, 50], 0, (s) => light(s).exponent, (s, v) => { light(s).exponent = v; })],
