@@ -14,10 +14,11 @@ import { download } from "../ui/download.js";
 import { seeded } from "./random.js";
 
 // A match: the largest difference over the object's pixels at most THRESHOLD / 255. The targets
-// lie on the controls' steps, so the target's own values give 0 exactly (the same shader, the
-// same pixels); one step off gives at least 9/255 over the seven levels (measured by
-// tests/test_exercises_match.py over the seeds it tries), a step cut in half about 4/255:
-// 2/255 takes in the page's own 1/255 tolerance and its rounding, and no step.
+// lie on the controls' steps, so the student can set the target's own values exactly; drawn in the
+// other half, they differ by at most 1/255 (measured, seeds 1-2, 1-4 at levels 2 and 4: 0 at six levels, 1 at the
+// spot's, whose edge rasterizes half a canvas over). One step off gives at least 10/255 (level 4's
+// c2, c3; 21 or more at the others), half a step (typed in the main panel) at least 6/255: 2/255
+// takes the target's values with a margin and refuses every miss of a step, five times over.
 export const THRESHOLD = 2;
 const STORAGE = "lightingExplorer.match";      // localStorage: {seed: {level: {tries, points, done}}}
 const POINTS = [2, 1];                         // at the first try, at the second; then none
