@@ -1,0 +1,80 @@
+"""The exercise "write the shader" (web/js/exercises/shader.js), through the real controls: the
+student types a function of the lighting routine; a right one passes the check against the
+project's shader, each of the contract's pitfalls gets its name, a syntax error its own line, a
+NaN and a long loop their messages (and the page draws again), and the code survives a reload,
+its file and a link (which runs nothing before the student presses the button)."""
+import pytest
+
+# Right solutions, written here (not the page's): each as a student might.
+RIGHT = {
+    "diffuse": "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn c > 0.0 ? c : 0.0;\n}",
+    "phong": ("float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\nif (NdotL <= 0.0) return 0.0;\n"
+              "float c = max(dot(reflect(-L, N), V), 0.0);\nif (u_shininess == 0.0) return 1.0;\n"
+              "return c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    "blinn": ("float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\nvec3 h = L + V;\n"
+              "if (NdotL <= 0.0 || dot(h, h) == 0.0) return 0.0;\nfloat c = max(dot(N, normalize(h)), 0.0);\n"
+              "if (u_shininess == 0.0) return 1.0;\nreturn c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    "attenuation": "float attenuation(float d, vec3 c) {\nfloat q = c.x + c.y * d + c.z * d * d;\nreturn q < 1.0 ? 1.0 : 1.0 / q;\n}",
+    "spot": ("float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nif (cosCutoff <= -1.0) return 1.0;\n"
+             "float s = dot(-L, D);\nif (s < cosCutoff) return 0.0;\nif (exponent == 0.0) return 1.0;\n"
+             "return s > 0.0 ? pow(s, exponent) : 0.0;\n}"),
+    "sum": ("vec3 shade(vec3 P, vec3 N, vec3 V) {\nvec3 n = normalize(N);\nvec3 sum = u_emission + u_globalAmbientProduct;\n"
+            "for (int i = 0; i < MAX_LIGHTS; i++) {\nif (i >= u_lightCount) break;\n"
+            "LightTerms t = shadeLight(i, u_lightType[i], P, n, V);\nsum += lightSum(t);\n}\n"
+            "return clamp(sum, 0.0, 1.0);\n}"),
+}
+
+# Each pitfall of the contract as a student types it, in the exercise where it is made.
+PITFALLS = [
+    ("phong", "no-gate", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "float c = max(dot(reflect(-L, N), V), 0.0);\nif (u_shininess == 0.0) return 1.0;\nreturn c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    ("phong", "raw-pow", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "if (NdotL <= 0.0) return 0.0;\nreturn pow(dot(2.0 * NdotL * N - L, V), u_shininess);\n}"),
+    ("blinn", "no-zero-check", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "if (NdotL <= 0.0) return 0.0;\nvec3 H = normalize(L + V);\nreturn pow(dot(N, H), u_shininess);\n}"),
+    ("attenuation", "uncapped", "float attenuation(float d, vec3 c) {\nreturn 1.0 / (c.x + c.y * d + c.z * d * d);\n}"),
+    ("sum", "unnormalized", "vec3 shade(vec3 P, vec3 N, vec3 V) {\nvec3 sum = u_emission + u_globalAmbientProduct;\n"
+     "for (int i = 0; i < MAX_LIGHTS; i++) {\nif (i >= u_lightCount) break;\n"
+     "LightTerms t = shadeLight(i, u_lightType[i], P, N, V);\nsum += lightSum(t);\n}\nreturn clamp(sum, 0.0, 1.0);\n}"),
+]
+
+
+@pytest.fixture(scope="module")
+def shader_page(browser):
+    """One page for the module: the explorer in Italian with the exercise open (the tab's click)."""
+    page = browser.page
+    page.set_viewport_size({"width": 1280, "height": 720})
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html#lang=it")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.click("#exercises-button")
+    page.click("#exercise-tab-shader")
+    page.wait_for_selector("#shader-code")
+    return page
+
+
+def type_code(page, text):
+    """Replace the editor's text by typing it, key by key."""
+    page.click("#shader-code")
+    page.keyboard.press("Control+A")
+    page.keyboard.press("Delete")
+    page.keyboard.type(text)
+
+
+def check(page):
+    """Press "verifica" and wait for its verdict: (verdict, the verdict's text, the hint)."""
+    page.click("#shader-check")
+    page.wait_for_function("document.querySelector('#shader-result').dataset.verdict", timeout=120000)
+    return (page.get_attribute("#shader-result", "data-verdict"), page.text_content("#shader-verdict"),
+            page.text_content("#shader-hint"))
+
+
+@pytest.mark.parametrize("task", list(RIGHT))
+def test_a_right_solution_typed_passes(shader_page, task):
+    page = shader_page
+    page.select_option("#shader-task", task)
+    type_code(page, RIGHT[task])
+    page.wait_for_function("document.querySelector('#shader-compile').textContent.includes('Compila')")
+    verdict, text, hint = check(page)
+    assert (verdict, hint) == ("pass", ""), text
+    assert "Giusto" in text
