@@ -3,7 +3,10 @@ student types a function of the lighting routine; a right one passes the check a
 project's shader, each of the contract's pitfalls gets its name, a syntax error its own line, a
 NaN and a long loop their messages (and the page draws again), and the code survives a reload,
 its file and a link (which runs nothing before the student presses the button)."""
+import numpy as np
 import pytest
+
+from helpers import pixels, state
 
 # Right solutions, written here (not the page's): each as a student might.
 RIGHT = {
@@ -78,3 +81,80 @@ def test_a_right_solution_typed_passes(shader_page, task):
     verdict, text, hint = check(page)
     assert (verdict, hint) == ("pass", ""), text
     assert "Giusto" in text
+
+
+@pytest.mark.parametrize("task,pitfall,code", PITFALLS, ids=[p[1] for p in PITFALLS])
+def test_each_pitfall_typed_gets_its_named_hint(shader_page, task, pitfall, code):
+    page = shader_page
+    page.select_option("#shader-task", task)
+    type_code(page, code)
+    verdict, text, hint = check(page)
+    assert verdict in ("miss", "nan"), text
+    assert page.get_attribute("#shader-hint", "data-pitfall") == pitfall
+    assert "errore tipico" in hint
+    # the difference and the worst pixel's terms, yours beside the reference's
+    assert page.locator("#shader-diff").is_visible()
+    assert page.locator("#shader-terms tr").count() >= 3
+
+
+def test_a_forgotten_max_shows_the_negative_diffuse_term(shader_page):
+    page = shader_page
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn dot(N, L);\n}")
+    verdict, text, hint = check(page)
+    assert verdict == "miss", text
+    assert "fattore diffuso" in hint and "-" in hint.split("vale")[1].split(",")[0], hint
+    assert "N·L" in hint
+    rows = page.locator("#shader-terms tr.off th").all_text_contents()
+    assert any("fattore diffuso" in r for r in rows), rows
+
+
+def test_a_syntax_error_is_shown_on_the_students_own_line(shader_page):
+    page = shader_page
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn max(c 0.0);\n}")
+    page.wait_for_selector("#shader-errors li")
+    errors = page.locator("#shader-errors li").all_text_contents()
+    assert errors and errors[0].startswith("riga 3:"), errors
+    assert "sintassi" in errors[0], errors
+    assert page.text_content(".shader-lines").split("\n")[2].strip() == "✗3"
+    verdict, text, _ = check(page)
+    assert verdict == "compile"
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn max(dot(N, L), 0.0) + k;\n}")
+    page.wait_for_selector("#shader-errors li")
+    errors = page.locator("#shader-errors li").all_text_contents()
+    assert errors[0].startswith("riga 2:") and "«k» non è dichiarato" in errors[0], errors
+
+
+def test_a_nan_gets_its_message_and_the_page_draws_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat z = dot(N, L) - 2.0;\nreturn sqrt(z);\n}")
+    verdict, text, _ = check(page)
+    assert verdict == "nan" and "NaN" in text, text
+    page.wait_for_timeout(300)
+    assert np.array_equal(pixels(page), before)
+    page.keyboard.press("Escape")
+    page.locator("#view").focus()
+    page.keyboard.press("d")                      # the diffuse term off: the view draws anew
+    page.wait_for_timeout(300)
+    assert state(page)["terms"]["diffuse"] is False
+    assert not np.array_equal(pixels(page), before)
+    page.keyboard.press("d")
+
+
+def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat s = 0.0;\n"
+              "for (int k = 0; k < 2000000000; k++) { s += sin(s + float(k)); }\n"
+              "return max(dot(N, L), 0.0) + 0.0 * s;\n}")
+    verdict, text, _ = check(page)
+    assert verdict == "lost", text
+    page.wait_for_function("window.lightingExplorer.restored >= 1", timeout=120000)
+    page.wait_for_timeout(500)
+    assert np.array_equal(pixels(page), before)
+    type_code(page, RIGHT["diffuse"])             # and the exercise goes on: a check runs again
+    assert check(page)[0] == "pass"
