@@ -82,3 +82,23 @@ def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_s
     page.wait_for_selector("#shader-source:not([hidden])")
     found = violations(page, axe_source)
     assert found == [], json.dumps(found, indent=1)
+
+
+@pytest.mark.parametrize("lang", ["it", "en"])
+def test_axe_finds_no_violation_in_the_shader_exercise(browser, page, axe_source, lang):
+    """The exercise "write the shader" open, then with a check's miss shown (the terms' table and
+    the difference over the view)."""
+    page = open_lang(browser, lang)
+    page.click("#exercises-button")
+    page.click("#exercise-tab-shader")
+    page.wait_for_selector("#shader-code")
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)
+    page.click("#shader-code")
+    page.keyboard.press("Control+A")
+    page.keyboard.type("float diffuseFactor(vec3 N, vec3 L) {\nreturn dot(N, L);\n}")
+    page.click("#shader-check")
+    page.wait_for_function("document.querySelector('#shader-result').dataset.verdict", timeout=120000)
+    page.wait_for_selector("#shader-overlay:not([hidden])")
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)

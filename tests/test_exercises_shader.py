@@ -121,7 +121,7 @@ def test_a_syntax_error_is_shown_on_the_students_own_line(shader_page):
     verdict, text, _ = check(page)
     assert verdict == "compile"
     type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn max(dot(N, L), 0.0) + k;\n}")
-    page.wait_for_selector("#shader-errors li")
+    page.wait_for_function("document.querySelector('#shader-errors li').textContent.startsWith('riga 2:')")
     errors = page.locator("#shader-errors li").all_text_contents()
     assert errors[0].startswith("riga 2:") and "«k» non è dichiarato" in errors[0], errors
 
@@ -150,7 +150,7 @@ def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
     page.select_option("#shader-task", "diffuse")
     type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat s = 0.0;\n"
               "for (int k = 0; k < 2000000000; k++) { s += sin(s + float(k)); }\n"
-              "return max(dot(N, L), 0.0) + 0.0 * s;\n}")
+              "return max(dot(N, L), 0.0) + (s == 12345.678 ? 1.0 : 0.0);\n}")
     verdict, text, _ = check(page)
     assert verdict == "lost", text
     page.wait_for_function("window.lightingExplorer.restored >= 1", timeout=120000)
@@ -158,3 +158,44 @@ def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
     assert np.array_equal(pixels(page), before)
     type_code(page, RIGHT["diffuse"])             # and the exercise goes on: a check runs again
     assert check(page)[0] == "pass"
+
+
+def test_the_code_survives_a_reload_round_trips_through_its_file_and_a_link(browser, shader_page, tmp_path):
+    page = shader_page
+    page.select_option("#shader-task", "spot")
+    mine = "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\n// mine\nreturn 0.5;\n}"
+    type_code(page, mine)
+    # the file: downloaded, the editor changed, loaded back
+    with page.expect_download() as got:
+        page.click("#shader-download")
+    path = tmp_path / "mine.glsl"
+    got.value.save_as(path)
+    page.select_option("#shader-task", "diffuse")
+    page.set_input_files("#shader-file", str(path))
+    assert page.input_value("#shader-task") == "spot"
+    assert page.input_value("#shader-code") == mine
+    # the link: its address carries the code; opened, nothing of it runs before the button
+    page.click("#shader-link")
+    link = page.input_value("#shader-link-text")
+    assert "shader=spot." in link
+    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}")
+    page.goto("about:blank")
+    page.goto(link)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    if not page.locator("#shader-code").is_visible():
+        page.click("#exercises-button")
+        page.click("#exercise-tab-shader")
+    page.wait_for_selector("#shader-link-load")
+    # the reload kept the last code typed; the link's waits for its button
+    assert page.input_value("#shader-code").endswith("return 1.0;\n}")
+    page.click("#shader-link-load")
+    assert page.input_value("#shader-code") == mine
+    assert page.locator("#shader-link-box").is_hidden()
+
+
+def test_a_link_over_the_limit_is_refused(shader_page):
+    page = shader_page
+    limit = page.evaluate("window.lightingExplorer.exercises.shader.LINK_LIMIT")
+    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}\n// " + "x" * limit)
+    page.click("#shader-link")
+    assert "al massimo" in page.input_value("#shader-link-text")

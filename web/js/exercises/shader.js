@@ -53,7 +53,7 @@ const fmt = (x) => (Number.isNaN(x) ? "NaN" : x.toFixed(3));
 const toBase64 = (text) => btoa(String.fromCharCode(...new TextEncoder().encode(text))).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
 const fromBase64 = (s) => new TextDecoder().decode(Uint8Array.from(atob(s.replace(/-/g, "+").replace(/_/g, "/")), (c) => c.charCodeAt(0)));
 
-export function createShaderExercise({ store, frame, meshes, box }) {
+export function createShaderExercise({ store, frame, meshes, canvas, box }) {
   const lang = () => store.ui.lang;
   const saved = readSaved();
   let task = TASKS.find((t) => t.id === saved.task) || TASKS[0];
@@ -111,9 +111,14 @@ export function createShaderExercise({ store, frame, meshes, box }) {
     ui.verdict = el("p", { id: "shader-verdict" });
     ui.hint = el("p", { id: "shader-hint", className: "shader-hint" });
     ui.terms = el("table", { id: "shader-terms", className: "shader-terms" });
+    // The difference overlay, over the view: yours | the project's | where they differ.
     ui.images = el("canvas", { id: "shader-diff", className: "shader-diff", width: 3, height: 1 });
     ui.imagesNote = el("p", { id: "shader-diff-note", className: "shader-diff-note" });
-    ui.result.append(ui.verdict, ui.hint, ui.images, ui.imagesNote, ui.terms);
+    ui.overlayClose = el("button", { type: "button", id: "shader-overlay-close" });
+    ui.overlay = el("div", { id: "shader-overlay", className: "shader-overlay", hidden: true }, ui.images, ui.imagesNote, ui.overlayClose);
+    canvas.parentElement.append(ui.overlay);
+    ui.overlayClose.addEventListener("click", () => { ui.overlay.hidden = true; });
+    ui.result.append(ui.verdict, ui.hint, ui.terms);
     ui.given = el("details", { className: "shader-given" });
     ui.givenTitle = el("summary", {});
     ui.givenBefore = el("pre", { id: "shader-given-before", className: "shader-given-code", tabIndex: 0 });
@@ -258,6 +263,7 @@ export function createShaderExercise({ store, frame, meshes, box }) {
   function clearResult() {
     lastCheck = null;
     ui.result.hidden = true;
+    ui.overlay.hidden = true;
   }
 
   // The check scenes, validated, once.
@@ -345,8 +351,7 @@ export function createShaderExercise({ store, frame, meshes, box }) {
     ui.result.dataset.verdict = "";
     ui.hint.textContent = "";
     ui.terms.replaceChildren();
-    ui.images.hidden = true;
-    ui.imagesNote.textContent = "";
+    ui.overlay.hidden = true;
     if (!lastCompile.ok) { show({ verdict: "compile" }); return; }
     ui.verdict.textContent = say(l, "shaderChecking");
     let result;
@@ -419,11 +424,11 @@ export function createShaderExercise({ store, frame, meshes, box }) {
     ui.hint.textContent = r.pitfall ? say(l, "shaderCheck.pitfall", { name: say(l, `pitfall.${r.pitfall}`) }) + " " + say(l, `pitfallExplain.${r.pitfall}`) : "";
     ui.hint.dataset.pitfall = r.pitfall || "";
     ui.terms.replaceChildren();
-    ui.images.hidden = !r.images;
-    ui.imagesNote.textContent = "";
+    ui.overlay.hidden = !r.images;
+    ui.overlayClose.textContent = say(l, "shaderOverlayClose");
     if (!r.images) return;
     drawImages(r);
-    ui.imagesNote.textContent = say(l, "shaderCheck.images");
+    ui.imagesNote.textContent = `${say(l, "shaderCheck.where", { scene: r.sceneIndex + 1, worst: r.worst })} ${say(l, "shaderCheck.images")}`;
     const [mine, ref] = r.probes;
     if (!mine || !ref) return;
     ui.terms.append(el("caption", { textContent: say(l, "shaderCheck.terms", { x: r.px, y: r.py }) }),
@@ -503,7 +508,7 @@ export function createShaderExercise({ store, frame, meshes, box }) {
 
   return {
     open() { if (!built) build(); else compileNow(); },
-    close() { clearTimeout(timer); },
+    close() { clearTimeout(timer); if (built) ui.overlay.hidden = true; },
     get task() { return task.id; },
     get compiled() { return lastCompile; },
     get result() { return lastCheck && { verdict: lastCheck.verdict, pitfall: lastCheck.pitfall || null, worst: lastCheck.worst }; },
