@@ -121,7 +121,7 @@ def test_a_syntax_error_is_shown_on_the_students_own_line(shader_page):
     verdict, text, _ = check(page)
     assert verdict == "compile"
     type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn max(dot(N, L), 0.0) + k;\n}")
-    page.wait_for_function("document.querySelector('#shader-errors li').textContent.startsWith('riga 2:')")
+    page.wait_for_function("(document.querySelector('#shader-errors li') || {}).textContent?.includes('«k»')")
     errors = page.locator("#shader-errors li").all_text_contents()
     assert errors[0].startswith("riga 2:") and "«k» non è dichiarato" in errors[0], errors
 
@@ -152,11 +152,26 @@ def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
               "for (int k = 0; k < 2000000000; k++) { s += sin(s + float(k)); }\n"
               "return max(dot(N, L), 0.0) + (s == 12345.678 ? 1.0 : 0.0);\n}")
     verdict, text, _ = check(page)
-    assert verdict == "lost", text
-    page.wait_for_function("window.lightingExplorer.restored >= 1", timeout=120000)
-    page.wait_for_timeout(500)
+    assert verdict == "loop" and "ciclo" in text, text
+    page.wait_for_timeout(300)
     assert np.array_equal(pixels(page), before)
     type_code(page, RIGHT["diffuse"])             # and the exercise goes on: a check runs again
+    assert check(page)[0] == "pass"
+
+
+def test_a_lost_context_mid_exercise_comes_back_and_the_check_runs_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    restored = page.evaluate("window.lightingExplorer.restored")
+    page.evaluate("window.__lose = window.lightingExplorer.renderer.gl.getExtension('WEBGL_lose_context'); window.__lose.loseContext()")
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, RIGHT["diffuse"])
+    verdict, text, _ = check(page)
+    assert verdict == "lost", text
+    page.evaluate("window.__lose.restoreContext()")
+    page.wait_for_function(f"window.lightingExplorer.restored === {restored + 1}")
+    page.wait_for_timeout(300)
+    assert np.array_equal(pixels(page), before)
     assert check(page)[0] == "pass"
 
 
@@ -196,6 +211,7 @@ def test_the_code_survives_a_reload_round_trips_through_its_file_and_a_link(brow
 def test_a_link_over_the_limit_is_refused(shader_page):
     page = shader_page
     limit = page.evaluate("window.lightingExplorer.exercises.shader.LINK_LIMIT")
-    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}\n// " + "x" * limit)
+    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}\n// ")
+    page.keyboard.insert_text("x" * limit)       # a long comment, pasted
     page.click("#shader-link")
     assert "al massimo" in page.input_value("#shader-link-text")

@@ -93,3 +93,52 @@ export function projectFunction(lighting, task) {
   const [a, b] = span(lighting, task.cut);
   return lighting.slice(a, b) + "\n";
 }
+
+// The loop guard: every loop of the student's code also stops after LOOP_LIMIT turns in all (per
+// vertex or pixel), so a loop that would run for ever cannot hang the GPU, and the drawn colour
+// then says so (LOOP_MARK, far below any colour). The rewrite keeps the student's lines where they are.
+export const LOOP_LIMIT = 1024;
+export const LOOP_MARK = -1.0e6;
+export const GUARD_DECLARATION = `int studentLoopGuard = 0;   // the loop guard (exercises/shader-tasks.js)\n`;
+const GUARD = `(++studentLoopGuard < ${LOOP_LIMIT})`;
+
+// The index just past the parenthesis that closes the one at text[open].
+function closing(text, open) {
+  let depth = 0;
+  for (let i = open; i < text.length; i++) {
+    if (text[i] === "(") depth += 1;
+    else if (text[i] === ")" && --depth === 0) return i;
+  }
+  return -1;
+}
+
+// `code` with each for's and while's condition ANDed with the guard.
+export function guardLoops(code) {
+  let out = "", at = 0;
+  const loop = /\b(for|while)\s*\(/g;
+  let m;
+  while ((m = loop.exec(code)) !== null) {
+    const open = m.index + m[0].length - 1, close = closing(code, open);
+    if (close < 0) break;
+    const inside = code.slice(open + 1, close);
+    let guarded;
+    if (m[1] === "while") guarded = `(${inside}) && ${GUARD}`;
+    else {
+      const parts = inside.split(";");
+      if (parts.length !== 3) continue;
+      guarded = `${parts[0]}; (${parts[1].trim() || "true"}) && ${GUARD};${parts[2]}`;
+    }
+    out += code.slice(at, open + 1) + guarded;
+    at = close;
+    loop.lastIndex = close;
+  }
+  return out + code.slice(at);
+}
+
+// The shader files' lines where a colour is made, and the same with the guard's mark after them.
+export const GUARD_MARKS = {
+  "shade.frag": ["o_colour = vec4(shade(v_worldPosition, N, V), 1.0);",
+    `o_colour = vec4(shade(v_worldPosition, N, V), 1.0); if (studentLoopGuard >= ${LOOP_LIMIT}) o_colour = vec4(${LOOP_MARK.toExponential()});`],
+  "shade.vert": ["v_colour = shade(worldPosition.xyz, worldNormal, V);          // clamped at the vertex",
+    `v_colour = shade(worldPosition.xyz, worldNormal, V); if (studentLoopGuard >= ${LOOP_LIMIT}) v_colour = vec3(${LOOP_MARK.toExponential()});`],
+};

@@ -13,7 +13,7 @@ import { download } from "../ui/download.js";
 import { validate } from "../scene/scene.js";
 import { shaderDefines } from "../gl/uniforms.js";
 import { assemble } from "../gl/shaders.js";
-import { TASKS, projectFunction, slot } from "./shader-tasks.js";
+import { GUARD_DECLARATION, GUARD_MARKS, LOOP_LIMIT, LOOP_MARK, TASKS, guardLoops, projectFunction, slot } from "./shader-tasks.js";
 
 export const STORAGE_KEY = "lighting-explorer.shader";
 export const LINK_LIMIT = 2000;        // characters of code a link carries (about 2.7 KB of URL)
@@ -197,11 +197,14 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     timer = setTimeout(compileNow, DEBOUNCE_MS);
   }
 
-  // The shader files with the student's code (or `code`) in the task's slot.
-  function filesWith(code) {
+  // The shader files with `code` in the task's slot; guarded (to draw): its loops bounded and
+  // the colour marked where the guard stopped one.
+  function filesWith(code, guarded = false) {
     const files = frame.renderer.files;
     const [before, after] = slot(files["lighting.glsl"], task);
-    return { ...files, "lighting.glsl": `${before}${MARK}\n${code}\n${after}` };
+    if (!guarded) return { ...files, "lighting.glsl": `${before}${MARK}\n${code}\n${after}` };
+    const marked = Object.fromEntries(Object.entries(GUARD_MARKS).map(([f, [from, to]]) => [f, files[f].replace(from, to)]));
+    return { ...files, ...marked, "lighting.glsl": `${before}${GUARD_DECLARATION}${MARK}\n${guardLoops(code)}\n${after}` };
   }
   // The #defines the student's code is drawn with (the sum gets the interpolated normal as it comes).
   const taskDefines = () => (task.unnormalized ? ["PITFALL_UNNORMALIZED"] : []);
@@ -291,7 +294,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
 
   // Draw every check scene with `code` in the slot (or the project's own function): float RGBA images.
   function drawAll(code, list, size, defines, fbo) {
-    const r = studentRenderer(filesWith(code), size);
+    const r = studentRenderer(filesWith(code, true), size);
     const gl = r.gl;
     const images = [];
     try {
@@ -375,6 +378,8 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     try {
       const mine = draw(ui.code.value, taskDefines());
       if (gl.isContextLost()) return { verdict: "lost" };
+      const stopped = mine.images.findIndex((img) => img.some((v) => v <= LOOP_MARK / 2));
+      if (stopped >= 0) return { verdict: "loop", sceneIndex: stopped };
       const ref = draw(projectFunction(frame.renderer.files["lighting.glsl"], task), []);
       let worst = { d: -1 };
       let nan = false;
@@ -416,6 +421,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
       pass: () => say(l, "shaderCheck.pass"),
       compile: () => say(l, "shaderCheck.compile"),
       lost: () => say(l, "shaderCheck.lost"),
+      loop: () => say(l, "shaderCheck.loop", { scene: r.sceneIndex + 1, limit: LOOP_LIMIT }),
       error: () => say(l, "shaderCheck.error", { error: r.error }),
       nan: () => say(l, "shaderCheck.nan", { scene: r.sceneIndex + 1, x: r.px, y: r.py }),
       miss: () => say(l, "shaderCheck.miss", { worst: r.worst, scene: r.sceneIndex + 1, x: r.px, y: r.py }),
