@@ -102,7 +102,6 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     ui.fileLabel = el("label", { htmlFor: "shader-file", className: "shader-file-label" });
     ui.link = el("button", { type: "button", id: "shader-link" });
     ui.linkOut = el("input", { type: "text", id: "shader-link-text", readOnly: true, hidden: true });
-    ui.linkOut.setAttribute("aria-label", "link");
     ui.linkBox = el("div", { id: "shader-link-box", className: "shader-linked", hidden: true });
     ui.linkLoad = el("button", { type: "button", id: "shader-link-load" });
     ui.linkNote = el("p", {});
@@ -126,7 +125,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     ui.given.append(ui.givenTitle, ui.givenBefore, ui.givenAfter);
     const row = (...c) => el("div", { className: "shader-row" }, ...c);
     box.append(ui.linkBox, row(ui.taskLabel, ui.task), ui.intro, ui.codeLabel, editor, ui.compile,
-      row(ui.check, ui.answer, ui.reset), row(ui.save, ui.fileLabel, ui.file, ui.link), ui.linkOut, ui.result, ui.given);
+      row(ui.check, ui.answer, ui.reset), row(ui.save, ui.file, ui.fileLabel, ui.link), ui.linkOut, ui.result, ui.given);
 
     ui.task.addEventListener("change", () => { save(); choose(ui.task.value); });
     ui.code.addEventListener("input", () => { save(); numberLines(); clearResult(); schedule(); });
@@ -161,6 +160,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     ui.save.textContent = say(l, "shaderDownload");
     ui.fileLabel.textContent = say(l, "shaderLoad");
     ui.link.textContent = say(l, "shaderLink");
+    ui.linkOut.setAttribute("aria-label", say(l, "shaderLink"));
     ui.linkLoad.textContent = say(l, "shaderLinkLoad");
     ui.linkNote.textContent = linked && linked.bad ? say(l, "shaderLinkBad", { limit: LINK_LIMIT }) : say(l, "shaderLinkNote");
     ui.linkLoad.hidden = Boolean(linked && linked.bad);
