@@ -1,0 +1,217 @@
+"""The exercise "write the shader" (web/js/exercises/shader.js), through the real controls: the
+student types a function of the lighting routine; a right one passes the check against the
+project's shader, each of the contract's pitfalls gets its name, a syntax error its own line, a
+NaN and a long loop their messages (and the page draws again), and the code survives a reload,
+its file and a link (which runs nothing before the student presses the button)."""
+import numpy as np
+import pytest
+
+from helpers import pixels, state
+
+# Right solutions, written here (not the page's): each as a student might.
+RIGHT = {
+    "diffuse": "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn c > 0.0 ? c : 0.0;\n}",
+    "phong": ("float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\nif (NdotL <= 0.0) return 0.0;\n"
+              "float c = max(dot(reflect(-L, N), V), 0.0);\nif (u_shininess == 0.0) return 1.0;\n"
+              "return c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    "blinn": ("float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\nvec3 h = L + V;\n"
+              "if (NdotL <= 0.0 || dot(h, h) == 0.0) return 0.0;\nfloat c = max(dot(N, normalize(h)), 0.0);\n"
+              "if (u_shininess == 0.0) return 1.0;\nreturn c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    "attenuation": "float attenuation(float d, vec3 c) {\nfloat q = c.x + c.y * d + c.z * d * d;\nreturn q < 1.0 ? 1.0 : 1.0 / q;\n}",
+    "spot": ("float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nif (cosCutoff <= -1.0) return 1.0;\n"
+             "float s = dot(-L, D);\nif (s < cosCutoff) return 0.0;\nif (exponent == 0.0) return 1.0;\n"
+             "return s > 0.0 ? pow(s, exponent) : 0.0;\n}"),
+    "sum": ("vec3 shade(vec3 P, vec3 N, vec3 V) {\nvec3 n = normalize(N);\nvec3 sum = u_emission + u_globalAmbientProduct;\n"
+            "for (int i = 0; i < MAX_LIGHTS; i++) {\nif (i >= u_lightCount) break;\n"
+            "LightTerms t = shadeLight(i, u_lightType[i], P, n, V);\nsum += lightSum(t);\n}\n"
+            "return clamp(sum, 0.0, 1.0);\n}"),
+}
+
+# Each pitfall of the contract as a student types it, in the exercise where it is made.
+PITFALLS = [
+    ("phong", "no-gate", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "float c = max(dot(reflect(-L, N), V), 0.0);\nif (u_shininess == 0.0) return 1.0;\nreturn c > 0.0 ? pow(c, u_shininess) : 0.0;\n}"),
+    ("phong", "raw-pow", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "if (NdotL <= 0.0) return 0.0;\nreturn pow(dot(2.0 * NdotL * N - L, V), u_shininess);\n}"),
+    ("blinn", "no-zero-check", "float specularFactor(vec3 N, vec3 L, vec3 V, float NdotL) {\n"
+     "if (NdotL <= 0.0) return 0.0;\nvec3 H = normalize(L + V);\nreturn pow(dot(N, H), u_shininess);\n}"),
+    ("attenuation", "uncapped", "float attenuation(float d, vec3 c) {\nreturn 1.0 / (c.x + c.y * d + c.z * d * d);\n}"),
+    ("sum", "unnormalized", "vec3 shade(vec3 P, vec3 N, vec3 V) {\nvec3 sum = u_emission + u_globalAmbientProduct;\n"
+     "for (int i = 0; i < MAX_LIGHTS; i++) {\nif (i >= u_lightCount) break;\n"
+     "LightTerms t = shadeLight(i, u_lightType[i], P, N, V);\nsum += lightSum(t);\n}\nreturn clamp(sum, 0.0, 1.0);\n}"),
+]
+
+
+@pytest.fixture(scope="module")
+def shader_page(browser):
+    """One page for the module: the explorer in Italian with the exercise open (the tab's click)."""
+    page = browser.page
+    page.set_viewport_size({"width": 1280, "height": 720})
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html#lang=it")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.click("#exercises-button")
+    page.click("#exercise-tab-shader")
+    page.wait_for_selector("#shader-code")
+    return page
+
+
+def type_code(page, text):
+    """Replace the editor's text by typing it, key by key."""
+    page.click("#shader-code")
+    page.keyboard.press("Control+A")
+    page.keyboard.press("Delete")
+    page.keyboard.type(text)
+
+
+def check(page):
+    """Press "verifica" and wait for its verdict: (verdict, the verdict's text, the hint)."""
+    page.click("#shader-check")
+    page.wait_for_function("document.querySelector('#shader-result').dataset.verdict", timeout=120000)
+    return (page.get_attribute("#shader-result", "data-verdict"), page.text_content("#shader-verdict"),
+            page.text_content("#shader-hint"))
+
+
+@pytest.mark.parametrize("task", list(RIGHT))
+def test_a_right_solution_typed_passes(shader_page, task):
+    page = shader_page
+    page.select_option("#shader-task", task)
+    type_code(page, RIGHT[task])
+    page.wait_for_function("document.querySelector('#shader-compile').textContent.includes('Compila')")
+    verdict, text, hint = check(page)
+    assert (verdict, hint) == ("pass", ""), text
+    assert "Giusto" in text
+
+
+@pytest.mark.parametrize("task,pitfall,code", PITFALLS, ids=[p[1] for p in PITFALLS])
+def test_each_pitfall_typed_gets_its_named_hint(shader_page, task, pitfall, code):
+    page = shader_page
+    page.select_option("#shader-task", task)
+    type_code(page, code)
+    verdict, text, hint = check(page)
+    assert verdict in ("miss", "nan"), text
+    assert page.get_attribute("#shader-hint", "data-pitfall") == pitfall
+    assert "errore tipico" in hint
+    # the difference and the worst pixel's terms, yours beside the reference's
+    assert page.locator("#shader-diff").is_visible()
+    assert page.locator("#shader-terms tr").count() >= 3
+
+
+def test_a_forgotten_max_shows_the_negative_diffuse_term(shader_page):
+    page = shader_page
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn dot(N, L);\n}")
+    verdict, text, hint = check(page)
+    assert verdict == "miss", text
+    assert "fattore diffuso" in hint and "-" in hint.split("vale")[1].split(",")[0], hint
+    assert "N·L" in hint
+    rows = page.locator("#shader-terms tr.off th").all_text_contents()
+    assert any("fattore diffuso" in r for r in rows), rows
+
+
+def test_a_syntax_error_is_shown_on_the_students_own_line(shader_page):
+    page = shader_page
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn max(c 0.0);\n}")
+    page.wait_for_selector("#shader-errors li")
+    errors = page.locator("#shader-errors li").all_text_contents()
+    assert errors and errors[0].startswith("riga 3:"), errors
+    assert "sintassi" in errors[0], errors
+    assert page.text_content(".shader-lines").split("\n")[2].strip() == "✗3"
+    verdict, text, _ = check(page)
+    assert verdict == "compile"
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nreturn max(dot(N, L), 0.0) + k;\n}")
+    page.wait_for_function("(document.querySelector('#shader-errors li') || {}).textContent?.includes('«k»')")
+    errors = page.locator("#shader-errors li").all_text_contents()
+    assert errors[0].startswith("riga 2:") and "«k» non è dichiarato" in errors[0], errors
+
+
+def test_a_nan_gets_its_message_and_the_page_draws_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat z = dot(N, L) - 2.0;\nreturn sqrt(z);\n}")
+    verdict, text, _ = check(page)
+    assert verdict == "nan" and "NaN" in text, text
+    page.wait_for_timeout(300)
+    assert np.array_equal(pixels(page), before)
+    page.keyboard.press("Escape")
+    page.locator("#view").focus()
+    page.keyboard.press("d")                      # the diffuse term off: the view draws anew
+    page.wait_for_timeout(300)
+    assert state(page)["terms"]["diffuse"] is False
+    assert not np.array_equal(pixels(page), before)
+    page.keyboard.press("d")
+
+
+def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat s = 0.0;\n"
+              "for (int k = 0; k < 2000000000; k++) { s += sin(s + float(k)); }\n"
+              "return max(dot(N, L), 0.0) + (s == 12345.678 ? 1.0 : 0.0);\n}")
+    verdict, text, _ = check(page)
+    assert verdict == "loop" and "ciclo" in text, text
+    page.wait_for_timeout(300)
+    assert np.array_equal(pixels(page), before)
+    type_code(page, RIGHT["diffuse"])             # and the exercise goes on: a check runs again
+    assert check(page)[0] == "pass"
+
+
+def test_a_lost_context_mid_exercise_comes_back_and_the_check_runs_again(shader_page):
+    page = shader_page
+    before = pixels(page)
+    restored = page.evaluate("window.lightingExplorer.restored")
+    page.evaluate("window.__lose = window.lightingExplorer.renderer.gl.getExtension('WEBGL_lose_context'); window.__lose.loseContext()")
+    page.select_option("#shader-task", "diffuse")
+    type_code(page, RIGHT["diffuse"])
+    verdict, text, _ = check(page)
+    assert verdict == "lost", text
+    page.evaluate("window.__lose.restoreContext()")
+    page.wait_for_function(f"window.lightingExplorer.restored === {restored + 1}")
+    page.wait_for_timeout(300)
+    assert np.array_equal(pixels(page), before)
+    assert check(page)[0] == "pass"
+
+
+def test_the_code_survives_a_reload_round_trips_through_its_file_and_a_link(browser, shader_page, tmp_path):
+    page = shader_page
+    page.select_option("#shader-task", "spot")
+    mine = "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\n// mine\nreturn 0.5;\n}"
+    type_code(page, mine)
+    # the file: downloaded, the editor changed, loaded back
+    with page.expect_download() as got:
+        page.click("#shader-download")
+    path = tmp_path / "mine.glsl"
+    got.value.save_as(path)
+    page.select_option("#shader-task", "diffuse")
+    page.set_input_files("#shader-file", str(path))
+    assert page.input_value("#shader-task") == "spot"
+    assert page.input_value("#shader-code") == mine
+    # the link: its address carries the code; opened, nothing of it runs before the button
+    page.click("#shader-link")
+    link = page.input_value("#shader-link-text")
+    assert "shader=spot." in link
+    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}")
+    page.goto("about:blank")
+    page.goto(link)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    if not page.locator("#shader-code").is_visible():
+        page.click("#exercises-button")
+        page.click("#exercise-tab-shader")
+    page.wait_for_selector("#shader-link-load")
+    # the reload kept the last code typed; the link's waits for its button
+    assert page.input_value("#shader-code").endswith("return 1.0;\n}")
+    page.click("#shader-link-load")
+    assert page.input_value("#shader-code") == mine
+    assert page.locator("#shader-link-box").is_hidden()
+
+
+def test_a_link_over_the_limit_is_refused(shader_page):
+    page = shader_page
+    limit = page.evaluate("window.lightingExplorer.exercises.shader.LINK_LIMIT")
+    type_code(page, "float spotFactor(vec3 L, vec3 D, float cosCutoff, float exponent) {\nreturn 1.0;\n}\n// ")
+    page.keyboard.insert_text("x" * limit)       # a long comment, pasted
+    page.click("#shader-link")
+    assert "al massimo" in page.input_value("#shader-link-text")
