@@ -82,3 +82,22 @@ def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_s
     page.wait_for_selector("#shader-source:not([hidden])")
     found = violations(page, axe_source)
     assert found == [], json.dumps(found, indent=1)
+
+
+@pytest.mark.parametrize("lang", ["it", "en"])
+def test_axe_finds_no_violation_in_the_compute_exercise(browser, page, axe_source, lang):
+    """The compute exercise (exercises/compute.js), opened by its button and tab, with a verdict and
+    a malformed box's message shown, then its answer."""
+    page = open_lang(browser, lang)
+    page.click("#exercises-button")
+    page.click("#exercise-tab-compute")
+    page.wait_for_selector("#compute-ndotl-0")
+    page.focus("#compute-ndotl-0")
+    page.keyboard.type("0.5")
+    page.keyboard.press("Enter")
+    page.focus("#compute-diffuse-0")
+    page.keyboard.type("x")
+    page.keyboard.press("Enter")
+    page.click("#compute-show")
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)

@@ -9,6 +9,7 @@ import math
 
 import pytest
 
+from conftest import drawer
 from helpers import hook, open_at, state
 from reference.paths import WEB
 
@@ -170,11 +171,13 @@ def test_malformed_input_gets_one_message_and_a_comma_is_a_decimal_point(compute
 
 def test_the_english_words_follow_the_language(compute_page):
     page = compute_page
-    page.select_option("#language", "en")
+    drawer(page).select_option("#language", "en")
+    page.keyboard.press("Escape")                   # the drawer closed: the exercise in reach
     page.wait_for_function("document.querySelector('#compute-check-ndotl').textContent === 'check'")
     verdict, _, words = answer(page, "ndotl", ["x"])
     assert words == WORDS["en"]["compute.malformed"]
-    page.select_option("#language", "it")
+    drawer(page).select_option("#language", "it")
+    page.keyboard.press("Escape")
 
 
 def test_the_seed_in_a_link_gives_the_same_exercise_in_a_fresh_page(compute_page, browser):
