@@ -91,6 +91,7 @@ def new_pixel(page):
     page.focus("#compute-new")
     page.keyboard.press("Enter")
     page.wait_for_function(f"window.lightingExplorer.exercises.compute.exercise && window.lightingExplorer.exercises.compute.exercise.seed !== {seed}")
+    assert page.evaluate("document.activeElement.id") == "compute-ndotl-0"   # the keyboard goes on there
 
 
 @pytest.fixture(scope="module")
@@ -123,7 +124,9 @@ def test_the_shown_numbers_are_the_probes_and_a_hand_calculation_passes(compute_
     for key, value in (("N", found["N"]), ("L", light["L"]), ("V", found["V"])):
         assert max(abs(a - b) for a, b in zip(ex["shown"][key], value)) <= 0.0005 + 1e-9, key
     shown = page.locator("#exercise-compute").text_content()
-    assert "N" in shown and page.locator("#probe-values").is_hidden()   # the probe's result hidden meanwhile
+    assert "N" in shown
+    # the probe's result hidden meanwhile: its numbers, and the plots that show its N·L
+    assert page.locator("#probe-values").is_hidden() and page.locator(".plots").is_hidden()
     right, _ = by_hand(ex, scene)
     # the hand calculation lands near the shader's own numbers (3-decimal vectors: N·L within 0.01)
     assert abs(right["ndotl"][0] - light["NdotL"]) < 0.01

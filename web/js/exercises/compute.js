@@ -220,14 +220,16 @@ export function createCompute({ store, frame, probe, canvas, box }) {
   function givens() {
     const { scene, shown, pixel } = ex, light = scene.lights[0], mat = scene.material;
     const vec = (v) => mn(fmtVec(v));
+    // a line of "symbol = value" pieces, each its own <math>: a narrow column wraps between them
+    const line = (...pieces) => el("p", { className: "compute-line" }, ...pieces.map(([a, b, v]) => math(b ? sym(a, b) : mi(a), mo("="), v)));
     const lines = [
       el("p", {}, words("compute.model", { model: say(store.ui.lang, `value.specular_model.${scene.specular_model}`), x: pixel[0], y: pixel[1] })),
       el("p", {}, words("compute.vectors")),
-      el("p", {}, math(mi("N"), mo("="), vec(shown.N), mo(","), mi("L"), mo("="), vec(shown.L), mo(","), mi("V"), mo("="), vec(shown.V))),
+      line(["N", "", vec(shown.N)], ["L", "", vec(shown.L)], ["V", "", vec(shown.V)]),
       el("p", {}, light.type === "point" ? words("compute.point", { p: fmtVec(light.position) }) : words("compute.directional", { d: fmtVec(light.direction) })),
-      el("p", {}, math(sym("I", "a"), mo("="), vec(light.ambient), mo(","), sym("I", "d"), mo("="), vec(light.diffuse), mo(","), sym("I", "s"), mo("="), vec(light.specular))),
-      el("p", {}, math(sym("k", "a"), mo("="), vec(mat.ambient), mo(","), sym("k", "d"), mo("="), vec(mat.diffuse), mo(","), sym("k", "s"), mo("="), vec(mat.specular), mo(","), mi("n"), mo("="), mn(fmt(mat.shininess)))),
-      el("p", {}, math(sym("k", "e"), mo("="), vec(mat.emission), mo(","), sym("I", "ga"), mo("="), vec(scene.global_ambient))),
+      line(["I", "a", vec(light.ambient)], ["I", "d", vec(light.diffuse)], ["I", "s", vec(light.specular)]),
+      line(["k", "a", vec(mat.ambient)], ["k", "d", vec(mat.diffuse)], ["k", "s", vec(mat.specular)], ["n", "", mn(fmt(mat.shininess))]),
+      line(["k", "e", vec(mat.emission)], ["I", "ga", vec(scene.global_ambient)]),
     ];
     return el("div", { className: "compute-given" }, el("h3", {}, words("compute.given")), ...lines);
   }
@@ -270,7 +272,7 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     const typed = Object.fromEntries([...box.querySelectorAll("input")].map((i) => [i.id, i.value]));
     if (!ex) { box.replaceChildren(el("p", {}, words("compute.noPixel"))); return; }
     const newButton = el("button", { type: "button", id: "compute-new" }, words("compute.new"));
-    newButton.addEventListener("click", () => store.set({ seed: seeded(store.ui.seed).integer(1, 999998) }));
+    newButton.addEventListener("click", () => { focusFirst = true; store.set({ seed: seeded(store.ui.seed).integer(1, 999998) }); });
     const showButton = el("button", { type: "button", id: "compute-show" }, words("compute.show"));
     const solution = el("p", { id: "compute-solution", hidden: true });
     solution.setAttribute("aria-live", "polite");
@@ -284,10 +286,14 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     for (const [id, value] of Object.entries(typed)) { const i = box.querySelector(`#${id}`); if (i) i.value = value; }
   }
 
+  let focusFirst = false;  // a new pixel by its button: the keyboard goes on at the first box
   function fresh() {
     if (!isOpen) return;
     if (!ex || ex.seed !== store.ui.seed) { make(); box.replaceChildren(); }
     render();
+    const first = box.querySelector("#compute-ndotl-0");
+    if (focusFirst && first) first.focus();
+    focusFirst = false;
   }
   store.subscribe(["seed"], fresh);
   store.subscribe(["lang"], () => { if (isOpen) render(); });
