@@ -9,9 +9,10 @@
 // numbers can reach (tolerances() below says how); a wrong one that is one of the lecture's
 // mistakes (the max forgotten, R instead of H, the exponent, the ambient, the 255, the clamp)
 // gets that step named. Built with the DOM: nothing is inserted as HTML.
-import { say } from "../ui/i18n.js";
+import { say, valueWords } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
 import { validate } from "../scene/scene.js";
+import { CONTRACT } from "../scene/contract.js";
 import { seeded } from "./random.js";
 
 const MML = "http://www.w3.org/1998/Math/MathML";
@@ -21,6 +22,8 @@ const TYPED = 0.005;     // an answer typed with 2 decimals
 const SHININESS = [1, 2, 4, 5, 8, 10, 16, 20, 32];
 const STEPS = ["ndotl", "diffuse", "specular", "colour"];
 const RGB = ["R", "G", "B"];
+// the light types without a cone (contract.light_fields: the cutoff is a spot's alone)
+const NO_CONE = CONTRACT.light_types.filter((t) => !CONTRACT.light_fields.applies_to.cutoff.includes(t));
 
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const l1 = (a) => Math.abs(a[0]) + Math.abs(a[1]) + Math.abs(a[2]);
@@ -34,11 +37,11 @@ const times = (a, b) => a.map((x, i) => x * b[i]);
 function exerciseScene(r, ctx) {
   const tenth = (lo, hi) => r.integer(lo, hi) / 10;
   const grey = (v) => [v, v, v];
-  const specular_model = r.pick(["phong", "blinn-phong"]);
-  const type = r.pick(["directional", "point"]);
+  const specular_model = r.pick(CONTRACT.specular_models);
+  const type = r.pick(NO_CONE);
   const from = [r.integer(-4, 4), r.integer(-3, 4), r.integer(2, 4)];   // where the light is, or comes from
   const light = { type, ambient: grey(tenth(2, 4)), diffuse: grey(tenth(7, 10)), specular: grey(1), attenuation: [1, 0, 0] };
-  if (type === "point") light.position = from; else light.direction = from.map((c) => -c);
+  if (CONTRACT.light_fields.applies_to.position.includes(type)) light.position = from; else light.direction = from.map((c) => -c);
   const material = { ambient: [tenth(1, 4), tenth(1, 4), tenth(1, 4)], diffuse: [tenth(2, 9), tenth(2, 9), tenth(2, 9)],
     specular: grey(tenth(3, 9)), shininess: r.pick(SHININESS), emission: [0, 0, 0] };
   const raw = { mesh: { shape: "sphere" }, material, lights: [light], global_ambient: [0, 0, 0], shading: "fragment", specular_model };
@@ -223,10 +226,10 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     // a line of "symbol = value" pieces, each its own <math>: a narrow column wraps between them
     const line = (...pieces) => el("p", { className: "compute-line" }, ...pieces.map(([a, b, v]) => math(b ? sym(a, b) : mi(a), mo("="), v)));
     const lines = [
-      el("p", {}, words("compute.model", { model: say(store.ui.lang, `value.specular_model.${scene.specular_model}`), x: pixel[0], y: pixel[1] })),
+      el("p", {}, words("compute.model", { model: valueWords(store.ui.lang, "specular_model", scene.specular_model), x: pixel[0], y: pixel[1] })),
       el("p", {}, words("compute.vectors")),
       line(["N", "", vec(shown.N)], ["L", "", vec(shown.L)], ["V", "", vec(shown.V)]),
-      el("p", {}, light.type === "point" ? words("compute.point", { p: fmtVec(light.position) }) : words("compute.directional", { d: fmtVec(light.direction) })),
+      el("p", {}, light.position && CONTRACT.light_fields.applies_to.position.includes(light.type) ? words("compute.point", { p: fmtVec(light.position) }) : words("compute.directional", { d: fmtVec(light.direction) })),
       line(["I", "a", vec(light.ambient)], ["I", "d", vec(light.diffuse)], ["I", "s", vec(light.specular)]),
       line(["k", "a", vec(mat.ambient)], ["k", "d", vec(mat.diffuse)], ["k", "s", vec(mat.specular)], ["n", "", mn(fmt(mat.shininess))]),
       line(["k", "e", vec(mat.emission)], ["I", "ga", vec(scene.global_ambient)]),
@@ -236,10 +239,10 @@ export function createCompute({ store, frame, probe, canvas, box }) {
 
   // One step's form: its inputs (one, or R, G, B), Check, and its verdict line.
   function stepForm(step, index) {
-    const legendKey = { ndotl: "compute.step.ndotl", diffuse: "compute.step.diffuse", specular: "compute.step.specular", colour: "compute.step.colour" }[step];
-    const legendText = step === "specular"
-      ? words("compute.step.specular", { model: say(store.ui.lang, `value.specular_model.${ex.scene.specular_model}`) })
-      : words(legendKey);
+    const model = valueWords(store.ui.lang, "specular_model", ex.scene.specular_model);
+    const LEGEND = { ndotl: () => words("compute.step.ndotl"), diffuse: () => words("compute.step.diffuse"),
+      specular: () => words("compute.step.specular", { model }), colour: () => words("compute.step.colour") };
+    const legendText = LEGEND[step]();
     const names = step === "ndotl" ? ["N·L"] : RGB;
     const inputs = names.map((name, i) => el("input", { id: `compute-${step}-${i}`, type: "text", inputMode: "decimal", autocomplete: "off", spellcheck: false, size: 6 }));
     const fields = inputs.map((input, i) => el("span", { className: "compute-field" }, el("label", { htmlFor: input.id }, names[i]), input));
