@@ -155,3 +155,14 @@ def assert_no_cycle(edges):
         state[m] = "done"
     for m in sorted(edges):
         visit(m, [])
+
+
+def clicker_next(page):
+    """The clicker's PageDown until the lesson's step changes: a step's parts (its questions and
+    their answers, web/lesson/lesson.json `fragments`) come first, one press each."""
+    was = hook(page, "step")
+    for _ in range(20):
+        page.keyboard.press("PageDown")
+        if hook(page, "step") != was:
+            return
+    raise AssertionError(f"PageDown left step {was}")

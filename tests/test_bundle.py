@@ -12,6 +12,7 @@ import re
 import pytest
 
 from conftest import assert_matches_golden
+from helpers import clicker_next
 from reference.paths import LESSON_FILE, OUTPUT, WEB
 from reference.scene import load_scene
 
@@ -107,7 +108,7 @@ def test_bundle_from_a_file_walks_the_lesson_with_page_down(browser, bundle):
     assert hook(page, "error") is None and hook(page, "step") == 1
     assert STEPS[0]["title"]["it"] in page.locator("#lesson-title").inner_text()
     for i, step in enumerate(STEPS[1:], start=2):
-        page.keyboard.press("PageDown")
+        clicker_next(page)                       # a step's parts first
         assert hook(page, "step") == i
         assert hook(page, "scene") == lesson_scene(step["scene"])
     page.screenshot(path=str(OUTPUT / "screenshots" / "bundle-last-step.png"))

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, open_all_groups
-from helpers import open_at, pixels, state
+from helpers import clicker_next, open_at, pixels, state
 
 DEFAULT = "#s=%7B%7D&lang=en"     # the default scene (validate({})), outside the lesson
 
@@ -274,7 +274,7 @@ def test_undo_stays_inside_a_lesson_step(browser, page):
     open_blurred(page, "#step=4&lang=en")
     page.keyboard.press("s")                     # an edit in step 4
     assert steps(page)["undo"] == 1
-    page.keyboard.press("PageDown")
+    clicker_next(page)
     assert page.evaluate("window.lightingExplorer.step") == 5
     opened = state(page)
     assert steps(page) == {"undo": 0, "redo": 0} and page.locator("#undo").is_disabled()
@@ -595,7 +595,7 @@ def test_every_step_where_the_light_is_a_control_shows_its_handle(browser, touch
     missing = []
     for n in range(1, len(lesson["steps"]) + 1):
         if n > 1:
-            page.keyboard.press("PageDown")
+            clicker_next(page)
             page.wait_for_function(f"window.lightingExplorer.ui.step === {n}")
         if n in lit and page.evaluate(HANDLE_BOX, MAIN) is None:
             missing.append(n)

@@ -68,7 +68,8 @@ def test_no_key_is_handled_outside_the_table():
 SNAPSHOT = """JSON.stringify({ scene: lightingExplorer.scene, ui: lightingExplorer.ui, probe: lightingExplorer.probe,
   history: lightingExplorer.history, help: document.querySelector('#help').hidden,
   drawer: document.querySelector('#drawer').classList.contains('open'),
-  black: !document.querySelector('#blackout').hidden, full: Boolean(document.fullscreenElement) })"""
+  black: !document.querySelector('#blackout').hidden, full: Boolean(document.fullscreenElement),
+  question: !document.querySelector('#question').hidden })"""
 CANDIDATES = (["PageDown", "PageUp", "ArrowRight", "ArrowLeft", "ArrowUp", "ArrowDown", "Home", "End", "Enter", " ",
                "Backspace", "Delete", "Insert", "F1", "F2"]
               + list("abcdefghijklmnopqrstuvwxyz0123456789") + list(".,?/;'[]-=`\\+*!#")
@@ -413,5 +414,5 @@ def test_a_text_box_keeps_the_keys_the_table_gives_it(page):
     works = {k for r in rows if r.get("box") == "works" for k in r["keys"]}
     assert {"Escape", "PageDown", "PageUp"} <= works
     box.focus()
-    page.keyboard.press("PageDown")
-    assert js(page, "lightingExplorer.step") == 2
+    page.keyboard.press("PageDown")                      # the clicker: the step's first part (its question)
+    assert page.locator("#question").is_visible()

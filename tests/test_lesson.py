@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import click_pixel, open_at, pixels, state
+from helpers import click_pixel, clicker_next, open_at, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -83,8 +83,9 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
             assert hook(page, "probe") is not None         # the step probed its pixel
         wait_url(page, f"step={n}")
         page.screenshot(path=str(SCREENSHOTS / f"lesson-{n:02d}.png"))
-        page.keyboard.press("PageDown")
-    assert hook(page, "step") == len(STEPS)               # the last step stays the last
+        if n < len(STEPS):
+            clicker_next(page)                            # the step's parts first (tests/test_questions.py)
+    assert hook(page, "step") == len(STEPS)
     page.keyboard.press("PageUp")
     assert hook(page, "step") == len(STEPS) - 1
     page.keyboard.press("ArrowLeft")
@@ -105,15 +106,14 @@ def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(open_page):
     slider.focus()
     page.keyboard.press("ArrowRight")                    # the slider's own key
     assert hook(page, "step") == 2
-    page.keyboard.press("PageDown")                      # the clicker's
+    clicker_next(page)                                   # the clicker's
     assert hook(page, "step") == 3
 
 
 def test_a_link_reopens_the_step_and_its_probe(browser, page):
     """A shared link carries the step, the view, the split position and the probed pixel."""
-    page.keyboard.press("PageDown")
-    for _ in range(5):
-        page.keyboard.press("PageDown")                  # step 7: the terms, a probed pixel
+    for _ in range(6):
+        clicker_next(page)                               # step 7: the terms, a probed pixel
     assert hook(page, "step") == 7
     probed = hook(page, "ui")["probe"]
     assert probed and hook(page, "probe") is not None
@@ -138,7 +138,7 @@ def test_a_bare_step_link_opens_the_step_as_pagedown_does(open_page):
     scene, settings, figure and probed pixel (with its numbers)."""
     page = open_page("#step=6")
     page.locator("body").click(position={"x": 5, "y": 5})
-    page.keyboard.press("PageDown")
+    clicker_next(page)
     arrived = json.loads(page.evaluate(ARRIVAL))
     assert arrived["step"] == 7 and arrived["probe"] is not None
     page = open_page("#step=7")
@@ -163,10 +163,12 @@ def test_the_presenter_view_shows_the_notes_and_follows_the_main_window_both_way
     assert re.search(r"\d+:\d\d", view.locator("#clock").inner_text())
     page.bring_to_front()
     page.locator("body").click(position={"x": 5, "y": 5})
-    page.keyboard.press("PageDown")
+    clicker_next(page)
     shows(4)
     view.bring_to_front()
-    view.keyboard.press("PageDown")
+    for f in STEPS[3]["fragments"] + [None]:             # step 4's parts (a question, its answer), then step 5
+        for _ in range(2 if f and "question" in f else 1):
+            view.keyboard.press("PageDown")
     page.wait_for_function("lightingExplorer.step === 5", timeout=10000)
     shows(5)
     view.keyboard.press("PageUp")
@@ -224,7 +226,7 @@ def test_a_plain_static_server_gives_the_lesson_and_the_golden_scenes(browser, s
     page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
     assert hook(page, "error") is None and hook(page, "step") == 1
     assert hook(page, "scene") == lesson_scene(STEPS[0]["scene"])
-    page.keyboard.press("PageDown")
+    clicker_next(page)
     assert hook(page, "scene") == lesson_scene(STEPS[1]["scene"])
     for name in ("scenes/all-terms.json", "lesson/10-attenuation.json"):
         page.goto(f"{static_copy}index.html?scene={name}")
@@ -237,10 +239,8 @@ def test_a_plain_static_server_gives_the_lesson_and_the_golden_scenes(browser, s
 def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
     """After "leave the lesson" PageDown did nothing and the drawer's "lesson" button began again
     at step 1: the clicker and the button bring the lesson back at the step it was left at."""
-    page.keyboard.press("PageDown")
-    page.keyboard.press("PageDown")
-    page.keyboard.press("PageDown")
-    page.keyboard.press("PageDown")
+    for _ in range(4):
+        clicker_next(page)
     assert page.evaluate("window.lightingExplorer.step") == 5
     page.click("#lesson-exit")
     assert page.evaluate("window.lightingExplorer.step") is None
@@ -622,7 +622,8 @@ def test_the_equation_builds_up_as_the_lecture_teaches_it(page):
             assert page.locator("#equation .note").is_visible()
         else:
             assert shown["notes"] == [], (n, shown)
-        page.keyboard.press("PageDown")
+        if n < len(STEPS):
+            clicker_next(page)
     page.click("#lesson-exit")                            # the free explorer: the whole equation
     shown = page.evaluate(EQUATION_PARTS)
     assert set(shown["subs"]) == TOTAL | {"att_i", "spot_i"} and shown["words"] == [] and shown["notes"] == [], shown
@@ -633,8 +634,8 @@ def test_step_3_is_the_lecture_s_without_and_with_side_by_side(page):
     step opens split, ambient off on the left, on on the right, each half says which, and the
     caption says why ambient alone is flat (a constant: neither N, L nor V)."""
     page.locator("body").click(position={"x": 5, "y": 5})
-    page.keyboard.press("PageDown")
-    page.keyboard.press("PageDown")
+    clicker_next(page)
+    clicker_next(page)
     assert hook(page, "step") == 3
     ui = hook(page, "ui")
     assert ui["view"] == "split" and ui["split"] == "side"
@@ -813,10 +814,16 @@ def test_every_control_of_a_step_changes_what_the_step_shows(open_page):
             moved = move(page, page.locator("#lesson-controls .ctl").nth(i))
             if np.array_equal(pixels(page), before):
                 still.append((n, moved))
-            # the step afresh: away and back, by the clicker's keys (the drawer covers the buttons)
-            page.keyboard.press("PageDown" if n == 1 else "PageUp")
-            page.keyboard.press("PageUp" if n == 1 else "PageDown")
-        page.keyboard.press("PageDown")
+            # the step afresh: away and back, by the clicker's keys (the drawer covers the buttons;
+            # PageDown shows a step's parts first)
+            if n == 1:
+                clicker_next(page)
+                page.keyboard.press("PageUp")
+            else:
+                page.keyboard.press("PageUp")
+                clicker_next(page)
+        if n < len(STEPS):
+            clicker_next(page)
     assert still == [], f"controls that leave their step's view unchanged: {still}"
 
 
@@ -1070,7 +1077,7 @@ def test_the_probe_speaks_of_n_only_where_something_is_specular(open_page):
     assert click_pixel(page, w // 2, h // 2) is not None
     text = re.sub(r"\s+", "", page.locator("#probe-values").text_content())
     assert "max(" in text and not re.search(r"(?<![A-Za-z])n=", text), text
-    page.keyboard.press("PageDown")
+    clicker_next(page)
     page.wait_for_function("window.lightingExplorer.step === 5")
     assert click_pixel(page, w // 8, h // 2) is not None          # the first sphere, n = 1
     assert re.search(r"(?<![A-Za-z])n=1,", re.sub(r"\s+", "", page.locator("#probe-values").text_content()))

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from helpers import clicker_next
 from reference.paths import LESSON_FILE, ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -77,7 +78,8 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
         assert m["inSide"] and m["title"] and all(m["nav"]), (n, m)
         assert m["caption"], (n, "the caption runs past the foot of the screen")   # in large text too
         assert page.locator("#lesson-caption").inner_text() == STEPS[n - 1]["caption"][lang]
-        page.keyboard.press("PageDown")
+        if n < len(STEPS):
+            clicker_next(page)                    # a step's parts first
     assert browser.console_errors == []
     OUTPUT.mkdir(exist_ok=True)
     (OUTPUT / "layout-shares-lesson.json").write_text(json.dumps({"shares": SHARES}, indent=1, sort_keys=True))
@@ -89,7 +91,7 @@ def test_the_canvas_takes_only_the_room_left_in_the_stage(browser, page):
     before = page.locator("#view").bounding_box()
     page.evaluate("""() => { const p = document.createElement('p'); p.id = 'test-note'; p.style.height = '150px'; p.style.margin = '0';
       document.querySelector('.stage').prepend(p); }""")
-    page.keyboard.press("PageDown")            # a step redraws the view
+    clicker_next(page)                         # a step redraws the view
     page.wait_for_timeout(100)
     after = page.locator("#view").bounding_box()
     assert after["y"] >= before["y"] + 149
@@ -123,7 +125,8 @@ def test_each_step_shows_its_own_plot(browser, lang):
                 assert page.locator("#lesson-figure [data-plot=attenuation] path.series.physical").count() == 1
         else:
             assert plots == [], (n, plots)
-        page.keyboard.press("PageDown")
+        if n < 12:
+            clicker_next(page)
     # back in the side column after the lesson, all three (step 12's point light: its note in the spot's place)
     page.click("#lesson-exit")
     assert page.locator(".side .plots #plots-figures [data-plot]").count() == 3
@@ -146,7 +149,8 @@ def test_a_heading_whose_content_moved_is_hidden_and_comes_back(browser, page):
     for n in range(1, 13):
         headings[n] = visible_empty_headings(page)
         assert headings[n] == [], (n, headings[n])
-        page.keyboard.press("PageDown")
+        if n < 12:
+            clicker_next(page)
     tennis = page.locator(".side .plots h2[data-t=tennis]")
     equation = page.locator("#equation-title")
     for _ in range(5):                                   # back to step 7 with the on-screen button
@@ -187,7 +191,7 @@ def test_large_text_cuts_nothing_in_steps_1_and_7(browser, lang):
     assert page.evaluate("window.lightingExplorer.step") == 1
     assert "/ 13;" in page.locator("#lesson-figure #tennis-figure svg text").first.text_content()
     for _ in range(6):
-        page.keyboard.press("PageDown")
+        clicker_next(page)
     assert page.evaluate("window.lightingExplorer.step") == 7
     page.wait_for_timeout(100)
     m = page.evaluate(MEASURE)

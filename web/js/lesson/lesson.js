@@ -9,6 +9,7 @@ import { say } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
 import { setModal } from "../ui/modal.js";
 import { toggleHelp } from "../ui/shortcuts.js";
+import { createQuestions } from "./questions.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
@@ -79,6 +80,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     if (!count) return;
     toggleOverview(false);
     n = Math.max(1, Math.min(count, n));
+    questions.reset();        // the step opens as its scene file has it: none of its parts shown
     store.loadScene(clone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
     history.clear();          // the clicker's step is not an edit to undo: this step's edits are
@@ -110,6 +112,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $(".side").scrollTop = 0;      // the step's title, caption and figure in sight
   }
   const step = () => store.ui.step;
+  const questions = createQuestions({ store, lesson, probeAt, canvas, goTo: (n) => goTo(n) });
 
   // The controls a step puts first: moved to the top of the panel, in the step's order.
   function putControlsFirst() {
@@ -189,8 +192,15 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   putControlsFirst();
   // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
   const move = (by) => goTo(step() ? step() + by : left);
+  // The clicker's next and previous (ui/keys.js): the step's parts first (lesson/questions.js), then
+  // the next step; past the last step's last part, the summary of the questions.
+  const nextPart = () => {
+    if (step() && questions.next()) return;
+    if (step() === count) questions.summary(); else move(1);
+  };
+  const previousPart = () => { if (!(step() && questions.previous())) move(-1); };
   return {
-    goTo, next: () => move(1), previous: () => move(-1), probeStep,
+    goTo, next: () => move(1), previous: () => move(-1), probeStep, nextPart, previousPart, questions,
     first: () => goTo(1), last: () => goTo(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
     // a typed step number (ui/keys.js "number"): that step, where the lesson has it
     jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) goTo(n); },

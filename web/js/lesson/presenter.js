@@ -12,10 +12,12 @@ export function setupPresenter({ store, lesson, button }) {
   const channel = new BroadcastChannel(PRESENTER_CHANNEL);
   const tell = () => channel.postMessage({ step: store.ui.step, left: lesson.left, lang: store.ui.lang, steps: lesson.steps.map(wordsOf) });
   store.subscribe(["step", "lang"], tell);
-  // hello: a presenter's window opened (or reloaded); go: a step by its number; by: a step on (+1) or back (-1)
+  // hello: a presenter's window opened (or reloaded); go: a step by its number; by: a step on (+1) or back (-1),
+  // parts: the clicker's, the step's parts first (lesson/questions.js)
   channel.addEventListener("message", ({ data }) => {
     if (data.hello) tell();
     else if (data.go) lesson.goTo(data.go);
+    else if (data.by && data.parts) (data.by > 0 ? lesson.nextPart : lesson.previousPart)();
     else if (data.by) (data.by > 0 ? lesson.next : lesson.previous)();
   });
   const open = () => {

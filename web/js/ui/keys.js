@@ -7,7 +7,7 @@
 //   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
-//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "lessonOrLeft" (a step shown, or a lesson left),
+//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "summary" (the questions' summary open), "lessonOrLeft" (a step shown, or a lesson left),
 //            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's)
 //   box      what it does while a text box has the focus (ui/text-box.js isTextBox): "typed" (the
 //            letter is typed, the key ignored), "works" (it acts there too), "own" (the box's own:
@@ -44,6 +44,8 @@ export const KEYS = [
   { keys: ["Escape"], action: "closeDrawer", words: "keyCloseDrawer", when: "drawer", box: "works" },
   // Esc in the lesson's overview closes it alone (the probe stays)
   { keys: ["Escape"], action: "closeOverview", words: "keyCloseOverview", when: "overview", box: "works" },
+  // Esc in the questions' summary closes it alone
+  { keys: ["Escape"], action: "closeSummary", words: "keyCloseSummary", when: "summary", box: "works" },
   { keys: ["Escape"], action: "escape", words: "keyEscape", when: "page", box: "works" },
   { keys: ["c"], action: "drawer", words: "keyDrawer", when: "page", box: "typed" },
   { keys: ["k"], action: "handles", words: "keyLightHandles", when: "page", box: "typed" },
@@ -53,8 +55,10 @@ export const KEYS = [
   { keys: ["p"], action: "animate", words: "keyAnimate", when: "page", box: "typed" },
   // b and "." are what a clicker's "black screen" button sends
   { keys: ["b", "."], action: "blackout", words: "keyBlackout", when: "page", box: "typed" },
-  // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at.
-  { keys: ["PageDown", "PageUp"], action: ["nextStep", "previousStep"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
+  // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at. In a
+  // step they first show its parts in order (a question, its answer: lesson/questions.js), then move on;
+  // back, they hide them again.
+  { keys: ["PageDown", "PageUp"], action: ["nextPart", "previousPart"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
   { keys: ["ArrowRight", "ArrowLeft"], action: ["nextStep", "previousStep"], words: "keyArrows", when: "lesson", box: "control" },
   // Home and End: the lesson's first and last step (in a slider or a menu its own ends)
   { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },

@@ -1,0 +1,177 @@
+"""Predict, then see (issue 19 §1) and a step's fragments (issue 18): the lesson's questions and
+parts (web/lesson/lesson.json `questions`, `fragments`; web/js/lesson/questions.js), walked through
+the real controls in one page load: PageDown asks (the view frozen behind the question), a choice
+clicked or picked with the keyboard gets its verdict, the answer in the view and the explanation
+with the probe's numbers; PageUp hides the parts again; the summary at the end, each miss a way
+back to its step."""
+import json
+import re
+
+import numpy as np
+
+from helpers import hook, pixels, state
+from reference.paths import LESSON, LESSON_FILE, OUTPUT
+from reference.scene import load_scene
+
+STEPS = json.loads(LESSON_FILE.read_text("utf-8"))["steps"]
+WORDS = {lang: json.loads((LESSON_FILE.parent.parent / "i18n" / f"{lang}.json").read_text("utf-8")) for lang in ("it", "en")}
+SCREENSHOTS = OUTPUT / "screenshots"
+
+# What the view shows as each answer, read from the probe (the lecture's facts, not the page's words).
+CHECKS = {
+    (1, "behind"): lambda p: p["lights"][0]["NdotL"] < 0 and p["lights"][0]["diffuse"] == 0,
+    (3, "shadow"): lambda p: p["lights"][0]["NdotL"] < 0 and max(p["pixel8"]) <= 2,
+    (5, "peak"): lambda p: p["readout"]["lights"][0]["dot"] > 0.99,
+    (9, "far"): lambda p: p["lights"][0]["att"] == 1 and p["lights"][0]["NdotL"] < 0.8,
+    (10, "c3"): lambda p: p["lights"][0]["att"] < 0.5,
+    (10, "cap"): lambda p: p["lights"][0]["att"] == 1,
+    (11, "outside"): lambda p: p["lights"][0]["spot"] == 0 and p["readout"]["lights"][0]["angle"] > 25,
+    (11, "exponent"): lambda p: 0 < p["lights"][0]["spot"] < 1,
+}
+
+
+def lesson_scene(name):
+    scene = load_scene(LESSON / name)
+    scene.pop("name", None)
+    return scene
+
+
+def at_path(scene, path):
+    for k in path.split("."):
+        scene = scene[int(k)] if k.isdigit() else scene[k]
+    return scene
+
+
+def filled(text, probe):
+    """The explanation's {names} as the probe's numbers (2 decimals, the angle 1)."""
+    if probe is None:
+        return text
+    light, read = probe["lights"][0], probe["readout"]["lights"][0]
+    f = lambda x: "?" if x is None else f"{x:.2f}"
+    numbers = {"NdotL": f(light["NdotL"]), "diffuse": f(light["diffuse"]), "specular": f(light["specular"]),
+               "dot": f(read["dot"]), "att": f(light["att"]), "spot": f(light["spot"]), "d": f(read["d"]),
+               "angle": "?" if read["angle"] is None else f"{read['angle']:.1f}", "rgb": ", ".join(map(str, probe["pixel8"]))}
+    return re.sub(r"\{(\w+)\}", lambda m: numbers[m.group(1)], text)
+
+
+def test_the_questions_follow_the_lecture():
+    """At least 20 questions over the twelve steps, each in both languages, each asked by a fragment
+    of its step once, its answer one of its choices, what it shows a change the page can make."""
+    questions = [(n, q) for n, s in enumerate(STEPS, 1) for q in s.get("questions", [])]
+    assert len(questions) >= 20 and {n for n, _ in questions} == set(range(1, 13))
+    for n, q in questions:
+        for words in (q["prompt"], q["explain"], *q["choices"]):
+            assert set(words) == {"it", "en"} and all(words.values()), (n, q["id"])
+        assert q["prompt"]["it"] != q["prompt"]["en"]
+        assert 0 <= q["answer"] < len(q["choices"]) >= 2
+        assert set(q["show"]) <= {"scene", "ui", "probe"} and q["show"]
+        asked = [f for f in STEPS[n - 1]["fragments"] if f.get("question") == q["id"]]
+        assert len(asked) == 1, (n, q["id"])
+        for path, value in q["show"].get("scene", {}).items():
+            at_path(lesson_scene(STEPS[n - 1]["scene"]), path.rsplit(".", 1)[0])   # the path is the scene's
+
+
+def answer_at(page, n, q, pick, through):
+    """Ask question q of step n (PageDown), pick choice `pick` (a click, or Tab and Enter), check the
+    verdict, the explanation and the view's answer."""
+    before_scene, before_pixels, before_probe = state(page), pixels(page), hook(page, "ui")["probe"]
+    if through == "click":
+        page.keyboard.press("PageDown")                                  # the clicker asks
+    else:
+        page.locator("#lesson-part").focus()                             # alone: the card's button, by the keyboard
+        page.keyboard.press("Enter")
+    box = page.locator("#question")
+    assert box.is_visible() and page.locator("#question-prompt").inner_text() == q["prompt"]["it"]
+    assert page.locator("#question-choices button").count() == len(q["choices"])
+    view = page.locator("#view").bounding_box()                          # the view frozen behind it: a click
+    page.mouse.click(view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.3)   # probes nothing
+    assert state(page) == before_scene and hook(page, "ui")["probe"] == before_probe
+    if through == "click":
+        page.locator("#question-choices button").nth(pick).click()
+    else:                                                                 # the first choice has the focus
+        for _ in range(pick):
+            page.keyboard.press("Tab")
+        page.keyboard.press("Enter")
+    right = pick == q["answer"]
+    verdict = page.locator("#question-verdict").inner_text()
+    if right:
+        assert verdict == WORDS["it"]["questionRight"]
+    else:
+        assert verdict == WORDS["it"]["questionWrong"].replace("{answer}", q["choices"][q["answer"]]["it"])
+    show, probe = q["show"], hook(page, "probe")
+    for path, value in show.get("scene", {}).items():
+        got = at_path(state(page), path)
+        assert got == value or (isinstance(value, list) and np.allclose(got, value)), (n, q["id"], path, got)
+    for key, value in show.get("ui", {}).items():
+        assert hook(page, "ui")[key] == value, (n, q["id"], key)
+    if "probe" in show:
+        assert probe is not None, (n, q["id"])
+    if set(show.get("scene", {})) | (set(show.get("ui", {})) - {"tilt"}):
+        assert (pixels(page) != before_pixels).any(), (n, q["id"])     # the view changed as the answer says
+    if (n, q["id"]) in CHECKS:
+        assert CHECKS[(n, q["id"])](probe), (n, q["id"], probe)
+    explain = page.locator("#question-explain").inner_text()
+    assert explain == filled(q["explain"]["it"], probe) and "{" not in explain and "?" not in explain, (n, q["id"], explain)
+
+
+def walk(page, right_at, through, shots=False):
+    """Every step from 1: each part by PageDown (each question answered, right where right_at(n)),
+    then all hidden by PageUp (the step's scene as it opened), shown again by the clicker alone, and
+    the next step."""
+    page.keyboard.press("Home")
+    for n, step in enumerate(STEPS, 1):
+        assert hook(page, "step") == n
+        for f in step["fragments"]:
+            if "question" in f:
+                q = next(x for x in step["questions"] if x["id"] == f["question"])
+                pick = q["answer"] if right_at(n) else (q["answer"] + 1) % len(q["choices"])
+                answer_at(page, n, q, pick, through)
+                if shots and n == 1:
+                    page.screenshot(path=str(SCREENSHOTS / f"question-{'right' if right_at(n) else 'wrong'}.png"))
+            else:                                       # a part: its line under the caption, its view
+                page.keyboard.press("PageDown")
+                assert page.locator("#lesson-reveals").inner_text() == f["text"]["it"]
+                for key, value in f["show"].get("ui", {}).items():
+                    assert hook(page, "ui")[key] == value
+        parts = sum(2 if "question" in f else 1 for f in step["fragments"])
+        for _ in range(parts):
+            page.keyboard.press("PageUp")
+        assert hook(page, "step") == n and not page.locator("#question").is_visible()
+        assert state(page) == lesson_scene(step["scene"])                # hidden again: the step as it opened
+        assert page.locator("#lesson-reveals").inner_text() == ""
+        if step.get("ui", {}).get("view"):
+            assert hook(page, "ui")["view"] == step["ui"]["view"]
+        for i in range(parts):                          # in class: the clicker alone shows every answer
+            page.keyboard.press("PageDown")
+            if i == 0 and shots and n == 1:
+                page.screenshot(path=str(SCREENSHOTS / "question-open.png"))
+        assert hook(page, "step") == n
+        assert page.locator("#question-verdict").inner_text().startswith("La risposta: «")
+        page.keyboard.press("PageDown")
+    assert page.locator("#summary").is_visible()        # past the last part of the last step
+
+
+def test_predict_then_see_walked_right_and_wrong(open_page):
+    """Every question answered right and wrong through the real controls, in one page load; the
+    summary keeps the first try: right at the even steps, a miss at the odd ones, each a button back."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    page = open_page("#step=1")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    walk(page, lambda n: n % 2 == 0, "click", shots=True)
+    page.screenshot(path=str(SCREENSHOTS / "question-summary.png"))
+    page.keyboard.press("Escape")
+    assert not page.locator("#summary").is_visible()
+    walk(page, lambda n: n % 2 == 1, "keys")
+    rows = page.locator("#summary-list li")
+    count = sum(len(s["questions"]) for s in STEPS)
+    assert rows.count() == count
+    results = rows.evaluate_all("ls => ls.map((l) => l.dataset.result)")
+    expected = [("right" if n % 2 == 0 else "wrong") for n, s in enumerate(STEPS, 1) for _ in s["questions"]]
+    assert results == expected
+    right = expected.count("right")
+    assert page.locator("#summary-score").inner_text() == WORDS["it"]["summaryScore"].replace("{right}", str(right)).replace("{count}", str(count))
+    miss = page.locator("#summary-list li[data-result=wrong] button").nth(2)   # step 3's first miss
+    assert miss.inner_text() == WORDS["it"]["summaryGo"].replace("{n}", "3")
+    miss.click()
+    assert not page.locator("#summary").is_visible() and hook(page, "step") == 3
+    assert state(page) == lesson_scene(STEPS[2]["scene"])

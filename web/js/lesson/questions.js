@@ -1,0 +1,188 @@
+// lesson/questions.js: a step's fragments and its questions (issues 18 and 19: "predict, then see").
+// A step's `fragments` (lesson/lesson.json) are what the clicker's next press reveals, in order,
+// before the next step: {show, text} shows a part (the next term of the equation, the other half of
+// a comparison: the scene's and the settings' changes of `show`, a pixel probed, a line under the
+// caption), {question: id} asks a step's question and, at the press after, shows its answer. The
+// previous press hides the last part shown again (the view back as it was). In class the view
+// freezes behind the question (the room votes by hand) and the next press shows the answer; alone
+// the student picks a choice (a click, or Tab and Enter), hears right or wrong, and sees the answer
+// in the view with the probe's numbers in its explanation. The summary: per step, right first time
+// or not, each miss a button back to its step.
+import { clone } from "../core/values.js";
+import { say } from "../ui/i18n.js";
+import { setModal } from "../ui/modal.js";
+
+// A step's presses: [{show}] or [{ask: q}, {answer: q}] for each fragment, in order.
+export function stepParts(step) {
+  const questions = step.questions || [];
+  return (step.fragments || []).flatMap((f) => {
+    if (f.question === undefined) return [{ show: f }];
+    const q = questions.find((x) => x.id === f.question);
+    return q ? [{ ask: q }, { answer: q }] : [];
+  });
+}
+
+// The probe's numbers an explanation names ({NdotL}, {diffuse}, {specular}, {dot}, {att}, {spot},
+// {d}, {angle}, {rgb}): the first light's, as the probe's panel has them; "?" where none was probed.
+function probeNumbers(probe) {
+  const f = (x) => (x === null || x === undefined ? "?" : x.toFixed(2));
+  if (!probe) return {};
+  const l = probe.values.lights[0] || {}, r = probe.readout.lights[0] || {};
+  return { NdotL: f(l.NdotL), diffuse: f(l.diffuse), specular: f(l.specular), dot: f(r.dot), att: f(l.att),
+    spot: f(l.spot), d: f(r.d), angle: r.angle === null || r.angle === undefined ? "?" : r.angle.toFixed(1), rgb: probe.pixel8.join(", ") };
+}
+const filled = (text, numbers) => text.replace(/\{(\w+)\}/g, (all, k) => (k in numbers ? numbers[k] : all));
+
+// store, lesson ({steps}), probeAt(x, y), canvas: the view; goTo(n): a step of the lesson.
+export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
+  const $ = (sel) => document.querySelector(sel);
+  const box = $("#question"), choices = $("#question-choices"), verdict = $("#question-verdict"), explain = $("#question-explain");
+  const reveals = $("#lesson-reveals"), summary = $("#summary");
+  const wrap = canvas.closest(".view-wrap");
+  let done = [];            // the presses shown at this step: {part, before}
+  const first = {};         // "step:id" -> the first choice was right (true) or wrong (false)
+  const words = (w) => w[store.ui.lang] || w.en;
+  const parts = () => (store.ui.step ? stepParts(lesson.steps[store.ui.step - 1]) : []);
+
+  // The view as a part shows it; what it was before, to hide the part again.
+  function apply(show = {}) {
+    const before = { scene: clone(store.scene), ui: {}, probe: store.ui.probe };
+    for (const k of Object.keys(show.ui || {})) before.ui[k] = store.ui[k];
+    for (const [path, value] of Object.entries(show.scene || {}))
+      store.editScene(path.split(".").map((k) => (/^\d+$/.test(k) ? Number(k) : k)), clone(value));
+    if (show.ui) store.set(show.ui);
+    store.flush();
+    if (show.probe) probeAt(Math.floor(show.probe[0] * canvas.width), Math.floor(show.probe[1] * canvas.height));
+    return before;
+  }
+  function unapply(before) {
+    store.restoreScene(before.scene);
+    store.set(before.ui);
+    store.flush();
+    if (before.probe) { const [x, y] = before.probe.split(",").map(Number); probeAt(x, y); } else store.clearProbe();
+  }
+
+  // The question box over the view: asked (the choices open, the view frozen) or answered.
+  // Frozen: the view takes no pointer (no orbit, no probe, no handle: style.css); the keys' focus stays.
+  function freeze(on) { wrap.classList.toggle("frozen", on); box.dataset.state = on ? "asked" : "answered"; }
+  // focus: the first choice takes the focus (asked from the card's button: a student alone, Tab and Enter).
+  function ask(q, focus = false) {
+    box.hidden = false;
+    $("#question-prompt").textContent = words(q.prompt);
+    choices.replaceChildren(...q.choices.map((c, i) => {
+      const b = document.createElement("button");
+      b.type = "button";
+      b.textContent = `${"ABCD"[i]}. ${words(c)}`;
+      b.addEventListener("click", () => choose(q, i));
+      return b;
+    }));
+    verdict.textContent = say(store.ui.lang, "questionVote");
+    verdict.className = "";
+    explain.textContent = "";
+    freeze(true);
+    if (focus) choices.firstChild.focus({ preventScroll: true });
+  }
+  // The answer: shown in the view, the right choice marked, the explanation with the probe's numbers;
+  // picked: the student's choice (null where the clicker showed it).
+  function answer(q, picked) {
+    const before = apply(q.show);
+    freeze(false);
+    [...choices.children].forEach((b, i) => {
+      b.disabled = true;
+      b.classList.toggle("right", i === q.answer);
+      b.classList.toggle("picked", i === picked);
+    });
+    const right = words(q.choices[q.answer]);
+    verdict.textContent = picked === null ? say(store.ui.lang, "questionShown", { answer: right })
+      : picked === q.answer ? say(store.ui.lang, "questionRight") : say(store.ui.lang, "questionWrong", { answer: right });
+    verdict.className = picked === null ? "" : picked === q.answer ? "right" : "wrong";
+    explain.textContent = filled(words(q.explain), probeNumbers(store.probe));
+    return before;
+  }
+  function choose(q, i) {
+    const key = `${store.ui.step}:${q.id}`;
+    if (!(key in first)) first[key] = i === q.answer;
+    const last = done[done.length - 1];
+    if (last && last.part.ask === q) done.push({ part: { answer: q }, before: answer(q, i) });
+  }
+
+  // The next part of the step, if it has one left (true), else false (the lesson moves on).
+  function next(focus = false) {
+    const part = parts()[done.length];
+    if (!part) return false;
+    let before = null;
+    if (part.ask) ask(part.ask, focus);
+    else if (part.answer) before = answer(part.answer, null);
+    else {
+      before = apply(part.show.show);
+      if (part.show.text) { const p = document.createElement("p"); p.textContent = words(part.show.text); reveals.append(p); }
+    }
+    done.push({ part, before });
+    showButton();
+    return true;
+  }
+  // The last part shown hidden again (true), or false where none is shown (the lesson moves back).
+  function previous() {
+    const last = done.pop();
+    if (!last) return false;
+    if (last.part.ask) { box.hidden = true; freeze(false); }
+    else {
+      unapply(last.before);
+      if (last.part.answer) ask(last.part.answer);
+      else if (last.part.show.text) reveals.lastChild.remove();
+    }
+    showButton();
+    return true;
+  }
+  // A step opened (or the lesson left): nothing of it shown yet.
+  function reset() {
+    done = [];
+    box.hidden = true;
+    freeze(false);
+    box.dataset.state = "";
+    reveals.replaceChildren();
+    showButton();
+  }
+  // The card's button for the next part (the clicker's next press, for a student alone).
+  function showButton() {
+    const b = $("#lesson-part"), all = parts().length;
+    b.hidden = all === 0;
+    b.disabled = done.length >= all;
+    b.textContent = say(store.ui.lang, "lessonPart", { n: Math.min(done.length + 1, all), count: all });
+    $("#summary-open").hidden = store.ui.step !== lesson.steps.length;
+  }
+
+  // The summary: per step with questions, each question right first time, missed, or not answered.
+  function toggleSummary(open = summary.hidden) {
+    if (!open) { setModal(summary, false); return; }
+    const lang = store.ui.lang, list = $("#summary-list");
+    let right = 0, count = 0;
+    list.replaceChildren(...lesson.steps.flatMap((s, i) => (s.questions || []).map((q) => {
+      const li = document.createElement("li"), got = first[`${i + 1}:${q.id}`];
+      count += 1;
+      if (got) right += 1;
+      li.dataset.result = got === undefined ? "open" : got ? "right" : "wrong";
+      li.append(`${i + 1}. ${words(q.prompt)} `,
+        say(lang, got === undefined ? "summaryOpen" : got ? "summaryRight" : "summaryWrong"));
+      if (!got) {
+        const b = document.createElement("button");
+        b.type = "button";
+        b.textContent = say(lang, "summaryGo", { n: i + 1 });
+        b.addEventListener("click", () => { toggleSummary(false); goTo(i + 1); });
+        li.append(" ", b);
+      }
+      return li;
+    })));
+    $("#summary-score").textContent = say(lang, "summaryScore", { right, count });
+    setModal(summary, true);
+    $("#summary-close").focus({ preventScroll: true });
+  }
+  $("#summary-close").addEventListener("click", () => toggleSummary(false));
+  $("#summary-open").addEventListener("click", () => toggleSummary(true));
+  $("#lesson-part").addEventListener("click", () => next(true));
+  store.subscribe(["step"], reset);
+  store.subscribe(["lang"], showButton);
+  reset();
+  return { next, previous, reset, summary: () => toggleSummary(true), closeSummary: () => toggleSummary(false),
+    get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; } };
+}
