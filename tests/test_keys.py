@@ -198,6 +198,28 @@ def step_by(by):
     return check
 
 
+def part_by(by):
+    """PageDown shows the step's first part (its question), PageUp hides it: the step stays."""
+    def check(page, key, row):
+        page.click("#lesson-next")                       # a step with its parts, none shown
+        before = js(page, "lightingExplorer.step")
+        body_focus(page)
+        if by < 0:
+            page.keyboard.press("PageDown")              # a part shown, to hide
+        page.keyboard.press(key)
+        assert page.locator("#question").is_visible() == (by > 0) and js(page, "lightingExplorer.step") == before, key
+    return check
+
+
+def close_summary(page, key, row):
+    """Esc in the questions' summary closes it alone."""
+    page.keyboard.press("End")
+    page.click("#summary-open")
+    assert page.locator("#summary").is_visible()
+    page.keyboard.press(key)
+    assert page.locator("#summary").is_hidden() and js(page, "lightingExplorer.step") == 12
+
+
 def to_end(page, key, row):
     """Home: the lesson's first step; End: its last (from a step in the middle)."""
     page.click("#lesson-next")
@@ -360,6 +382,7 @@ CHECKS = {
     "animate": toggled("lightingExplorer.ui.playing"),
     "escape": escape, "closeDrawer": close_drawer, "closeShaderSource": close_shader_source, "blackout": blackout, "unblack": unblack,
     "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
+    "nextPart": part_by(1), "previousPart": part_by(-1), "closeSummary": close_summary,
     "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter, "overview": overview, "closeOverview": close_overview,
 }
 

@@ -126,7 +126,7 @@ def walk(page, right_at, through, shots=False):
                 q = next(x for x in step["questions"] if x["id"] == f["question"])
                 pick = q["answer"] if right_at(n) else (q["answer"] + 1) % len(q["choices"])
                 answer_at(page, n, q, pick, through)
-                if shots and n == 1:
+                if shots and n in (1, 2):
                     page.screenshot(path=str(SCREENSHOTS / f"question-{'right' if right_at(n) else 'wrong'}.png"))
             else:                                       # a part: its line under the caption, its view
                 page.keyboard.press("PageDown")

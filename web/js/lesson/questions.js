@@ -41,7 +41,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   const wrap = canvas.closest(".view-wrap");
   let done = [];            // the presses shown at this step: {part, before}
   const first = {};         // "step:id" -> the first choice was right (true) or wrong (false)
-  const words = (w) => w[store.ui.lang] || w.en;
+  const inLang = (w) => w[store.ui.lang] || w.en;   // a lesson's own words, by language
   const parts = () => (store.ui.step ? stepParts(lesson.steps[store.ui.step - 1]) : []);
 
   // The view as a part shows it; what it was before, to hide the part again.
@@ -68,11 +68,11 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // focus: the first choice takes the focus (asked from the card's button: a student alone, Tab and Enter).
   function ask(q, focus = false) {
     box.hidden = false;
-    $("#question-prompt").textContent = words(q.prompt);
+    $("#question-prompt").textContent = inLang(q.prompt);
     choices.replaceChildren(...q.choices.map((c, i) => {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = `${"ABCD"[i]}. ${words(c)}`;
+      b.textContent = `${"ABCD"[i]}. ${inLang(c)}`;
       b.addEventListener("click", () => choose(q, i));
       return b;
     }));
@@ -92,11 +92,11 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       b.classList.toggle("right", i === q.answer);
       b.classList.toggle("picked", i === picked);
     });
-    const right = words(q.choices[q.answer]);
+    const right = inLang(q.choices[q.answer]);
     verdict.textContent = picked === null ? say(store.ui.lang, "questionShown", { answer: right })
       : picked === q.answer ? say(store.ui.lang, "questionRight") : say(store.ui.lang, "questionWrong", { answer: right });
     verdict.className = picked === null ? "" : picked === q.answer ? "right" : "wrong";
-    explain.textContent = filled(words(q.explain), probeNumbers(store.probe));
+    explain.textContent = filled(inLang(q.explain), probeNumbers(store.probe));
     return before;
   }
   function choose(q, i) {
@@ -115,7 +115,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     else if (part.answer) before = answer(part.answer, null);
     else {
       before = apply(part.show.show);
-      if (part.show.text) { const p = document.createElement("p"); p.textContent = words(part.show.text); reveals.append(p); }
+      if (part.show.text) { const p = document.createElement("p"); p.textContent = inLang(part.show.text); reveals.append(p); }
     }
     done.push({ part, before });
     showButton();
@@ -162,8 +162,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       count += 1;
       if (got) right += 1;
       li.dataset.result = got === undefined ? "open" : got ? "right" : "wrong";
-      li.append(`${i + 1}. ${words(q.prompt)} `,
-        say(lang, got === undefined ? "summaryOpen" : got ? "summaryRight" : "summaryWrong"));
+      const result = got === undefined ? say(lang, "summaryOpen") : got ? say(lang, "summaryRight") : say(lang, "summaryWrong");
+      li.append(`${i + 1}. ${inLang(q.prompt)} `, result);
       if (!got) {
         const b = document.createElement("button");
         b.type = "button";
