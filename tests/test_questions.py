@@ -74,7 +74,8 @@ def test_the_questions_follow_the_lecture():
 def answer_at(page, n, q, pick, through):
     """Ask question q of step n (PageDown), pick choice `pick` (a click, or Tab and Enter), check the
     verdict, the explanation and the view's answer."""
-    before_scene, before_pixels, before_probe = state(page), pixels(page), hook(page, "ui")["probe"]
+    before_scene, before_pixels, before_ui = state(page), pixels(page), hook(page, "ui")
+    before_probe = before_ui["probe"]
     if through == "click":
         page.keyboard.press("PageDown")                                  # the clicker asks
     else:
@@ -106,8 +107,10 @@ def answer_at(page, n, q, pick, through):
         assert hook(page, "ui")[key] == value, (n, q["id"], key)
     if "probe" in show:
         assert probe is not None, (n, q["id"])
-    if set(show.get("scene", {})) | (set(show.get("ui", {})) - {"tilt"}):
-        assert (pixels(page) != before_pixels).any(), (n, q["id"])     # the view changed as the answer says
+    changes = [p for p, v in show.get("scene", {}).items() if at_path(before_scene, p) != v]
+    changes += [k for k, v in show.get("ui", {}).items() if k != "tilt" and before_ui[k] != v]   # tilt: the figure's
+    if changes:
+        assert (pixels(page) != before_pixels).any(), (n, q["id"], changes)   # the view changed as the answer says
     if (n, q["id"]) in CHECKS:
         assert CHECKS[(n, q["id"])](probe), (n, q["id"], probe)
     explain = page.locator("#question-explain").inner_text()
