@@ -84,8 +84,9 @@ def answer_at(page, n, q, pick, through):
     box = page.locator("#question")
     assert box.is_visible() and page.locator("#question-prompt").inner_text() == q["prompt"]["it"]
     assert page.locator("#question-choices button").count() == len(q["choices"])
-    view = page.locator("#view").bounding_box()                          # the view frozen behind it: a click
-    page.mouse.click(view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.3)   # probes nothing
+    if through == "click":                                               # in class: the view frozen behind it,
+        view = page.locator("#view").bounding_box()                      # a click on it probes nothing
+        page.mouse.click(view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.3)
     assert state(page) == before_scene and hook(page, "ui")["probe"] == before_probe
     if through == "click":
         page.locator("#question-choices button").nth(pick).click()
