@@ -68,7 +68,8 @@ def test_no_key_is_handled_outside_the_table():
 SNAPSHOT = """JSON.stringify({ scene: lightingExplorer.scene, ui: lightingExplorer.ui, probe: lightingExplorer.probe,
   history: lightingExplorer.history, help: document.querySelector('#help').hidden,
   drawer: document.querySelector('#drawer').classList.contains('open'),
-  black: !document.querySelector('#blackout').hidden, full: Boolean(document.fullscreenElement) })"""
+  black: !document.querySelector('#blackout').hidden, full: Boolean(document.fullscreenElement),
+  question: !document.querySelector('#question').hidden })"""
 CANDIDATES = (["PageDown", "PageUp", "ArrowRight", "ArrowLeft", "ArrowUp", "ArrowDown", "Home", "End", "Enter", " ",
                "Backspace", "Delete", "Insert", "F1", "F2"]
               + list("abcdefghijklmnopqrstuvwxyz0123456789") + list(".,?/;'[]-=`\\+*!#")
@@ -195,6 +196,28 @@ def step_by(by):
         page.keyboard.press(key)
         assert js(page, "lightingExplorer.step") == before + by, key
     return check
+
+
+def part_by(by):
+    """PageDown shows the step's first part (its question), PageUp hides it: the step stays."""
+    def check(page, key, row):
+        page.click("#lesson-next")                       # a step with its parts, none shown
+        before = js(page, "lightingExplorer.step")
+        body_focus(page)
+        if by < 0:
+            page.keyboard.press("PageDown")              # a part shown, to hide
+        page.keyboard.press(key)
+        assert page.locator("#question").is_visible() == (by > 0) and js(page, "lightingExplorer.step") == before, key
+    return check
+
+
+def close_summary(page, key, row):
+    """Esc in the questions' summary closes it alone."""
+    page.keyboard.press("End")
+    page.click("#summary-open")
+    assert page.locator("#summary").is_visible()
+    page.keyboard.press(key)
+    assert page.locator("#summary").is_hidden() and js(page, "lightingExplorer.step") == 12
 
 
 def to_end(page, key, row):
@@ -359,6 +382,7 @@ CHECKS = {
     "animate": toggled("lightingExplorer.ui.playing"),
     "escape": escape, "closeDrawer": close_drawer, "closeShaderSource": close_shader_source, "blackout": blackout, "unblack": unblack,
     "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
+    "nextPart": part_by(1), "previousPart": part_by(-1), "closeSummary": close_summary,
     "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter, "overview": overview, "closeOverview": close_overview,
 }
 
@@ -413,5 +437,5 @@ def test_a_text_box_keeps_the_keys_the_table_gives_it(page):
     works = {k for r in rows if r.get("box") == "works" for k in r["keys"]}
     assert {"Escape", "PageDown", "PageUp"} <= works
     box.focus()
-    page.keyboard.press("PageDown")
-    assert js(page, "lightingExplorer.step") == 2
+    page.keyboard.press("PageDown")                      # the clicker: the step's first part (its question)
+    assert page.locator("#question").is_visible()
