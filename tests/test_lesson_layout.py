@@ -197,3 +197,123 @@ def test_large_text_cuts_nothing_in_steps_1_and_7(browser, lang):
       const r = p.getBoundingClientRect();
       return [p.textContent.trim().length > 0, r.left >= box.left - 0.5, r.right <= box.right + 0.5, p.scrollWidth <= p.clientWidth + 1]; }""")
     assert values == [True] * 4
+
+
+# ---------------------------------------------------------------------------------------------
+# Issue 18, "controls beside what they change": at every size the class and the students tried,
+# the step's own controls sit with its card and plot, and what a control changes stays in sight.
+
+SIZES = [(1280, 720), (1024, 768), (1920, 1080), (1366, 768), (390, 844), (844, 390), (820, 1180)]
+PLOTS = {"lobe", "attenuation", "spot"}          # the steps' panels that are a plot (data-plot)
+SHOTS = (5, 10, 11)                               # the steps photographed mid-drag and with the drawer open
+
+# Whether the element's centre is on the screen and the element itself is what a pointer there
+# hits (nothing over it): {on, hit, what}. The view's own overlays (handles, labels) count as the view.
+UNCOVERED = """(sel) => { const e = document.querySelector(sel); if (!e) return { on: false, hit: false, what: 'missing' };
+  const r = e.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;
+  const on = r.width > 0 && r.height > 0 && x >= 0 && y >= 0 && x < innerWidth && y < innerHeight;
+  const at = on ? document.elementFromPoint(x, y) : null;
+  const own = e.id === 'view' ? e.closest('.view-wrap') : e;
+  return { on, hit: Boolean(at && own.contains(at)), what: at ? at.tagName + '#' + at.id + '.' + at.className : null }; }"""
+# The share of the screen the view shows uncovered by the drawer: its box, cut to the window, less
+# what the open drawer lies over.
+VIEW_SHARE = """() => { const v = document.querySelector('#view').getBoundingClientRect(), d = document.querySelector('#drawer').getBoundingClientRect();
+  const cut = (a, b) => [Math.max(a[0], b[0]), Math.max(a[1], b[1]), Math.min(a[2], b[2]), Math.min(a[3], b[3])];
+  const area = (r) => Math.max(0, r[2] - r[0]) * Math.max(0, r[3] - r[1]);
+  const view = cut([v.left, v.top, v.right, v.bottom], [0, 0, innerWidth, innerHeight]);
+  return (area(view) - area(cut(view, [d.left, d.top, d.right, d.bottom]))) / (innerWidth * innerHeight); }"""
+
+
+PIXELS = "async () => (await window.lightingExplorer.readPixels()).deflated"   # the view's pixels, as sent
+
+
+def drag_first_control(page, plot, shot=None):
+    """Drag the step's first slider (its own controls, #lesson-controls) with the mouse a third of
+    its width, and measure halfway, the button still down: {view, plot, slider} (UNCOVERED),
+    whether the slider's value, the view's pixels and the plot (selector or None) changed."""
+    slider = page.locator("#lesson-controls input[type=range]").first
+    slider.evaluate("(e) => e.scrollIntoView({ block: 'nearest' })")   # scrolled to as a student does, until it shows
+    page.wait_for_timeout(50)
+    box = slider.bounding_box()
+    low, high, value = (float(slider.evaluate(f"(e) => e.{k}")) for k in ("min", "max", "value"))
+    x0 = box["x"] + 8 + (box["width"] - 16) * (value - low) / (high - low)    # on the thumb
+    y = box["y"] + box["height"] / 2
+    by = box["width"] / 3 * (1 if x0 < box["x"] + box["width"] / 2 else -1)
+    drawn = lambda: page.evaluate("(s) => s && document.querySelector(s).innerHTML", plot)
+    before_plot, before_view = drawn(), page.evaluate(PIXELS)
+    page.mouse.move(x0, y)
+    page.mouse.down()
+    for i in range(1, 6):
+        page.mouse.move(x0 + by * i / 10, y)
+    page.wait_for_timeout(150)                    # a frame drawn
+    m = {"view": page.evaluate(UNCOVERED, "#view"), "slider": page.evaluate(UNCOVERED, "#lesson-controls input[type=range]"),
+         "plot": plot and page.evaluate(UNCOVERED, plot), "plotChanged": drawn() != before_plot,
+         "valueMoved": float(slider.evaluate("(e) => e.value")) != value,
+         "viewChanged": page.evaluate(PIXELS) != before_view}
+    if shot:
+        page.screenshot(path=str(shot))
+    for i in range(6, 11):
+        page.mouse.move(x0 + by * i / 10, y)
+    page.mouse.up()
+    page.locator("#view").focus()                 # the lesson's keys again (the slider had them)
+    return m
+
+
+@pytest.mark.opens_page
+@pytest.mark.parametrize("width, height", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_a_step_control_dragged_leaves_the_view_and_its_plot_in_sight(browser, open_page, width, height):
+    """Issue 18: the step's own controls were the drawer's, under undo, language, export... and the
+    open drawer covered the side column (the step's plot) and, on a phone or tablet, the whole view.
+    Now, at each size, for each step with controls, walked with PageDown: the step's first slider,
+    dragged with the mouse, is in the side column's card (never in the drawer); halfway through the
+    drag the view and the step's plot are on the screen with nothing over their centres, the view
+    has changed, and the step's plot too where it draws what the slider sets (steps 10 and 11: the
+    attenuation's and the spot's; step 5's lobe is cos^n, which k_s does not change). With the
+    drawer open (its button) the view stays in sight, and the step's plot too beside it on a wide
+    screen (on a phone or tablet in portrait the drawer is a sheet over at most the screen's lower
+    half); at 1280x720 the view keeps at least 55 % of the screen. Screenshots of steps 5, 10, 11 go to output/issue18/."""
+    page = open_page("", width, height)
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    page.locator("#view").focus()
+    shots = OUTPUT / "issue18"
+    shots.mkdir(parents=True, exist_ok=True)
+    found = {}
+    for n in range(1, len(STEPS) + 1):
+        assert page.evaluate("window.lightingExplorer.step") == n
+        step = STEPS[n - 1]
+        plot = f"#lesson-figure [data-plot={step['panel']}]" if step.get("panel") in PLOTS else None
+        if step["controls"]:
+            assert page.locator("#lesson-controls").count() == 1
+            assert page.evaluate("!document.querySelector('#drawer').contains(document.querySelector('#lesson-controls'))"), n
+            assert page.evaluate("document.querySelector('#lesson').contains(document.querySelector('#lesson-controls'))"), n
+            if page.locator("#lesson-controls input[type=range]").count():
+                m = drag_first_control(page, plot, shots / f"{width}x{height}-step{n}-drag.png" if n in SHOTS else None)
+                found[n] = m
+                assert m["valueMoved"] and m["slider"]["on"], (n, m)
+                assert m["view"]["on"] and m["view"]["hit"], (n, m)
+                assert m["viewChanged"], (n, m)
+                if plot:
+                    assert m["plot"] and m["plot"]["on"] and m["plot"]["hit"], (n, m)
+                    if n != 5:
+                        assert m["plotChanged"], (n, m)
+        if n in SHOTS:
+            page.click("#drawer-button")
+            page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+            page.wait_for_timeout(150)
+            page.screenshot(path=str(shots / f"{width}x{height}-step{n}-drawer.png"))
+            view = page.evaluate(UNCOVERED, "#view")
+            share = page.evaluate(VIEW_SHARE)
+            found[f"{n} drawer"] = {"view": view, "share": share}
+            assert view["on"] and view["hit"], (n, view)
+            if plot and width > 820:                  # a phone's or tablet's drawer is a sheet over the card
+                seen = found[f"{n} drawer"]["plot"] = page.evaluate(UNCOVERED, plot)
+                assert seen["on"] and seen["hit"], (n, seen)
+            if width <= 820:
+                sheet = page.locator("#drawer").bounding_box()
+                assert sheet["height"] <= height / 2 + 1 and sheet["y"] + sheet["height"] >= height - 1, (n, sheet)
+            if (width, height) == (1280, 720):
+                assert share >= 0.55, (n, share)
+            page.click("#drawer-close")
+            page.locator("#view").focus()
+        page.keyboard.press("PageDown")
+    (shots / f"{width}x{height}.json").write_text(json.dumps(found, indent=1))

@@ -142,7 +142,10 @@ async function start() {
   };
   frame.afterDraw(showSize);
   store.subscribe(["lang"], () => showSize());
-  const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close") });
+  // the open drawer takes a column of its own (layout.css): the view and its overlays, resized to
+  // the room left, as for a window resized
+  const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close"),
+    onChange: () => window.dispatchEvent(new Event("resize")) });
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));

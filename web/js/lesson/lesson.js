@@ -111,7 +111,8 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   }
   const step = () => store.ui.step;
 
-  // The controls a step puts first: moved to the top of the panel, in the step's order.
+  // The controls a step puts first ("In questo passo"): moved out of the drawer's panel into the
+  // step's card, under its figure, in the step's order: beside what they change, the drawer closed.
   function putControlsFirst() {
     const old = $("#lesson-controls");
     if (old) old.remove();
@@ -130,7 +131,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
         if (ctl && !box.contains(ctl)) box.append(ctl);
       }
     }
-    $("#controls").prepend(box);
+    $("#lesson-figure").after(box);
   }
 
   function show() {
