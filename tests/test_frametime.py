@@ -3,6 +3,8 @@ with an independent synchronised measurement (two timings compared) is build.py 
 (reference/tools/frametime.py; bench.json's frame_time_readout): beside two busy CPU loops the
 comparison failed here, so it is no test; tests/test_bench.py checks the bench records it."""
 
+from conftest import drawer
+
 
 def test_frame_time_readout_names_its_method_in_italian(browser):
     browser.page.set_viewport_size({"width": 1280, "height": 720})
@@ -26,3 +28,62 @@ def test_frame_time_readout_names_its_method_in_english(browser):
     browser.page.wait_for_function("document.querySelector('#frame-time').textContent.includes('fps')")
     text = browser.page.locator("#frame-time").text_content()
     assert ("GPU timer" in text) or ("synchronised wall time" in text), text
+
+
+# What the readout said after each frame (#frame-time, ui/panels/speed.js), recorded in the page; at
+# the first frame it calls reduced, the canvas as that frame left it against a still frame drawn at once.
+WATCH_READOUT = """() => {
+  const box = document.querySelector('#frame-time'), he = window.lightingExplorer;
+  window.readouts = [];
+  window.reducedDiffers = null;
+  new MutationObserver(() => {
+    window.readouts.push({ text: box.textContent, reduced: box.dataset.reduced || '' });
+    if (box.dataset.reduced && window.reducedDiffers === null) {
+      const shown = he.renderer.readPixels().data;       // as drawn, not drawn again
+      he.draw();                                         // a still frame of the same camera
+      const still = he.renderer.readPixels().data;
+      window.reducedDiffers = shown.some((v, i) => v !== still[i]);
+    }
+  }).observe(box, { childList: true, characterData: true, subtree: true, attributes: true });
+}"""
+
+# The canvas as it is now (not drawn again) against a still frame drawn now: how many bytes differ.
+RESTED_AGAINST_STILL = """() => {
+  const he = window.lightingExplorer;
+  const shown = he.renderer.readPixels().data;
+  he.draw();
+  const still = he.renderer.readPixels().data;
+  return shown.reduce((n, v, i) => n + (v !== still[i]), 0);
+}"""
+
+
+def orbit_drag(page, dx=90, steps=9):
+    """A real mouse drag across the view (the camera orbits), let go where it ends."""
+    box = page.locator("#view").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx, y + dx / 3, steps=steps)
+    page.mouse.up()
+
+
+def test_a_drag_draws_at_a_lower_resolution_and_the_full_one_comes_back_at_rest(open_page):
+    page = open_page()                                   # 1280x720, in Italian: SwiftShader is over budget there
+    page.evaluate(WATCH_READOUT)
+    orbit_drag(page)
+    # at rest: the readout no longer says reduced, and the picture is a still frame's, pixel for pixel
+    page.wait_for_function("window.readouts.some((r) => r.reduced) && !document.querySelector('#frame-time').dataset.reduced")
+    reduced = [r for r in page.evaluate("window.readouts") if r["reduced"]]
+    assert "risoluzione ridotta" in reduced[0]["text"], reduced[0]
+    assert page.evaluate("window.reducedDiffers") is True      # the frame while moving was not the full one
+    assert "risoluzione ridotta" not in page.locator("#frame-time").text_content()
+    assert page.evaluate(RESTED_AGAINST_STILL) == 0
+    # switched off (the benchmark's comparison): the same drag stays at full resolution
+    drawer(page).uncheck("#adaptive")
+    page.click("#drawer-button")
+    page.evaluate("window.readouts = []")
+    orbit_drag(page, dx=-90)
+    page.wait_for_timeout(400)
+    assert page.evaluate("window.readouts.length") > 0
+    assert [r for r in page.evaluate("window.readouts") if r["reduced"]] == []
+    assert page.evaluate(RESTED_AGAINST_STILL) == 0

@@ -117,6 +117,7 @@ ROUNDS = [
                            p.wait_for_function("window.lightingExplorer.ui.pitfall !== ''")),
      "split": lambda p: (close_drawer(p), p.select_option("#split-layout", "wipe")),
      "res": lambda p: drawer(p).select_option("#resolution", "scene"),
+     "adapt": lambda p: drawer(p).uncheck("#adaptive"),
      "lang": lambda p: drawer(p).select_option("#language", "en"),
      "large": lambda p: p.click("#large-text"),
      "handles": lambda p: drawer(p).uncheck("#show-handles"),

@@ -9,7 +9,8 @@
 // drew in the last second.
 const SAMPLE_MS = 250, KEEP = 7, FPS_WINDOW_MS = 1000;
 
-export function createFrameTimer(gl) {
+// onSample(ms): each sample as it is taken (view/adaptive.js learns the resolution from it).
+export function createFrameTimer(gl, onSample = () => {}) {
   const ext = gl.getExtension("EXT_disjoint_timer_query_webgl2");
   const method = ext ? "gpu" : "sync";
   const px = new Uint8Array(4);
@@ -28,6 +29,7 @@ export function createFrameTimer(gl) {
   function push(ms) {
     samples.push(ms);
     if (samples.length > KEEP) samples.shift();
+    onSample(ms);
   }
 
   return {

@@ -81,6 +81,40 @@ export class Renderer {
   // Use `prog` and set its uniforms from `values`; returns the names the program has but values lacks.
   setUniforms(prog, values) { return setUniforms(this.gl, prog, values); }
 
+  // Draw into an offscreen picture of size = [w, h] pixels until present() (a frame while something
+  // moves, at a lower resolution: view/adaptive.js); its framebuffer is kept while its size is.
+  drawInto(size) {
+    const gl = this.gl;
+    let t = this.small;
+    if (!t || t.w !== size[0] || t.h !== size[1]) {
+      if (t) { gl.deleteFramebuffer(t.fbo); gl.deleteRenderbuffer(t.colour); gl.deleteRenderbuffer(t.depth); }
+      t = this.small = { w: size[0], h: size[1], fbo: gl.createFramebuffer(), colour: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
+      gl.bindRenderbuffer(gl.RENDERBUFFER, t.colour);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, t.w, t.h);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, t.depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, t.w, t.h);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, t.colour);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, t.depth);
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+    this.into = t;
+  }
+
+  // The offscreen picture stretched over the whole canvas (bilinear), and the canvas drawn into again.
+  present() {
+    const gl = this.gl, t = this.into;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, t.w, t.h, 0, 0, this.canvas.width, this.canvas.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.into = null;
+  }
+
+  // The size of what is drawn into: the offscreen picture, else the canvas.
+  get targetWidth() { return this.into ? this.into.w : this.canvas.width; }
+  get targetHeight() { return this.into ? this.into.h : this.canvas.height; }
+
   resize(width, height) {
     if (this.canvas.width !== width) this.canvas.width = width;
     if (this.canvas.height !== height) this.canvas.height = height;
@@ -90,7 +124,7 @@ export class Renderer {
   clear(background) {
     const gl = this.gl;
     gl.disable(gl.SCISSOR_TEST);
-    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.viewport(0, 0, this.targetWidth, this.targetHeight);
     gl.clearColor(background[0], background[1], background[2], 0.0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
   }
@@ -106,7 +140,7 @@ export class Renderer {
   draw(scene, meshKey, rect, { defines = shaderDefines(scene, true), extra = {}, background = scene.image.background, scissor = rect } = {}) {
     const gl = this.gl;
     const [x, y, w, h] = rect;
-    const glY = this.canvas.height - y - h;
+    const glY = this.targetHeight - y - h;
     const [cx, cy, cw, ch] = scissor;
     const prog = this.program("shade.vert", "shade.frag", defines);
     const values = { ...this.uniformsFor(scene, w, h), ...extra };
@@ -114,7 +148,7 @@ export class Renderer {
     if (missing.length) throw new Error(`uniforms the shaders declare but the page does not set: ${missing.join(", ")}`);
     gl.viewport(x, glY, w, h);
     gl.enable(gl.SCISSOR_TEST);
-    gl.scissor(cx, this.canvas.height - cy - ch, cw, ch);
+    gl.scissor(cx, this.targetHeight - cy - ch, cw, ch);
     const mesh = this.meshes.get(meshKey);
     const winding = this.features.cull ? frontFaceWinding(scene, mesh.closed, mesh.bounds) : null;
     if (winding) {
@@ -148,9 +182,9 @@ export class Renderer {
     const prog = this.program("lines.vert", "lines.frag", []);
     const u = this.uniformsFor(scene, w, h);
     this.setUniforms(prog, { u_model: u.u_model, u_viewProjection: u.u_viewProjection, u_lineColour: colour.slice(0, 3) });
-    gl.viewport(x, this.canvas.height - y - h, w, h);
+    gl.viewport(x, this.targetHeight - y - h, w, h);
     gl.enable(gl.SCISSOR_TEST);
-    gl.scissor(cx, this.canvas.height - cy - ch, cw, ch);
+    gl.scissor(cx, this.targetHeight - cy - ch, cw, ch);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
     gl.depthMask(false);

@@ -21,7 +21,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
 
   // Probe pixel (px, py) of the canvas, in the panel that holds it.
   function probeAt(px, py) {
-    frame.flush();                                  // the canvas as the store is now
+    frame.flush({ full: true });                    // the canvas as the store is now, at full resolution
     const list = frame.panels;
     const index = panelAt(list, px, py);
     if (index < 0) return;

@@ -155,7 +155,9 @@ export function createSpeedPanel({ store, frame, meshes, boxes }) {
     const ms = f.ms === null ? words("frameWaiting") : `${f.ms.toFixed(1)} ms`;
     const how = f.method === "gpu" ? words("frameGpu") : words("frameSync");
     const rate = f.fps > 0 ? `${f.fps.toFixed(0)} ${words("fps")}` : words("frameIdle");   // no frame drawn in the last second
-    frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${rate} (${f.panels}×, ${frame.rendererName})`;
+    const reduced = f.reduced ? ` · ${words("frameReduced", f.reduced)}` : "";   // view/adaptive.js
+    frameTime.textContent = `${words("frame")}: ${ms} (${how}) · ${rate} (${f.panels}×, ${frame.rendererName})${reduced}`;
+    frameTime.dataset.reduced = f.reduced ? `${f.reduced.w}x${f.reduced.h}` : "";
     frameTime.dataset.ms = f.ms === null ? "" : String(f.ms);
     frameTime.dataset.method = f.method;
   }

@@ -32,6 +32,8 @@ export const SETTINGS = [
     redraws: ["frame", "overlays", "toolbar"] },          // large text, for a projector
   { key: "res", url: "res", format: "choice", allowed: RESOLUTIONS, default: "fit", always: true,
     redraws: ["frame", "overlays", "toolbar", "pitfall"], dropsProbe: true },   // "fit" the room, or the scene's size
+  { key: "adapt", url: "adapt", format: "boolean", default: true,
+    redraws: ["toolbar"] },                               // a lower resolution while something moves (view/adaptive.js)
   { key: "probe", url: "probe", format: "pixel", default: null,
     redraws: ["frame", "overlays"] },                     // "x,y": the pixel last clicked, null for none
   { key: "light", url: "light", format: "light", default: 0,

@@ -21,6 +21,7 @@ export function setupToolbar({ store, io }) {
   on("#show-guides", "change", (e) => store.set({ guides: e.target.checked }));
   on("#show-wire", "change", (e) => store.set({ wire: e.target.checked }));
   on("#resolution", "change", (e) => store.set({ res: e.target.value }));
+  on("#adaptive", "change", (e) => store.set({ adapt: e.target.checked }));
   // #pitfall: lesson/pitfalls.js (a pitfall opens its own scene and comparison)
   on("#reset-camera", "click", () => resetCamera(store));
   on("#copy-link", "click", () => io.copyLink());
@@ -51,6 +52,7 @@ export function setupToolbar({ store, io }) {
     $("#show-wire").checked = ui.wire;
     $("#large-text").setAttribute("aria-pressed", String(ui.large));
     $("#resolution").value = ui.res;
+    $("#adaptive").checked = ui.adapt;
     $("#pitfall").value = ui.pitfall;
     document.body.classList.toggle("large", ui.large);
   };

@@ -8,6 +8,7 @@ import { shaderDefines } from "../gl/uniforms.js";
 import { wordsIn } from "../ui/i18n.js";
 import { canvasLayout, panels } from "./views.js";
 import { redrawnBy } from "../scene/settings.js";
+import { createAdaptive, watchMovement } from "./adaptive.js";
 
 // The store's topics that change the picture.
 const DRAWN = ["scene", "frozen", ...redrawnBy("frame")];
@@ -41,8 +42,13 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   let timer = null;                // made with the first frame (createFrameTimer asks the GPU process)
   let lost = false, pending = false, restored = 0;
   const drawnListeners = [];
-  const last = { panels: [], uniforms: undefined };
+  const last = { panels: [], uniforms: undefined, reduced: null };   // reduced: the last frame's {w, h} where it was drawn smaller
   let name = null;
+  // While something moves, a lower resolution that keeps the frame in its budget (view/adaptive.js);
+  // not while a probe is kept (its numbers and its pixel are the full picture's) or where `adapt` is off.
+  const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe, onRest: () => { if (last.reduced) request(); } });
+  let drawnScale = 1;
+  const moving = () => { if (store.ui.playing) adaptive.moved(); return adaptive.scale < 1; };
 
   // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
   // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
@@ -66,32 +72,41 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     return layout;
   }
 
-  function drawNow() {
+  // A frame at full resolution; with `reducible`, at the adaptive scale while something moves, into
+  // a smaller picture stretched over the canvas (the panels' places stay the full canvas's).
+  function drawNow(reducible = false) {
     pending = false;
     if (lost) return;
     const { w, h } = applyLayout();
     const list = panels(store, w, h, wordsIn(store.ui.lang));
-    timer = timer || createFrameTimer(renderer.gl);
+    const k = reducible ? adaptive.scale : 1;
+    const [dw, dh] = k < 1 ? [Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k))] : [w, h];
+    const drawn = k < 1 ? panels(store, dw, dh, wordsIn(store.ui.lang)) : list;
+    timer = timer || createFrameTimer(renderer.gl, (ms) => adaptive.learn(ms, drawnScale));
+    drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
     timer.begin();
+    if (k < 1) renderer.drawInto([dw, dh]);
     // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
-    const whole = list.length === 1 && list[0].scissor.every((v, i) => v === [0, 0, w, h][i]);
+    const whole = drawn.length === 1 && drawn[0].scissor.every((v, i) => v === [0, 0, dw, dh][i]);
     if (!whole) renderer.clear(store.scene.image.background);
-    for (const p of list) {
+    for (const p of drawn) {
       const key = meshes.ensure(renderer, p.scene);
       const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
       if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
       if (list.length === 1) last.uniforms = values;
     }
+    if (k < 1) renderer.present();
     timer.end();
     last.panels = list;
-    const stats = { ...timer.reading, panels: list.length, w, h };
+    last.reduced = k < 1 ? { w: dw, h: dh } : null;
+    const stats = { ...timer.reading, panels: list.length, w, h, reduced: last.reduced };
     for (const fn of drawnListeners) fn(stats);
   }
 
   function request() {
     if (pending) return;
     pending = true;
-    const draw = () => { try { drawNow(); } catch (e) { onError(e); } };
+    const draw = () => { try { drawNow(moving()); } catch (e) { onError(e); } };
     requestAnimationFrame(() => {
       if (!pending) return;             // drawn already, on demand
       if (!meshes.large(store.scene)) { draw(); return; }
@@ -101,14 +116,16 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     });
   }
 
-  // Draw now if a change waits for its frame: the canvas as the store is now.
-  function flush() {
+  // Draw now if a change waits for its frame: the canvas as the store is now (with `full`, at full
+  // resolution: drawn again if the last frame was not).
+  function flush({ full = false } = {}) {
     store.flush();
-    if (pending) drawNow();
+    if (pending || (full && last.reduced)) drawNow(!full && moving());
   }
 
   store.subscribe(DRAWN, request);
   window.addEventListener("resize", request);
+  watchMovement(window, adaptive.moved);
   canvas.addEventListener("webglcontextlost", (e) => { e.preventDefault(); lost = true; onLost(); });
   canvas.addEventListener("webglcontextrestored", () => {
     lost = false;
@@ -123,7 +140,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     request, drawNow, flush, applyLayout,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
-    get frameTime() { return timer && { ...timer.reading, panels: last.panels.length }; },
+    get frameTime() { return timer && { ...timer.reading, panels: last.panels.length, reduced: last.reduced }; },
     get renderer() { return renderer; },
     get panels() { return last.panels; },     // the panels of the last frame, as drawn
     get uniforms() { return last.uniforms; }, // the uniforms of the last single-panel frame
