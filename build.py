@@ -6,6 +6,7 @@
     python3 build.py goldens [--check] [SCENE ...]            regenerate or check web/scenes/*.png
     python3 build.py bench [--quick] [--out DIR]              speed against accuracy: JSON and charts
     python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
+    python3 build.py bench --motion [--quick] [--out DIR]     frames while something moves, adaptive resolution on and off
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
     python3 build.py bundle [--out output/lighting-explorer.html]   the page as one file, for file://
 
@@ -194,8 +195,10 @@ def cmd_goldens(args):
 def cmd_bench(args):
     if args.peer:
         return cmd_bench_peer(args)
-    from reference.tools.commands import bench_command
+    from reference.tools.commands import bench_command, motion_command
     ensure_debian()           # the browser too: the frame-time readout is measured in the page
+    if args.motion:
+        return motion_command(args.quick, args.out)
     bench_command(args.quick, args.out)
 
 
@@ -241,6 +244,8 @@ def parser():
     b.add_argument("--quick", action="store_true", help="a small, fast run (the test suite's)")
     b.add_argument("--peer", action="store_true", help="this page's renderer against three.js in headless Chromium: "
                    "peer.json and peer.png (installs the pinned three.js into .cache/peer/)")
+    b.add_argument("--motion", action="store_true", help="only the frames while something moves (bench.json's "
+                   "\"motion\", which a whole run measures too): motion.json")
     b.add_argument("--out", help="folder for the JSON and the charts (default web/bench/, the committed results; "
                                  "with --quick output/bench/ or output/peer-quick/, so that a quick run never replaces them)")
     b.set_defaults(func=cmd_bench, needs_venv=True)

@@ -14,7 +14,7 @@ from reference.scene import parse_scene
 from reference.tools.peer.scenes import LIGHTINGS, SIZES, SPHERE_DETAILS, points
 
 ROW_KEYS = {"shape", "detail", "lighting", "lights", "size", "order", "load_average_1min", "triangles", "mesh",
-            "here_ms", "three_ms", "ratio", "batches_ms", "frames_per_batch", "warmup_ms", "image"}
+            "here_ms", "three_ms", "ratio", "batches_ms", "frames_per_batch", "warmup_ms", "image", "three_side"}
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +29,10 @@ def peer(tmp_path_factory):
 
 def test_every_point_is_a_valid_scene():
     full = points()
-    assert len(full) == len(SIZES) * (len(SPHERE_DETAILS) + 1) * len(LIGHTINGS)
+    # each sphere once; the teapot twice, three.js culling its back faces and drawing both sides
+    assert len(full) == len(SIZES) * (len(SPHERE_DETAILS) + 2) * len(LIGHTINGS)
+    teapots = [(p["size"], p["lighting"], p["three_side"]) for p in full if p["shape"] == "teapot"]
+    assert sorted(teapots) == sorted((s, li, side) for s in SIZES for li in LIGHTINGS for side in ("front", "double"))
     for p in full:
         scene = parse_scene(p["scene"], f"peer {p['shape']} {p['lighting']}")
         assert scene["image"]["width"] == scene["image"]["height"] == p["size"]
@@ -52,7 +55,7 @@ def test_peer_json_is_complete(peer):
         assert min(row["batches_ms"][side]) <= row[f"{side}_ms"] <= max(row["batches_ms"][side])
     assert row["ratio"] == pytest.approx(row["here_ms"] / row["three_ms"])
     assert sorted(row["order"]) == ["here", "three"]
-    for what in ("first_frame", "control_to_pixels"):
+    for what in ("first_frame", "first_frame_single_file", "control_to_pixels"):
         assert b[what]["runs_ms"] and all(t > 0 for t in b[what]["runs_ms"])
         assert min(b[what]["runs_ms"]) <= b[what]["median_ms"] <= max(b[what]["runs_ms"])
     ff = b["first_frame"]

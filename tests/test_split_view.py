@@ -110,5 +110,4 @@ def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
     page.mouse.down()
     page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
     page.mouse.up()
-    page.wait_for_timeout(100)
-    assert "div=0.25" in page.evaluate("location.hash")
+    page.wait_for_function("location.hash.includes('div=0.25')")    # written once the drag has stopped

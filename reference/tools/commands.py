@@ -220,6 +220,8 @@ def bench_command(quick, out=None):
     from .frametime import readout_against_synchronised
     ft = results["frame_time_readout"] = readout_against_synchronised()   # the page's readout, told the truth?
     progress.step("frame-time readout")
+    from . import motion
+    results["motion"] = motion.measure(quick)       # frames while something moves, adaptive resolution on and off
     log_write(write_json(folder / "bench.json", results))
     for p in charts.charts(results, folder):
         log_write(p)
@@ -234,4 +236,16 @@ def bench_command(quick, out=None):
           f"synchronised: " + ("within" if ft["within"] else "NOT within") + f" {100 * ft['tolerance']:.0f} %")
     for size, cross in results["scaling"]["crossover_triangles_by_size"].items():
         print(f"{size}x{size}: vertex shading stops paying at " + (f"{cross} triangles" if cross else "no measured triangle count"))
+    print("\n".join(motion.summary(results["motion"])))
     return results
+
+
+def motion_command(quick, out=None):
+    """build.py bench --motion: the frames while something moves alone (motion.py), into
+    bench_folder(quick, out)/motion.json; prints the figures. Returns them."""
+    from . import motion
+    from .files import write_json
+    m = motion.measure(quick)
+    log_write(write_json(bench_folder(quick, out) / "motion.json", m))
+    print("\n".join(motion.summary(m)))
+    return m

@@ -89,13 +89,14 @@ def measure_point(session, point, timing, index, variants=(), image=True):
     load = os.getloadavg()[0]
     for name in order:
         spec = {"scene": point["scene"], "timing": timing, "image": image,
-                "variants": list(variants) if name == "here" else []}
+                "variants": list(variants) if name == "here" else ([point["three_side"]] if point.get("three_side") == "double" else [])}
         r = session.side(name, spec)
         if image:
             pictures[name], r["image"] = image_stats(r["image"])
         got[name] = r
     here, three = got["here"], got["three"]
     row = {"shape": point["shape"], "detail": point["detail"], "lighting": point["lighting"],
+           "three_side": point.get("three_side", "front"),
            "lights": len(point["scene"]["lights"]), "size": point["size"], "order": list(order),
            "load_average_1min": [load, os.getloadavg()[0]],
            "triangles": {"here": here["triangles"], "three": three["triangles"]},
@@ -109,13 +110,18 @@ def measure_point(session, point, timing, index, variants=(), image=True):
     return row, pictures, got
 
 
+def shape_label(r):
+    """The table's shape: the teapot with three.js drawing both sides named so (scenes.points)."""
+    return r["shape"] + (" (three.js both sides)" if r.get("three_side") == "double" else "")
+
+
 def print_header():
     print(f"{'size':>5} {'shape':>7} {'tri (three / here)':>20} {'lights':>8} {'three.js ms':>12} {'here ms':>9} {'ratio':>6}")
 
 
 def print_row(r):
     tri = f"{r['triangles']['three']:,} / {r['triangles']['here']:,}"
-    print(f"{r['size']:>5} {r['shape']:>7} {tri:>20} {r['lighting']:>8} {r['three_ms']:>12.2f} {r['here_ms']:>9.2f} {r['ratio']:>6.2f}",
+    print(f"{r['size']:>5} {shape_label(r):>7} {tri:>20} {r['lighting']:>8} {r['three_ms']:>12.2f} {r['here_ms']:>9.2f} {r['ratio']:>6.2f}",
           flush=True)
 
 
@@ -134,10 +140,11 @@ def markdown(results):
         lines += [f"**{size}x{size}**", "", "| shape | triangles (three.js / here) | lights | three.js ms | this page ms | ratio |",
                   "|---|---|---|---|---|---|"]
         for r in (r for r in results["points"] if r["size"] == size):
-            lines.append(f"| {r['shape']} | {r['triangles']['three']:,} / {r['triangles']['here']:,} | {r['lighting']} | "
+            lines.append(f"| {shape_label(r)} | {r['triangles']['three']:,} / {r['triangles']['here']:,} | {r['lighting']} | "
                          f"{r['three_ms']:.2f} | {r['here_ms']:.2f} | {r['ratio']:.2f} |")
         lines.append("")
-    for what, label in (("first_frame", "time to first frame"), ("control_to_pixels", "control to pixels")):
+    for what, label in (("first_frame", "time to first frame"), ("first_frame_single_file", "time to first frame, the single file"),
+                        ("control_to_pixels", "control to pixels")):
         if what in results:
             lines.append(f"- {label}: median {results[what]['median_ms']:.0f} ms "
                          f"(runs: {', '.join(f'{t:.0f}' for t in results[what]['runs_ms'])}); {results[what]['what']}")
@@ -161,7 +168,7 @@ def machine(session, sample):
 def peer_command(quick, out_folder, three_build, three_version, variants=(), startup=True):
     """The whole benchmark; writes peer.json and peer.png into out_folder; returns the results."""
     from .chart import chart
-    from .startup import control_to_pixels, first_frame
+    from .startup import control_to_pixels, first_frame, first_frame_single_file
     folder = Path(out_folder)
     folder.mkdir(parents=True, exist_ok=True)
     timing = QUICK if quick else FULL
@@ -188,6 +195,10 @@ def peer_command(quick, out_folder, three_build, three_version, variants=(), sta
         runs = 2 if quick else 5
         results["first_frame"] = first_frame(three_build, runs)
         results["control_to_pixels"] = control_to_pixels(three_build, 2 if quick else 7)
+        from ..bundle import bundle_command
+        from ...paths import OUTPUT
+        single = results["first_frame_single_file"] = first_frame_single_file(bundle_command(OUTPUT / "lighting-explorer.html"), runs)
+        print(f"time to first frame, the single file from file://: median {single['median_ms']:.0f} ms of {runs} cold starts", flush=True)
         ff = results["first_frame"]
         print(f"time to first frame: median {ff['median_ms']:.0f} ms of {runs} cold starts ("
               + ", ".join(f"{ff['phases_what'][k]} {v:.0f}" for k, v in ff["phases_median_ms"].items())

@@ -49,12 +49,20 @@ def scene(shape, detail, lighting, size):
 
 
 def points(quick=False):
-    """[{shape, detail, lighting, size, scene}], the order they are measured in."""
+    """[{shape, detail, lighting, size, scene, three_side}], the order they are measured in. The open
+    teapot twice: three.js's default FrontSide culls its back faces, which this page shades (so the
+    pictures differ where the inside shows), and "double", three.js drawing both sides with the
+    page's normals unflipped: the same picture as this page's."""
     if quick:
         combos, sizes = [("sphere", 3, "1 point")], (96,)
     else:
         combos = [("sphere", d, li) for d in SPHERE_DETAILS for li in LIGHTINGS] + \
                  [("teapot", TEAPOT_DETAIL, li) for li in LIGHTINGS]
         sizes = SIZES
-    return [{"shape": s, "detail": d, "lighting": li, "size": size, "scene": scene(s, d, li, size)}
-            for size in sizes for (s, d, li) in combos]
+    out = []
+    for size in sizes:
+        for (s, d, li) in combos:
+            for three_side in (("front", "double") if s == "teapot" else ("front",)):
+                out.append({"shape": s, "detail": d, "lighting": li, "size": size, "scene": scene(s, d, li, size),
+                            "three_side": three_side})
+    return out

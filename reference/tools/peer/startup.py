@@ -2,6 +2,7 @@
 frame, and a control change (a term's checkbox) to its pixels in the canvas."""
 import shutil
 import statistics
+from pathlib import Path
 
 from ..browser import CHROMIUM, CHROMIUM_ARGS
 from .server import PeerServer
@@ -104,6 +105,33 @@ def first_frame(three_build, runs):
             "second_tab_phases_median_ms": {name: statistics.median(p[name] for p in again_phases) for name, _ in PHASES},
             "what": "navigation start to main.js's first draw() of web/index.html, synchronised by a pixel read; "
                     "a fresh browser each run, viewport 1280x720"}
+
+
+def first_frame_single_file(bundle, runs):
+    """The single file of build.py bundle (`bundle`, a path) opened from file://, as by double-click:
+    each run a fresh browser; ms from navigation start to main.js's first frame, and its phases."""
+    from playwright.sync_api import sync_playwright
+    times, phases = [], []
+    with sync_playwright() as pw:
+        for _ in range(runs):
+            browser = _launch(pw)
+            try:
+                page = browser.new_page(viewport={"width": 1280, "height": 720})
+                page.goto(Path(bundle).resolve().as_uri())
+                page.wait_for_function(FIRST_FRAME, timeout=60000)
+                error = page.evaluate("window.lightingExplorer.error")
+                if error:
+                    raise RuntimeError(f"the single file reports an error: {error}")
+                marks = page.evaluate(MARKS)
+                times.append(marks["first-frame"])
+                phases.append(_phases(marks))
+            finally:
+                browser.close()
+    return {"median_ms": statistics.median(times), "runs_ms": times,
+            "phases_median_ms": {name: statistics.median(p[name] for p in phases) for name, _ in PHASES},
+            "phases_ms": phases,
+            "what": "navigation start to main.js's first draw() of the single file (build.py bundle) opened from file://, "
+                    "synchronised by a pixel read; a fresh browser each run, viewport 1280x720"}
 
 
 def control_to_pixels(three_build, toggles):

@@ -122,8 +122,10 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;
   }
-  // While the animation plays the URL waits: it is written once, when it pauses (view/animation.js).
-  const writeUrlSoon = () => { clearTimeout(timer); if (!store.ui.playing) timer = setTimeout(writeUrl, 50); };
+  // While the animation plays the URL waits: it is written once, when it pauses (view/animation.js);
+  // while something is dragged, once it has stood still a while (on a loaded machine a write of the
+  // address, a call to the browser's own process, costs a frame's time or more).
+  const writeUrlSoon = () => { clearTimeout(timer); if (!store.ui.playing) timer = setTimeout(writeUrl, frame.moving ? 400 : 50); };
 
   // A hash typed or pasted into the address bar (not the one this page wrote).
   // The hash is read from the event, not from the address bar: a write of this page's own, due

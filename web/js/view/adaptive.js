@@ -25,12 +25,12 @@ export function scaleFor(ms, scale, budget = FRAME_BUDGET_MS) {
 export function createAdaptive({ enabled, onRest }) {
   let timer = 0, scale = 1, known = false;
   function moved() {
-    if (!enabled()) return;
     clearTimeout(timer);
     timer = setTimeout(() => { timer = 0; onRest(); }, REST_MS);
   }
   return {
     moved,
+    get moving() { return timer !== 0; },   // whatever the setting: something moved REST_MS ago or less
     // The scale to draw at now: 1 at rest.
     get scale() { return timer && enabled() ? (known ? scale : 0.5) : 1; },
     // A frame of `ms` (the timer's sample) drawn at `drawnScale`.

@@ -139,6 +139,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   return {
     request, drawNow, flush, applyLayout,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
+    get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
     get frameTime() { return timer && { ...timer.reading, panels: last.panels.length, reduced: last.reduced }; },
     get renderer() { return renderer; },

@@ -66,7 +66,11 @@ function light(l) {
   return out;
 }
 
-export async function makeSide(canvas, scene, mesh) {
+// variants: ["double"]: both sides drawn (THREE.DoubleSide) with the mesh's normals as they are on
+// either side, as this page draws the open teapot (three.js would flip them on a back face), so
+// that both renderers draw the same picture; else three.js's default FrontSide, which culls.
+export async function makeSide(canvas, scene, mesh, variants = []) {
+  const double = variants.includes("double");
   // The page's canvas attributes (web/js/gl/renderer.js).
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, alpha: true, premultipliedAlpha: false });
   renderer.setPixelRatio(1);
@@ -76,6 +80,12 @@ export async function makeSide(canvas, scene, mesh) {
   const world = new THREE.Scene();
   const m = scene.material;
   const material = new THREE.MeshPhongMaterial({ color: rgb(m.diffuse), specular: rgb(m.specular), shininess: m.shininess, emissive: rgb(m.emission) });
+  if (double) {
+    material.side = THREE.DoubleSide;
+    const begin = THREE.ShaderChunk.normal_fragment_begin.replace("gl_FrontFacing ? 1.0 : - 1.0", "1.0");
+    if (begin === THREE.ShaderChunk.normal_fragment_begin) throw new Error("three.js's normal_fragment_begin has no faceDirection to unflip");
+    material.onBeforeCompile = (shader) => { shader.fragmentShader = shader.fragmentShader.replace("#include <normal_fragment_begin>", begin); };
+  }
   const object = new THREE.Mesh(geometry(scene, mesh), material);
   const t = scene.transform;
   object.position.set(...t.translate);
@@ -97,5 +107,6 @@ export async function makeSide(canvas, scene, mesh) {
   camera.up.set(...c.up);
   camera.lookAt(...c.target);
   const triangles = object.geometry.index ? object.geometry.index.count / 3 : object.geometry.attributes.position.count / 3;
-  return { gl: renderer.getContext(), frame: () => renderer.render(world, camera), triangles, version: `three.js r${THREE.REVISION}`, mesh: note };
+  const mesh_ = double ? `${note}; both sides drawn (DoubleSide), normals not flipped on back faces` : note;
+  return { gl: renderer.getContext(), frame: () => renderer.render(world, camera), triangles, version: `three.js r${THREE.REVISION}`, mesh: mesh_ };
 }

@@ -1,0 +1,114 @@
+"""Frames while something moves (web/js/view/adaptive.js): the intervals between the page's drawn
+frames during a scripted orbit (a real mouse drag on the view), a light's handle dragged and the
+animation, at a projector's 1280x720 and a tablet's 820x1180, with adaptive resolution on and off
+(the setting `adapt`, #adapt=0), in one browser, one after the other; with the machine's load
+before and after. A benchmark's figures, never a test's: a busy machine moves them."""
+import os
+import statistics
+import time
+
+from ..paths import SCENES
+from .browser import Browser
+
+SIZES = [(1280, 720), (820, 1180)]
+MOVES = 40                 # pointer moves of a drag, PIXELS apart
+PIXELS = 6
+ANIMATION_S = 3.0
+
+# Each drawn frame's time and its reduced size (#frame-time is written after every frame: panels/speed.js).
+WATCH = """() => {
+  const box = document.querySelector('#frame-time');
+  window.motionFrames = [];
+  new MutationObserver(() => window.motionFrames.push([performance.now(), box.dataset.reduced || ''])).observe(
+    box, { childList: true, characterData: true, subtree: true, attributes: true, attributeFilter: ['data-ms'] });
+}"""
+
+
+def _figures(frames, wall_s):
+    """{frames, fps, median_ms, p90_ms, worst_ms, reduced (the sizes seen), wall_s} of [[t_ms, reduced]]."""
+    times = sorted({round(t, 3) for t, _ in frames})
+    gaps = [b - a for a, b in zip(times, times[1:])]
+    if not gaps:
+        return {"frames": len(times), "fps": None, "median_ms": None, "p90_ms": None, "worst_ms": None,
+                "reduced": sorted({r for _, r in frames if r}), "wall_s": wall_s}
+    gaps.sort()
+    median = statistics.median(gaps)
+    return {"frames": len(times), "fps": 1000 / median, "median_ms": median, "p90_ms": gaps[int(0.9 * (len(gaps) - 1))],
+            "worst_ms": gaps[-1], "reduced": sorted({r for _, r in frames if r}), "wall_s": wall_s}
+
+
+def _drag(page, x, y):
+    """A real mouse drag from (x, y), MOVES moves right and a little down: its wall time in seconds."""
+    page.mouse.move(x, y)
+    page.mouse.down()
+    t0 = time.perf_counter()
+    for i in range(1, MOVES + 1):
+        page.mouse.move(x + i * PIXELS, y + i * PIXELS / 4)
+    page.mouse.up()
+    return time.perf_counter() - t0
+
+
+def _run(page, motion):
+    """The frames of one motion on the page as it is open: _figures()."""
+    page.evaluate(WATCH)
+    view = page.locator("#view").bounding_box()
+    if motion == "orbit":
+        wall = _drag(page, view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.5)
+    elif motion == "light":
+        handle = page.locator('.gizmo[data-light="0"][data-role="main"]')
+        if not handle.count():
+            return None
+        b = handle.bounding_box()
+        wall = _drag(page, b["x"] + b["width"] / 2, b["y"] + b["height"] / 2)
+    else:                                   # the animation: its key, p, twice
+        page.locator("#view").focus()
+        t0 = time.perf_counter()
+        page.keyboard.press("p")
+        page.wait_for_timeout(ANIMATION_S * 1000)
+        page.keyboard.press("p")
+        wall = time.perf_counter() - t0
+    frames = page.evaluate("window.motionFrames")
+    page.wait_for_timeout(500)              # at rest again
+    return _figures(frames, wall)
+
+
+def measure(quick=False):
+    """{machine_load_before, machine_load_after, cpus, sizes: {"WxH": {motion: {"on": figures, "off":
+    figures, "fps_ratio": on / off}}}, what}; quick: 1280x720 and the orbit alone."""
+    sizes = SIZES[:1] if quick else SIZES
+    motions = ["orbit"] if quick else ["orbit", "light", "animation"]
+    out = {"machine_load_before": os.getloadavg(), "cpus": os.cpu_count(), "sizes": {}}
+    with Browser(SCENES) as b:
+        for w, h in sizes:
+            b.page.set_viewport_size({"width": w, "height": h})
+            by_motion = {}
+            for adapt in ("on", "off"):
+                for motion in motions:
+                    b.page.goto("about:blank")
+                    b.page.goto(b.url + "index.html" + ("" if adapt == "on" else "#adapt=0"))
+                    b.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+                    b.page.wait_for_timeout(700)          # the first frames' timer samples
+                    by_motion.setdefault(motion, {})[adapt] = _run(b.page, motion)
+            for motion, r in by_motion.items():
+                on, off = r.get("on"), r.get("off")
+                r["fps_ratio"] = on["fps"] / off["fps"] if on and off and on["fps"] and off["fps"] else None
+            out["sizes"][f"{w}x{h}"] = by_motion
+    out["machine_load_after"] = os.getloadavg()
+    out["what"] = (f"intervals between drawn frames of the default page (index.html) in headless Chromium (SwiftShader): "
+                   f"a mouse drag of {MOVES} moves {PIXELS} px apart on the view (orbit) and on light 0's handle, "
+                   f"and {ANIMATION_S:.0f} s of the animation; adaptive resolution on, and off (#adapt=0); "
+                   f"fps = 1000 / the median interval; wall_s: the scripted motion's wall time")
+    return out
+
+
+def summary(m):
+    """Lines for the console: each size and motion, on against off."""
+    lines = [f"load {m['machine_load_before'][0]:.2f} before, {m['machine_load_after'][0]:.2f} after ({m['cpus']} cpus)"]
+    for size, by_motion in m["sizes"].items():
+        for motion, r in by_motion.items():
+            def one(f):
+                return "n/a" if not f or not f["fps"] else (f"{f['fps']:.1f} fps (median {f['median_ms']:.0f} ms, worst "
+                                                           f"{f['worst_ms']:.0f} ms, {f['wall_s']:.1f} s wall)")
+            ratio = f" ratio {r['fps_ratio']:.2f}" if r.get("fps_ratio") else ""
+            lines.append(f"{size} {motion}: adaptive {one(r.get('on'))}; off {one(r.get('off'))};{ratio}")
+    return lines
