@@ -89,6 +89,10 @@ def test_bench_json_is_complete(bench):
     assert len(ft["readouts_ms"]) == len(ft["synchronised_runs_ms"]) == 7 and ft["readout_ms"] > 0 and ft["synchronised_ms"] > 0
     assert ft["within"] == (abs(ft["readout_ms"] - ft["synchronised_ms"]) <= 0.25 * ft["synchronised_ms"])
     assert "frame-time readout (" in stdout
+    # frames while something moves: the orbit at 1280x720 with adaptive resolution on and off, both drawn
+    mo = b["motion"]["sizes"]["1280x720"]["orbit"]
+    assert mo["on"]["frames"] > 1 and mo["off"]["frames"] > 1 and mo["off"]["reduced"] == []
+    assert len(b["motion"]["machine_load_before"]) == 3 and "1280x720 orbit: adaptive" in stdout
 
 
 @pytest.mark.gl

@@ -15,12 +15,18 @@ MOVES = 40                 # pointer moves of a drag, PIXELS apart
 PIXELS = 6
 ANIMATION_S = 3.0
 
-# Each drawn frame's time and its reduced size (#frame-time is written after every frame: panels/speed.js).
+# Each drawn frame's time and, where it was drawn smaller, its size: the renderer's draw() wrapped
+# (one panel per frame on the default page; the renderer's `into` is the smaller picture, else null).
 WATCH = """() => {
-  const box = document.querySelector('#frame-time');
+  const r = window.lightingExplorer.renderer;
   window.motionFrames = [];
-  new MutationObserver(() => window.motionFrames.push([performance.now(), box.dataset.reduced || ''])).observe(
-    box, { childList: true, characterData: true, subtree: true, attributes: true, attributeFilter: ['data-ms'] });
+  if (!r.motionDraw) {
+    r.motionDraw = r.draw;
+    r.draw = function (...args) {
+      window.motionFrames.push([performance.now(), this.into ? `${this.into.w}x${this.into.h}` : '']);
+      return this.motionDraw(...args);
+    };
+  }
 }"""
 
 

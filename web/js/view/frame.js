@@ -86,16 +86,19 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
     timer.begin();
     if (k < 1) renderer.drawInto([dw, dh]);
-    // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
-    const whole = drawn.length === 1 && drawn[0].scissor.every((v, i) => v === [0, 0, dw, dh][i]);
-    if (!whole) renderer.clear(store.scene.image.background);
-    for (const p of drawn) {
-      const key = meshes.ensure(renderer, p.scene);
-      const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
-      if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
-      if (list.length === 1) last.uniforms = values;
+    try {
+      // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
+      const whole = drawn.length === 1 && drawn[0].scissor.every((v, i) => v === [0, 0, dw, dh][i]);
+      if (!whole) renderer.clear(store.scene.image.background);
+      for (const p of drawn) {
+        const key = meshes.ensure(renderer, p.scene);
+        const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
+        if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
+        if (list.length === 1) last.uniforms = values;
+      }
+    } finally {
+      if (k < 1) renderer.present();     // the canvas drawn into again, whatever failed
     }
-    if (k < 1) renderer.present();
     timer.end();
     last.panels = list;
     last.reduced = k < 1 ? { w: dw, h: dh } : null;
