@@ -3,6 +3,7 @@ frames during a scripted orbit (a real mouse drag on the view), a light's handle
 animation, at a projector's 1280x720 and a tablet's 820x1180, with adaptive resolution on and off
 (the setting `adapt`, #adapt=0), in one browser, one after the other; with the machine's load
 before and after. A benchmark's figures, never a test's: a busy machine moves them."""
+import math
 import os
 import statistics
 import time
@@ -39,7 +40,7 @@ def _figures(frames, wall_s):
                 "reduced": sorted({r for _, r in frames if r}), "wall_s": wall_s}
     gaps.sort()
     median = statistics.median(gaps)
-    return {"frames": len(times), "fps": 1000 / median, "median_ms": median, "p90_ms": gaps[int(0.9 * (len(gaps) - 1))],
+    return {"frames": len(times), "fps": 1000 / median, "median_ms": median, "p90_ms": gaps[math.ceil(0.9 * (len(gaps) - 1))],
             "worst_ms": gaps[-1], "reduced": sorted({r for _, r in frames if r}), "wall_s": wall_s}
 
 
