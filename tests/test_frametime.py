@@ -14,9 +14,10 @@ def test_frame_time_readout_names_its_method_in_italian(browser):
       const until = performance.now() + 1300;
       while (performance.now() < until) { window.lightingExplorer.draw(); await new Promise(requestAnimationFrame); }
     }""")
-    browser.page.wait_for_function("document.querySelector('#frame-time').textContent.includes('fotogrammi/s')")
-    method = browser.page.evaluate("document.querySelector('#frame-time').dataset.method")
-    text = browser.page.locator("#frame-time").text_content()
+    # the text and its method read together, when it shows a rate: on a loaded machine (frames over a
+    # second apart) the readout's once-a-second update says "fermo" again between two separate reads
+    method, text = browser.page.wait_for_function("""() => { const box = document.querySelector('#frame-time');
+      return box.textContent.includes('fotogrammi/s') && [box.dataset.method, box.textContent]; }""").json_value()
     words = {"gpu": "misurato dalla GPU", "sync": "tempo reale sincronizzato"}      # the page opens in Italian
     assert words[method] in text and "fotogrammi/s" in text, text
 
