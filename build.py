@@ -28,6 +28,9 @@ STAMP = VENV / ".requirements.sha256"
 # browser (the tests, the report, --engine browser).
 GL_PACKAGES = ["libegl-mesa0", "libgl1-mesa-dri", "libegl1", "libgles2"]
 BROWSER_PACKAGES = ["chromium"]
+# Firefox ESR and WebKitGTK (Safari's engine) for tests/test_engines.py, under an X display of their
+# own; geckodriver is built by cargo into ~/.cache/lighting-explorer/ (reference/tools/engines.py).
+ENGINE_PACKAGES = ["firefox-esr", "webkit2gtk-driver", "xvfb"]
 # three.js, for the peer benchmark alone (bench --peer): pinned, installed by npm into a folder
 # git ignores, served only by the benchmark's own server; never part of the page.
 THREE_PIN = "three@0.187.0"
@@ -111,6 +114,22 @@ def ensure_debian(browser=True):
         missing.remove("chromium")   # a chromium from elsewhere will do
     if missing:
         apt_install(missing)
+
+
+def ensure_engines():
+    """Firefox ESR, WebKitGTK and Xvfb (apt), and geckodriver (built once, cached outside the clone)."""
+    missing = [pkg for pkg in ENGINE_PACKAGES if not debian_installed(pkg)]
+    if missing:
+        apt_install(missing)
+    sys.path.insert(0, str(ROOT))
+    from reference.tools.engines import GECKODRIVER, ensure_geckodriver
+    if not GECKODRIVER.exists():
+        if shutil.which("cargo") is None and is_root():
+            apt_install(["cargo"])
+        say("building geckodriver once for this machine (8-18 minutes)")
+        if shutil.which("cargo") is None or not ensure_geckodriver(run):
+            fail(f"cannot build geckodriver into {GECKODRIVER.parent}: install Rust (https://rustup.rs), "
+                 "then run build.py test again", 3)
 
 
 def three_build():
@@ -210,6 +229,7 @@ def cmd_bench_peer(args):
 
 def cmd_test(args):
     ensure_debian()     # axe-core (npm) is installed by the accessibility test itself, where it runs
+    ensure_engines()
     # The whole suite, unless the arguments name tests of their own (a file, a folder, file::test).
     names_tests = any(not a.startswith("-") and (ROOT / a.split("::")[0]).exists() for a in args.pytest_args)
     where = [] if names_tests else [str(ROOT / "tests")]

@@ -32,6 +32,8 @@ SERVER = {}       # "url": where the session's browser finds web/ (the `browser`
 PAGE_LOADS = {}   # "session": the pages the session's browser loaded, for the summary at the end
 MARKERS = {"browser": "draws in headless Chromium (the `browser` or `page` fixture; the `peer` fixture's "
                       "benchmark too, which also installs three.js with npm)",
+           "firefox": "draws in Firefox ESR under Xvfb (tests/test_engines.py; geckodriver built once by build.py test)",
+           "webkit": "draws in WebKitGTK, Safari's engine, under Xvfb (tests/test_engines.py)",
            "gl": "draws through EGL: the app's shaders or the reference's visibility (the `egl` or "
                  "`app_renderer` fixture; marked by hand where a build.py command does it)"}
 MARKED_BY = {"browser": {"browser", "peer"}, "gl": {"egl", "app_renderer"}}
@@ -82,6 +84,15 @@ def browser():
         SERVER["url"] = b.url
         yield b
     PAGE_LOADS["session"] = b.loads
+
+
+@pytest.fixture(scope="session")
+def xvfb():
+    """The X display (":N") of an Xvfb started for the session and stopped at its end: Firefox and
+    WebKitGTK draw WebGL2 only on one (tests/test_engines.py)."""
+    from reference.tools.engines import Xvfb
+    with Xvfb() as display:
+        yield display
 
 
 @pytest.fixture(scope="session")
