@@ -17,8 +17,11 @@ const DRAWN = ["scene", "frozen", ...redrawnBy("frame")];
 export const panelDefines = (p) => shaderDefines(p.scene, true).concat(p.defines);
 
 // The GPU's name as WebGL tells it, shortened: "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device
-// (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)".
+// (Subzero) (0x0000C0DE)), SwiftShader driver)" -> "SwiftShader Device (Subzero)"; Firefox's class
+// of renderer kept whole: "llvmpipe, or similar" -> "llvmpipe (or similar)".
 export function shortRendererName(full) {
+  const similar = full.match(/^(.+), or similar$/);
+  if (similar) return `${shortRendererName(similar[1])} (or similar)`;
   let s = full.replace(/^ANGLE \((.*)\)$/, "$1");
   const parts = s.split(/,\s*(?![^()]*\))/);            // commas outside parentheses
   s = parts.length > 1 ? parts[1] : parts[0];
@@ -27,10 +30,17 @@ export function shortRendererName(full) {
   return (api ? api[1] : s) || full;
 }
 
-function rendererName(gl) {
+// The renderer's name, honestly: gl.RENDERER where it names the GPU (Firefox, which deprecates the
+// debug extension), else the debug extension's, except WebKit's "Apple GPU", which it says of every
+// GPU: off Apple's machines WebKit's own "WebKit WebGL" is the true answer.
+const GENERIC = ["WebKit WebGL", "Mozilla"];
+export function rendererName(gl) {
+  const plain = gl.getParameter(gl.RENDERER);
+  if (plain && !GENERIC.includes(plain)) return shortRendererName(plain);
   const dbg = gl.getExtension("WEBGL_debug_renderer_info");
-  if (!dbg) return "WebGL2";
-  return shortRendererName(gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL));
+  const full = dbg && gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL);
+  if (!full || (full === "Apple GPU" && !/Mac|iPhone|iPad/.test(navigator.platform))) return plain || "WebGL2";
+  return shortRendererName(full);
 }
 
 // onError(e) for a frame that failed; onLost(), onRestored() for the WebGL context. Throws
