@@ -226,7 +226,7 @@ def pytest_terminal_summary(terminalreporter):
     if PAGE_LOADS or by_commands:
         terminalreporter.write_line(f"page loads: {PAGE_LOADS.get('session', 0)} by the tests' browser, "
                                     f"{by_commands} by build.py commands")
-    for engine in ("app", "specialized", "browser", "controls"):
+    for engine in ("app", "specialized", "browser", "controls", "firefox", "webkit"):
         figs = {s: f for (e, s), f in FIGURES.items() if e == engine and "max_error" in f}
         if not figs:
             continue
