@@ -32,9 +32,7 @@ def engines(xvfb):
     started = {}
 
     def get(name):
-        if name not in started:
-            for other in list(started):            # one engine at a time: memory on a small machine
-                started.pop(other).__exit__(None, None, None)
+        if name not in started:               # both kept open: the tests come engine by engine, test by test
             started[name] = EnginePage(name, xvfb).__enter__()
         return started[name]
     yield get
@@ -79,6 +77,13 @@ def test_pagedown_walks_the_whole_lesson(engines, engine, _):
     assert page.errors() == []
 
 
+def shown(page):
+    """The page as the last test left it (any step or scene: one page load fewer), else opened."""
+    if not page.js("return !!(window.lightingExplorer && window.lightingExplorer.ready)"):
+        assert page.open() is None
+    return page
+
+
 def luminance(rgb):
     c = np.asarray(rgb[:3], float) / 255
     c = np.where(c <= 0.03928, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
@@ -96,9 +101,7 @@ def test_a_select_reads_in_every_engine(engines, engine, _):
     AA), in the pixels (WebKit drew its native box light grey on white whatever the page said)
     and in the computed colours; the page declares its colour scheme."""
     from PIL import Image
-    page = engines(engine)
-    SCENE_DOCUMENT.pop(engine, None)
-    assert page.open("#lang=it") is None
+    page = shown(engines(engine))
     # the window's screenshot, cut to the select (WebKit's element screenshot comes back black)
     x, y, w, h = page.js("""const r = document.querySelector('#view-mode').getBoundingClientRect(), d = devicePixelRatio;
         return [r.x, r.y, r.width, r.height].map((v) => Math.round(v * d));""")
@@ -122,9 +125,7 @@ def test_a_select_reads_in_every_engine(engines, engine, _):
 def test_the_renderer_is_named_honestly(engines, engine, _):
     """Firefox: its own gl.RENDERER ("llvmpipe, or similar"), never the deprecated debug extension,
     named whole; WebKit: not "Apple GPU" on a machine that has none (it names every GPU so)."""
-    page = engines(engine)
-    SCENE_DOCUMENT.pop(engine, None)
-    assert page.open() is None
+    page = shown(engines(engine))
     name, asked = page.driver.execute_async_script("""const done = arguments[0];
         import('./js/view/frame.js').then(({ rendererName }) => {
           const gl = document.createElement('canvas').getContext('webgl2');

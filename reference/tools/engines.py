@@ -74,7 +74,7 @@ class Xvfb:
 def start_driver(engine, display):
     """A Selenium driver for `engine` ("firefox" or "webkit") on the X display `display`."""
     from selenium import webdriver
-    env = {"DISPLAY": display}
+    env = {**os.environ, "DISPLAY": display}
     if engine == "firefox":
         from selenium.webdriver.firefox.options import Options
         from selenium.webdriver.firefox.service import Service
