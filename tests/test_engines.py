@@ -113,6 +113,7 @@ def test_a_select_reads_in_every_engine(engines, engine, _):
     ink = max(colours, key=lambda c: contrast(c, background))
     (OUTPUT / "screenshots").mkdir(parents=True, exist_ok=True)
     Image.fromarray(shot).save(OUTPUT / "screenshots" / f"select-{engine}.png")
+    Image.fromarray(window).save(OUTPUT / "screenshots" / f"engine-{engine}.png")     # to look at
     assert contrast(ink, background) >= 4.5, (engine, background, ink)
     assert page.js("return getComputedStyle(document.documentElement).colorScheme") == "dark"
     style = page.js("const s = getComputedStyle(document.querySelector('#view-mode')); return [s.color, s.backgroundColor]")
