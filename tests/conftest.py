@@ -30,13 +30,13 @@ def page_address(path):
 FIGURES = {}   # (engine, scene) -> figures, for the summary at the end
 SERVER = {}       # "url": where the session's browser finds web/ (the `browser` fixture sets it)
 PAGE_LOADS = {}   # "session": the pages the session's browser loaded, for the summary at the end
-MARKERS = {"browser": "draws in headless Chromium (the `browser` or `page` fixture; the `peer` fixture's "
-                      "benchmark too, which also installs three.js with npm)",
+MARKERS = {"browser": "draws in a browser: headless Chromium (the `browser` or `page` fixture; the `peer` fixture's "
+                      "benchmark too, which also installs three.js with npm), Firefox or WebKit (the `xvfb` fixture)",
            "firefox": "draws in Firefox ESR under Xvfb (tests/test_engines.py; geckodriver built once by build.py test)",
            "webkit": "draws in WebKitGTK, Safari's engine, under Xvfb (tests/test_engines.py)",
            "gl": "draws through EGL: the app's shaders or the reference's visibility (the `egl` or "
                  "`app_renderer` fixture; marked by hand where a build.py command does it)"}
-MARKED_BY = {"browser": {"browser", "peer"}, "gl": {"egl", "app_renderer"}}
+MARKED_BY = {"browser": {"browser", "peer", "xvfb"}, "gl": {"egl", "app_renderer"}}
 
 
 def pytest_configure(config):

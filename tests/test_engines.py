@@ -71,8 +71,13 @@ def test_pagedown_walks_the_whole_lesson(engines, engine, _):
         assert page.hook("scene")["mesh"]["shape"] == json.loads((LESSON_FILE.parent / STEPS[n - 1]["scene"])
                                                                  .read_text())["mesh"]["shape"]
         assert page.js("return document.querySelector('#lesson-title').textContent").startswith(f"{n}. ")
-        ActionChains(page.driver).send_keys(Keys.PAGE_DOWN).perform()
-    page.wait(f"window.lightingExplorer.step === {len(STEPS)}")     # the last step stays the last
+        if n == len(STEPS):
+            break
+        for _press in range(20):       # a step's parts first (its questions and answers), then the next step
+            ActionChains(page.driver).send_keys(Keys.PAGE_DOWN).perform()
+            if page.hook("step") != n:
+                break
+    assert page.hook("step") == len(STEPS)
     assert page.hook("error") is None
     assert page.errors() == []
 
