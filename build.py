@@ -8,6 +8,7 @@
     python3 build.py bench --peer [--quick] [--out DIR]       this page's renderer against three.js
     python3 build.py test [PYTEST ARGS ...]                   set everything up, then run pytest
     python3 build.py bundle [--out output/lighting-explorer.html]   the page as one file, for file://
+    python3 build.py lesson check LESSON.json [--lang en|it]  a lecturer's lesson: one line per mistake
 
 Only the standard library is imported up here, so that `serve` works on a bare machine; the
 other commands re-run themselves inside .venv/, which they create from requirements.txt.
@@ -208,6 +209,17 @@ def cmd_bench_peer(args):
     peer_command(args.quick, out, build, f"three.js {version}")
 
 
+def cmd_lesson(args):
+    """A lesson file checked (reference/lesson.py): one line per mistake, in English or Italian."""
+    from reference.lesson import lesson_check_lines
+    lines, fine = lesson_check_lines(args.file, args.lang)
+    for line in lines:
+        print(f"build.py: error: {line}", file=sys.stderr, flush=True)
+    if not lines:
+        say(fine)
+    return 1 if lines else 0
+
+
 def cmd_test(args):
     ensure_debian()     # axe-core (npm) is installed by the accessibility test itself, where it runs
     # The whole suite, unless the arguments name tests of their own (a file, a folder, file::test).
@@ -244,6 +256,11 @@ def parser():
     b.add_argument("--out", help="folder for the JSON and the charts (default web/bench/, the committed results; "
                                  "with --quick output/bench/ or output/peer-quick/, so that a quick run never replaces them)")
     b.set_defaults(func=cmd_bench, needs_venv=True)
+    les = sub.add_parser("lesson", help="check a lesson file (docs/lesson-format.md): one line per mistake")
+    les.add_argument("action", choices=["check"])
+    les.add_argument("file")
+    les.add_argument("--lang", choices=["en", "it"], default="en", help="the language of the lines (default en)")
+    les.set_defaults(func=cmd_lesson, needs_venv=True)
     t = sub.add_parser("test", help="set up everything, then run the test suite (more arguments go to pytest)")
     t.set_defaults(func=cmd_test, needs_venv=True)
     return p

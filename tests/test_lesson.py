@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import click_pixel, clicker_next, open_at, pixels, state
+from helpers import click_pixel, clicker_next, open_at, pixels, run_here, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.scene import load_scene
 
@@ -198,6 +198,9 @@ def free_port():
         return s.getsockname()[1]
 
 
+COPY = {}     # "root": the folder static_copy serves (a copy of web/)
+
+
 @pytest.fixture(scope="module")
 def static_copy(tmp_path_factory):
     """A copy of web/ served by `python3 -m http.server`, nothing else."""
@@ -207,6 +210,7 @@ def static_copy(tmp_path_factory):
     server = subprocess.Popen([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"],
                               cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     url = f"http://127.0.0.1:{port}/"
+    COPY["root"] = root
     for _ in range(100):
         try:
             urllib.request.urlopen(url, timeout=1).close()
@@ -1081,3 +1085,186 @@ def test_the_probe_speaks_of_n_only_where_something_is_specular(open_page):
     page.wait_for_function("window.lightingExplorer.step === 5")
     assert click_pixel(page, w // 8, h // 2) is not None          # the first sphere, n = 1
     assert re.search(r"(?<![A-Za-z])n=1,", re.sub(r"\s+", "", page.locator("#probe-values").text_content()))
+
+
+# ---------------------------------------------------------------------------------------------
+# The lecturer's own lessons: ?lesson=URL, "add this view as a step", build.py lesson check
+
+def own_step(scene, title, caption, **more):
+    """A step of a lecturer's lesson (docs/lesson-format.md): scene (a file name beside the lesson,
+    or the scene itself), title and caption in both languages."""
+    return {"scene": scene, "title": {"it": title[0], "en": title[1]},
+            "caption": {"it": caption[0], "en": caption[1]}, "ui": {"view": "single"}, "panel": None,
+            "controls": [], **more}
+
+
+def write_own_lesson(folder, steps, scenes=("all-terms.json", "flat-teapot.json")):
+    """lesson.json of `steps` in `folder`, with the golden scenes `scenes` copied beside it."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in scenes:
+        shutil.copy(SCENES / name, folder / name)
+    (folder / "lesson.json").write_text(json.dumps({"steps": steps}, ensure_ascii=False, indent=2), "utf-8")
+    return folder / "lesson.json"
+
+
+TWO_STEPS = [own_step("all-terms.json", ("Tutti i termini", "All the terms"), ("Ambiente, diffusa, speculare.", "Ambient, diffuse, specular.")),
+             own_step("flat-teapot.json", ("La teiera piatta", "The flat teapot"), ("Una normale per faccia.", "One normal a face."),
+                      ui={"view": "split", "compare": "flat-fragment"}, panel="equation", controls=["shading"],
+                      notes={"it": "Chiedete alla classe.", "en": "Ask the room."})]
+
+
+def golden(name):
+    scene = load_scene(SCENES / name)
+    scene.pop("name")
+    return scene
+
+
+def open_own(browser, url, address):
+    page = browser.page
+    page.set_viewport_size({"width": 1280, "height": 720})
+    page.goto("about:blank")
+    page.goto(url + "index.html" + address)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    return page
+
+
+def test_an_own_lesson_opens_by_link_and_pagedown_walks_it(browser, static_copy):
+    """?lesson=mine/lesson.json (relative to the page; its scenes relative to it): the lecturer's two
+    steps, not the built-in lesson's twelve, each with its scene, words and view; PageDown steps."""
+    write_own_lesson(COPY["root"] / "mine", TWO_STEPS)
+    browser.console_errors.clear()
+    page = open_own(browser, static_copy, "?lesson=mine/lesson.json")
+    assert hook(page, "error") is None and hook(page, "step") == 1
+    assert len(hook(page, "lesson")) == 2
+    assert hook(page, "scene") == golden("all-terms.json")
+    assert page.locator("#lesson-title").inner_text() == "1. Tutti i termini"
+    assert page.locator("#lesson-count").inner_text().endswith("2")
+    clicker_next(page)
+    assert hook(page, "step") == 2 and hook(page, "scene") == golden("flat-teapot.json")
+    assert page.locator("#lesson-title").inner_text() == "2. La teiera piatta"
+    assert hook(page, "ui")["view"] == "split" and hook(page, "ui")["compare"] == "flat-fragment"
+    assert page.locator("#lesson-figure #equation").count() == 1       # the step's panel beside its caption
+    page.screenshot(path=str(SCREENSHOTS / "own-lesson-it.png"))
+    assert browser.console_errors == []
+
+
+def test_an_own_lesson_with_a_broken_step_opens_the_rest_and_says_which_and_why(browser, static_copy):
+    """Step 2 of three names a panel the page has not and step 3 a scene file that is not there: the
+    page says so (the step, the key, the value) and opens step 1 alone, in English and in Italian."""
+    broken = [TWO_STEPS[0], {**TWO_STEPS[1], "panel": "teapots"}, {**TWO_STEPS[1], "scene": "nowhere.json"}]
+    write_own_lesson(COPY["root"] / "broken", broken)
+    for lang, words in (("en", ("step 2", "panel", '"teapots"', "step 3", "nowhere.json")),
+                        ("it", ("passo 2", "panel", '"teapots"', "passo 3", "nowhere.json"))):
+        browser.console_errors.clear()
+        page = open_own(browser, static_copy, f"?lesson=broken/lesson.json#lang={lang}")
+        assert hook(page, "step") == 1 and len(hook(page, "lesson")) == 1
+        assert hook(page, "scene") == golden("all-terms.json")
+        said = page.locator("#messages").inner_text()
+        for w in words:
+            assert w in said, (w, said)
+        assert said.count("\n") >= 1      # one line per broken step
+        assert browser.console_errors == []
+
+
+def test_a_lesson_that_is_not_there_or_not_a_lesson_is_said_and_the_page_opens(browser, static_copy):
+    (COPY["root"] / "notalesson.json").write_text('{"steps": 3}', "utf-8")
+    for address, word in (("?lesson=missing.json#lang=en", "missing.json"), ("?lesson=notalesson.json#lang=en", "steps"),
+                          ("?lesson=https://example.com/lesson.json#lang=en", "example.com")):
+        browser.console_errors.clear()
+        page = open_own(browser, static_copy, address)
+        assert hook(page, "step") is None and hook(page, "error") is not None
+        assert word in page.locator("#messages").inner_text()
+
+
+def test_add_this_view_as_a_step_builds_a_lesson_that_opens_by_link(browser, static_copy, tmp_path):
+    """In the drawer, "add this view as a step" twice (the scene, view and compare on screen, the title
+    and caption typed in its form), then the download; the file, put beside the page and opened
+    with ?lesson=, gives the same two steps: same scenes, views, words."""
+    browser.console_errors.clear()
+    page = open_own(browser, static_copy, "?scene=scenes/all-terms.json#lang=it")
+    drawer(page).click("#lesson-maker summary")
+    page.fill("#lesson-maker-title", "Tutti i termini")
+    page.fill("#lesson-maker-caption", "Guardate il riflesso.")
+    page.select_option("#lesson-maker-panel", "equation")
+    first = state(page)
+    page.click("#lesson-maker-add")
+    assert "1" in page.locator("#lesson-maker-count").inner_text()
+    page.screenshot(path=str(SCREENSHOTS / "lesson-maker-it.png"))
+    page.select_option('select[data-path="mesh.shape"]', "cube")
+    page.select_option("#view-mode", "split")
+    page.select_option("#compare", "phong-blinn")
+    page.fill("#lesson-maker-title", "Il cubo")
+    page.fill("#lesson-maker-caption", "Phong e Blinn-Phong.")
+    page.select_option("#lesson-maker-panel", "")
+    second = state(page)
+    assert second != first
+    page.click("#lesson-maker-add")
+    assert "2" in page.locator("#lesson-maker-count").inner_text()
+    with page.expect_download() as got:
+        page.click("#lesson-maker-download")
+    saved = COPY["root"] / "built" / "lesson.json"
+    saved.parent.mkdir(exist_ok=True)
+    got.value.save_as(saved)
+    assert run_here_check(saved) == 0          # what the page writes, build.py accepts
+    page = open_own(browser, static_copy, "?lesson=built/lesson.json#lang=it")
+    assert hook(page, "step") == 1 and len(hook(page, "lesson")) == 2
+    assert hook(page, "scene") == first
+    assert page.locator("#lesson-title").inner_text() == "1. Tutti i termini"
+    assert page.locator("#lesson-caption").inner_text().startswith("Guardate il riflesso.")
+    assert hook(page, "lesson")[0]["panel"] == "equation"
+    clicker_next(page)
+    assert hook(page, "scene") == second
+    assert page.locator("#lesson-title").inner_text() == "2. Il cubo"
+    assert hook(page, "ui")["view"] == "split" and hook(page, "ui")["compare"] == "phong-blinn"
+    assert browser.console_errors == []
+
+
+def run_here_check(path):
+    import build
+    try:
+        return build.main(["lesson", "check", str(path)]) or 0
+    except SystemExit as e:
+        return e.code
+
+
+def test_build_lesson_check_accepts_a_good_lesson_and_the_built_in_one(capsys, tmp_path):
+    good = write_own_lesson(tmp_path / "good", TWO_STEPS)
+    for path in (good, LESSON_FILE):
+        r = run_here(capsys, "lesson", "check", path)
+        assert r.returncode == 0, r.stderr
+        assert r.stderr == "" and str(path) in r.stdout
+
+
+def test_build_lesson_check_says_each_mistake_on_one_line_in_both_languages(capsys, tmp_path):
+    """A lesson with five mistakes: five lines, each naming the step and the key, in English and, with
+    --lang it, in Italian; exit status 1; never a traceback."""
+    bad = [TWO_STEPS[0],
+           {**TWO_STEPS[1], "panel": "teapots", "colour": 1},
+           {**TWO_STEPS[0], "scene": "nowhere.json", "title": {"de": "Alle Terme"}},
+           {**TWO_STEPS[0], "scene": {"lights": [{"type": "laser"}]}, "ui": {"view": "sideways"}}]
+    path = write_own_lesson(tmp_path / "bad", bad)
+    en = run_here(capsys, "lesson", "check", path)
+    it = run_here(capsys, "lesson", "check", path, "--lang", "it")
+    for r in (en, it):
+        assert r.returncode == 1 and "Traceback" not in r.stderr
+    lines = en.stderr.strip().splitlines()
+    assert len(lines) == 6, lines
+    assert all(line.startswith(f"build.py: error: {path}: step ") for line in lines), lines
+    for words in (("step 2", "panel", "teapots", "tennis"), ("step 2", "colour", "unknown"),
+                  ("step 3", "scene", "nowhere.json"), ("step 3", "title.de", "it, en"),
+                  ("step 4", "scene.lights[0].type", "laser"), ("step 4", "ui.view", "sideways", "single")):
+        assert sum(all(w in line for w in words) for line in lines) == 1, (words, lines)
+    it_lines = it.stderr.strip().splitlines()
+    assert len(it_lines) == 6 and all("passo" in line for line in it_lines), it_lines
+    assert it_lines != lines
+
+
+@pytest.mark.parametrize("text, word", [("{", "JSON"), ('{"steps": []}', "steps"), ('[1]', "steps")])
+def test_build_lesson_check_on_a_file_that_is_no_lesson(capsys, tmp_path, text, word):
+    path = tmp_path / "lesson.json"
+    path.write_text(text, "utf-8")
+    r = run_here(capsys, "lesson", "check", path)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and word in r.stderr
+    r = run_here(capsys, "lesson", "check", tmp_path / "absent.json")
+    assert r.returncode == 1 and "absent.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1
