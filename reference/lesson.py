@@ -4,6 +4,7 @@ starting at the step's key; a step's scene is a file beside the lesson or the sc
 its mistakes are the scene validator's, under "scene". web/js/lesson/lesson-check.js checks a step
 the same way and words it with the same words ("lessonError.<code>", "error.<code>").
 """
+import json
 from pathlib import Path
 
 from .contract import CONTRACT, load_words
@@ -115,9 +116,10 @@ def check_lesson(path):
     except (OSError, UnicodeDecodeError) as e:
         return [(None, {"path": [], "code": "cannot_read", "raw": True, "value": f"{e.__class__.__name__}: {e}",
                         "allowed": {"kind": "file"}})]
-    raw, errors = parse_text(text)
-    if errors:
-        return [(None, e) for e in errors]
+    try:
+        raw = json.loads(text)
+    except ValueError as e:
+        return [(None, {"path": [], "code": "not_json", "raw": True, "value": str(e), "allowed": {"kind": "json"}})]
     steps = raw.get("steps") if isinstance(raw, dict) else None
     if not isinstance(steps, list) or not steps:
         return [(None, _error(["steps"], "no_steps", steps, {"kind": "steps"}))]
@@ -160,5 +162,5 @@ def lesson_check_lines(path, lang="en"):
     found = check_lesson(path)
     lines = [f"{path}: {format_lesson_error(step, e, lang)}" for step, e in found]
     fine = "" if found else f"{path}: " + load_words(lang)["lessonError.none"].format(
-        n=len(parse_text(Path(path).read_text(encoding="utf-8-sig"))[0]["steps"]))
+        n=len(json.loads(Path(path).read_text(encoding="utf-8-sig"))["steps"]))
     return lines, fine

@@ -1163,7 +1163,8 @@ def test_an_own_lesson_with_a_broken_step_opens_the_rest_and_says_which_and_why(
         for w in words:
             assert w in said, (w, said)
         assert said.count("\n") >= 1      # one line per broken step
-        assert browser.console_errors == []
+        # the browser's own line for the scene file that is not there, and nothing else
+        assert [e for e in browser.console_errors if "404" not in e] == [], browser.console_errors
 
 
 def test_a_lesson_that_is_not_there_or_not_a_lesson_is_said_and_the_page_opens(browser, static_copy):

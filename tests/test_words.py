@@ -76,6 +76,8 @@ def table_keys():
         "allowed.": {k.split(".", 1)[1] for k in messages_codes if k.startswith("allowed.")},
         "meshError.": {k.split(".", 1)[1] for k in messages_codes if k.startswith("meshError.")},
         "meshWord.": {k.split(".", 1)[1] for k in messages_codes if k.startswith("meshWord.")},
+        # a lecturer's lesson's own mistakes (lesson/lesson-check.js, reference/lesson.py)
+        "lessonError.": {k.split(".", 1)[1] for k in messages_codes if k.startswith("lessonError.")},
     }
 
 

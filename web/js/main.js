@@ -24,6 +24,7 @@ import { createIo, readStart, validated } from "./scene/io.js";
 import { setupMeshOpen } from "./mesh/open.js";
 import { loadLesson, setupLesson, taughtAt } from "./lesson/lesson.js";
 import { setupPresenter } from "./lesson/presenter.js";
+import { setupLessonMaker } from "./lesson/lesson-maker.js";
 import { statusText } from "./ui/status-line.js";
 import { setupBlackout } from "./ui/blackout.js";
 import { fail, notify, reportProblems, setError, setMessageLanguage, setStatus } from "./ui/messages.js";
@@ -148,6 +149,7 @@ async function start() {
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
+  setupLessonMaker({ store, lesson: lessonBar, box: $("#lesson-maker") });
   const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
   const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open") });
   // The key table's actions and places that are not the store's own (ui/keys.js).

@@ -10,6 +10,7 @@ import { clone } from "../core/values.js";
 import { setModal } from "../ui/modal.js";
 import { toggleHelp } from "../ui/shortcuts.js";
 import { createQuestions } from "./questions.js";
+import { checkStep, error as mistake, formatLessonError } from "./lesson-check.js";
 
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
@@ -22,10 +23,14 @@ const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["
 const STEP_RESETS = keysWhere((s) => s.stepResets);
 
 // The lesson file and every step's scene, fetched and validated once (the steps then switch at
-// once, and a class can go on without the network): {steps: [{...step, scene}], problems}.
-// validator: a promise of validated(text, name) -> {scene, problems, unreadable} (scene/io.js); the
-// files download while it is still being made.
+// once, and a class can go on without the network): {steps: [{...step, scene}], own, problems}.
+// validator: a promise of validated(text, name) -> {scene, problems, errors, unreadable} (scene/io.js); the
+// files download while it is still being made. ?lesson=URL (relative to the page, on its host) is a
+// lecturer's own lesson (docs/lesson-format.md): its scenes relative to it, each step checked
+// (lesson/lesson-check.js) and a broken one left out with one message that says which and why.
 export async function loadLesson(validator) {
+  const asked = new URLSearchParams(location.search).get("lesson");
+  if (asked !== null) return loadOwnLesson(asked, validator);
   const problems = [];
   let steps = [];
   try {
@@ -51,6 +56,52 @@ export async function loadLesson(validator) {
   return { steps, problems };
 }
 
+// A lecturer's lesson at `asked` (relative to the page): its good steps, and a message per broken one.
+async function loadOwnLesson(asked, validator) {
+  const url = new URL(asked, location.href);
+  const said = (n, errors) => (lang) => `${asked}: ${errors.map((e) => formatLessonError(n, e, lang)).join("; ")}`;
+  if (url.origin !== location.origin) return { steps: [], own: true, problems: [said(null, [mistake([], "other_host", asked, {}, true)])] };
+  let raw;
+  try {
+    const response = await fetch(url);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    raw = await response.text();
+  } catch (e) {
+    return { steps: [], own: true, problems: [{ key: "lessonMissing", args: { reason: `${asked}: ${e.message}` } }] };
+  }
+  try { raw = JSON.parse(raw); } catch (e) {
+    return { steps: [], own: true, problems: [said(null, [mistake([], "not_json", e.message, { kind: "json" }, true)])] };
+  }
+  const listed = raw !== null && typeof raw === "object" ? raw.steps : undefined;
+  if (!Array.isArray(listed) || !listed.length) return { steps: [], own: true, problems: [said(null, [mistake(["steps"], "no_steps", listed, {})])] };
+  const panels = Object.keys(PANELS);
+  const texts = await Promise.all(listed.map((s) => {
+    if (s === null || typeof s !== "object") return null;
+    if (typeof s.scene !== "string" || !s.scene) return s.scene && typeof s.scene === "object" ? JSON.stringify(s.scene) : null;
+    const where = new URL(s.scene, url);
+    return fetch(where).then((r) => (r.ok ? r.text() : Promise.reject(new Error())))
+      .catch(() => ({ failed: mistake(["scene"], "no_scene_file", where.href, { kind: "scene" }, true) }));
+  }));
+  const validated = await validator;
+  const steps = [], problems = [];
+  listed.forEach((s, i) => {
+    const errors = checkStep(s, panels);
+    let scene = null;
+    if (texts[i] && texts[i].failed) errors.push(texts[i].failed);
+    else if (typeof texts[i] === "string") {
+      const r = validated(texts[i], "scene");
+      errors.push(...r.errors.map((e) => ({ ...e, path: ["scene", ...e.path] })));
+      scene = r.scene;
+    }
+    if (errors.length) problems.push(said(i + 1, errors));
+    else steps.push({ ...s, file: typeof s.scene === "string" ? s.scene : undefined, scene });
+  });
+  return { steps, own: true, problems };
+}
+
+// A step's words in `lang`, or in English, or in Italian (a lecturer's lesson may have one language).
+export const inLanguage = (words, lang) => words[lang] ?? words.en ?? words.it;
+
 // The settings a step opens with: its own, and the others as a page opens.
 export function stepSettings(lesson, n) {
   const step = lesson.steps[n - 1];
@@ -63,7 +114,8 @@ export function stepSettings(lesson, n) {
 // The parts of the equation the lesson has taught by step n (its steps' "teaches", in order; drawn
 // by panels/equation.js lessonEquation): {taught: up to step n, now: at step n}, null outside the lesson.
 export function taughtAt(lesson, n) {
-  if (!n || !lesson.steps[n - 1]) return null;
+  // (a lesson that says nothing of what it teaches, as a lecturer's may, shows the whole equation)
+  if (!n || !lesson.steps[n - 1] || !lesson.steps.some((s) => s.teaches)) return null;
   const parts = (s) => s.teaches || [];
   return { taught: new Set(lesson.steps.slice(0, n).flatMap(parts)), now: new Set(parts(lesson.steps[n - 1])) };
 }
@@ -146,9 +198,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const s = lesson.steps[n - 1], lang = store.ui.lang;
     // a lesson brings its own words, by language; a step not yet in the page's language is shown
     // in English, and says so
-    const own = lang in s.title && lang in s.caption;
-    $("#lesson-title").textContent = `${n}. ${own ? s.title[lang] : s.title.en}`;
-    $("#lesson-caption").textContent = own ? s.caption[lang] : `${s.caption.en} ${say(lang, "lessonInEnglish")}`;
+    // (a lecturer's own lesson may be in one language: Italian only, or English only)
+    const own = lang in s.title && lang in s.caption, other = "en" in s.caption ? "en" : "it";
+    $("#lesson-title").textContent = `${n}. ${inLanguage(s.title, lang)}`;
+    $("#lesson-caption").textContent = own ? s.caption[lang]
+      : `${s.caption[other]} ${say(lang, other === "en" ? "lessonInEnglish" : "lessonInItalian")}`;
     $("#lesson-count").textContent = say(lang, "lessonCount", { n, count });
     $("#lesson-prev").disabled = n <= 1;
     $("#lesson-next").disabled = n >= count;
@@ -164,7 +218,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       list.replaceChildren(...lesson.steps.map((s, i) => {
         const li = document.createElement("li"), b = document.createElement("button");
         b.type = "button";
-        b.textContent = `${i + 1}. ${s.title[lang] || s.title.en}`;
+        b.textContent = `${i + 1}. ${inLanguage(s.title, lang)}`;
         if (i + 1 === at) b.setAttribute("aria-current", "step");
         b.addEventListener("click", () => goTo(i + 1));
         li.append(b);

@@ -22,7 +22,7 @@ export function validated(text, ctx, name) {
   const read = parseText(text);
   const { scene, errors } = validate(read.errors.length ? {} : read.raw, ctx);
   const problems = [...read.errors, ...errors].map((e) => (lang) => `${name}: ${formatError(e, lang)}`);
-  return { scene, problems, unreadable: read.errors.length > 0 };
+  return { scene, problems, errors: [...read.errors, ...errors], unreadable: read.errors.length > 0 };
 }
 
 // A hash read: {scene (null where it holds none), ui (the settings it gives), probe, problems}; each
@@ -76,8 +76,13 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
   const file = new URLSearchParams(location.search).get("scene");
   const preferred = preferredLanguage();            // a link's lang= wins over it
   if (preferred) ui.lang = preferred;
-  if (!file && !location.hash && lesson.steps.length) {
-    return { scene: clone(lesson.steps[0].scene), ui: { ...stepSettings(lesson, 1), ...ui }, bareStep: true, problems };
+  // a lecturer's lesson (?lesson=) opens at its first step too, with a link's settings (lang=) that name no step nor scene
+  const given = decodeHash(location.hash);
+  const ownStart = lesson.own && given.sceneText === null && given.ui[SETTING.step.url] === undefined;
+  if (!file && (!location.hash || ownStart) && lesson.steps.length) {
+    const hash = location.hash ? readHash(location.hash, ctx, scene, lesson) : { ui: {}, problems: [] };
+    problems.push(...hash.problems);
+    return { scene: clone(lesson.steps[0].scene), ui: { ...stepSettings(lesson, 1), ...ui, ...hash.ui }, bareStep: true, problems };
   }
   if (file) {
     ui.res = "scene";     // a scene file is drawn at its own size, as its golden image
