@@ -81,7 +81,7 @@ export function checkStep(step, panels) {
   return errors;
 }
 
-// One line of a lesson's mistake, as reference/lesson.py format_lesson_error words it: "step 2: panel: ...";
+// One line of a lesson's mistake, as reference/lesson.py format_lesson_error words it (step 2, then the key and why);
 // n: the step's number (null: the file's own mistake).
 export function formatLessonError(n, e, lang) {
   const text = OWN_CODES.has(e.code)

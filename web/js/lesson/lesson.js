@@ -202,7 +202,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const own = lang in s.title && lang in s.caption, other = "en" in s.caption ? "en" : "it";
     $("#lesson-title").textContent = `${n}. ${inLanguage(s.title, lang)}`;
     $("#lesson-caption").textContent = own ? s.caption[lang]
-      : `${s.caption[other]} ${say(lang, other === "en" ? "lessonInEnglish" : "lessonInItalian")}`;
+      : `${s.caption[other]} ${other === "en" ? say(lang, "lessonInEnglish") : say(lang, "lessonInItalian")}`;
     $("#lesson-count").textContent = say(lang, "lessonCount", { n, count });
     $("#lesson-prev").disabled = n <= 1;
     $("#lesson-next").disabled = n >= count;
