@@ -16,7 +16,7 @@ from .wording import format_error, value_text, where_text
 # (lesson/lesson.js PANELS) and the languages of its words (web/i18n/).
 STEP_KEYS = ["scene", "title", "caption", "notes", "ui", "panel", "controls", "probe", "teaches",
              "questions", "fragments"]
-PANELS = ["tennis", "equation", "probe", "attenuation", "spot", "lobe", "materials"]
+PANELS = ["tennis", "attenuation", "spot", "lobe", "equation", "probe", "materials"]
 LANGUAGES = ["it", "en"]
 FRAGMENT_KEYS = ["question", "show", "text"]
 

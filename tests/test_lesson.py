@@ -18,6 +18,7 @@ import pytest
 from conftest import drawer, assert_matches_golden
 from helpers import click_pixel, clicker_next, open_at, pixels, run_here, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
+from reference.lesson import check_lesson, format_lesson_error
 from reference.scene import load_scene
 
 STEPS = json.loads(LESSON_FILE.read_text("utf-8"))["steps"]
@@ -1144,6 +1145,10 @@ def test_an_own_lesson_opens_by_link_and_pagedown_walks_it(browser, static_copy)
     assert page.locator("#lesson-title").inner_text() == "2. La teiera piatta"
     assert hook(page, "ui")["view"] == "split" and hook(page, "ui")["compare"] == "flat-fragment"
     assert page.locator("#lesson-figure #equation").count() == 1       # the step's panel beside its caption
+    assert page.locator("#lesson-figure #equation math").count() >= 1   # the whole equation: this lesson teaches no parts
+    assert page.locator("#summary-open").is_hidden()                    # no question asked: no summary of them
+    page.keyboard.press("PageDown")
+    assert hook(page, "step") == 2 and page.locator("#summary").is_hidden()
     page.screenshot(path=str(SCREENSHOTS / "own-lesson-it.png"))
     assert browser.console_errors == []
 
@@ -1162,6 +1167,9 @@ def test_an_own_lesson_with_a_broken_step_opens_the_rest_and_says_which_and_why(
         said = page.locator("#messages").inner_text()
         for w in words:
             assert w in said, (w, said)
+        # step 2's line is the one build.py lesson check words (reference/lesson.py, the same words)
+        step_2 = [format_lesson_error(n, e, lang) for n, e in check_lesson(COPY["root"] / "broken" / "lesson.json") if n == 2]
+        assert "broken/lesson.json: " + "; ".join(step_2) in hook(page, "messages")
         assert said.count("\n") >= 1      # one line per broken step
         # the browser's own line for the scene file that is not there, and nothing else
         assert [e for e in browser.console_errors if "404" not in e] == [], browser.console_errors
@@ -1190,13 +1198,13 @@ def test_add_this_view_as_a_step_builds_a_lesson_that_opens_by_link(browser, sta
     first = state(page)
     page.click("#lesson-maker-add")
     assert "1" in page.locator("#lesson-maker-count").inner_text()
-    page.screenshot(path=str(SCREENSHOTS / "lesson-maker-it.png"))
     page.select_option('select[data-path="mesh.shape"]', "cube")
     page.select_option("#view-mode", "split")
     page.select_option("#compare", "phong-blinn")
     page.fill("#lesson-maker-title", "Il cubo")
     page.fill("#lesson-maker-caption", "Phong e Blinn-Phong.")
     page.select_option("#lesson-maker-panel", "")
+    page.screenshot(path=str(SCREENSHOTS / "lesson-maker-it.png"))
     second = state(page)
     assert second != first
     page.click("#lesson-maker-add")

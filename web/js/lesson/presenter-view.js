@@ -11,7 +11,7 @@ let shown = { step: null, left: null, lang: document.documentElement.lang || "it
 const opened = Date.now();
 
 // A step's words in `lang`, in English where the lesson has none in it.
-const inLang = (words, lang) => (words && (words[lang] || words.en)) || "";
+const inLang = (words, lang) => (words && (words[lang] || words.en || words.it)) || "";   // a lecturer's lesson may have one language
 const titleOf = (n, lang) => `${n}. ${inLang(shown.steps[n - 1].title, lang)}`;
 
 function show() {

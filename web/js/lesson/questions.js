@@ -149,12 +149,14 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     b.hidden = all === 0;
     b.disabled = done.length >= all;
     b.textContent = say(store.ui.lang, "lessonPart", { n: Math.min(done.length + 1, all), count: all });
-    $("#summary-open").hidden = store.ui.step !== lesson.steps.length;
+    $("#summary-open").hidden = store.ui.step !== lesson.steps.length || !asks();
   }
+  // whether the lesson asks anything (a lecturer's may not: then it has no summary)
+  const asks = () => lesson.steps.some((s) => (s.questions || []).length > 0);
 
   // The summary: per step with questions, each question right first time, missed, or not answered.
   function toggleSummary(open = summary.hidden) {
-    if (!open) { setModal(summary, false); return; }
+    if (!open || !asks()) { setModal(summary, false); return; }
     const lang = store.ui.lang, list = $("#summary-list");
     let right = 0, count = 0;
     list.replaceChildren(...lesson.steps.flatMap((s, i) => (s.questions || []).map((q) => {
