@@ -319,5 +319,6 @@ def test_a_step_control_dragged_leaves_the_view_and_its_plot_in_sight(browser, o
                 assert share >= 0.55, (n, share)
             page.click("#drawer-close")
             page.locator("#view").focus()
-        clicker_next(page)                            # a step's parts first, then the next step
+        if n < len(STEPS):
+            clicker_next(page)                        # a step's parts first, then the next step
     (shots / f"{width}x{height}.json").write_text(json.dumps(found, indent=1))
