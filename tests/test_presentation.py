@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from helpers import hook, open_at, open_en, state
+from helpers import clicker_next, hook, open_at, open_en, state
 from reference.paths import ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -114,7 +114,7 @@ def test_large_text_scales_what_a_room_reads(browser, page):
                tick: px('#plots-figures .tick-label') * scale, title: px('#plots-figures .plot-title'),
                legend: px('#plots-figures .legend') * scale, math: px('#equation math'), label: px('.vector-label') };
     }"""
-    page.keyboard.press("PageDown")                     # step 2: the lesson's first equation
+    clicker_next(page)                                  # step 2: the lesson's first equation
     box = page.locator("#view").bounding_box()
     page.mouse.click(box["x"] + box["width"] * 0.45, box["y"] + box["height"] * 0.45)
     normal = page.evaluate(sizes)
@@ -178,7 +178,7 @@ def test_black_screen_keeps_the_lesson_step(page):
     assert not black(page)
     assert hook(page, "step") == 2
     assert page.locator("#lesson-caption").inner_text() == caption
-    page.keyboard.press("PageDown")
+    clicker_next(page)                                # step 2's parts, then step 3
     assert hook(page, "step") == 3
 
 
