@@ -187,8 +187,9 @@ def test_the_seed_in_a_link_gives_the_same_exercise_in_a_fresh_page(compute_page
     page = compute_page
     new_pixel(page)
     first, scene = exercise(page)
+    # The page writes its link a moment after a change (scene/io.js writeUrlSoon): wait for it.
+    page.wait_for_function(f"location.hash.includes('seed={first['seed']}')", timeout=5000)
     link = page.evaluate("location.hash.slice(1)")
-    assert f"seed={first['seed']}" in link
     for _ in range(2):
         fresh = open_at(browser.page, link)
         fresh.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
