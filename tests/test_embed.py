@@ -143,3 +143,10 @@ def test_at_640x360_nothing_is_cut_off(embedded, lang):
         assert x >= 0 and y >= 0 and x + bw <= 640.5 and y + bh <= 360.5, (x, y, bw, bh)
     frame.click("#lesson-controls-toggle")
     assert frame.locator("#lesson-controls").is_hidden()
+    # the step's question, over the view, whole: read without scrolling its box
+    for _ in range(PARTS):
+        if frame.locator("#question").is_visible():
+            break
+        page.keyboard.press("PageDown")
+    inside(frame, 640, 360, ["#question", "#question-choices"])
+    assert frame.evaluate("(() => { const q = document.getElementById('question'); return q.scrollHeight <= q.clientHeight; })()")

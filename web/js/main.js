@@ -35,6 +35,7 @@ import { createAnimation, setupAnimationControls } from "./view/animation.js";
 import { createPitfalls } from "./lesson/pitfalls.js";
 import { clone } from "./core/values.js";
 import { setupExercises } from "./exercises/exercises.js";
+import { setupEmbed } from "./ui/embed.js";
 
 const $ = (sel) => document.querySelector(sel);
 const canvas = $("#view");
@@ -84,6 +85,7 @@ async function start() {
     loadLesson(context.then((c) => (text, name) => validated(text, c, name)))]);
   performance.mark("files-read");
   const meshes = createMeshes(parseTeapot(teapotText));
+  setupEmbed({ toggle: $("#lesson-controls-toggle") });     // ?embed: inside a deck's iframe, before the first layout
   const opening = await readStart(ctx, meshes, lesson);
   const store = createStore(ctx, opening.scene, opening.ui, fail);
   const history = createHistory(store, { undo: $("#undo"), redo: $("#redo") });

@@ -9,6 +9,7 @@ import { wordsIn } from "../ui/i18n.js";
 import { canvasLayout, panels } from "./views.js";
 import { redrawnBy } from "../scene/settings.js";
 import { createAdaptive, watchMovement } from "./adaptive.js";
+import { embedded } from "../ui/embed.js";
 
 // The store's topics that change the picture.
 const DRAWN = ["scene", "frozen", "target", ...redrawnBy("frame")];
@@ -62,11 +63,12 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
 
   // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
   // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
-  // one the page scrolls, and the view takes its width and at most 60 % of the window's height.
+  // one the page scrolls, and the view takes its width and at most 60 % of the window's height;
+  // embedded in a deck's frame (ui/embed.js) the view fills the frame at any size.
   function applyLayout() {
     const stage = canvas.closest(".stage"), wrap = canvas.parentElement;
     const box = stage.getBoundingClientRect();
-    const fills = window.innerWidth > 820;
+    const fills = window.innerWidth > 820 || embedded();
     // The room left by whatever else the stage shows (nothing now; a caption above it once cut the view).
     const others = [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
     const roomH = fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6);
