@@ -86,11 +86,13 @@ def exercise(page):
 
 
 def new_pixel(page):
-    """A new try, by the keyboard: the seed changes and so does the exercise."""
-    seed = hook(page, "ui.seed")
+    """A new try, by the keyboard: the try number goes on (the lecturer's seed stays) and the
+    exercise changes with it."""
+    seed, tried = hook(page, "ui.seed"), hook(page, "exercises.compute.exercise.try")
     page.focus("#compute-new")
     page.keyboard.press("Enter")
-    page.wait_for_function(f"window.lightingExplorer.exercises.compute.exercise && window.lightingExplorer.exercises.compute.exercise.seed !== {seed}")
+    page.wait_for_function(f"window.lightingExplorer.exercises.compute.exercise && window.lightingExplorer.exercises.compute.exercise.try === {tried} + 1")
+    assert hook(page, "ui.seed") == seed
     assert page.evaluate("document.activeElement.id") == "compute-ndotl-0"   # the keyboard goes on there
 
 
@@ -188,12 +190,55 @@ def test_the_seed_in_a_link_gives_the_same_exercise_in_a_fresh_page(compute_page
     new_pixel(page)
     first, scene = exercise(page)
     # The page writes its link a moment after a change (scene/io.js writeUrlSoon): wait for it.
-    page.wait_for_function(f"location.hash.includes('seed={first['seed']}')", timeout=5000)
+    page.wait_for_function(f"location.hash.includes('seed={first['seed']}') && location.hash.includes('try={first['try']}')",
+                           timeout=5000)
     link = page.evaluate("location.hash.slice(1)")
     for _ in range(2):
         fresh = open_at(browser.page, link)
         fresh.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
         again, scene_again = exercise(fresh)
-        assert {k: again[k] for k in ("seed", "pixel", "shown", "model", "type")} == \
-            {k: first[k] for k in ("seed", "pixel", "shown", "model", "type")}
+        assert {k: again[k] for k in ("seed", "try", "pixel", "shown", "model", "type")} == \
+            {k: first[k] for k in ("seed", "try", "pixel", "shown", "model", "type")}
         assert scene_again["lights"] == scene["lights"] and scene_again["material"] == scene["material"]
+
+
+def test_a_new_pixel_keeps_the_lecturers_seed_and_the_match_score(compute_page, browser):
+    """The lecturer's link gives a seed: compute's "new pixel" goes to the next try of that seed,
+    and never draws another seed, which would take the match exercise's targets and score with it."""
+    page = open_at(compute_page, "lang=it&seed=3131")
+    page.evaluate("localStorage.removeItem('lightingExplorer.match')")
+    page.click("#exercises-button")
+    page.click("#exercise-tab-match")
+    page.wait_for_function("window.lightingExplorer.exercises.match.level === 1")
+    # match, level 1 played through its slider (keyboard) and "check": 2 points
+    target = hook(page, "exercises.match.answer")[0]
+    values = hook(page, "exercises.match.params")[0]["values"]
+    page.focus('#match-controls [data-param="n"]')
+    page.keyboard.press("Home")
+    for _ in range(values.index(target)):
+        page.keyboard.press("ArrowRight")
+    page.click("#match-check")
+    page.wait_for_function("window.lightingExplorer.exercises.match.last !== null")
+    score = page.inner_text("#match-score")
+    assert "2 su 14" in score
+    page.click("#exercise-tab-compute")
+    page.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
+    seen = [hook(page, "exercises.compute.exercise")["shown"]]
+    for _ in range(3):
+        new_pixel(page)
+        seen.append(hook(page, "exercises.compute.exercise")["shown"])
+    assert len({json.dumps(s) for s in seen}) > 1                  # new pixels, new numbers
+    assert hook(page, "ui.seed") == 3131
+    page.wait_for_function("location.hash.includes('seed=3131') && location.hash.includes('try=3')", timeout=5000)
+    link = page.evaluate("location.hash.slice(1)")
+    first = hook(page, "exercises.compute.exercise")
+    # the match exercise still has its targets and its score under the same seed
+    page.click("#exercise-tab-match")
+    page.wait_for_function("window.lightingExplorer.exercises.match.level >= 1")
+    assert page.inner_text("#match-score") == score
+    assert hook(page, "exercises.match.answer")[0] == target
+    # a fresh page from the link: the same compute exercise (the same seed, the same try)
+    fresh = open_at(browser.page, link.replace("ex=match", "ex=compute"))
+    fresh.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
+    again = hook(fresh, "exercises.compute.exercise")
+    assert {k: again[k] for k in ("seed", "try", "pixel", "shown")} == {k: first[k] for k in ("seed", "try", "pixel", "shown")}

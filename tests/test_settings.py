@@ -137,7 +137,8 @@ ROUNDS = [
                               p.check("#blinn-match"))},
     # an exercise leaves the lesson; opening one draws the seed that its link then carries
     {"exercise": lambda p: (p.click("#exercises-button"), p.click("#exercise-tab-compute")),
-     "seed": lambda p: p.wait_for_function("window.lightingExplorer.ui.seed > 0")},
+     "seed": lambda p: p.wait_for_function("window.lightingExplorer.ui.seed > 0"),
+     "try": lambda p: (p.click("#compute-new"), p.wait_for_function("window.lightingExplorer.ui.try === 1"))},
 ]
 
 

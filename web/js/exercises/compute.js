@@ -1,5 +1,5 @@
 // exercises/compute.js: "compute it, as an exam asks" (issue 19 §3). The seed (setting `seed`,
-// exercises/random.js) makes a sphere, one light and a material with numbers a hand can use, and
+// exercises/random.js) and the try of it (setting `try`: "new pixel" is the next) make a sphere, one light and a material with numbers a hand can use, and
 // picks a pixel of the sphere; the probe (panels/probe.js) reads the shader's own numbers there.
 // The page shows N, L, V (3 decimals), the light and the material, and hides the result (the
 // probe's panel is hidden while this is open: style.css); the student types, step by step,
@@ -13,7 +13,7 @@ import { say, valueWords } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
 import { validate } from "../scene/scene.js";
 import { CONTRACT } from "../scene/contract.js";
-import { seeded } from "./random.js";
+import { seeded, streamSeed } from "./random.js";
 
 const MML = "http://www.w3.org/1998/Math/MathML";
 const SHOWN = 0.0005;    // a shown vector's component, rounded to 3 decimals: off by at most this
@@ -139,16 +139,16 @@ const math = (...c) => m("math", m("mrow", ...c));
 
 // rooms: {store, frame, probe, canvas, box} (exercises/exercises.js).
 export function createCompute({ store, frame, probe, canvas, box }) {
-  let ex = null;          // the exercise now: {seed, scene, pixel, shown, answers, hand, tol}
+  let ex = null;          // the exercise now: {seed, try, scene, pixel, shown, answers, hand, tol}
   let saved = null;       // the student's scene, given back on close
   let isOpen = false;
   const verdicts = {};    // step -> {verdict, mistake}
   const words = (key, args) => say(store.ui.lang, key, args);
 
-  // A new exercise from the seed: its scene loaded and drawn, then a pixel of the sphere probed.
+  // A new exercise from the seed's try: its scene loaded and drawn, then a pixel of the sphere probed.
   function make() {
-    const seed = store.ui.seed;
-    const r = seeded(seed);
+    const seed = store.ui.seed, tried = store.ui.try;
+    const r = seeded(streamSeed(seed, "compute", tried));   // compute's own sequence of the lecturer's seed
     const scene = exerciseScene(r, store.ctx);
     store.set({ view: "single", pitfall: "" });
     store.loadScene(scene);
@@ -175,7 +175,7 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     const shown = { N: found.N.map(round3), L: light.L.map(round3), V: found.V.map(round3) };
     const hand = byHand(shown, scene);
     const eight = found.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1)));
-    ex = { seed, scene, pixel, shown, hand, tol: tolerances(shown, hand),
+    ex = { seed, try: tried, scene, pixel, shown, hand, tol: tolerances(shown, hand),
       answers: { ndotl: light.NdotL, diffuse: light.I_diffuse, specular: light.I_specular, colour: eight, clamped: found.colour } };
     for (const s of STEPS) delete verdicts[s];
   }
@@ -275,7 +275,8 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     const typed = Object.fromEntries([...box.querySelectorAll("input")].map((i) => [i.id, i.value]));
     if (!ex) { box.replaceChildren(el("p", {}, words("compute.noPixel"))); return; }
     const newButton = el("button", { type: "button", id: "compute-new" }, words("compute.new"));
-    newButton.addEventListener("click", () => { focusFirst = true; store.set({ seed: seeded(store.ui.seed).integer(1, 999998) }); });
+    // the next try of the same seed: the seed (and the match's targets and score under it) stays
+    newButton.addEventListener("click", () => { focusFirst = true; store.set({ try: (store.ui.try + 1) % 1000000 }); });
     const showButton = el("button", { type: "button", id: "compute-show" }, words("compute.show"));
     const solution = el("p", { id: "compute-solution", hidden: true });
     solution.setAttribute("aria-live", "polite");
@@ -292,13 +293,13 @@ export function createCompute({ store, frame, probe, canvas, box }) {
   let focusFirst = false;  // a new pixel by its button: the keyboard goes on at the first box
   function fresh() {
     if (!isOpen) return;
-    if (!ex || ex.seed !== store.ui.seed) { make(); box.replaceChildren(); }
+    if (!ex || ex.seed !== store.ui.seed || ex.try !== store.ui.try) { make(); box.replaceChildren(); }
     render();
     const first = box.querySelector("#compute-ndotl-0");
     if (focusFirst && first) first.focus();
     focusFirst = false;
   }
-  store.subscribe(["seed"], fresh);
+  store.subscribe(["seed", "try"], fresh);
   store.subscribe(["lang"], () => { if (isOpen) render(); });
 
   return {
@@ -317,7 +318,7 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     },
     // For the test hook: the exercise as shown, the shader's answers, the verdicts.
     get exercise() {
-      return ex && { seed: ex.seed, pixel: ex.pixel, shown: ex.shown, model: ex.scene.specular_model, type: ex.scene.lights[0].type,
+      return ex && { seed: ex.seed, try: ex.try, pixel: ex.pixel, shown: ex.shown, model: ex.scene.specular_model, type: ex.scene.lights[0].type,
         answers: ex.answers, tolerance: ex.tol };
     },
     get verdicts() { return clone(verdicts); },

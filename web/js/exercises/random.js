@@ -18,5 +18,14 @@ export function seeded(seed) {
   };
 }
 
+// The seed of one kind's own sequence drawn from the lecturer's seed: its try n of that seed
+// (FNV-1a of the kind's name, mixed with the seed and n), so that one kind's new try never takes
+// another's seed, nor its targets. seed, n: integers; kind: a name -> an integer for seeded().
+export function streamSeed(seed, kind, n = 0) {
+  let h = 0x811C9DC5;
+  for (const c of kind) h = Math.imul(h ^ c.charCodeAt(0), 0x01000193);
+  return (Math.imul(seed >>> 0, 0x9E3779B1) ^ h ^ Math.imul((n >>> 0) + 1, 0x85EBCA77)) >>> 0;
+}
+
 // A seed for a student who came without one: drawn once, then written in the link.
 export const drawSeed = () => 1 + Math.floor(Math.random() * 999998);

@@ -59,6 +59,8 @@ export const SETTINGS = [
     redraws: ["frame", "overlays", "toolbar"], dropsProbe: true },   // the exercise open (exercises/), "" for none
   { key: "seed", url: "seed", format: "integer", range: [0, 999999], default: 0,
     redraws: [] },   // the exercises' seed: one link gives every student the same targets; 0 until one is drawn
+  { key: "try", url: "try", format: "integer", range: [0, 999999], default: 0,
+    redraws: [] },   // the compute exercise's try of that seed ("new pixel": the next), so a link gives its exercise again
   { key: "speed", url: "speed", format: "integer", range: [5, 120], step: 5, default: 30, redraws: [] },   // degrees per second
 ].map((s) => ({ dropsProbe: false, stepResets: false, always: false, undoable: UNDOABLE, ...s }));
 
