@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from helpers import click_pixel, hook, pixels
+from helpers import click_pixel, hook, open_at, pixels
 
 SEED = 4242
 LEVELS = range(1, 8)
@@ -108,6 +108,70 @@ def test_the_target_cannot_be_probed(game):
     w, h = game.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
     assert click_pixel(game, 3 * w // 4, h // 2, settle_ms=200) is None
     assert click_pixel(game, w // 4, h // 2, until="window.lightingExplorer.probe !== null") is not None
+
+
+# What the overlay may put over the target's half: its label, and the mark of the largest difference.
+OVER_THE_TARGET_OK = ".panel-label, .match-mark"
+
+
+def over_the_target(page):
+    """The overlay's drawn things (arrows, guides, handles, names) reaching into the target's half."""
+    return page.evaluate("""(ok) => {
+        const view = document.getElementById('view').getBoundingClientRect(), mid = view.left + view.width / 2;
+        return [...document.querySelectorAll('#overlay *')].filter((e) => !e.closest(ok))
+          .filter((e) => e.tagName.toLowerCase() !== 'svg')              // a layer as large as the view: its drawings count
+          .map((e) => {   // what can be seen of it: inside the layer that clips it, if one does
+            const r = e.getBoundingClientRect(), layer = e.closest('svg');
+            const clip = layer && getComputedStyle(layer).overflow === 'hidden' ? layer.getBoundingClientRect().right : Infinity;
+            return [e.getAttribute('class') || e.tagName, r.width + r.height > 0 ? Math.min(r.right, clip) : -Infinity];
+          })
+          .filter(([, right]) => right > mid + 1).map(([c]) => c);
+    }""", OVER_THE_TARGET_OK)
+
+
+def test_the_target_shows_only_its_picture(game):
+    """The lesson's overlays (the shininess view's N, L, R, V; the guides' field of L) would draw
+    the hidden light's arrows over the target: in the match, the target's half has none of them."""
+    from conftest import drawer
+    game.select_option("#view-mode", "shininess")
+    drawer(game).check("#show-guides")
+    game.keyboard.press("Escape")
+    try:
+        for level in (1, 3, 4, 5):
+            open_level(game, level)
+            game.wait_for_timeout(200)
+            assert over_the_target(game) == [], level
+        # the student's own half keeps the guides (the field of L over the plane at level 4)
+        open_level(game, 4)
+        assert game.locator("#overlay [data-field]").count() > 0
+    finally:
+        game.select_option("#view-mode", "single")
+        drawer(game).uncheck("#show-guides")
+        game.keyboard.press("Escape")
+
+
+def test_level_three_shows_the_lights_type(game):
+    """Level 3's object shows the light's type by itself: under a directional light N·L is one
+    number all over it (one L, and one N: a plane), under a positional light it changes from point
+    to point (by 0.2 or more between two probed pixels). On a sphere N turns anyway, and the two
+    types looked alike. Probed on the student's half, the type set through its menu."""
+    r = open_level(game, 3)
+    img = pixels(game)
+    half = img.shape[1] // 2
+    ys, xs = np.nonzero(img[:, :half, 3])
+    x0, x1, y0, y1 = xs.min(), xs.max(), ys.min(), ys.max()
+    far = (int(x0 + 0.25 * (x1 - x0)), int(y0 + 0.06 * (y1 - y0)))    # the far left corner
+    near = (int(x0 + 0.5 * (x1 - x0)), int(y0 + 0.55 * (y1 - y0)))    # about the middle
+    ndotl = {}
+    for kind in ("directional", "point"):
+        set_param(game, r["params"][0], kind)
+        game.wait_for_function(f"window.lightingExplorer.scene.lights[0].type === '{kind}'")
+        ndotl[kind] = [click_pixel(game, x, y, until="window.lightingExplorer.probe !== null")["lights"][0]["NdotL"]
+                       for x, y in (far, near)]
+    a, b = ndotl["directional"]
+    assert abs(a - b) < 1e-3, ndotl
+    a, b = ndotl["point"]
+    assert abs(a - b) >= 0.2, ndotl
 
 
 def test_points_two_one_none_kept_exported_and_reset(game, browser):

@@ -16,9 +16,11 @@ import { seeded } from "./random.js";
 // A match: the largest difference over the object's pixels at most THRESHOLD / 255. The targets
 // lie on the controls' steps, so the student can set the target's own values exactly; drawn in the
 // other half, they differ by at most 1/255 (measured, seeds 1-2, 1-4 at levels 2 and 4: 0 at six levels, 1 at the
-// spot's, whose edge rasterizes half a canvas over). One step off gives at least 10/255 (level 4's
-// c2, c3; 21 or more at the others), half a step (typed in the main panel) at least 6/255: 2/255
-// takes the target's values with a margin and refuses every miss of a step, five times over.
+// spot's, whose edge rasterizes half a canvas over). One step off gives at least 8/255 (level 3's z
+// under a grazing directional light, seeds 1-4, 777, 4242; level 4's c2, c3: 10; 21 or more at the
+// others; the other type of light at level 3: 92 or more), half a step (typed in the main panel) at
+// least 6/255 where measured (levels 1, 2, 4-7): 2/255 takes the target's values with a margin and
+// refuses every miss of a step, four times over.
 export const THRESHOLD = 2;
 const STORAGE = "lightingExplorer.match";      // localStorage: {seed: {level: {tries, points, done}}}
 const POINTS = [2, 1];                         // at the first try, at the second; then none
@@ -28,7 +30,13 @@ const steps = (lo, hi, step) => Array.from({ length: Math.round((hi - lo) / step
 const KD_HUE = [1, 0.55, 0.3];                 // k_d's colour; its slider is its intensity (largest channel, as ui/controls.js)
 // level 3's types: the lecture's directional and positional lights (those without a spot's cone)
 const LEVEL3_TYPES = CONTRACT.light_types.filter((t) => !CONTRACT.light_fields.applies_to.cutoff.includes(t));
-const LIGHT_Z = 3;                             // level 3: the light at (x, y, 3), or arriving from there
+// Level 3 on the plane, the light at (x, 1, z) over it or arriving from there: on a sphere N turns
+// from point to point anyway, and a light 3 away looked the same either way. On the plane N is one
+// vector, so a directional light (one L over the scene) lights it in one shade, its highlight where
+// the eye sees the light's mirror image, while a positional one near it (L turning from point to
+// point, N·L falling as cos θ away from under it) makes a bright pool fading to the edges: the
+// type is seen at a glance, and the light's place in where the pool and the highlight are.
+const LIGHT_Y = 1;
 
 // The level's scenes, as scene files hold them (completed by the validator, camera by the shape's view).
 const SPHERE = { mesh: { shape: "sphere", detail: 3 }, specular_model: "phong",
@@ -42,7 +50,7 @@ const PLANE = { mesh: { shape: "plane", detail: 6 }, specular_model: "blinn-phon
 const light = (s) => s.lights[0];
 const param = (id, field, values, start, get, set, suffix = "") => ({ id, field, values, start, get, set, suffix });
 const greyOf = (c) => Math.max(...c);
-const position = (s, x, y) => { light(s).position = [x, y, LIGHT_Z]; light(s).direction = [-x, -y, -LIGHT_Z]; };
+const position = (s, x, z) => { light(s).position = [x, LIGHT_Y, z]; light(s).direction = [-x, -LIGHT_Y, -z]; };
 // c1 from 1 (below it the cap min(., 1) hides a step), in steps of 0.5, each a visible change
 const attenuation = (i) => param(`c${i + 1}`, "lights.attenuation", i === 0 ? steps(1, 2, 0.5) : steps(0, 1, 0.5),
   i === 0 ? 1 : 0, (s) => light(s).attenuation[i], (s, v) => { light(s).attenuation[i] = v; }, ` c${i + 1}`);
@@ -52,10 +60,10 @@ export const LEVELS = [
   { scene: { ...SPHERE, material: { ...SPHERE.material, shininess: 20 } }, params: [
     param("kd", "material.diffuse", steps(0.1, 1, 0.1), 0.5, (s) => greyOf(s.material.diffuse), (s, v) => { s.material.diffuse = KD_HUE.map((c) => Number((v * c).toFixed(6))); }),
     param("ks", "material.specular", steps(0, 1, 0.1), 0.5, (s) => greyOf(s.material.specular), (s, v) => { s.material.specular = [v, v, v]; })] },
-  { scene: { ...SPHERE, lights: [{ type: "point" }] }, params: [
+  { scene: { ...PLANE, material: { ...PLANE.material, specular: [0.5, 0.5, 0.5], shininess: 20 }, lights: [{ type: "point" }] }, params: [
     param("type", "lights.type", LEVEL3_TYPES, "point", (s) => light(s).type, (s, v) => { light(s).type = v; }),
-    param("x", "lights.position", steps(-3, 3, 1), 0, (s) => light(s).position[0], (s, v) => position(s, v, light(s).position[1]), " x"),
-    param("y", "lights.position", steps(-3, 3, 1), 0, (s) => light(s).position[1], (s, v) => position(s, light(s).position[0], v), " y")],
+    param("x", "lights.position", steps(-2, 2, 1), 0, (s) => light(s).position[0], (s, v) => position(s, v, light(s).position[2]), " x"),
+    param("z", "lights.position", steps(-2, 2, 1), 0, (s) => light(s).position[2], (s, v) => position(s, light(s).position[0], v), " z")],
   prepare: (s) => position(s, 0, 0) },
   { scene: { ...PLANE, lights: [{ type: "point" }] }, params: [0, 1, 2].map(attenuation),
     prepare: (s) => { light(s).position = [0.6, 1, 0.6]; } },

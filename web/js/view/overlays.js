@@ -154,16 +154,19 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
         showHandles(p, k, sx, sy, words);
       });
     }
-    if ((store.ui.view === "single" || wipe) && store.ui.guides) showGuides(w, h, sx, sy);
+    // The match's target shows its picture alone: no guides, vectors or handles of its hidden light
+    // (they would give the answer away); the guides go over the student's half, clipped to it.
+    const guided = store.target ? list.find((p) => !p.secret) : (store.ui.view === "single" || wipe) && { scene: store.scene, rect: [0, 0, w, h] };
+    if (guided && store.ui.guides) showGuides(guided, sx, sy, Boolean(store.target));
     // the shininess row: N, L, R, V at each sphere's highlight, on its edge (view/views.js)
-    if (store.ui.view === "shininess") {
+    if (store.ui.view === "shininess" && !store.target) {
       for (const p of list) {
         const edge = highlightEdge(p.scene, store.ui.light);
         if (edge) showVectors(p, edge, w, h, sx, sy, ["N", "L", "R", "V"]);
       }
     }
     const probe = store.probe;
-    if (probe && probe.panel < list.length) showVectors(list[probe.panel], probe.values, w, h, sx, sy);
+    if (probe && probe.panel < list.length && !list[probe.panel].secret) showVectors(list[probe.panel], probe.values, w, h, sx, sy);
   }
 
   // The live lights' handles over panel k, each clamped into its scissor (class "outside" where it was off it).
@@ -192,13 +195,17 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
   // plane, lines from the light to it, the axis dashed); for the other types a field of L (unit,
   // towards the light) over the plane, the same everywhere for a directional light, converging on
   // a point light.
-  function showGuides(w, h, sx, sy) {
-    const scene = store.scene, lights = scene.lights;
+  // panel: {scene, rect} the guides are drawn over (the whole view, or the match's own half: clip).
+  function showGuides(panel, sx, sy, clip) {
+    const scene = panel.scene, lights = scene.lights, [x0, y0, w, h] = panel.rect;
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
     if (!light) return;
     const vp = viewProjection(scene.camera, w, h);
     const css = (p) => { const at = onScreen(vp, [0, 0, w, h], p); return at && [at[0] * sx, at[1] * sy]; };
     const svg = svgElement("svg", { class: "light-guides", width: w * sx, height: h * sy, "aria-hidden": "true" });
+    svg.style.left = `${x0 * sx}px`;
+    svg.style.top = `${y0 * sy}px`;
+    if (clip) svg.style.overflow = "hidden";
     const plane = planeOf(scene);
     if (light.type === "spot" && light.cutoff < 180) {
       const apex = css(light.position), shape = cone(light, scene, plane);
