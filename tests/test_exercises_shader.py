@@ -3,8 +3,12 @@ student types a function of the lighting routine; a right one passes the check a
 project's shader, each of the contract's pitfalls gets its name, a syntax error its own line, a
 NaN and a long loop their messages (and the page draws again), and the code survives a reload,
 its file and a link (which runs nothing before the student presses the button)."""
+import json
+
 import numpy as np
 import pytest
+
+from reference.paths import WEB
 
 from helpers import pixels, state
 
@@ -215,3 +219,78 @@ def test_a_link_over_the_limit_is_refused(shader_page):
     page.keyboard.insert_text("x" * limit)       # a long comment, pasted
     page.click("#shader-link")
     assert "al massimo" in page.input_value("#shader-link-text")
+
+
+WORDS = {lang: json.loads((WEB / "i18n" / f"{lang}.json").read_text()) for lang in ("it", "en")}
+
+
+def editor_geometry(page):
+    """The editor's text box and its gutter: their boxes, how far the text reaches beyond the box,
+    the scroll positions and the line height."""
+    return page.evaluate("""() => {
+        const code = document.getElementById('shader-code'), lines = code.parentElement.querySelector('.shader-lines');
+        const box = (e) => { const r = e.getBoundingClientRect(); return { left: r.left, right: r.right, top: r.top }; };
+        return { code: box(code), lines: box(lines), hidden: code.scrollWidth - code.clientWidth,
+                 scrollLeft: code.scrollLeft, scrollTop: code.scrollTop, linesTop: lines.scrollTop,
+                 linesReach: lines.scrollHeight - lines.clientHeight, codeReach: code.scrollHeight - code.clientHeight };
+    }""")
+
+
+@pytest.mark.parametrize("size", [(1366, 768), (1024, 768)], ids=["laptop", "tablet"])
+def test_the_starter_code_fits_the_editor_and_speaks_the_pages_language(shader_page, size):
+    """At a laptop's 1366x768 and a tablet's 1024x768, in Italian: every exercise's starter code
+    is whole in the editor (no line cut at its right edge; on the laptop the shown answer too), its comments are Italian words from the
+    word files (the code's identifiers stay GLSL's), and they follow the language."""
+    page = shader_page
+    page.set_viewport_size({"width": size[0], "height": size[1]})
+    try:
+        for task in RIGHT:
+            page.select_option("#shader-task", task)
+            page.click("#shader-reset")
+            text = page.input_value("#shader-code")
+            comments = [line.strip()[3:] for line in text.splitlines() if line.strip().startswith("//")]
+            assert comments, task
+            italian = WORDS["it"][f"shaderStart.{task}"].split("\n")
+            assert comments == italian, (task, comments)
+            geometry = editor_geometry(page)
+            assert geometry["hidden"] <= 0, (task, geometry, text)
+            if size[0] >= 1366:                        # on a laptop the shown answer is whole too
+                page.click("#shader-answer")
+                assert editor_geometry(page)["hidden"] <= 0, (task, page.input_value("#shader-code"))
+                page.click("#shader-reset")
+        # the starter untouched follows the language
+        from conftest import drawer
+        drawer(page).select_option("#language", "en")
+        page.keyboard.press("Escape")
+        page.wait_for_function("!document.getElementById('shader-code').value.includes('" + italian[0][:12] + "')")
+        text = page.input_value("#shader-code")
+        assert [line.strip()[3:] for line in text.splitlines() if line.strip().startswith("//")] == \
+            WORDS["en"]["shaderStart.sum"].split("\n")
+        drawer(page).select_option("#language", "it")
+        page.keyboard.press("Escape")
+    finally:
+        page.set_viewport_size({"width": 1280, "height": 720})
+
+
+def test_the_gutter_stays_put_and_aligned_as_the_text_scrolls(shader_page):
+    """A long line scrolled to its end by the keyboard: the line numbers do not move sideways, stay
+    left of the text, and follow the text up and down to its last line."""
+    page = shader_page
+    page.set_viewport_size({"width": 1366, "height": 768})
+    try:
+        page.select_option("#shader-task", "sum")
+        long_line = "vec3 aVeryLongNameForTheColourOfThisPixel = u_emission + u_globalAmbientProduct + vec3(0.0);"
+        code = "vec3 shade(vec3 P, vec3 N, vec3 V) {\n" + "\n".join(f"// {i}" for i in range(30)) + f"\n{long_line}\nreturn vec3(0.0);\n}}"
+        type_code(page, code)
+        before = editor_geometry(page)
+        page.keyboard.press("ArrowUp")
+        page.keyboard.press("ArrowUp")
+        page.keyboard.press("End")                         # the caret at the long line's end
+        after = editor_geometry(page)
+        assert after["scrollLeft"] > 0                     # the text scrolled to reach the end
+        assert after["lines"] == before["lines"]           # the gutter did not move
+        assert after["lines"]["right"] <= after["code"]["left"] + 0.5
+        assert after["linesTop"] == after["scrollTop"]     # and its numbers beside their lines
+        assert after["linesReach"] >= after["codeReach"]   # to the last one
+    finally:
+        page.set_viewport_size({"width": 1280, "height": 720})

@@ -17,23 +17,28 @@ const SPOT_SIG = "float spotFactor(vec3 L, vec3 D, float cosCutoff, float expone
 const SHADE_SIG = "vec3 shade(vec3 P, vec3 N, vec3 V)";
 
 const fn = (sig, ...body) => `${sig} {\n${body.map((l) => `    ${l}`).join("\n")}\n}\n`;
+// A starter: its signature broken after the comma at `cut` (so that no line is longer than a
+// tablet's editor shows, ~48 characters), its comment lines (the page's words, in its language:
+// exercises/shader.js), then its code. comments: [line] -> the starter's text.
+const wrap = (sig, cut) => (cut ? sig.replace(`${cut}, `, `${cut},\n        `) : sig);
+const starter = (sig, cut, ...code) => (comments) => fn(wrap(sig, cut), ...comments.map((c) => `// ${c}`), ...code);
 
 export const TASKS = [
   { id: "diffuse", at: "// What P reflects of light i, term by term.",
     calls: [["t.diffuseFactor = positive(t.NdotL);", "t.diffuseFactor = diffuseFactor(N, t.incidentLight.L);"]],
-    start: fn(DIFFUSE_SIG, "// Lambert: the diffuse factor of a unit normal N and a unit L (towards the light)", "return 0.0;"),
+    start: starter(DIFFUSE_SIG, "", "return 0.0;"),
     answer: fn(DIFFUSE_SIG, "return max(dot(N, L), 0.0);"),
     pitfalls: {} },
   { id: "phong", cut: SPECULAR_SIG, model: "phong",
-    start: fn(SPECULAR_SIG, "// Phong: max(R.V, 0)^n, with n = u_shininess; NdotL = dot(N, L)", "return 0.0;"),
-    answer: fn(SPECULAR_SIG, "if (NdotL <= 0.0) return 0.0;", "vec3 R = 2.0 * NdotL * N - L;", "return positivePow(dot(R, V), u_shininess);"),
+    start: starter(SPECULAR_SIG, "vec3 V", "return 0.0;"),
+    answer: fn(wrap(SPECULAR_SIG, "vec3 V"), "if (NdotL <= 0.0) return 0.0;", "vec3 R = 2.0 * NdotL * N - L;", "return positivePow(dot(R, V), u_shininess);"),
     pitfalls: {
       "no-gate": fn(SPECULAR_SIG, "vec3 R = 2.0 * NdotL * N - L;", "return positivePow(dot(R, V), u_shininess);"),
       "raw-pow": fn(SPECULAR_SIG, "if (NdotL <= 0.0) return 0.0;", "vec3 R = 2.0 * NdotL * N - L;", "return pow(dot(R, V), u_shininess);"),
     } },
   { id: "blinn", cut: SPECULAR_SIG, model: "blinn-phong",
-    start: fn(SPECULAR_SIG, "// Blinn-Phong: max(N.H, 0)^n, H halfway between L and V", "return 0.0;"),
-    answer: fn(SPECULAR_SIG, "vec3 LplusV = L + V;", "if (NdotL <= 0.0 || length(LplusV) == 0.0) return 0.0;",
+    start: starter(SPECULAR_SIG, "vec3 V", "return 0.0;"),
+    answer: fn(wrap(SPECULAR_SIG, "vec3 V"), "vec3 LplusV = L + V;", "if (NdotL <= 0.0 || length(LplusV) == 0.0) return 0.0;",
       "vec3 H = LplusV / length(LplusV);", "return positivePow(dot(N, H), u_shininess);"),
     pitfalls: {
       "no-gate": fn(SPECULAR_SIG, "vec3 LplusV = L + V;", "if (length(LplusV) == 0.0) return 0.0;",
@@ -43,21 +48,20 @@ export const TASKS = [
       "no-zero-check": fn(SPECULAR_SIG, "if (NdotL <= 0.0) return 0.0;", "return pow(dot(N, normalize(L + V)), u_shininess);"),
     } },
   { id: "attenuation", cut: ATT_SIG,
-    start: fn(ATT_SIG, "// d: the distance to the light; c = (c1, c2, c3)", "return 1.0;"),
+    start: starter(ATT_SIG, "", "return 1.0;"),
     answer: fn(ATT_SIG, "return min(1.0 / (c.x + c.y * d + c.z * d * d), 1.0);"),
     pitfalls: { uncapped: fn(ATT_SIG, "return 1.0 / (c.x + c.y * d + c.z * d * d);") } },
   { id: "spot", cut: SPOT_SIG,
-    start: fn(SPOT_SIG, "// L: unit, towards the light; D: unit, the spot's axis (the way it shines)",
-      "// cosCutoff: cos of the cutoff angle (-1: cutoff 180, no cone); exponent: the spot's e", "return 1.0;"),
-    answer: fn(SPOT_SIG, "if (cosCutoff <= -1.0) return 1.0;", "float s = dot(-L, D);", "return s >= cosCutoff ? powSafe(s, exponent) : 0.0;"),
+    start: starter(SPOT_SIG, "vec3 D", "return 1.0;"),
+    answer: fn(wrap(SPOT_SIG, "vec3 D"), "if (cosCutoff <= -1.0) return 1.0;", "float s = dot(-L, D);", "return s >= cosCutoff ? powSafe(s, exponent) : 0.0;"),
     pitfalls: {} },
   { id: "sum", cut: SHADE_SIG, unnormalized: true, keepClamp: true,
-    start: fn(SHADE_SIG, "// N: the normal as interpolated across the triangle", "vec3 colour = u_emission + u_globalAmbientProduct;", "return clamp(colour, 0.0, 1.0);"),
+    start: starter(SHADE_SIG, "", "vec3 colour = u_emission", "            + u_globalAmbientProduct;", "return clamp(colour, 0.0, 1.0);"),
     answer: fn(SHADE_SIG, "vec3 n = normalize(N);", "vec3 colour = u_emission + u_globalAmbientProduct;",
       "for (int i = 0; i < MAX_LIGHTS; ++i) {", "    if (i >= u_lightCount) break;",
-      "    IncidentLight light = incidentLight(i, u_lightType[i], P, n);", "    float NdotL = dot(n, light.L);",
-      "    vec3 terms = u_ambientProduct[i] + max(NdotL, 0.0) * u_diffuseProduct[i]",
-      "               + specularFactor(n, light.L, V, NdotL) * u_specularProduct[i];",
+      "    IncidentLight light =", "        incidentLight(i, u_lightType[i], P, n);", "    float NdotL = dot(n, light.L);",
+      "    vec3 terms = u_ambientProduct[i]", "               + max(NdotL, 0.0) * u_diffuseProduct[i]",
+      "               + specularFactor(n, light.L, V, NdotL)", "                 * u_specularProduct[i];",
       "    colour += light.att * light.spot * terms;", "}", "return clamp(colour, 0.0, 1.0);"),
     pitfalls: {} },
 ];

@@ -8,7 +8,7 @@
 // hint where the result is one of the contract's pitfalls. The code is kept in localStorage, can
 // be downloaded and loaded back, and a link can carry it (LINK_LIMIT); code from a link goes into
 // the editor only when the student presses a button, and is never put into the page as HTML.
-import { say } from "../ui/i18n.js";
+import { LANGUAGES, say } from "../ui/i18n.js";
 import { download } from "../ui/download.js";
 import { validate } from "../scene/scene.js";
 import { shaderDefines } from "../gl/uniforms.js";
@@ -28,6 +28,13 @@ const TASK_NAME = {
   blinn: (l) => say(l, "shaderTask.blinn"), attenuation: (l) => say(l, "shaderTask.attenuation"),
   spot: (l) => say(l, "shaderTask.spot"), sum: (l) => say(l, "shaderTask.sum"),
 };
+// Each task's starter comments (a line each), in the page's language; the code in them stays GLSL's.
+const STARTER_WORDS = {
+  diffuse: (l) => say(l, "shaderStart.diffuse"), phong: (l) => say(l, "shaderStart.phong"),
+  blinn: (l) => say(l, "shaderStart.blinn"), attenuation: (l) => say(l, "shaderStart.attenuation"),
+  spot: (l) => say(l, "shaderStart.spot"), sum: (l) => say(l, "shaderStart.sum"),
+};
+const starter = (t, l) => t.start(STARTER_WORDS[t.id](l).split("\n"));
 // A compiler message, by what it says, in the page's language ({what}: the name it quotes).
 const COMPILER_WORDS = [
   [/syntax error/i, (l, a) => say(l, "shaderError.syntax", a)],
@@ -129,10 +136,11 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
 
     ui.task.addEventListener("change", () => { save(); choose(ui.task.value); });
     ui.code.addEventListener("input", () => { save(); numberLines(); clearResult(); schedule(); });
-    ui.code.addEventListener("scroll", () => { ui.lines.scrollTop = ui.code.scrollTop; });
+    ui.code.addEventListener("scroll", followText);
+    new ResizeObserver(followText).observe(ui.code);
     ui.check.addEventListener("click", () => runCheck());
     ui.answer.addEventListener("click", () => setCode(task.answer));
-    ui.reset.addEventListener("click", () => setCode(task.start));
+    ui.reset.addEventListener("click", () => setCode(starter(task, lang())));
     ui.save.addEventListener("click", () => download(`shader-${task.id}.glsl`,
       new Blob([`// lighting-explorer shader: ${task.id}\n${ui.code.value}`], { type: "text/plain" })));
     ui.file.addEventListener("change", () => loadFile(ui.file.files[0]));
@@ -142,7 +150,11 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
       ui.linkBox.hidden = true;
       choose(linked.id, linked.code);
     });
-    store.subscribe(["lang"], words);
+    store.subscribe(["lang"], () => {
+      // a starter left as it was speaks the new language (one the student changed stays)
+      if (LANGUAGES.some((l) => l !== lang() && ui.code.value === starter(task, l))) setCode(starter(task, lang()));
+      else words();
+    });
     if (linked) ui.linkBox.hidden = false;
     choose(task.id);
   }
@@ -175,7 +187,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     const [before, after] = slot(frame.renderer.files["lighting.glsl"], task);
     ui.givenBefore.textContent = before.trimEnd() + "\n\n// ▶ " + (task.cut || "") ;
     ui.givenAfter.textContent = after.trimStart();
-    setCode(code !== undefined ? code : (saved.code[task.id] ?? task.start));
+    setCode(code !== undefined ? code : (saved.code[task.id] ?? starter(task, lang())));
   }
 
   function setCode(text) {
@@ -190,6 +202,15 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
   function numberLines(errorLines = new Set(lastCompile.errors.map((e) => e.line))) {
     const n = ui.code.value.split("\n").length;
     ui.lines.textContent = Array.from({ length: n }, (_, i) => `${errorLines.has(i + 1) ? "✗" : " "}${i + 1}`).join("\n");
+    followText();
+  }
+
+  // The gutter beside the text: as far down as the text (its own bottom padding as tall as the
+  // text box's horizontal scroll bar, so the last numbers reach the last lines), at its scroll.
+  function followText() {
+    const bar = Math.max(0, ui.code.offsetHeight - ui.code.clientHeight);
+    ui.lines.style.paddingBottom = `calc(0.3rem + ${bar}px)`;
+    ui.lines.scrollTop = ui.code.scrollTop;
   }
 
   function schedule() {
