@@ -329,7 +329,9 @@ def escape(page, key, row):
 def close_drawer(page, key, row):
     probe_object(page)
     page.keyboard.press("c")
-    page.locator('#controls input[type="number"]').first.focus()     # Esc in a text box of the drawer
+    # Esc in a text box of the drawer (one shown: the step's own left the drawer for its card, issue 18)
+    page.locator('#controls input[type="number"]:visible').first.focus()
+    assert page.evaluate("document.activeElement.type") == "number"
     page.keyboard.press(key)
     assert page.get_attribute("#drawer-button", "aria-expanded") == "false"
     assert page.evaluate("document.activeElement.id") == "drawer-button"
@@ -422,12 +424,15 @@ def test_a_text_box_keeps_the_keys_the_table_gives_it(page):
     rows = table(page)["keys"]
     page.keyboard.press("a")                             # something to undo
     page.keyboard.press("c")
-    box = page.locator('#controls input[type="number"]').first
+    # a box shown in the drawer (the step's own left the drawer for its card, issue 18; one in a
+    # closed group takes no focus, and the keys would go to the page)
+    box = page.locator('#controls input[type="number"]:visible').first
     quiet = [k for r in rows if r["keys"] and r.get("box") in ("typed", "own") for k in r["keys"]]
     assert "a" in quiet and "Ctrl+z" in quiet
     for key in quiet:
         before = page.evaluate(SNAPSHOT)
         box.focus()
+        assert page.evaluate("document.activeElement.type") == "number", key
         page.keyboard.press(key.replace("Ctrl+", "Control+"))
         box.evaluate("(e) => { e.value = e.defaultValue; }")             # what was typed, not applied
         assert json.loads(page.evaluate(SNAPSHOT))["ui"] == json.loads(before)["ui"], key

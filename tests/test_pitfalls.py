@@ -95,6 +95,8 @@ def test_none_brings_back_the_scene_and_view(browser, page):
     assert page.evaluate("window.lightingExplorer.scene") == before
     assert page.locator("#view-mode").input_value() == "single"
     assert page.locator(LINE).is_hidden()
+    page.click("#drawer-button")                        # the drawer closed, as at the start (open, it takes a column from the view: issue 18)
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
     assert np.array_equal(browser.pixels(), px)
 
 

@@ -13,9 +13,12 @@ SIZE = {"width": 1280, "height": 720}
 
 
 def copied_link(page):
-    """The address the page's copy-link button writes (and copies)."""
+    """The address the page's copy-link button writes (and copies); the drawer closed again, as a
+    fresh page opens it (at 1280 wide the open drawer takes a column from the view: issue 18)."""
     drawer(page).click("#copy-link")
-    return page.evaluate("location.href")
+    url = page.evaluate("location.href")
+    close_drawer(page)
+    return url
 
 
 def reopened(browser, url):

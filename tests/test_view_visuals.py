@@ -188,10 +188,10 @@ def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
     page.wait_for_function("!location.hash.includes('wire=')")
     # the drawer's switch, and what it shows
     drawer(page).check("#show-wire")
-    page.wait_for_timeout(100)
-    assert np.array_equal(pixels(page), on)
     assert page.is_checked("#show-wire")
-    page.keyboard.press("Escape")                             # the drawer closed; the wire stays
+    page.keyboard.press("Escape")                             # the drawer closed (open, it takes a column from the view: issue 18); the wire stays
+    page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
+    assert np.array_equal(pixels(page), on)
     # every view: split and terms differ with the wire on and off
     for key in ("2", "3"):
         page.keyboard.press(key)
