@@ -230,6 +230,38 @@ def test_the_w_key_is_in_the_help(page):
     assert "spigoli" in page.locator("#shortcut-list").text_content()
 
 
+def test_the_probe_keeps_its_point_of_the_object_when_the_drawer_opens_beside_the_view(page):
+    """At 1280 wide the open drawer is a column of its own and the view narrows (issue 18): the probe
+    stays, with its numbers, at the pixel where its point P of the object is drawn now, so that they
+    stay in sight while the drawer's controls are used; a link copied then names the pixel of the
+    view a fresh page opens; the drawer closed again, the probe is back at its pixel."""
+    size = "[document.getElementById('view').width, document.getElementById('view').height]"
+    w, h = page.evaluate(size)
+    first = click_pixel(page, w // 2, h // 2)                 # the sphere's middle, facing the eye
+    assert first is not None
+    clicked = hook(page, "ui")["probe"]
+    page.click("#drawer-button")
+    page.wait_for_function(f"document.getElementById('view').width < {w}")
+    page.wait_for_function(f"window.lightingExplorer.ui.probe !== {json.dumps(clicked)}")
+    assert hook(page, "probe") == first                       # the same point's numbers
+    moved = hook(page, "ui")["probe"]
+    assert moved.split(",")[1] == clicked.split(",")[1]       # the view narrower, as high: the object's middle moved left
+    assert int(moved.split(",")[0]) < int(clicked.split(",")[0])
+    page.wait_for_function(f"location.hash.includes('probe={urllib.parse.quote(clicked)}')")   # the link: as a fresh page opens
+    page.click("#drawer-button")                              # closed: back at the pixel clicked
+    page.wait_for_function(f"window.lightingExplorer.ui.probe === {json.dumps(clicked)}")
+    assert page.evaluate(size) == [w, h] and hook(page, "probe") == first
+    # opened again, a click at the probe's pixel finds its point P: within the pixel's width on the
+    # object (the pixel's centre is at most half its diagonal from P's image, on a surface facing the eye)
+    page.click("#drawer-button")
+    page.wait_for_function(f"window.lightingExplorer.ui.probe === {json.dumps(moved)}")
+    camera = hook(page, "scene")["camera"]
+    again = click_pixel(page, *map(int, moved.split(",")))
+    P, P0 = np.array(again["P"]), np.array(first["P"])
+    footprint = 2 * np.linalg.norm(P0 - camera["eye"]) * math.tan(math.radians(camera["fov_y"]) / 2) / h
+    assert np.linalg.norm(P - P0) <= footprint
+
+
 def saved_image(page, tmp_path, name):
     with page.expect_download() as d:
         drawer(page).click("#save-image")

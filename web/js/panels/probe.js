@@ -2,12 +2,13 @@
 // the panel beside the view: the general equation of the scene's specular model (in the lesson, as
 // far as its step has taught it), then the probed pixel's numbers term by term, up to the 8-bit
 // colour (panels/equation.js). The probe keeps its pixel while the scene or a setting changes and
-// looks there again; what makes the pixel meaningless (another view, resolution, split or scene;
-// the canvas resized) drops it.
+// looks there again; what makes the pixel meaningless (another view, resolution, split or scene)
+// drops it; the canvas resized (the drawer opened or closed beside the view, the window resized)
+// moves it to the pixel where its point of the object is drawn now, its numbers those of that point.
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { probeReadout } from "./probe-readout.js";
-import { panelAt } from "../view/views.js";
+import { panelAt, pixelOf } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
 
 // What changes the picture under a kept pixel: the probe looks there again.
@@ -52,7 +53,10 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     if (store.ui.probe && !queued) { queued = true; queueMicrotask(lookAgain); }
   });
   frame.afterDraw(({ w, h }) => {
-    if (store.ui.probe && size && (w !== size[0] || h !== size[1])) store.clearProbe();
+    if (!store.ui.probe || !size || (w === size[0] && h === size[1])) return;
+    const probe = store.probe, pixel = probe && pixelOf(probe.values.P, frame.panels, probe.panel);
+    size = [w, h];
+    if (pixel) store.setProbe(pixel, probe); else store.clearProbe();   // no point kept, or out of its panel: no pixel
   });
 
   function showValues() {

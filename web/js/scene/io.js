@@ -12,6 +12,7 @@ import { notify, textOf } from "../ui/messages.js";
 import { stepSettings } from "../lesson/lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "../mesh/open.js";
 import { snapshot } from "../view/snapshot.js";
+import { pixelOf } from "../view/views.js";
 import { download } from "../ui/download.js";
 import { clone } from "../core/values.js";
 
@@ -122,9 +123,17 @@ export async function readStart(ctx, meshes, lesson = { steps: [] }) {
 export function createIo({ store, frame, canvas, meshes, lesson, marks = () => null }) {
   let written = null, exported, timer = null;
 
+  // The probe a link names: its pixel in the view a fresh page opens (the drawer closed: open, on a
+  // wide page, it narrows the view), where the probed point of the object is drawn there.
+  function linkProbe() {
+    const probe = store.probe, view = store.ui.probe && probe && frame.linkView();
+    const pixel = view && pixelOf(probe.values.P, view.panels, probe.panel);
+    return pixel ? pixel.join(",") : store.ui.probe;
+  }
+
   function writeUrl() {
     clearTimeout(timer);
-    const settings = { ...writeSettings(store.ui),
+    const settings = { ...writeSettings({ ...store.ui, probe: linkProbe() }),
       mesh: (store.scene.mesh.file && meshes && (meshes.file(store.scene.mesh.file) || {}).url) || null };
     history.replaceState(null, "", `${location.pathname}${location.search}${encodeHash(store.scene, settings, store.ctx)}`);
     written = location.href;

@@ -6,7 +6,7 @@ import { clone } from "../core/values.js";
 import { CONTRACT, pitfallDefines } from "../scene/contract.js";
 import { valueWords } from "../ui/i18n.js";
 import { VECTOR_COLOURS } from "./arrows.js";
-import { modelMatrix } from "../math/matrices.js";
+import { modelMatrix, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, dot, length, normalize, scale, sub } from "../math/vectors.js";
 
 export const RESOLUTIONS = ["fit", "scene"];
@@ -158,6 +158,18 @@ function wholeInHalf(scene, fullW, halfW) {
 // The index of the panel whose scissor holds pixel (px, py), -1 for none.
 export function panelAt(list, px, py) {
   return list.findIndex(({ scissor: [x, y, w, h] }) => px >= x && px < x + w && py >= y && py < y + h);
+}
+
+// The pixel [px, py] where panel `index` of `list` draws the world point P (P through the panel's
+// camera, into its rect); null where P is behind the eye or falls outside that panel.
+export function pixelOf(P, list, index) {
+  const panel = list[index];
+  if (!panel) return null;
+  const [x, y, w, h] = panel.rect;
+  const { ndc, w: depth } = projectPoint(viewProjection(panel.scene.camera, w, h), P);
+  if (!(depth > 0)) return null;
+  const pixel = [Math.floor(x + ((ndc[0] + 1) / 2) * w), Math.floor(y + ((1 - ndc[1]) / 2) * h)];
+  return panelAt(list, ...pixel) === index ? pixel : null;
 }
 
 // The probed pixel's vectors as world segments from P: N and V, and L, R, H of light `light`
