@@ -63,17 +63,14 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
   // wide page the stage has a height of its own (layout.css) and the view fills it; on a narrow
   // one the page scrolls, and the view takes its width and at most 60 % of the window's height.
-  function room() {
+  function applyLayout() {
     const stage = canvas.closest(".stage"), wrap = canvas.parentElement;
     const box = stage.getBoundingClientRect();
     const fills = window.innerWidth > 820;
     // The room left by whatever else the stage shows (nothing now; a caption above it once cut the view).
     const others = [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
-    return { roomW: box.width, roomH: fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6) };
-  }
-  function applyLayout() {
-    const { roomW, roomH } = room();
-    const layout = canvasLayout(store.ui, store.scene, roomW, roomH, window.devicePixelRatio);
+    const roomH = fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6);
+    const layout = canvasLayout(store.ui, store.scene, box.width, roomH, window.devicePixelRatio);
     renderer.resize(layout.w, layout.h);
     canvas.style.width = `${layout.css[0]}px`;
     canvas.style.height = `${layout.css[1]}px`;
@@ -154,11 +151,12 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
 
   // The view as a fresh page lays it out, where the open drawer narrows it (on a wide page a column of
   // its own, layout.css): {w, h, panels} in the canvas of the room with the drawer closed (its column
-  // and one gap given back to the view); null where the drawer narrows nothing. A link names it.
+  // and one gap given back to the view, the height as now); null where the drawer narrows nothing.
+  // A link names it.
   function linkView() {
     const drawer = canvas.ownerDocument.querySelector(".layout > .drawer.open");
     if (!drawer || getComputedStyle(drawer).position === "fixed") return null;
-    const { roomW, roomH } = room();
+    const roomW = canvas.closest(".stage").getBoundingClientRect().width, roomH = parseFloat(canvas.style.height);
     const gap = parseFloat(getComputedStyle(drawer.parentElement).columnGap) || 0;
     const { w, h } = canvasLayout(store.ui, store.scene, roomW + drawer.getBoundingClientRect().width + gap, roomH, window.devicePixelRatio);
     return { w, h, panels: panels(store, w, h, wordsIn(store.ui.lang)) };
