@@ -151,8 +151,21 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     request();
   });
 
+  // The view as a fresh page lays it out, where the open drawer narrows it (on a wide page a column of
+  // its own, layout.css): {w, h, panels} in the canvas of the room with the drawer closed (its column
+  // and one gap given back to the view, the height as now); null where the drawer narrows nothing.
+  // A link names it.
+  function linkView() {
+    const drawer = canvas.ownerDocument.querySelector(".layout > .drawer.open");
+    if (!drawer || getComputedStyle(drawer).position === "fixed") return null;
+    const roomW = canvas.closest(".stage").getBoundingClientRect().width, roomH = parseFloat(canvas.style.height);
+    const gap = parseFloat(getComputedStyle(drawer.parentElement).columnGap) || 0;
+    const { w, h } = canvasLayout(store.ui, store.scene, roomW + drawer.getBoundingClientRect().width + gap, roomH, window.devicePixelRatio);
+    return { w, h, panels: panels(store, w, h, wordsIn(store.ui.lang)) };
+  }
+
   return {
-    request, drawNow, flush, applyLayout,
+    request, drawNow, flush, applyLayout, linkView,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
