@@ -1,6 +1,6 @@
 """How reference/ is built: the float64 reference at the top, the harnesses and tools in
 reference/tools/; no import cycle, no private name taken from another module, one atomic-write
-helper, one HTML page builder."""
+helper, one HTML page builder; the README under 20 KB and no set-up output committed."""
 import ast
 import re
 
@@ -67,3 +67,21 @@ def test_the_reference_does_not_import_its_tools():
 def test_one_helper_for_atomic_writes_and_one_html_builder(pattern, owner):
     where = [str(p.relative_to(ROOT)) for p in MODULES if re.search(pattern, p.read_text(encoding="utf-8"), re.I)]
     assert where == [owner]
+
+
+def test_the_readme_stays_the_users_guide_under_20_kb():
+    """Issue 16: the README is the user's guide, under 20 KB; the method, the benchmark and the
+    design live in docs/, and every docs/ page the README links exists."""
+    readme = (ROOT / "README.md").read_bytes()
+    assert len(readme) < 20_000, f"README.md is {len(readme)} bytes"
+    for target in re.findall(r"\]\((docs/[^)#]+)", readme.decode("utf-8")):
+        assert (ROOT / target).is_file(), target
+
+
+def test_no_set_up_output_is_tracked():
+    """What the test command makes on a machine (.venv, .cache, output) is never committed: a
+    committed link to one machine's .venv once made a clean clone use that machine's packages."""
+    import subprocess
+    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    made = {".venv", ".cache", "output", ".gl", ".whl"}
+    assert not [p for p in tracked if p.split("/")[0] in made]
