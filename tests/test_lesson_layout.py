@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from conftest import drawer
 from helpers import clicker_next
 from reference.paths import LESSON_FILE, ROOT
 
@@ -322,3 +323,45 @@ def test_a_step_control_dragged_leaves_the_view_and_its_plot_in_sight(browser, o
         if n < len(STEPS):
             clicker_next(page)                        # a step's parts first, then the next step
     (shots / f"{width}x{height}.json").write_text(json.dumps(found, indent=1))
+
+
+# One live control per parameter: the step's card holds the drawer's own controls of the step (moved,
+# not copied), so a screen reader and a pointer meet each parameter once, with one id and one label.
+ONE_CONTROL = """(path) => { const found = [...document.querySelectorAll(`[data-path="${path}"][data-role=number]`)];
+  const ids = [...document.querySelectorAll('[id]')].map((e) => e.id);
+  return { count: found.length, inCard: found.length === 1 && Boolean(found[0].closest('#lesson-controls')),
+           inDrawer: found.length === 1 && Boolean(found[0].closest('#drawer')), value: found.length === 1 ? found[0].value : null,
+           duplicateIds: ids.filter((id, i) => ids.indexOf(id) !== i) }; }"""
+
+
+def test_a_rebuilt_panel_leaves_one_live_control_per_parameter(browser, page):
+    """After two branches met, adding a light in the drawer rebuilt its panel and left the step's card
+    holding the old controls, no longer kept in step with the scene, beside the panel's new ones: two
+    inputs per parameter (two labels, axe's duplicate labels), and leaving the lesson took the step's
+    controls out of the drawer for good. Now, at step 1 (the light's direction), whatever rebuilds the
+    panel (a light added, one removed), the card holds the one control of each of the step's
+    parameters, and it is live: typed in, the scene follows; undone, it shows the scene's value.
+    Out of the lesson, that one control is back in the drawer."""
+    path = "lights.0.direction.1"
+    assert page.evaluate(ONE_CONTROL, path) == {"count": 1, "inCard": True, "inDrawer": False,
+                                                "value": page.evaluate(ONE_CONTROL, path)["value"], "duplicateIds": []}
+    drawer(page).click('[data-action="add-light"]')           # the drawer's panel built anew
+    assert page.evaluate("window.lightingExplorer.scene.lights.length") == 2
+    found = page.evaluate(ONE_CONTROL, path)
+    assert found["count"] == 1 and found["inCard"] and found["duplicateIds"] == [], found
+    box = page.locator(f'#lesson-controls [data-path="{path}"][data-role=number]')
+    before = page.evaluate("window.lightingExplorer.scene.lights[0].direction[1]")
+    box.fill("-0.25")
+    box.blur()
+    assert page.evaluate("window.lightingExplorer.scene.lights[0].direction[1]") == -0.25
+    page.click("#undo")                                       # the scene back: the card's box shows it
+    assert page.evaluate("window.lightingExplorer.scene.lights[0].direction[1]") == before
+    assert float(page.evaluate(ONE_CONTROL, path)["value"]) == before
+    page.click('#controls details[data-light="1"] > summary')   # the second light's panel opened,
+    page.click('[data-action="remove-light-1"]')              # and the light removed: built anew again
+    found = page.evaluate(ONE_CONTROL, path)
+    assert found["count"] == 1 and found["inCard"] and found["duplicateIds"] == [], found
+    page.click("#lesson-exit")
+    found = page.evaluate(ONE_CONTROL, path)
+    assert found["count"] == 1 and found["inDrawer"] and found["duplicateIds"] == [], found
+    assert page.locator("#lesson-controls").count() == 0

@@ -168,7 +168,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
 
   // The controls a step puts first ("In questo passo"): moved out of the drawer's panel into the
   // step's card, under its figure, in the step's order: beside what they change, the drawer closed.
+  // Moved, not copied: each parameter has one live control. The last step's go back to their place
+  // (into a panel since built anew, if it was: gone with it); a panel built anew gives its own.
+  const lent = [];   // [control, placeholder] in the card
   function putControlsFirst() {
+    for (const [ctl, mark] of lent.splice(0)) mark.replaceWith(ctl);
     const old = $("#lesson-controls");
     if (old) old.remove();
     const s = step() && lesson.steps[step() - 1];
@@ -183,7 +187,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       const found = document.querySelectorAll(`#controls [data-path="${path}"], #controls [data-path^="${path}."]`);
       for (const e of found) {
         const ctl = e.closest(".ctl");
-        if (ctl && !box.contains(ctl)) box.append(ctl);
+        if (!ctl || box.contains(ctl)) continue;
+        const mark = document.createComment(path);
+        ctl.replaceWith(mark);
+        box.append(ctl);
+        lent.push([ctl, mark]);
       }
     }
     $("#lesson-figure").after(box);
@@ -241,7 +249,8 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   store.subscribe(["step"], () => { if (was && !step()) left = was; was = step(); });
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
-  store.subscribe(["step", "lang", "scene:new"], putControlsFirst);
+  store.subscribe(["step"], putControlsFirst);
+  $("#controls").addEventListener("controls-built", putControlsFirst);   // a new scene, a language, a light added or removed
   show();
   showFigures();
   putControlsFirst();

@@ -64,6 +64,7 @@ export class Controls {
       this.root.append(box);
     }
     this.sync();
+    this.root.dispatchEvent(new Event("controls-built"));   // the old controls gone: the lesson moves the step's anew
   }
 
   // Re-read every control's value from the scene (after a preset, an import, an orbit...).
