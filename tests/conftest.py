@@ -100,7 +100,8 @@ def lesson_texts(browser):
     """lesson_texts(lang): what a person reads over every lesson step in `lang`, with every panel of
     the controls open, walked once for the session (tests/test_italian.py and tests/test_words.py
     read the same walk): [{step, plain, labelled, device}], `plain` the visible text, menu options,
-    titles and alt texts outside formulas, `labelled` every visible text with the aria-labels
+    titles and alt texts outside formulas and code the page marks untranslatable (a link's key:
+    <code translate="no">), `labelled` every visible text with the aria-labels
     too, and at step 1 the help (opened by its key) as well; `device` the renderer's own name."""
     from helpers import visible_texts
     walks = {}
@@ -115,8 +116,12 @@ def lesson_texts(browser):
             page.goto(browser.url + f"index.html#step={step}&lang={lang}")
             page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready")
             open_all_groups(page)
-            page.evaluate("document.querySelector('#bench-box').open = true")   # under the open drawer: read, not clicked
-            plain = visible_texts(page, skip="script, math", attributes=("title", "alt"))
+            # under the open drawer, and the drawer's form for a lecturer's step: read, not clicked
+            page.evaluate("document.querySelectorAll('#bench-box, #lesson-maker').forEach((d) => { d.open = true; })")
+            # what `plain` leaves out as code is code: a literal of one word, never a sentence
+            assert page.evaluate("[...document.querySelectorAll('[translate=no]')].every((e) => "
+                                 "e.tagName === 'CODE' && !/\\s/.test(e.textContent.trim()))")
+            plain = visible_texts(page, skip="script, math, code[translate=no]", attributes=("title", "alt"))
             if step == 1:
                 page.keyboard.press("h")                 # the help, generated from the key table
                 assert page.locator("#help").is_visible()

@@ -15,7 +15,9 @@ export function setupLessonMaker({ store, lesson, box }) {
   const steps = [];
 
   const showCount = () => {
-    $("#lesson-maker-count").textContent = say(store.ui.lang, "lessonMakerCount", { n: steps.length });
+    // the link's key as the page reads it, in any language: code, not words to translate
+    const link = Object.assign(document.createElement("code"), { translate: false, textContent: say(store.ui.lang, "lessonMakerLink") });
+    $("#lesson-maker-count").replaceChildren(`${say(store.ui.lang, "lessonMakerCount", { n: steps.length })} `, link);
     $("#lesson-maker-download").disabled = steps.length === 0;
   };
   // opened: the step on screen's words and figure to start from, if the lesson is shown
