@@ -627,7 +627,12 @@ def test_layout_from_projector_to_phone(browser, width, height):
     view = page.locator("#view").bounding_box()
     assert view["width"] > 0.6 * min(width, 900) and view["x"] >= 0 and view["x"] + view["width"] <= width
     controls = drawer(page).locator("#controls").bounding_box()        # the controls, in their drawer
-    assert controls["width"] > 250 and controls["x"] + controls["width"] <= width
+    # on a phone the drawer is a sheet as wide as the screen; from 1280 px it is a third column beside
+    # the step's card (layout.css: at least 13rem), as narrow as leaves the view 55 % of the screen (issue 18)
+    assert controls["width"] > (180 if width >= 1280 else 250) and controls["x"] + controls["width"] <= width
+    if width >= 1280:
+        view = page.locator("#view").bounding_box()
+        assert view["width"] * view["height"] >= 0.55 * width * height, view
     shots = OUTPUT / "screenshots"
     shots.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(shots / f"explorer-{width}x{height}.png"), full_page=True)
