@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from helpers import hook, open_at, open_en, state
+from helpers import clicker_next, hook, open_at, open_en, state
 from reference.paths import ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -236,3 +236,164 @@ def test_status_line_follows_the_state(browser, page):
     page.select_option("#language", "it")
     page.wait_for_function("document.querySelector('#status').textContent.startsWith('teiera')")
     assert status(page) == "teiera, ombreggiatura per vertice (Gouraud), Phong; luci: spot (faretto)"
+
+
+# -- Reading it from the back of the room (issue 18): what a room reads, its size in CSS px and its
+# contrast; each object's share of its panel; the bar at 1024x768; the large-text button; the slide.
+ROOM = """() => {
+  const lum = (c) => { const v = c.map((x) => x / 255).map((x) => (x <= 0.03928 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4));
+    return 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2]; };
+  const rgba = (s) => { const m = s.match(/[\\d.]+/g).map(Number); return [m[0], m[1], m[2], m.length > 3 ? m[3] : 1]; };
+  const over = (top, under) => top.slice(0, 3).map((x, i) => x * top[3] + under[i] * (1 - top[3]));
+  // the colour behind e: the first backing up its ancestors, composited over white and over black
+  // (a picture under a translucent backing can be anything): the worse contrast of the two
+  const contrast = (e, colour) => {
+    const fg = rgba(colour);
+    let worst = Infinity;
+    for (const under of [[255, 255, 255], [0, 0, 0]]) {
+      const layers = [];
+      for (let a = e; a && a.nodeType === 1 && !a.matches('.view-wrap'); a = a.parentElement) {   // under the view's words: the picture
+        const b = rgba(getComputedStyle(a).backgroundColor);
+        if (b[3] > 0) { layers.push(b); if (b[3] >= 1) break; }
+      }
+      const bg = layers.reverse().reduce((u, l) => over(l, u), under);
+      const [l1, l2] = [lum(over(fg, bg)), lum(bg)].sort((x, y) => y - x);
+      worst = Math.min(worst, (l1 + 0.05) / (l2 + 0.05));
+    }
+    return worst;
+  };
+  const out = {};
+  const html = (name, sel) => { const e = document.querySelector(sel); if (!e || !e.getClientRects().length) return;
+    const s = getComputedStyle(e); out[name] = [parseFloat(s.fontSize), contrast(e, s.color)]; };
+  // an svg's text: its px are the viewBox's, scaled to the figure's width; its backing the svg's
+  const svgText = (name, sel) => { const e = [...document.querySelectorAll(sel)].find((t) => t.closest('svg').getBoundingClientRect().width > 0);
+    if (!e) return;
+    const svg = e.closest('svg'), k = svg.getBoundingClientRect().width / svg.viewBox.baseVal.width;
+    out[name] = [parseFloat(getComputedStyle(e).fontSize) * k, contrast(svg, getComputedStyle(e).fill)]; };
+  html('panelLabel', '.panel-label'); html('status', '#status'); html('title', '#lesson-title');
+  html('caption', '#lesson-caption'); html('equation', '#equation math'); html('plotTitle', '.plot-title');
+  svgText('tick', '.tick-label'); svgText('legend', '.legend'); svgText('tennis', '#tennis-figure svg text');
+  return out;
+}"""
+
+
+def room_reads(page):
+    """{name: [font size in CSS px, worst contrast]} of what a room reads at the page's step."""
+    return page.evaluate(ROOM)
+
+
+@pytest.fixture(scope="module")
+def room_sizes(browser):
+    """What a room reads at 1280x720 and 1920x1080, normal and large text, at step 1 (the tennis
+    readout, the caption), step 5 (the four spheres' labels, the lobe's plot, the equation) and
+    step 10 (the attenuation plot's ticks),
+    Italian: one page per size, large text by its key, the steps by the clicker."""
+    sizes = {}
+    for width, height in [(1280, 720), (1920, 1080)]:
+        page = open_page(browser, width, height, "#step=1&lang=it")
+        for large in (False, True):
+            if large:
+                page.locator("#view").focus()
+                page.keyboard.press("g")
+            reads = room_reads(page)
+            for step in (5, 10):                           # the clicker's way there, each step's parts first
+                while hook(page, "step") != step:
+                    clicker_next(page)
+                page.wait_for_timeout(100)
+                reads.update({k: v for k, v in room_reads(page).items() if k not in reads})
+            sizes[(width, large)] = reads
+            for _ in range(40):                             # back to step 1, its parts hidden again
+                if hook(page, "step") == 1:
+                    break
+                page.keyboard.press("PageUp")
+    print("room sizes", sizes)
+    return sizes
+
+
+READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis"]
+
+
+def test_a_room_reads_16_px_at_1280x720_and_large_text_is_1_3_times_that(room_sizes):
+    normal, large = room_sizes[(1280, False)], room_sizes[(1280, True)]
+    for name in READ:
+        assert normal[name][0] >= 16, (name, normal[name])
+        assert large[name][0] >= 1.3 * normal[name][0], (name, normal[name], large[name])
+
+
+def test_text_grows_1_4_times_from_1280x720_to_1920x1080(room_sizes):
+    for large in (False, True):
+        small, big = room_sizes[(1280, large)], room_sizes[(1920, large)]
+        for name in READ:
+            assert big[name][0] >= 1.4 * small[name][0], (name, large, small[name], big[name])
+
+
+def test_what_a_room_reads_has_a_contrast_of_7_to_1(room_sizes):
+    for key, reads in room_sizes.items():
+        for name in READ:
+            assert reads[name][1] >= 7, (key, name, reads[name])
+
+
+def object_shares(page):
+    """Each panel's object (its pixels of alpha > 0) as a share of the panel's height, [(label, share)]."""
+    from reference.tools.browser import canvas_pixels
+    px = canvas_pixels(page)
+    shares = []
+    for p in hook(page, "panels"):
+        x, y, w, h = p["rect"]
+        rows = (px[max(y, 0):y + h, max(x, 0):x + w, 3] > 0).any(axis=1).nonzero()[0]
+        shares.append((p["label"], (rows[-1] - rows[0] + 1) / h if len(rows) else 0))
+    return shares
+
+
+@pytest.mark.parametrize("width, height", [(1280, 720), (1024, 768)])
+def test_the_bar_is_one_row_and_each_object_fills_60_percent_of_its_panel(browser, width, height):
+    """Step 5's four spheres were 150 px in a 980-px view; at 1024x768 the bar took two rows. In
+    normal and large text (its button, which shows its state), steps 1, 5 and 10 by the clicker,
+    and step 5's sphere in every view the bar's menu offers."""
+    browser.console_errors.clear()
+    page = open_page(browser, width, height, "#step=1&lang=it")
+    button = page.locator("#large-text")
+    looks = lambda: page.evaluate("() => { const s = getComputedStyle(document.querySelector('#large-text')); return [s.backgroundColor, s.color]; }")
+    off = looks()
+    for large in (False, True):
+        if large:
+            button.click()
+            assert button.get_attribute("aria-pressed") == "true" and looks() != off   # it looks pressed
+            page.locator("#view").focus()
+        else:
+            assert button.get_attribute("aria-pressed") == "false"
+        while hook(page, "step") != 1:
+            page.keyboard.press("PageUp")
+        for step in (1, 5, 10):
+            while hook(page, "step") != step:
+                clicker_next(page)
+            page.wait_for_timeout(100)
+            m = page.evaluate(MEASURE)
+            assert m["rows"] == 1 and m["overflowing"] == [], (step, large, m)
+    while hook(page, "step") != 5:
+        page.keyboard.press("PageUp")
+    for view in ("shininess", "single"):              # split and terms: not yet (each half the whole view, smaller)
+        page.select_option("#view-mode", view)
+        page.wait_for_timeout(100)
+        m = page.evaluate(MEASURE)
+        assert m["rows"] == 1 and m["overflowing"] == [], (view, m)
+        shares = object_shares(page)
+        print(width, height, view, [(l, round(s, 3)) for l, s in shares])
+        assert shares and all(s >= 0.6 for _, s in shares), (view, shares)
+    button.click()
+    assert button.get_attribute("aria-pressed") == "false" and looks() == off
+    assert browser.console_errors == []
+
+
+def test_the_equation_breaks_only_between_terms(page):
+    """It wrapped in mid-expression, a lone "(" at a line's end: each piece a line may break
+    after ends a term (or "I ="), never an open bracket; in the lesson's equation of step 10 too."""
+    pieces = "[...document.querySelectorAll('#equation .math-line > math')].map((m) => m.textContent.replace(/\\\\s+/g, ''))"
+    while hook(page, "step") != 10:
+        clicker_next(page)
+    lesson = page.evaluate(pieces)
+    page.click("#lesson-exit")                          # the whole equation, as the free explorer shows it
+    whole = page.evaluate(pieces)
+    for shown in (lesson, whole):
+        assert len(shown) >= 3 and not any(p.endswith("(") for p in shown), shown
+        assert all(p.startswith("+") for p in shown[2:]), shown   # after "I =" and its first term

@@ -60,7 +60,7 @@ const diffuseTerm = (term) => term("diffuse", sub("I", "d"), sub("k", "d"), mi("
 export function generalEquation(model, terms = {}) {
   const term = termOf(terms);
   return math(mi("I"), mo("="), term("emission", sub("k", "e")), BREAK, mo("+"), term("ambient", sub("I", "ga"), sub("k", "a")), mo("+"),
-    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("), BREAK,
+    m("munder", mo("∑"), mi("i")), sub("att", "i"), sub("spot", "i"), mo("("),
     term("ambient", sub("I", "a"), sub("k", "a")), mo("+"),
     diffuseTerm(term),
     mo("+"), term("specular", sub("I", "s"), sub("k", "s"), specularFactor(model)), mo(")"));
@@ -91,7 +91,7 @@ export function lessonEquation(model, terms, { taught, now }, words) {
   } else {
     line = math(mi("I"), mo("="), ...(has("global_ambient") ? [term("ambient", sub("I", "ga"), sub("k", "a")), mo("+")] : []),
       m("munder", mo("∑"), mi("i")), ...(has("attenuation") ? [sub("att", "i")] : []), ...(has("spot") ? [sub("spot", "i")] : []),
-      mo("("), BREAK, ambient, mo("+"), diffuse, mo("+"), specular, mo(")"), mo("+"), emission);
+      mo("("), ambient, mo("+"), diffuse, mo("+"), specular, mo(")"), mo("+"), emission);
   }
   if (!now.has("global_ambient")) return [line];
   const note = document.createElement("p");

@@ -13,7 +13,7 @@ function svg(tag, attrs = {}, text) {
   return e;
 }
 
-const W = 260, H = 150, M = { l: 34, r: 10, t: 10, b: 32 };
+const W = 260, H = 166, M = { l: 40, r: 10, t: 10, b: 46 };   // room for 16-px words (21 in large text)
 
 // A plot with its title above it, as page text (it wraps in a narrow column, and grows with
 // large text): <figure class="plot-box"><figcaption class="plot-title">.
@@ -31,7 +31,7 @@ function titled(root, text) {
 // one plot with a legend, the attenuation's, falls from the top left: its bottom left stays clear).
 function legend(root, items) {
   items.forEach((item, i) => {
-    const y = H - M.b - 8 - (items.length - 1 - i) * 16, x = M.l + 6;
+    const y = H - M.b - 8 - (items.length - 1 - i) * 22, x = M.l + 6;
     root.append(svg("line", { x1: x, x2: x + 18, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
     root.append(svg("text", { x: x + 22, y, class: "legend", "text-anchor": "start" }, item.text));
   });
@@ -46,11 +46,11 @@ function chart(name, xr, yr, xlabel, series, ticks = {}, marks = []) {
   root.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, class: "frame" }));
   for (const x of ticks.x || [xr[0], (xr[0] + xr[1]) / 2, xr[1]]) {
     root.append(svg("line", { x1: sx(x), x2: sx(x), y1: H - M.b, y2: H - M.b + 4, class: "tick" }));
-    root.append(svg("text", { x: sx(x), y: H - M.b + 14, class: "tick-label", "text-anchor": "middle" }, String(x)));
+    root.append(svg("text", { x: sx(x), y: H - M.b + 4, dy: "0.85em", class: "tick-label", "text-anchor": "middle" }, String(x)));
   }
   for (const y of ticks.y || [yr[0], (yr[0] + yr[1]) / 2, yr[1]]) {
     root.append(svg("line", { x1: M.l - 4, x2: M.l, y1: sy(y), y2: sy(y), class: "tick" }));
-    root.append(svg("text", { x: M.l - 6, y: sy(y) + 3, class: "tick-label", "text-anchor": "end" }, String(y)));
+    root.append(svg("text", { x: M.l - 6, y: sy(y), dy: "0.35em", class: "tick-label", "text-anchor": "end" }, String(y)));
   }
   root.append(svg("text", { x: (M.l + W - M.r) / 2, y: H - 3, class: "axis-label", "text-anchor": "middle" }, xlabel));
   const clip = `clip${Math.random().toString(36).slice(2)}`;
@@ -144,7 +144,7 @@ export function lobePlot(ns, words, probed = null) {
     const colour = ns.length > 1 ? `lobe-${k}` : "main";
     root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: `series ${colour}`, "data-n": String(shown[k]) }));
     if (ns.length < 2) return;
-    const y = M.t + 14 + 16 * k;
+    const y = M.t + 16 + 20 * k;
     root.append(svg("line", { x1: 4, x2: 16, y1: y - 4, y2: y - 4, class: `series ${colour}` }));
     root.append(svg("text", { x: 19, y, class: "legend" }, `n = ${shown[k]}`));
   });
@@ -164,8 +164,8 @@ export function lobePlot(ns, words, probed = null) {
 // then the count is N times that N·L, shown beside it. Returns {svg, received, expected}.
 export function tennisBalls(n, tilt, words, pixel = null) {
   const shadow = tilt > 90;
-  const lines = 2 + shadow + Boolean(pixel), LINE = 18;
-  const TH = H + 20 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text)
+  const lines = 2 + shadow + Boolean(pixel), LINE = 26;
+  const TH = H + 32 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 21 px)
   const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.

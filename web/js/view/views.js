@@ -57,10 +57,13 @@ function viewPanels(s, ui, w, h, words) {
       return list.map((p) => ({ ...p, scissor: p.rect }));
     }
     case "shininess": {
+      // square panels, as many a row as makes them largest (a row of four, or two rows of two), centred
       const row = CONTRACT.shininess_row;
-      const cw = Math.floor(w / row.length);
+      const side = (c) => Math.min(Math.floor(w / c), Math.floor(h / Math.ceil(row.length / c)));
+      const cols = [row.length, Math.ceil(row.length / 2), 1].reduce((a, c) => (side(c) > side(a) ? c : a));
+      const cw = side(cols), x0 = Math.floor((w - cols * cw) / 2), y0 = Math.floor((h - Math.ceil(row.length / cols) * cw) / 2);
       return row.map((n, i) => {
-        const rect = [i * cw, Math.floor((h - cw) / 2), cw, Math.min(cw, h)];
+        const rect = [x0 + (i % cols) * cw, y0 + Math.floor(i / cols) * cw, cw, cw];
         return { scene: variant(s, (v) => { v.material.shininess = n; }), label: `n = ${n}`, rect, scissor: rect };
       });
     }
