@@ -6,10 +6,12 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from helpers import clicker_next, hook, open_at, open_en, state
 from reference.paths import ROOT
+from reference.tools.images import read_png
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
 OUTPUT = ROOT / "output"
@@ -397,3 +399,24 @@ def test_the_equation_breaks_only_between_terms(page):
     for shown in (lesson, whole):
         assert len(shown) >= 3 and not any(p.endswith("(") for p in shown), shown
         assert all(p.startswith("+") for p in shown[2:]), shown   # after "I =" and its first term
+
+
+@pytest.mark.opens_page
+def test_save_image_makes_a_16_9_slide_the_object_filling_it_with_the_title_and_caption(page, tmp_path):
+    """A saved slide image was 980x755 and two-thirds black: "as a slide" makes 1920x1080, the
+    object filling at least 60 % of its height, the step's title and caption in large type beside it."""
+    open_at(page, "step=1&lang=it")
+    page.click("#drawer-button")
+    page.check("#save-slide")
+    with page.expect_download() as d:
+        page.click("#save-image")
+    path = tmp_path / "slide.png"
+    d.value.save_as(path)
+    image = read_png(path)
+    assert image.shape[:2] == (1080, 1920) and (image[..., 3] == 255).all()
+    background = image[1, 1, :3]
+    object_rows = (np.abs(image[:, :1200, :3].astype(int) - background).max(axis=2) > 8).any(axis=1).nonzero()[0]
+    assert object_rows[-1] - object_rows[0] + 1 >= 0.6 * 1080, (object_rows[0], object_rows[-1])
+    text = (image[:, 1300:, :3].min(axis=2) > 200)         # the title's and caption's light letters, on the right
+    rows = text.any(axis=1).nonzero()[0]
+    assert text.sum() > 5000 and rows[-1] - rows[0] > 300, (text.sum(), rows[:1], rows[-1:])

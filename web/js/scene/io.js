@@ -11,7 +11,7 @@ import { SETTING, SETTINGS, keysWhere, readSetting, writeSettings } from "./sett
 import { notify, textOf } from "../ui/messages.js";
 import { stepSettings } from "../lesson/lesson.js";
 import { isMeshName, readMesh, fetchMesh } from "../mesh/open.js";
-import { snapshot } from "../view/snapshot.js";
+import { slide, slideArea, snapshot } from "../view/snapshot.js";
 import { download } from "../ui/download.js";
 import { clone } from "../core/values.js";
 
@@ -183,7 +183,16 @@ export function createIo({ store, frame, canvas, meshes, lesson, marks = () => n
       store.set({ step: null });                      // the lesson left: no step's card over the file's scene
     },
     // The picture as an opaque PNG; with `overlays`, the arrows, the labels and the lesson's words too.
-    saveImage({ overlays = false } = {}) {
+    // With `slide`: a 16:9 slide, 1920x1080, the view filling its height, the step's title and caption beside it.
+    saveImage({ overlays = false, slide: asSlide = false } = {}) {
+      if (asSlide) {
+        const inLesson = store.ui.step && !document.querySelector("#lesson").hidden;
+        const lesson = inLesson ? { title: document.querySelector("#lesson-title").textContent,
+          caption: document.querySelector("#lesson-caption").textContent } : null;
+        frame.drawAt(...slideArea(lesson));
+        slide({ canvas, background: store.scene.image.background, lesson }).toBlob((b) => download("lighting-explorer-slide.png", b), "image/png");
+        return;
+      }
       frame.drawNow();
       const inLesson = overlays && store.ui.step && !document.querySelector("#lesson").hidden;
       const image = snapshot({ canvas, background: store.scene.image.background, marks: overlays ? marks() : null,

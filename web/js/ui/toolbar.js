@@ -26,7 +26,7 @@ export function setupToolbar({ store, io }) {
   on("#copy-link", "click", () => io.copyLink());
   on("#export-scene", "click", () => io.exportScene());
   on("#import-scene", "change", (e) => { if (e.target.files[0]) io.importScene([...e.target.files]); e.target.value = ""; });
-  on("#save-image", "click", () => io.saveImage({ overlays: $("#save-overlays").checked }));
+  on("#save-image", "click", () => io.saveImage({ overlays: $("#save-overlays").checked, slide: $("#save-slide").checked }));
   on("#large-text", "click", () => store.set({ large: !store.ui.large }));
   on("#fullscreen", "click", toggleFullscreen);
   on("#help-button", "click", () => toggleHelp());

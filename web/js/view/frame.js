@@ -101,6 +101,21 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     });
   }
 
+  // The view drawn now at w x h pixels (a slide, view/snapshot.js): the canvas holds it until the
+  // next frame, which gives it the page's size back.
+  function drawAt(w, h) {
+    store.flush();
+    renderer.resize(w, h);
+    renderer.clear(store.scene.image.background);
+    for (const p of panels(store, w, h, wordsIn(store.ui.lang))) {
+      const key = meshes.ensure(renderer, p.scene);
+      renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
+      if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
+    }
+    pending = false;
+    request();
+  }
+
   // Draw now if a change waits for its frame: the canvas as the store is now.
   function flush() {
     store.flush();
@@ -120,7 +135,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   });
 
   return {
-    request, drawNow, flush, applyLayout,
+    request, drawNow, drawAt, flush, applyLayout,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
     get frameTime() { return timer && { ...timer.reading, panels: last.panels.length }; },

@@ -18,6 +18,36 @@ function wrap(ctx, text, width) {
   return lines;
 }
 
+// A 16:9 slide (SLIDE px): the view drawn at `area`'s size on its left, filling the slide's height;
+// with `lesson` ({title, caption}) the step's title and caption in a column on its right, large
+// enough for the back of a room. slideArea(lesson): [w, h], the room the view is drawn in.
+export const SLIDE = [1920, 1080];
+const COLUMN = 0.34;                                   // the text column's share of the slide's width
+export const slideArea = (lesson) => [lesson ? Math.round(SLIDE[0] * (1 - COLUMN)) : SLIDE[0], SLIDE[1]];
+export function slide({ canvas, background, lesson = null }) {
+  const [W, H] = SLIDE, [aw] = slideArea(lesson);
+  const out = document.createElement("canvas");
+  out.width = W;
+  out.height = H;
+  const ctx = out.getContext("2d");
+  ctx.fillStyle = css(background);
+  ctx.fillRect(0, 0, W, H);
+  ctx.drawImage(canvas, 0, 0, aw, H);
+  if (!lesson) return out;
+  ctx.fillStyle = "#1b1d22";                            // the page's own backing: 7:1 and more for its text
+  ctx.fillRect(aw, 0, W - aw, H);
+  const pad = 40, width = W - aw - 2 * pad;
+  let y = pad;
+  ctx.textBaseline = "top";
+  ctx.fillStyle = "#e9e9ec";
+  for (const [text, size, bold] of [[lesson.title, 48, true], [lesson.caption, 34, false]]) {
+    ctx.font = `${bold ? "700 " : ""}${size}px system-ui, sans-serif`;
+    for (const line of wrap(ctx, text, width)) { ctx.fillText(line, aw + pad, y); y += 1.3 * size; }
+    y += 0.6 * size;
+  }
+  return out;
+}
+
 // A 2D canvas of `canvas` (the WebGL view) on `background` ([r, g, b] in 0..1). With `marks`
 // ({sx, sy, arrows, labels}, view/overlays.js) the overlays are drawn too, their sizes as on the page
 // (fontPx: the overlay's font size in CSS pixels; large: large text); with `lesson` ({title,
