@@ -129,6 +129,21 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     });
   }
 
+  // The view drawn now at w x h pixels (a slide, view/snapshot.js): the canvas holds it until the
+  // next frame, which gives it the page's size back.
+  function drawAt(w, h) {
+    store.flush();
+    renderer.resize(w, h);
+    renderer.clear(store.scene.image.background);
+    for (const p of panels(store, w, h, wordsIn(store.ui.lang))) {
+      const key = meshes.ensure(renderer, p.scene);
+      renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
+      if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
+    }
+    pending = false;
+    request();
+  }
+
   // Draw now if a change waits for its frame: the canvas as the store is now (with `full`, at full
   // resolution: drawn again if the last frame was not).
   function flush({ full = false } = {}) {
@@ -150,7 +165,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   });
 
   return {
-    request, drawNow, flush, applyLayout,
+    request, drawNow, drawAt, flush, applyLayout,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
