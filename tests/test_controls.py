@@ -2,12 +2,14 @@
 number box's value (normal and large text), a clamped box saying so, a light showing the fields its
 type uses, a colour swatch showing its colour, each colour channel's name beside its own box, and
 the view-and-camera group showing the real drawing size and a short renderer name."""
+import json
 import re
 
 import pytest
 
 from conftest import drawer, open_all_groups
 from helpers import open_at, open_en, state
+from reference.paths import WEB
 
 
 
@@ -126,3 +128,37 @@ def test_view_and_camera_shows_the_real_drawing_size_and_a_short_renderer_name(b
     name = re.search(r"\(\d+×, (.*)\)$", frame).group(1)                 # "(1×, <the device>)" at the end
     assert frame.count("(") == frame.count(")") and "0x" not in name and len(name) < 40, frame
     assert name == "SwiftShader Device (Subzero)", frame
+
+
+def test_symbols_read_as_the_lecture_writes_them_and_attenuation_names_each_c_once(page):
+    """Issue 18: the panel showed "k_a", "I_s" raw, and the attenuation's label repeated
+    "(c1, c2, c3)" on each of c1, c2, c3."""
+    open_all_groups(page)
+    symbols = page.locator("#controls .symbol")
+    assert symbols.count() >= 8
+    raw = [t for t in symbols.all_text_contents() if "_" in t]
+    assert raw == []                                              # k with a subscript a, not k_a
+    ka = page.locator('#controls [data-field], #controls .ctl').filter(has=page.locator('[data-path="material.ambient"]')).first
+    assert ka.locator(".symbol sub").all_text_contents() == ["a"]
+    page.select_option('#controls select[data-path="lights.0.type"]', "point")
+    att = page.locator('.light[data-light="0"] [data-field="attenuation"]')
+    text = att.inner_text()
+    for c in ("c1", "c2", "c3"):
+        assert text.count(c) == 1, text                           # each named once, by its own boxes
+    names = att.locator('input[data-role="number"]').evaluate_all("es => es.map((e) => e.getAttribute('aria-label'))")
+    assert [sum(n.count(c) for c in ("c1", "c2", "c3")) for n in names] == [1, 1, 1], names
+    assert att.locator(".axis sub").all_text_contents() == ["1", "2", "3"]
+
+
+def test_a_material_of_the_table_is_named_on_the_status_line_in_both_languages(page):
+    """Issue 18, the lecturer's trial: "which material is this?" The material picked from the table
+    is named under the view, in the page's language."""
+    words = {lang: json.loads((WEB / "i18n" / f"{lang}.json").read_text()) for lang in ("it", "en")}
+    open_all_groups(page)
+    menu = page.locator('#controls select[data-path="material.preset"]')
+    name = menu.evaluate("s => [...s.options].map((o) => o.value).find((v) => v)")
+    assert words["it"][f"material.{name}"] not in page.locator("#status").inner_text()
+    menu.select_option(name)
+    assert words["it"][f"material.{name}"] in page.locator("#status").inner_text()
+    page.select_option("#language", "en")
+    assert words["en"][f"material.{name}"] in page.locator("#status").inner_text()

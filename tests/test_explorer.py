@@ -340,7 +340,7 @@ def test_term_panels_and_shininess_row(browser, page):
     page.select_option("#view-mode", "shininess")
     assert page.locator(".panel-label").all_text_contents() == ["n = 1", "n = 5", "n = 10", "n = 100"]
     px = browser.pixels()
-    row = [px[:, i * 64:(i + 1) * 64] for i in range(4)]
+    row = [px[(i // 2) * 128:(i // 2 + 1) * 128, (i % 2) * 128:(i % 2 + 1) * 128] for i in range(4)]   # 2 x 2 in a square view
     bright = [(p[..., :3].max(-1) > 200).sum() for p in row]
     assert bright[0] > bright[1] > bright[2] > bright[3] > 0   # the highlight narrows as n grows
 

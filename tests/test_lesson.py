@@ -527,6 +527,50 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
 
 
+def test_step_9s_controls_follow_the_lights_type(page):
+    """Issue 18: step 9 offered a position control while its light was directional (which has
+    none). Turned directional in the step's own menu, the step offers its direction instead."""
+    open_at(page, "step=9")
+    drawer(page)
+    step_box = page.locator("#lesson-controls")
+    shown = lambda field: step_box.locator(f'.ctl[data-field="{field}"]').evaluate_all(
+        "es => es.filter((e) => e.checkVisibility()).length")
+    assert shown("position") == 1 and shown("direction") == 0           # a bulb: where it is
+    step_box.locator('select[data-path="lights.0.type"]').select_option("directional")
+    assert shown("position") == 0 and shown("direction") == 1           # the sun: where it comes from
+    step_box.locator('[data-path="lights.0.direction.0"][data-role="number"]').fill("0.5")
+    step_box.locator('[data-path="lights.0.direction.0"][data-role="number"]').press("Enter")
+    assert state(page)["lights"][0]["direction"][0] == 0.5
+    step_box.locator('select[data-path="lights.0.type"]').select_option("point")
+    assert shown("position") == 1 and shown("direction") == 0
+
+
+BADGES_AND_LABELS = """() => {
+  const box = (r) => [r.left, r.top, r.right, r.bottom];
+  const badges = [...document.querySelectorAll('.gizmo')].map((g) => {
+    const r = g.getBoundingClientRect(), cx = (r.left + r.right) / 2, cy = (r.top + r.bottom) / 2;
+    const half = 0.8 * parseFloat(getComputedStyle(g).fontSize) + 2;      // its badge: 1.6em across, a 2-px rim
+    return [cx - half, cy - half, cx + half, cy + half]; });
+  const labels = [...document.querySelectorAll('.vector-label')].map((l) => [l.textContent, box(l.getBoundingClientRect())]);
+  return { badges, labels }; }"""
+
+
+@pytest.mark.parametrize("n", [4, 5])
+def test_a_vectors_name_is_kept_off_the_light_handles_badge(page, n):
+    """Issue 18: the light handle's "1" badge covered the L label at steps 4 and 9 (view/arrows.js
+    placeLabels kept the names apart from each other and the arrows, not from the handles)."""
+    open_at(page, f"step={n}")
+    if n == 4:                                                           # its first part: the probe's vectors
+        page.locator("body").click(position={"x": 5, "y": 5})
+        clicker_next(page)
+    page.wait_for_function("document.querySelectorAll('.vector-label').length > 0")
+    seen = page.evaluate(BADGES_AND_LABELS)
+    assert seen["badges"] and seen["labels"]
+    hit = [(name, b) for name, (x0, y0, x1, y1) in seen["labels"] for b in seen["badges"]
+           if x0 < b[2] and b[0] < x1 and y0 < b[3] and b[1] < y1]
+    assert hit == [], hit
+
+
 def cone_rim(page):
     """The spot cone's rim as drawn: (k, 2) points, CSS pixels."""
     d = page.get_attribute(".light-guides .spot-rim", "points")

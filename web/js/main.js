@@ -161,7 +161,7 @@ async function start() {
       summary: () => lessonBar.questions.summaryShown,
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
   });
-  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui));
+  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui, store.ctx.materials));
   store.subscribe(["scene", "lang", "view", "compare"], showStatus);
 
   reportProblems([...lesson.problems, ...opening.problems]);

@@ -4,7 +4,7 @@
 import { getAt } from "../core/values.js";
 import { CONTRACT } from "../scene/contract.js";
 import { enumValues } from "../scene/scene.js";
-import { say, valueWords } from "./i18n.js";
+import { say, subscripted, valueWords } from "./i18n.js";
 
 const el = (tag, attrs = {}, ...children) => {
   const e = document.createElement(tag);
@@ -21,7 +21,8 @@ let uid = 0;
 // The light's fields each light type uses (the contract's light_fields); a field not named there applies to all.
 const APPLIES_TO = CONTRACT.light_fields.applies_to;
 // The components' names of a vec3 field (x, y, z unless named here).
-const COMPONENTS = { attenuation: ["c1", "c2", "c3"] };
+// Where they are the equation's (c_1, c_2, c_3), the field's caption names them only there, once each.
+const COMPONENTS = { attenuation: ["c_1", "c_2", "c_3"] };
 const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
 
 // Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
@@ -96,8 +97,10 @@ export class Controls {
     }
   }
 
+  // The parameter's words, its symbol as the lecture writes it (k_a: k with a subscript a), its unit.
   caption(spec, path, id) {
-    return el("label", { for: id }, this.label(path), spec.symbol ? el("span", { class: "symbol", text: ` ${spec.symbol}` }) : null,
+    const symbol = spec.symbol ? el("span", { class: "symbol" }, " ", ...subscripted(spec.symbol)) : null;
+    return el("label", { for: id }, this.label(path), symbol,
       spec.unit ? el("span", { class: "unit", text: ` (${say(this.lang, `unit.${spec.unit}`)})` }) : null);
   }
 
@@ -153,8 +156,9 @@ export class Controls {
   vec3(spec, path) {
     const wrap = el("div", { class: "ctl vec3" });
     const id = `c${++uid}`;
-    wrap.append(this.caption(spec, path, id));
-    (COMPONENTS[spec.key] || ["x", "y", "z"]).forEach((axis, i) => {
+    const named = COMPONENTS[spec.key];
+    wrap.append(this.caption(named ? { ...spec, symbol: null } : spec, path, id));
+    (named || ["x", "y", "z"]).forEach((axis, i) => {
       const comp = { ...spec, type: "number", min: spec.min, max: spec.max };
       const { slider, box } = this.numberPair(comp, path, i, () => getAt(this.scene, path)[i], (v) => {
         const next = getAt(this.scene, path).slice();
@@ -162,8 +166,8 @@ export class Controls {
         if (spec.nonzero && next.every((c) => c === 0)) return;          // never a zero direction
         if (spec.nonzero_components && next[i] === 0) return;
         this.emit(path, next);
-      }, ` ${axis}`);
-      wrap.append(el("div", { class: "row" }, el("span", { class: "axis", text: axis }), slider, box));
+      }, ` ${axis.replace("_", "")}`);
+      wrap.append(el("div", { class: "row" }, el("span", { class: "axis" }, ...subscripted(axis)), slider, box));
     });
     return wrap;
   }
@@ -250,8 +254,9 @@ export class Controls {
           const type = getAt(this.scene, [...path, i, "type"]);
           unused.querySelector("summary").textContent = `${this.words("unusedBy")} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
-            if (!panel.contains(c)) continue;       // put first by the lesson (lesson/lesson.js): left there
             const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
+            c.hidden = !panel.contains(c) && !applies;   // put first by the lesson (lesson/lesson.js): left there, shown where the type uses it
+            if (!panel.contains(c)) continue;
             if (applies) anchor.before(c); else unused.append(c);
           }
           if (unused.children.length > 1) anchor.after(unused); else unused.remove();

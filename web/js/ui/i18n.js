@@ -47,3 +47,19 @@ export function valueWords(lang, key, value) {
   if (key === "preset") return say(lang, `material.${value}`);
   return say(lang, `value.${key}.${value}`);
 }
+
+// A text with the equation's symbols as the lecture writes them: "k_a" as k with a subscript a (a
+// <sub>), one letter before the "_" (so ADD_EACH_LIGHT stays as it is). The nodes, for append().
+const SYMBOL = /(?<![A-Za-z_])([A-Za-zθ])_([a-z0-9]{1,2})(?![A-Za-z0-9_])/g;
+export function subscripted(text) {
+  const nodes = [];
+  let at = 0;
+  for (const m of text.matchAll(SYMBOL)) {
+    const sub = document.createElement("sub");
+    sub.textContent = m[2];
+    nodes.push(text.slice(at, m.index) + m[1], sub);
+    at = m.index + m[0].length;
+  }
+  nodes.push(text.slice(at));
+  return nodes;
+}

@@ -69,7 +69,15 @@ export const KEYS = [
   // the presenter's window: this step, the next, its notes and a clock (lesson/presenter.js)
   { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonOrLeft", box: "typed" },
   { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
+  // the gestures of a touch screen (view/orbit.js, view/overlays.js): first in its help
+  { keys: [], label: "gestureOneFinger", words: "gestureOrbit", touch: true },
+  { keys: [], label: "gestureTwoFingers", words: "gesturePinch", touch: true },
+  { keys: [], label: "gestureTap", words: "keyClickProbe", touch: true },
+  { keys: [], label: "gestureHandle", words: "gestureHandleMoves", touch: true },
 ];
+
+// A touch screen: the primary pointer coarse and no hover (the query layout.css hides the keys' hints with).
+export const TOUCH_SCREEN = "(hover: none) and (pointer: coarse)";
 
 const NAMES = { Escape: "Esc", ArrowRight: "→", ArrowLeft: "←" };
 
@@ -139,10 +147,13 @@ export function setupKeys({ actions, states, table = KEYS }) {
   }, true);
 }
 
-// The help: one <dt><kbd>keys</kbd></dt><dd>words</dd> per row of the table, in `lang`.
+// The help: one <dt><kbd>keys</kbd></dt><dd>words</dd> per row of the table, in `lang`; on a
+// touch screen the gestures first.
 export function showHelp(list, lang) {
   list.replaceChildren();
-  for (const row of KEYS) {
+  const touch = window.matchMedia && window.matchMedia(TOUCH_SCREEN).matches;
+  const rows = touch ? [...KEYS.filter((r) => r.touch), ...KEYS.filter((r) => !r.touch)] : KEYS;
+  for (const row of rows) {
     const dt = document.createElement("dt"), dd = document.createElement("dd"), kbd = document.createElement("kbd");
     kbd.textContent = rowKeys(row, lang);
     dt.append(kbd);

@@ -34,9 +34,10 @@ function crosses([p, q], b) {
 
 // Labels [{x, y, w, h}] (x, y: the centre each would have) moved, in place, to the nearest centre
 // on rings about it where its box, `pad` wider, overlaps no label placed before it and crosses no
-// segment (the arrows: [[x0, y0], [x1, y1]]), inside `bounds` [x0, y0, x1, y1] where given.
-export function placeLabels(labels, segments, { pad = 2, bounds = null } = {}) {
-  const placed = [];
+// segment (the arrows: [[x0, y0], [x1, y1]]), inside `bounds` [x0, y0, x1, y1] where given, and
+// off every box of `avoid` ([x0, y0, x1, y1]: the light handles' badges).
+export function placeLabels(labels, segments, { pad = 2, bounds = null, avoid = [] } = {}) {
+  const placed = avoid.slice();
   const boxAt = (l, x, y) => [x - l.w / 2 - pad, y - l.h / 2 - pad, x + l.w / 2 + pad, y + l.h / 2 + pad];
   const inside = (b) => !bounds || (b[0] >= bounds[0] && b[1] >= bounds[1] && b[2] <= bounds[2] && b[3] <= bounds[3]);
   const free = (b) => inside(b) && !placed.some((p) => overlap(p, b)) && !segments.some((s) => crosses(s, b));

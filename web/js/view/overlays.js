@@ -264,7 +264,12 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       const reach = len > 1 ? Math.max(l.w, l.h) / 2 + 4 : 0;
       [l.x, l.y] = [l.tip[0] + (dx / len) * reach, l.tip[1] + (dy / len) * reach];
     }
-    placeLabels(labels, segments, { bounds: [0, 0, w * sx, h * sy] });
+    // the handles' badges ("1", "→") are there already: a name goes beside them, not under them
+    const badges = [...overlay.querySelectorAll(".gizmo")].map((g) => {
+      const x = parseFloat(g.style.left), y = parseFloat(g.style.top), half = 0.8 * parseFloat(getComputedStyle(g).fontSize) + 2;
+      return [x - half, y - half, x + half, y + half];
+    });
+    placeLabels(labels, segments, { bounds: [0, 0, w * sx, h * sy], avoid: badges });
     for (const l of labels) {
       const x = l.x, y = l.y + 0.7 * l.h;   // the anchor of the box centred at (l.x, l.y)
       l.d.style.left = `${x}px`;

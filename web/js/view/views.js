@@ -57,10 +57,14 @@ function viewPanels(s, ui, w, h, words) {
       return list.map((p) => ({ ...p, scissor: p.rect }));
     }
     case "shininess": {
+      // one row of squares, or two rows where that makes them larger (a tall view: a tablet, a phone)
       const row = CONTRACT.shininess_row;
-      const cw = Math.floor(w / row.length);
+      const cw = Math.floor(w / row.length), half = Math.ceil(row.length / 2);
+      const side = Math.min(Math.floor(w / half), Math.floor(h / 2));
+      const x0 = Math.floor((w - half * side) / 2), y0 = Math.floor((h - 2 * side) / 2);
       return row.map((n, i) => {
-        const rect = [i * cw, Math.floor((h - cw) / 2), cw, Math.min(cw, h)];
+        const rect = side > cw ? [x0 + (i % half) * side, y0 + Math.floor(i / half) * side, side, side]
+          : [i * cw, Math.floor((h - cw) / 2), cw, Math.min(cw, h)];
         return { scene: variant(s, (v) => { v.material.shininess = n; }), label: `n = ${n}`, rect, scissor: rect };
       });
     }

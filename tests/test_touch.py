@@ -1,0 +1,123 @@
+"""A student by touch (issue 18): a phone (390x844) and a tablet (820x1180), each a touch screen
+with no keyboard and no hover, one page load each for the module. What they met: the status line
+over the bottom panels, keyboard hints where there is no keyboard, a help with no gestures, a top
+bar of five rows, small spheres under a huge legend."""
+import re
+
+import numpy as np
+import pytest
+
+from helpers import pixels
+
+PHONE, TABLET = (390, 844), (820, 1180)
+
+
+def touch_page(browser, size, address):
+    """A new touch context (coarse pointer, no hover) at `size`, the page loaded once at `address`."""
+    context = browser.new_context(has_touch=True, is_mobile=True, viewport={"width": size[0], "height": size[1]})
+    page = context.new_page()
+    page.errors = []
+    page.on("console", lambda m: m.type == "error" and page.errors.append(m.text))
+    page.on("pageerror", lambda e: page.errors.append(str(e)))
+    page.goto(browser.url + "index.html" + address)
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    return context, page
+
+
+@pytest.fixture(scope="module")
+def phone(browser):
+    context, page = touch_page(browser, PHONE, "#lang=it")
+    yield page
+    errors = page.errors
+    context.close()
+    assert errors == []
+
+
+@pytest.fixture(scope="module")
+def tablet(browser):
+    context, page = touch_page(browser, TABLET, "#step=5&lang=it")
+    yield page
+    errors = page.errors
+    context.close()
+    assert errors == []
+
+
+def box(page, selector):
+    return page.locator(selector).bounding_box()
+
+
+def overlaps(a, b):
+    return a["x"] < b["x"] + b["width"] and b["x"] < a["x"] + a["width"] and \
+        a["y"] < b["y"] + b["height"] and b["y"] < a["y"] + a["height"]
+
+
+def test_on_a_phone_the_status_line_covers_no_panel_of_the_terms(phone):
+    phone.select_option("#view-mode", "terms")
+    phone.wait_for_function("document.querySelectorAll('.panel-label').length === 5")
+    status, view = box(phone, "#status"), box(phone, "#view")
+    assert phone.locator("#status").is_visible()
+    assert not overlaps(status, view), (status, view)            # nothing a panel shows is under it
+    phone.select_option("#view-mode", "single")
+
+
+def test_a_touch_screen_shows_no_keyboard_hints_and_its_help_lists_the_gestures_first(phone):
+    hints = phone.locator("header kbd, #drawer kbd")
+    assert hints.count() >= 1
+    assert [h.is_visible() for h in hints.all()] == [False] * hints.count()   # c, w, p: no keyboard here
+    phone.locator("#help-button").tap()
+    assert phone.locator("#help").is_visible()
+    rows = phone.locator("#shortcut-list dt").all_inner_texts()
+    words = phone.locator("#shortcut-list dd").all_inner_texts()
+    first = " ".join(rows[:4] + words[:4]).lower()
+    for gesture in ("un dito", "due dita", "tocc", "maniglia"):    # orbit, pinch, tap to probe, drag a handle
+        assert gesture in first, (gesture, rows[:4], words[:4])
+    phone.locator("#help-close").tap()
+
+
+def rows_of(page, selector):
+    """The number of rows the visible children of `selector` sit on."""
+    tops = page.locator(selector).evaluate("""(bar) => [...bar.querySelectorAll('button, select, input, label')]
+        .filter((e) => e.checkVisibility()).map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0)
+        .map((r) => r.top + r.height / 2)""")
+    rows = []
+    for t in sorted(tops):
+        if not rows or t - rows[-1] > 12:
+            rows.append(t)
+    return len(rows)
+
+
+def test_on_a_phone_the_top_bar_is_at_most_two_rows_and_everything_is_reachable(phone):
+    phone.select_option("#view-mode", "split")
+    phone.select_option("#compare", "phong-blinn")               # the widest bar: compare, layout, n x 4, freeze
+    phone.wait_for_function("document.querySelector('#blinn-match').checkVisibility()")
+    bar = box(phone, "header.top")
+    line = box(phone, "#view-mode")["height"]
+    assert rows_of(phone, "header.top") <= 2 and bar["height"] <= 2 * line + 24, (rows_of(phone, "header.top"), bar)
+    phone.locator("#blinn-match").tap()                          # still reachable by a finger
+    assert phone.evaluate("window.lightingExplorer.ui.blinnMatch") is True
+    phone.locator("#exercises-button").tap()
+    assert phone.locator("#exercise").is_visible()
+    phone.locator("#exercise-close").tap()
+    phone.select_option("#view-mode", "single")
+
+
+def test_on_a_tablet_the_four_spheres_fill_their_panels_and_the_legend_is_the_plots_size(tablet):
+    assert tablet.locator(".panel-label").all_inner_texts() == ["n = 1", "n = 5", "n = 10", "n = 100"]
+    view = box(tablet, "#view")
+    px = pixels(tablet)
+    k = px.shape[1] / view["width"]                               # drawing-buffer pixels per CSS pixel
+    labels = tablet.locator(".panel-label").evaluate_all(
+        "ls => ls.map((l) => { const r = l.getBoundingClientRect(); return [r.left, r.top]; })")
+    labels = [(x - view["x"] - 4, y - view["y"] - 4) for x, y in labels]   # each panel's top left
+    for x, y in labels:
+        right = min([a for a, b in labels if abs(b - y) < 2 and a > x + 2], default=view["width"])
+        bottom = min([b for a, b in labels if b > y + 2], default=view["height"])
+        part = px[int(y * k):int(bottom * k), int(x * k):int(right * k)]
+        rows = np.nonzero((part[..., 3] > 0).any(1))[0]
+        assert rows.size and (rows[-1] - rows[0] + 1) >= 0.6 * part.shape[0], ((x, y, right, bottom), rows.size and rows[-1] - rows[0])
+    legend = tablet.locator("#lesson svg.plot .legend").first
+    title = tablet.locator("#lesson .plot-title").first
+    legend_px = legend.evaluate("""(t) => { const svg = t.ownerSVGElement;     // its font size as drawn
+        return parseFloat(getComputedStyle(t).fontSize) * svg.getBoundingClientRect().width / svg.viewBox.baseVal.width; }""")
+    title_px = float(re.sub("px", "", title.evaluate("e => getComputedStyle(e).fontSize")))
+    assert legend_px <= 1.5 * title_px, (legend_px, title_px)   # the legend's text is the plot's size
