@@ -255,8 +255,8 @@ export class Controls {
           unused.querySelector("summary").textContent = `${this.words("unusedBy")} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
             const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
-            c.hidden = !panel.contains(c) && !applies;   // put first by the lesson (lesson/lesson.js): left there, shown where the type uses it
-            if (!panel.contains(c)) continue;
+            c.toggleAttribute("data-unused", !applies);   // put first by the lesson, shown only where the type uses it (layout.css)
+            if (!panel.contains(c)) continue;       // put first by the lesson (lesson/lesson.js): left there
             if (applies) anchor.before(c); else unused.append(c);
           }
           if (unused.children.length > 1) anchor.after(unused); else unused.remove();
