@@ -555,14 +555,16 @@ BADGES_AND_LABELS = """() => {
   return { badges, labels }; }"""
 
 
-@pytest.mark.parametrize("n", [4, 5])
+@pytest.mark.parametrize("n", [4, 5, 9])
 def test_a_vectors_name_is_kept_off_the_light_handles_badge(page, n):
     """Issue 18: the light handle's "1" badge covered the L label at steps 4 and 9 (view/arrows.js
     placeLabels kept the names apart from each other and the arrows, not from the handles)."""
     open_at(page, f"step={n}")
-    if n == 4:                                                           # its first part: the probe's vectors
-        page.locator("body").click(position={"x": 5, "y": 5})
-        clicker_next(page)
+    if n != 5:                                                           # its first question, then its answer with the probe
+        page.locator("#lesson-caption").click()
+        for _ in range(2):
+            page.keyboard.press("PageDown")
+        assert hook(page, "step") == n
     page.wait_for_function("document.querySelectorAll('.vector-label').length > 0")
     seen = page.evaluate(BADGES_AND_LABELS)
     assert seen["badges"] and seen["labels"]
