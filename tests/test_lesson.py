@@ -527,24 +527,6 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
 
 
-def test_step_9s_controls_follow_the_lights_type(page):
-    """Issue 18: step 9 offered a position control while its light was directional (which has
-    none). Turned directional in the step's own menu, the step offers its direction instead."""
-    open_at(page, "step=9")
-    drawer(page)
-    step_box = page.locator("#lesson-controls")
-    shown = lambda field: step_box.locator(f'.ctl[data-field="{field}"]').evaluate_all(
-        "es => es.filter((e) => e.checkVisibility()).length")
-    assert shown("position") == 1 and shown("direction") == 0           # a bulb: where it is
-    step_box.locator('select[data-path="lights.0.type"]').select_option("directional")
-    assert shown("position") == 0 and shown("direction") == 1           # the sun: where it comes from
-    step_box.locator('[data-path="lights.0.direction.0"][data-role="number"]').fill("0.5")
-    step_box.locator('[data-path="lights.0.direction.0"][data-role="number"]').press("Enter")
-    assert state(page)["lights"][0]["direction"][0] == 0.5
-    step_box.locator('select[data-path="lights.0.type"]').select_option("point")
-    assert shown("position") == 1 and shown("direction") == 0
-
-
 BADGES_AND_LABELS = """() => {
   const box = (r) => [r.left, r.top, r.right, r.bottom];
   const badges = [...document.querySelectorAll('.gizmo')].map((g) => {

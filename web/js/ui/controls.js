@@ -254,9 +254,8 @@ export class Controls {
           const type = getAt(this.scene, [...path, i, "type"]);
           unused.querySelector("summary").textContent = `${this.words("unusedBy")} ${valueWords(this.lang, "type", type, CONTRACT)}`;
           for (const c of fields) {                 // in params.json's order, each where it belongs
-            const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
-            c.toggleAttribute("data-unused", !applies);   // put first by the lesson, shown only where the type uses it (layout.css)
             if (!panel.contains(c)) continue;       // put first by the lesson (lesson/lesson.js): left there
+            const applies = !APPLIES_TO[c.dataset.field] || APPLIES_TO[c.dataset.field].includes(type);
             if (applies) anchor.before(c); else unused.append(c);
           }
           if (unused.children.length > 1) anchor.after(unused); else unused.remove();
