@@ -147,6 +147,9 @@ async function start() {
   // the room left, as for a window resized
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close"),
     onChange: () => window.dispatchEvent(new Event("resize")) });
+  // so too where the page itself resizes the stage: on a narrow screen the lesson's card, a bottom
+  // sheet, narrows it (layout.css); the panels' labels and handles were left where they were
+  new ResizeObserver(() => requestAnimationFrame(() => window.dispatchEvent(new Event("resize")))).observe($(".stage"));
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
