@@ -886,6 +886,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
     peak = np.array(scene["material"]["specular"]) * np.array(scene["lights"][0]["specular"])
     px = pixels(page)
     w = px.shape[1]
+    # each sphere's panel as the page drew it (a row of four, or two rows of two: view/views.js)
+    rects = [p["rect"] for p in page.evaluate("window.lightingExplorer.panels")]
+    assert len(rects) == len(ROW)
     angles = []
     for i, n in enumerate(ROW):
         svg = groups.nth(i)
@@ -895,7 +898,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
         page.mouse.click(sbox["x"] + x0, sbox["y"] + y0)          # a real click where the arrows start
         page.wait_for_function("window.lightingExplorer.probe !== null")
         probe = hook(page, "probe")
-        assert int((sbox["x"] + x0 - box["x"]) / box["width"] * 4) == i   # on this sphere
+        cx, cy = (sbox["x"] + x0 - box["x"]) * w / box["width"], (sbox["y"] + y0 - box["y"]) * px.shape[0] / box["height"]
+        rx, ry, rw, rh = rects[i]
+        assert rx <= cx < rx + rw and ry <= cy < ry + rh, (i, cx, cy, rects[i])   # on this sphere
         assert 0.25 < probe["lights"][0]["specular"] < 0.75, (n, probe["lights"][0])
         angles.append(np.degrees(np.arccos(probe["lights"][0]["RdotV"])))
         # the lobe plot marks the probed pixel: at its angle α from R, on its sphere's lobe ((cos α)^n)
@@ -908,9 +913,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
         assert abs(abs(mx - (x1 + x2) / 2) - r * v * np.sin(alpha)) < 0.5 and abs((cy - my) - r * v * np.cos(alpha)) < 0.5, (n, geo)
         # the highlight's peak: from the brightest pixels' centre (at n = 1 a wide white blob,
         # diffuse and specular clamped together), uphill in what the probe reads
-        band = px[:, i * w // 4:(i + 1) * w // 4, :3].astype(int).sum(axis=2)
+        band = px[ry:ry + rh, rx:rx + rw, :3].astype(int).sum(axis=2)
         ys, xs = np.nonzero(band >= band.max() - 3)
-        at = (i * w // 4 + int(xs.mean()), int(ys.mean()))
+        at = (rx + int(xs.mean()), ry + int(ys.mean()))
         read = lambda x, y: (click_pixel(page, x, y, until=f"window.lightingExplorer.ui.probe === '{x},{y}'") or
                              {"lights": [{"I_specular": [0]}]})["lights"][0]["I_specular"][0]
         best = read(*at)
@@ -1005,7 +1010,7 @@ def read_plot(fig):
     xs = [t for t in data["labels"] if t["anchor"] == "middle"]
     ys = [t for t in data["labels"] if t["anchor"] == "end"]
     ax = np.polyfit([t["x"] for t in xs], [t["v"] for t in xs], 1)
-    ay = np.polyfit([t["y"] - 3 for t in ys], [t["v"] for t in ys], 1)     # a y label sits 3 below its tick
+    ay = np.polyfit([t["y"] for t in ys], [t["v"] for t in ys], 1)     # a y label's y is its tick's (centred on it by dy)
     to_d, to_f = (lambda x: np.polyval(ax, x)), (lambda y: np.polyval(ay, y))
     curves = {}
     for name, d in data["paths"].items():
@@ -1112,7 +1117,8 @@ def test_the_probe_speaks_of_n_only_where_something_is_specular(open_page):
     assert "max(" in text and not re.search(r"(?<![A-Za-z])n=", text), text
     clicker_next(page)
     page.wait_for_function("window.lightingExplorer.step === 5")
-    assert click_pixel(page, w // 8, h // 2) is not None          # the first sphere, n = 1
+    rx, ry, rw, rh = page.evaluate("window.lightingExplorer.panels")[0]["rect"]   # the first sphere's panel, n = 1
+    assert click_pixel(page, rx + rw // 2, ry + rh // 2) is not None
     assert re.search(r"(?<![A-Za-z])n=1,", re.sub(r"\s+", "", page.locator("#probe-values").text_content()))
 
 
