@@ -1061,7 +1061,8 @@ def test_step_10_shows_the_physical_law_beside_the_lectures_and_plots_both(page)
     assert np.allclose(lecture[:, 1], lecture_att(lecture[:, 0], c), atol=2e-3)
     inside = 1 / physical[:, 0] ** 2 <= plot["y_top"]
     assert np.allclose(physical[inside, 1], 1 / physical[inside, 0] ** 2, atol=2e-3)
-    assert physical[~inside, 1].min() >= plot["y_top"]           # above the top, where 1/d^2 > it
+    # above the top, where 1/d^2 > it (d = 1 lies on the top itself: read back to within float rounding)
+    assert physical[~inside, 1].min() >= plot["y_top"] - 1e-9
     # at the scene's distances: under the light 1/d^2 burns (above the cap), in the farther half
     # of the scene's distances the lecture's curve keeps the light that 1/d^2 has lost
     at = lambda curve, d: np.interp(d, curve[:, 0], curve[:, 1])
