@@ -165,7 +165,7 @@ export function lobePlot(ns, words, probed = null) {
 export function tennisBalls(n, tilt, words, pixel = null) {
   const shadow = tilt > 90;
   const lines = 2 + shadow + Boolean(pixel), LINE = 26;
-  const TH = H + 32 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 21 px)
+  const TH = H + 40 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 22 px)
   const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.
@@ -187,7 +187,8 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   const cosTheta = pixel ? pixel.NdotL : c;
   const expected = n * Math.max(cosTheta, 0);
   const shown = Number(tilt.toFixed(1));
-  const readout = svg("text", { x: 6, y: H - 2, class: "axis-label" });   // the first text: the readout
+  // the first text: the readout, its first line's top under the balls that missed (bottom + 6), in large text too
+  const readout = svg("text", { x: 6, y: H + 8, class: "axis-label" });
   readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°; ${words("received")}: ${received} / ${n};`),
     svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
   if (shadow) readout.append(svg("tspan", { x: 6, dy: LINE }, words("selfShadow")));
