@@ -164,7 +164,7 @@ export function lobePlot(ns, words, probed = null) {
 // then the count is N times that N·L, shown beside it. Returns {svg, received, expected}.
 export function tennisBalls(n, tilt, words, pixel = null) {
   const shadow = tilt > 90;
-  const lines = 2 + shadow + Boolean(pixel), LINE = 26;
+  const lines = 3 + shadow + Boolean(pixel), LINE = 26;   // θ, the count, N cos θ (each within the figure's width in large text)
   const TH = H + 40 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 22 px)
   const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
@@ -189,7 +189,7 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   const shown = Number(tilt.toFixed(1));
   // the first text: the readout, its first line's top under the balls that missed (bottom + 6), in large text too
   const readout = svg("text", { x: 6, y: H + 8, class: "axis-label" });
-  readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°; ${words("received")}: ${received} / ${n};`),
+  readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°;`), svg("tspan", { x: 6, dy: LINE }, `${words("received")}: ${received} / ${n};`),
     svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
   if (shadow) readout.append(svg("tspan", { x: 6, dy: LINE }, words("selfShadow")));
   if (pixel) readout.append(svg("tspan", { x: 6, dy: LINE }, `${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`));
