@@ -532,6 +532,34 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
 
 
+BADGES_AND_LABELS = """() => {
+  const box = (r) => [r.left, r.top, r.right, r.bottom];
+  const badges = [...document.querySelectorAll('.gizmo')].map((g) => {
+    const r = g.getBoundingClientRect(), cx = (r.left + r.right) / 2, cy = (r.top + r.bottom) / 2;
+    const half = 0.8 * parseFloat(getComputedStyle(g).fontSize) + 2;      // its badge: 1.6em across, a 2-px rim
+    return [cx - half, cy - half, cx + half, cy + half]; });
+  const labels = [...document.querySelectorAll('.vector-label')].map((l) => [l.textContent, box(l.getBoundingClientRect())]);
+  return { badges, labels }; }"""
+
+
+@pytest.mark.parametrize("n", [4, 5, 9])
+def test_a_vectors_name_is_kept_off_the_light_handles_badge(page, n):
+    """Issue 18: the light handle's "1" badge covered the L label at steps 4 and 9 (view/arrows.js
+    placeLabels kept the names apart from each other and the arrows, not from the handles)."""
+    open_at(page, f"step={n}")
+    if n != 5:                                                           # its first question, then its answer with the probe
+        page.locator("#lesson-caption").click()
+        for _ in range(2):
+            page.keyboard.press("PageDown")
+        assert hook(page, "step") == n
+    page.wait_for_function("document.querySelectorAll('.vector-label').length > 0")
+    seen = page.evaluate(BADGES_AND_LABELS)
+    assert seen["badges"] and seen["labels"]
+    hit = [(name, b) for name, (x0, y0, x1, y1) in seen["labels"] for b in seen["badges"]
+           if x0 < b[2] and b[0] < x1 and y0 < b[3] and b[1] < y1]
+    assert hit == [], hit
+
+
 def cone_rim(page):
     """The spot cone's rim as drawn: (k, 2) points, CSS pixels."""
     d = page.get_attribute(".light-guides .spot-rim", "points")
@@ -858,6 +886,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
     peak = np.array(scene["material"]["specular"]) * np.array(scene["lights"][0]["specular"])
     px = pixels(page)
     w = px.shape[1]
+    # each sphere's panel as the page drew it (a row of four, or two rows of two: view/views.js)
+    rects = [p["rect"] for p in page.evaluate("window.lightingExplorer.panels")]
+    assert len(rects) == len(ROW)
     angles = []
     for i, n in enumerate(ROW):
         svg = groups.nth(i)
@@ -867,7 +898,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
         page.mouse.click(sbox["x"] + x0, sbox["y"] + y0)          # a real click where the arrows start
         page.wait_for_function("window.lightingExplorer.probe !== null")
         probe = hook(page, "probe")
-        assert int((sbox["x"] + x0 - box["x"]) / box["width"] * 4) == i   # on this sphere
+        cx, cy = (sbox["x"] + x0 - box["x"]) * w / box["width"], (sbox["y"] + y0 - box["y"]) * px.shape[0] / box["height"]
+        rx, ry, rw, rh = rects[i]
+        assert rx <= cx < rx + rw and ry <= cy < ry + rh, (i, cx, cy, rects[i])   # on this sphere
         assert 0.25 < probe["lights"][0]["specular"] < 0.75, (n, probe["lights"][0])
         angles.append(np.degrees(np.arccos(probe["lights"][0]["RdotV"])))
         # the lobe plot marks the probed pixel: at its angle α from R, on its sphere's lobe ((cos α)^n)
@@ -880,9 +913,9 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
         assert abs(abs(mx - (x1 + x2) / 2) - r * v * np.sin(alpha)) < 0.5 and abs((cy - my) - r * v * np.cos(alpha)) < 0.5, (n, geo)
         # the highlight's peak: from the brightest pixels' centre (at n = 1 a wide white blob,
         # diffuse and specular clamped together), uphill in what the probe reads
-        band = px[:, i * w // 4:(i + 1) * w // 4, :3].astype(int).sum(axis=2)
+        band = px[ry:ry + rh, rx:rx + rw, :3].astype(int).sum(axis=2)
         ys, xs = np.nonzero(band >= band.max() - 3)
-        at = (i * w // 4 + int(xs.mean()), int(ys.mean()))
+        at = (rx + int(xs.mean()), ry + int(ys.mean()))
         read = lambda x, y: (click_pixel(page, x, y, until=f"window.lightingExplorer.ui.probe === '{x},{y}'") or
                              {"lights": [{"I_specular": [0]}]})["lights"][0]["I_specular"][0]
         best = read(*at)
@@ -977,7 +1010,7 @@ def read_plot(fig):
     xs = [t for t in data["labels"] if t["anchor"] == "middle"]
     ys = [t for t in data["labels"] if t["anchor"] == "end"]
     ax = np.polyfit([t["x"] for t in xs], [t["v"] for t in xs], 1)
-    ay = np.polyfit([t["y"] - 3 for t in ys], [t["v"] for t in ys], 1)     # a y label sits 3 below its tick
+    ay = np.polyfit([t["y"] for t in ys], [t["v"] for t in ys], 1)     # a y label's y is its tick's (centred on it by dy)
     to_d, to_f = (lambda x: np.polyval(ax, x)), (lambda y: np.polyval(ay, y))
     curves = {}
     for name, d in data["paths"].items():
@@ -1028,7 +1061,8 @@ def test_step_10_shows_the_physical_law_beside_the_lectures_and_plots_both(page)
     assert np.allclose(lecture[:, 1], lecture_att(lecture[:, 0], c), atol=2e-3)
     inside = 1 / physical[:, 0] ** 2 <= plot["y_top"]
     assert np.allclose(physical[inside, 1], 1 / physical[inside, 0] ** 2, atol=2e-3)
-    assert physical[~inside, 1].min() >= plot["y_top"]           # above the top, where 1/d^2 > it
+    # above the top, where 1/d^2 > it (d = 1 lies on the top itself: read back to within float rounding)
+    assert physical[~inside, 1].min() >= plot["y_top"] - 1e-9
     # at the scene's distances: under the light 1/d^2 burns (above the cap), in the farther half
     # of the scene's distances the lecture's curve keeps the light that 1/d^2 has lost
     at = lambda curve, d: np.interp(d, curve[:, 0], curve[:, 1])
@@ -1084,7 +1118,8 @@ def test_the_probe_speaks_of_n_only_where_something_is_specular(open_page):
     assert "max(" in text and not re.search(r"(?<![A-Za-z])n=", text), text
     clicker_next(page)
     page.wait_for_function("window.lightingExplorer.step === 5")
-    assert click_pixel(page, w // 8, h // 2) is not None          # the first sphere, n = 1
+    rx, ry, rw, rh = page.evaluate("window.lightingExplorer.panels")[0]["rect"]   # the first sphere's panel, n = 1
+    assert click_pixel(page, rx + rw // 2, ry + rh // 2) is not None
     assert re.search(r"(?<![A-Za-z])n=1,", re.sub(r"\s+", "", page.locator("#probe-values").text_content()))
 
 

@@ -149,6 +149,9 @@ async function start() {
   // the room left, as for a window resized
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close"),
     onChange: () => window.dispatchEvent(new Event("resize")) });
+  // so too where the page itself resizes the stage: on a narrow screen the lesson's card, a bottom
+  // sheet, narrows it (layout.css); the panels' labels and handles were left where they were
+  new ResizeObserver(() => requestAnimationFrame(() => window.dispatchEvent(new Event("resize")))).observe($(".stage"));
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
@@ -168,7 +171,7 @@ async function start() {
       summary: () => lessonBar.questions.summaryShown,
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
   });
-  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui));
+  const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui, store.ctx.materials));
   store.subscribe(["scene", "lang", "view", "compare"], showStatus);
 
   reportProblems([...lesson.problems, ...opening.problems]);
