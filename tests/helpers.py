@@ -194,3 +194,14 @@ def clicker_next(page):
         if hook(page, "step") != was:
             return
     raise AssertionError(f"PageDown left step {was}")
+
+
+def next_step(page):
+    """The card's "next" button until the lesson's step changes: like the clicker, it shows the
+    step's parts first (tests/test_questions.py), one click each."""
+    was = hook(page, "step")
+    for _ in range(20):
+        page.click("#lesson-next")
+        if hook(page, "step") != was:
+            return
+    raise AssertionError(f"the next button left step {was}")

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, open_all_groups
-from helpers import clicker_next, open_at, pixels, state
+from helpers import clicker_next, next_step, open_at, pixels, state
 
 DEFAULT = "#s=%7B%7D&lang=en"     # the default scene (validate({})), outside the lesson
 
@@ -187,7 +187,7 @@ def test_a_lesson_step_stops_the_animation(browser, page):
     open_blurred(page, "#step=1&lang=en")
     page.keyboard.press("p")
     page.wait_for_function("window.lightingExplorer.ui.playing && window.lightingExplorer.history.undo === 1")
-    page.click("#lesson-next")
+    next_step(page)
     assert page.evaluate("window.lightingExplorer.ui.playing") is False
     still = state(page)
     page.wait_for_timeout(300)
@@ -254,7 +254,7 @@ def test_one_finger_orbits_two_fingers_pinch_a_tap_probes(browser):
 @pytest.mark.opens_page
 def test_reset_scene_goes_back_to_the_scene_opened_and_is_undoable(browser, page):
     open_blurred(page, "#step=1&lang=en")
-    page.click("#lesson-next")
+    next_step(page)
     opened = state(page)
     page.keyboard.press("d")
     drag_view(page, 80, 0)

@@ -6,6 +6,7 @@ import json
 import re
 
 
+from helpers import next_step
 from reference.contract import CONTRACT
 from reference.paths import WEB
 
@@ -80,7 +81,7 @@ def test_every_key_that_does_something_is_in_the_help(page):
     """Each candidate key pressed in a lesson step (where the most keys act): a key that changes
     the scene, a setting, the probe, the history, the help, the drawer, the black screen or full
     screen must be in the help."""
-    page.click("#lesson-next")                          # step 2: a step back and a step on both exist
+    next_step(page)                          # step 2: a step back and a step on both exist
     body_focus(page)
     acting = []
     for key in CANDIDATES:
@@ -190,7 +191,7 @@ def reset_camera(page, key, row):
 
 def step_by(by):
     def check(page, key, row):
-        page.click("#lesson-next")                       # a step back and a step on both exist
+        next_step(page)                       # a step back and a step on both exist
         before = js(page, "lightingExplorer.step")
         body_focus(page)
         page.keyboard.press(key)
@@ -201,7 +202,7 @@ def step_by(by):
 def part_by(by):
     """PageDown shows the step's first part (its question), PageUp hides it: the step stays."""
     def check(page, key, row):
-        page.click("#lesson-next")                       # a step with its parts, none shown
+        next_step(page)                       # a step with its parts, none shown
         before = js(page, "lightingExplorer.step")
         body_focus(page)
         if by < 0:
@@ -222,8 +223,8 @@ def close_summary(page, key, row):
 
 def to_end(page, key, row):
     """Home: the lesson's first step; End: its last (from a step in the middle)."""
-    page.click("#lesson-next")
-    page.click("#lesson-next")
+    next_step(page)
+    next_step(page)
     body_focus(page)
     count = len(json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))["steps"])
     page.keyboard.press(key)

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import drawer, assert_matches_golden
-from helpers import click_pixel, clicker_next, open_at, pixels, run_here, state
+from helpers import click_pixel, clicker_next, next_step, open_at, pixels, run_here, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
 from reference.lesson import check_lesson, format_lesson_error
 from reference.scene import load_scene
@@ -91,12 +91,14 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
     assert hook(page, "step") == len(STEPS) - 1
     page.keyboard.press("ArrowLeft")
     assert hook(page, "step") == len(STEPS) - 2
-    page.keyboard.press("ArrowRight")
-    assert hook(page, "step") == len(STEPS) - 1
+    page.keyboard.press("ArrowRight")                    # the arrows as the clicker: the step's question first
+    assert hook(page, "step") == len(STEPS) - 2 and page.locator("#question").is_visible()
+    page.keyboard.press("ArrowLeft")
+    assert hook(page, "step") == len(STEPS) - 2 and not page.locator("#question").is_visible()
     page.click("#lesson-prev")
+    assert hook(page, "step") == len(STEPS) - 3
+    next_step(page)                                      # the button too: the parts, then the step
     assert hook(page, "step") == len(STEPS) - 2
-    page.click("#lesson-next")
-    assert hook(page, "step") == len(STEPS) - 1
 
 
 def test_arrows_leave_a_slider_alone_but_a_clicker_always_steps(open_page):

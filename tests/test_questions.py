@@ -21,7 +21,9 @@ SCREENSHOTS = OUTPUT / "screenshots"
 CHECKS = {
     (1, "behind"): lambda p: p["lights"][0]["NdotL"] < 0 and p["lights"][0]["diffuse"] == 0,
     (3, "shadow"): lambda p: p["lights"][0]["NdotL"] < 0 and max(p["pixel8"]) <= 2,
-    (5, "peak"): lambda p: p["readout"]["lights"][0]["dot"] > 0.99,
+    (4, "colour"): lambda p: p["lights"][0]["NdotL"] >= 0.995,                   # "where N·L = 1": 1.00 shown
+    (5, "smaller"): lambda p: p["readout"]["lights"][0]["dot"] > 0.95 and p["lights"][0]["specular"] < 0.5,
+    (5, "peak"): lambda p: p["readout"]["lights"][0]["dot"] >= 0.9995 and p["lights"][0]["specular"] > 0.95,   # "about 1"
     (9, "far"): lambda p: p["lights"][0]["att"] == 1 and p["lights"][0]["NdotL"] < 0.8,
     (10, "c3"): lambda p: p["lights"][0]["att"] < 0.5,
     (10, "cap"): lambda p: p["lights"][0]["att"] == 1,
@@ -179,3 +181,102 @@ def test_predict_then_see_walked_right_and_wrong(open_page):
     miss.click()
     assert not page.locator("#summary").is_visible() and hook(page, "step") == 3
     assert state(page) == lesson_scene(STEPS[2]["scene"])
+
+
+def test_next_goes_through_the_parts_on_a_tablet(browser):
+    """On a tablet (touch, 1024x768) the card's "next" went to the next step past its questions: the
+    button (a tap, Enter on it) and the arrow keys go through a step's parts as the clicker does, the
+    question, then its answer; "previous" hides them again; past the last step's parts, the summary."""
+    context = browser.new_context(has_touch=True, viewport={"width": 1024, "height": 768})
+    try:
+        page = context.new_page()
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(browser.url + "index.html#step=1&lang=it")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        box, verdict = page.locator("#question"), page.locator("#question-verdict")
+        first, second = STEPS[0]["questions"]
+        page.locator("#lesson-next").tap()                                   # a tap: the first question
+        assert hook(page, "step") == 1 and box.is_visible()
+        assert page.locator("#question-prompt").inner_text() == first["prompt"]["it"]
+        page.locator("#lesson-next").tap()                                   # its answer
+        assert hook(page, "step") == 1 and verdict.inner_text().startswith("La risposta: «")
+        page.locator("#lesson-prev").tap()                                   # hidden again: the question
+        assert verdict.inner_text() == WORDS["it"]["questionVote"]
+        page.locator("#lesson-next").tap()
+        page.locator("body").click(position={"x": 5, "y": 5})
+        page.keyboard.press("ArrowRight")                                    # the key: the next question
+        assert hook(page, "step") == 1 and page.locator("#question-prompt").inner_text() == second["prompt"]["it"]
+        page.locator("#lesson-next").focus()
+        page.keyboard.press("Enter")                                         # Enter on the button: its answer
+        assert hook(page, "step") == 1 and verdict.inner_text().startswith("La risposta: «")
+        page.locator("#lesson-next").tap()                                   # no part left: step 2
+        assert hook(page, "step") == 2 and not box.is_visible()
+        page.locator("#lesson-prev").tap()                                   # none shown: back to step 1
+        assert hook(page, "step") == 1 and not box.is_visible()
+        page.keyboard.press("End")
+        for _ in range(sum(2 if "question" in f else 1 for f in STEPS[-1]["fragments"])):
+            assert not page.locator("#lesson-next").is_disabled()
+            page.locator("#lesson-next").tap()
+            assert hook(page, "step") == len(STEPS)
+        page.locator("#lesson-next").tap()                                   # past the last part: the summary
+        assert page.locator("#summary").is_visible()
+        assert errors == []
+    finally:
+        context.close()
+
+
+# What each question's answer says, in the card's words (Italian): the card (the caption and the
+# parts shown) must not say it while the question is open (the lecture's facts, as the captions had them).
+TELLS = {
+    (1, "behind"): ["ombra di se stesso"], (1, "grazing"): ["N·cos θ", "oltre 90°, 0"],
+    (3, "flat"): ["disco piatto", "un solo colore"], (3, "shadow"): ["è nero", "appena visibile"],
+    (4, "view"): ["solo da N e L", "nello stesso modo"], (4, "colour"): ["componente per componente"],
+    (5, "smaller"): ["più piccol"], (5, "peak"): ["il picco resta"],
+    (8, "metal"): ["k_s colorato", "colore del metallo"], (8, "chrome"): ["più piccoli e brillanti"],
+    (9, "far"): ["solo perché diminuisce N·L"], (9, "sun"): ["costante"],
+}
+# The probe's rect (its arrows) and the question box's, in CSS pixels: [left, top, right, bottom].
+MARKER = """() => { const r = [...document.querySelectorAll('svg.vector-arrows g')].map((g) => g.getBoundingClientRect());
+  return r.length ? [Math.min(...r.map((a) => a.left)), Math.min(...r.map((a) => a.top)),
+                     Math.max(...r.map((a) => a.right)), Math.max(...r.map((a) => a.bottom))] : null; }"""
+BOX = "() => { const r = document.querySelector('#question').getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; }"
+# The equation's pieces in the card (one <math> each, wrapped at its joints) shorter than their text
+# (its wrapped lines then touch: [i]) or over another ([i, j]).
+OVERLAPS = """() => { const e = [...document.querySelectorAll('#lesson-figure #equation .math-line > math')], r = e.map((x) => x.getBoundingClientRect());
+  const out = e.flatMap((x, i) => (r[i].height < parseFloat(getComputedStyle(x).fontSize) ? [[i]] : []));
+  r.forEach((a, i) => r.forEach((b, j) => { if (i < j && a.right > b.left + 1 && b.right > a.left + 1
+    && a.bottom > b.top + 1 && b.bottom > a.top + 1) out.push([i, j]); })); return out; }"""
+APART = f"() => {{ const m = ({MARKER})(), b = ({BOX})(); return m !== null && (b[2] <= m[0] || m[2] <= b[0] || b[3] <= m[1] || m[3] <= b[1]); }}"
+
+
+def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
+    """Walked by the clicker alone: each question opens on its own step's scene (an answer's terms
+    switched off do not carry into the next question), the card does not say its answer while it
+    is open, and its answer's probe shows what the explanation says, the box off the probe's arrows."""
+    page = open_page("#step=1&lang=it")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    card = lambda: page.locator("#lesson-caption").inner_text() + " " + page.locator("#lesson-reveals").inner_text()
+    for n, step in enumerate(STEPS, 1):
+        assert hook(page, "step") == n and state(page) == lesson_scene(step["scene"]), n
+        assert page.evaluate(OVERLAPS) == [], n                                # the equation's lines apart
+        asked = [f["question"] for f in step["fragments"] if "question" in f]
+        for f in step["fragments"]:
+            page.keyboard.press("PageDown")
+            if "question" not in f:
+                continue
+            qid = f["question"]
+            assert state(page) == lesson_scene(step["scene"]), (n, qid)       # its own step's scene
+            open_tells = [t for later in asked[asked.index(qid):] for t in TELLS.get((n, later), [])]
+            assert [t for t in open_tells if t in card()] == [], (n, qid, card())
+            page.keyboard.press("PageDown")                                     # the answer
+            q = next(x for x in step["questions"] if x["id"] == qid)
+            probe = hook(page, "probe")
+            if (n, qid) in CHECKS:
+                assert CHECKS[(n, qid)](probe), (n, qid, probe)
+            if "probe" in q["show"]:
+                page.wait_for_function(APART, timeout=5000)                     # the box beside the arrows
+        page.keyboard.press("PageDown")
+    assert page.locator("#summary").is_visible()
+    close, rows = page.locator("#summary-close").bounding_box(), page.locator("#summary-list").bounding_box()
+    assert close["y"] >= rows["y"] + rows["height"], (close, rows)            # "close" under the list, on no line

@@ -6,7 +6,7 @@ import re
 import numpy as np
 
 from conftest import drawer
-from helpers import pixels
+from helpers import next_step, pixels
 from reference.paths import WEB
 
 SIZE = {"width": 1280, "height": 720}
@@ -131,7 +131,7 @@ ROUNDS = [
      "playing": play_a_moment,
      "divider": lambda p: drag_divider(p, 0.3),
      "probe": click_the_object},
-    {"step": lambda p: (p.click("#lesson-next"), p.click("#lesson-next"),
+    {"step": lambda p: (next_step(p), next_step(p),
                         p.wait_for_function("window.lightingExplorer.ui.step === 3")),
      "blinnMatch": lambda p: (p.select_option("#view-mode", "split"), p.select_option("#compare", "phong-blinn"),
                               p.check("#blinn-match"))},

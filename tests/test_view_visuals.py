@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 
 from conftest import drawer, open_all_groups
-from helpers import pixels
+from helpers import next_step, pixels
 from reference.tools.images import read_png
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -214,7 +214,7 @@ def test_the_wireframe_through_the_key_the_switch_and_the_url(browser, page):
 def test_lesson_step_12_turns_the_wireframe_on(browser, page):
     page = open_with(browser, "step=11")
     assert hook(page, "ui")["wire"] is False
-    page.click("#lesson-next")
+    next_step(page)
     page.wait_for_timeout(100)
     assert hook(page, "step") == 12 and hook(page, "ui")["wire"] is True
     assert page.is_checked("#show-wire")

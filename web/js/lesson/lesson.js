@@ -2,7 +2,7 @@
 // scene file of lesson/ (the usual format), a title and caption in Italian and English, the
 // settings it opens with (a view, a comparison), the panel it brings into sight and the controls
 // it puts first. Next / previous: the on-screen buttons, ArrowRight / ArrowLeft, and PageDown /
-// PageUp (what presentation clickers send; the keys in ui/keys.js). The step is a setting of the store (ui.step, 1-based,
+// PageUp (what presentation clickers send; the keys in ui/keys.js), all through the step's parts first. The step is a setting of the store (ui.step, 1-based,
 // null outside the lesson), so it is in the URL like the others (scene/io.js).
 import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
 import { say } from "../ui/i18n.js";
@@ -206,7 +206,8 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       : `${s.caption[other]} ${other === "en" ? say(lang, "lessonInEnglish") : say(lang, "lessonInItalian")}`;
     $("#lesson-count").textContent = say(lang, "lessonCount", { n, count });
     $("#lesson-prev").disabled = n <= 1;
-    $("#lesson-next").disabled = n >= count;
+    // the last step: next still shows its parts, then the summary (as PageDown)
+    $("#lesson-next").disabled = n >= count && !(s.fragments || []).length && !lesson.steps.some((x) => (x.questions || []).length);
   }
 
   // The overview (o, as Reveal.js's): every step's title, a button each; the one shown (or left) marked
@@ -231,8 +232,9 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     } else setModal(overview, false);
   }
   $("#overview-close").addEventListener("click", () => toggleOverview(false));
-  $("#lesson-prev").addEventListener("click", () => goTo(step() - 1));
-  $("#lesson-next").addEventListener("click", () => goTo(step() + 1));
+  // The card's buttons (a click, a tap, Enter on them) go as the clicker does: the step's parts first.
+  $("#lesson-prev").addEventListener("click", () => previousPart());
+  $("#lesson-next").addEventListener("click", () => nextPart());
   $("#lesson-start").addEventListener("click", () => goTo(left || 1));
   $("#lesson-exit").addEventListener("click", () => store.set({ step: null }));
   // Left however it was (the button, a scene imported, a mesh opened, a scene link, a pitfall, undo):

@@ -61,6 +61,36 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     store.flush();
     if (before.probe) { const [x, y] = before.probe.split(",").map(Number); probeAt(x, y); } else store.clearProbe();
   }
+  // A question opens on its own step's scene: the view the answers before it showed (a term switched
+  // off, n set, a pixel probed) taken back; what it was, to show it again (null: nothing taken back).
+  function fresh() {
+    const answered = done.filter((d) => d.part.answer);
+    if (!answered.length) return null;
+    const ui = {};
+    for (const d of answered) for (const [k, v] of Object.entries(d.before.ui)) if (!(k in ui)) ui[k] = v;
+    const now = { scene: clone(store.scene), ui: {}, probe: store.ui.probe };
+    for (const k of Object.keys(ui)) now.ui[k] = store.ui[k];
+    unapply({ scene: clone(answered[0].before.scene), ui, probe: answered[0].before.probe });
+    return now;
+  }
+
+  // The box at the view's foot; where it would cover the probe's arrows, at the top, or beside them
+  // (the half of the view they are not in): never over the probed pixel's diagram.
+  const PLACES = ["", "top", "right", "left"];
+  function place() {
+    box.classList.remove(...PLACES.filter(Boolean));
+    if (box.hidden) return;
+    const arrows = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
+    if (!arrows.length) return;
+    const m = [Math.min(...arrows.map((r) => r.left)), Math.min(...arrows.map((r) => r.top)),
+      Math.max(...arrows.map((r) => r.right)), Math.max(...arrows.map((r) => r.bottom))];
+    const clear = () => { const b = box.getBoundingClientRect(); return b.right <= m[0] || m[2] <= b.left || b.bottom <= m[1] || m[3] <= b.top; };
+    for (const where of PLACES) {
+      if (where) box.classList.add(where);
+      if (clear()) return;
+      if (where) box.classList.remove(where);
+    }
+  }
 
   // The question box over the view: asked (the choices open, the view frozen) or answered.
   // Frozen: the view takes no pointer (no orbit, no probe, no handle: style.css); the keys' focus stays.
@@ -81,6 +111,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     explain.textContent = "";
     freeze(true);
     if (focus) choices.firstChild.focus({ preventScroll: true });
+    place();
   }
   // The answer: shown in the view, the right choice marked, the explanation with the probe's numbers;
   // picked: the student's choice (null where the clicker showed it).
@@ -97,6 +128,9 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       : picked === q.answer ? say(store.ui.lang, "questionRight") : say(store.ui.lang, "questionWrong", { answer: right });
     verdict.className = picked === null ? "" : picked === q.answer ? "right" : "wrong";
     explain.textContent = filled(inLang(q.explain), probeNumbers(store.probe));
+    // the caption's sentence that says the answer, shown with it (under the caption)
+    if (q.reveal) { const p = document.createElement("p"); p.textContent = inLang(q.reveal); p.dataset.reveal = q.id; reveals.append(p); }
+    place();
     return before;
   }
   function choose(q, i) {
@@ -111,7 +145,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     const part = parts()[done.length];
     if (!part) return false;
     let before = null;
-    if (part.ask) ask(part.ask, focus);
+    if (part.ask) { before = fresh(); ask(part.ask, focus); }
     else if (part.answer) before = answer(part.answer, null);
     else {
       before = apply(part.show.show);
@@ -125,10 +159,10 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   function previous() {
     const last = done.pop();
     if (!last) return false;
-    if (last.part.ask) { box.hidden = true; freeze(false); }
+    if (last.part.ask) { box.hidden = true; freeze(false); if (last.before) unapply(last.before); }
     else {
       unapply(last.before);
-      if (last.part.answer) ask(last.part.answer);
+      if (last.part.answer) { if (last.part.answer.reveal) reveals.lastChild.remove(); ask(last.part.answer); }
       else if (last.part.show.text) reveals.lastChild.remove();
     }
     showButton();
@@ -149,6 +183,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     b.hidden = all === 0;
     b.disabled = done.length >= all;
     b.textContent = say(store.ui.lang, "lessonPart", { n: Math.min(done.length + 1, all), count: all });
+    $("#lesson-prev").disabled = store.ui.step === 1 && done.length === 0;   // at step 1, "previous" hides its parts
     $("#summary-open").hidden = store.ui.step !== lesson.steps.length || !asks();
   }
   // whether the lesson asks anything (a lecturer's may not: then it has no summary)
@@ -184,6 +219,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   $("#lesson-part").addEventListener("click", () => next(true));
   store.subscribe(["step"], reset);
   store.subscribe(["lang"], showButton);
+  store.subscribe(["probe", "scene", "frozen", "view", "compare", "large"], place);   // the arrows drawn again (view/overlays.js)
+  window.addEventListener("resize", place);
   reset();
   return { next, previous, reset, summary: () => toggleSummary(true), closeSummary: () => toggleSummary(false),
     get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; } };

@@ -59,7 +59,8 @@ export const KEYS = [
   // step they first show its parts in order (a question, its answer: lesson/questions.js), then move on;
   // back, they hide them again.
   { keys: ["PageDown", "PageUp"], action: ["nextPart", "previousPart"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
-  { keys: ["ArrowRight", "ArrowLeft"], action: ["nextStep", "previousStep"], words: "keyArrows", when: "lesson", box: "control" },
+  // the arrows as the clicker (as Reveal.js's): a step's parts first, then the next step
+  { keys: ["ArrowRight", "ArrowLeft"], action: ["nextPart", "previousPart"], words: "keyArrows", when: "lesson", box: "control" },
   // Home and End: the lesson's first and last step (in a slider or a menu its own ends)
   { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },
   // a step's number typed, then Enter: that step (the digits 1-4 still choose a view on the way)
