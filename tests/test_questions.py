@@ -24,6 +24,8 @@ CHECKS = {
     (4, "colour"): lambda p: p["lights"][0]["NdotL"] >= 0.995,                   # "where N·L = 1": 1.00 shown
     (5, "smaller"): lambda p: p["readout"]["lights"][0]["dot"] > 0.95 and p["lights"][0]["specular"] < 0.5,
     (5, "peak"): lambda p: p["readout"]["lights"][0]["dot"] >= 0.9995 and p["lights"][0]["specular"] > 0.95,   # "about 1"
+    (6, "larger"): lambda p: p["readout"]["lights"][0]["dot"] < 0.98 and p["lights"][0]["specular"] > 0.3,   # the wider spot's rim
+    (8, "metal"): lambda p: p["lights"][0]["specular"] > 0.5 and p["pixel8"][0] - p["pixel8"][2] >= 30,   # the metal's colour, not white
     (9, "far"): lambda p: p["lights"][0]["att"] == 1 and p["lights"][0]["NdotL"] < 0.8,
     (10, "c3"): lambda p: p["lights"][0]["att"] < 0.5,
     (10, "cap"): lambda p: p["lights"][0]["att"] == 1,
@@ -76,14 +78,15 @@ def test_the_questions_follow_the_lecture():
 def answer_at(page, n, q, pick, through):
     """Ask question q of step n (PageDown), pick choice `pick` (a click, or Tab and Enter), check the
     verdict, the explanation and the view's answer."""
-    before_scene, before_pixels, before_ui = state(page), pixels(page), hook(page, "ui")
-    before_probe = before_ui["probe"]
     if through == "click":
         page.keyboard.press("PageDown")                                  # the clicker asks
     else:
         page.locator("#lesson-part").focus()                             # alone: the card's button, by the keyboard
         page.keyboard.press("Enter")
     box = page.locator("#question")
+    box.wait_for()                                   # asked: the step's scene (test_each_question_starts_from_its_step...)
+    before_scene, before_pixels, before_ui = state(page), pixels(page), hook(page, "ui")
+    before_probe = before_ui["probe"]
     assert box.is_visible() and page.locator("#question-prompt").inner_text() == q["prompt"]["it"]
     assert page.locator("#question-choices button").count() == len(q["choices"])
     if through == "click":                                               # in class: the view frozen behind it,
@@ -136,7 +139,7 @@ def walk(page, right_at, through, shots=False):
                     page.screenshot(path=str(SCREENSHOTS / f"question-{'right' if right_at(n) else 'wrong'}.png"))
             else:                                       # a part: its line under the caption, its view
                 page.keyboard.press("PageDown")
-                assert page.locator("#lesson-reveals").inner_text() == f["text"]["it"]
+                assert page.locator("#lesson-reveals p").last.inner_text() == f["text"]["it"]   # after the answers' lines
                 for key, value in f["show"].get("ui", {}).items():
                     assert hook(page, "ui")[key] == value
         parts = sum(2 if "question" in f else 1 for f in step["fragments"])
@@ -235,6 +238,7 @@ TELLS = {
     (5, "smaller"): ["più piccol"], (5, "peak"): ["il picco resta"],
     (8, "metal"): ["k_s colorato", "colore del metallo"], (8, "chrome"): ["più piccoli e brillanti"],
     (9, "far"): ["solo perché diminuisce N·L"], (9, "sun"): ["costante"],
+    (12, "lost"): ["cade tra i vertici"],
 }
 # The probe's rect (its arrows) and the question box's, in CSS pixels: [left, top, right, bottom].
 MARKER = """() => { const r = [...document.querySelectorAll('svg.vector-arrows g')].map((g) => g.getBoundingClientRect());

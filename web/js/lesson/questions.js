@@ -74,9 +74,9 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     return now;
   }
 
-  // The box at the view's foot; where it would cover the probe's arrows, at the top, or beside them
-  // (the half of the view they are not in): never over the probed pixel's diagram.
-  const PLACES = ["", "top", "right", "left"];
+  // The box at the view's foot; where it would cover the probe's arrows, beside them (the foot of the
+  // half they are not in), else at the top (over the light's handle, last): never over the probed pixel's diagram.
+  const PLACES = ["", "right", "left", "top"];
   function place() {
     box.classList.remove(...PLACES.filter(Boolean));
     if (box.hidden) return;
