@@ -36,6 +36,13 @@ def hook(page, name):
     return page.evaluate(f"JSON.parse(JSON.stringify(window.lightingExplorer.{name}))")
 
 
+def card_words(page, n):
+    """What step n's card says in Italian: its caption, and the lines its answers add under it (a
+    question's `reveal`: the caption's sentence that says an answer comes only with that answer)."""
+    shown = page.locator("#lesson-caption").inner_text()
+    return " ".join([shown] + [q["reveal"]["it"] for q in STEPS[n - 1].get("questions", []) if "reveal" in q])
+
+
 def wait_url(page, text):
     page.wait_for_function(f"location.href.includes({json.dumps(text)})", timeout=5000)
 
@@ -427,7 +434,7 @@ def test_step_8_plastic_has_a_white_highlight_and_metal_a_tinted_one(page):
     for name, words in NEW_PRESETS.items():
         assert italian[name] == words, (name, italian.get(name))
     assert set(NEW_PRESETS) <= set(material_rows())
-    caption = page.locator("#lesson-caption").inner_text()
+    caption = card_words(page, 8)
     assert "plastica rossa" in caption and "rame lucido" in caption and "n alto" in caption
     full, body, alone = highlight_saturations(page, "Red Plastic")
     assert alone < 0.2, alone                     # the specular term alone: white
@@ -500,7 +507,7 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     with the type menu; the caption says the fall-off is N·L alone; the plane is not saturated
     and the status line keeps 7:1 over any picture."""
     open_at(page, "step=9")
-    caption = page.locator("#lesson-caption").inner_text()
+    caption = card_words(page, 9)
     assert "N·L" in caption and "attenuazione" in caption
     assert state(page)["lights"][0]["attenuation"] == [1, 0, 0]          # what the caption says
     shafts = field_shafts(page)
@@ -656,7 +663,7 @@ def test_step_3_is_the_lecture_s_without_and_with_side_by_side(page):
     assert black_left.sum() > 0.02 * black_left.size, black_left.sum()
     lit = left.max(axis=-1) > 0
     assert np.all(right[lit].sum(axis=-1) >= left[lit].sum(axis=-1))     # the ambient only adds
-    caption = page.locator("#lesson-caption").inner_text()
+    caption = card_words(page, 3)
     assert "grossolan" in caption and "grezz" not in caption
     for said in ("senza", "con", "N", "L", "V", "costante"):
         assert said in caption, (said, caption)
@@ -852,7 +859,7 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
     assert all(a > b + 2 for a, b in zip(widths, widths[1:])), widths
     texts = lobe.locator("text").all_text_contents()
     assert all(f"n = {n}" in texts for n in ROW), texts
-    caption = page.locator("#lesson-caption").inner_text()
+    caption = card_words(page, 5)
     assert "k_s·I_s" in caption and "R" in caption and "V" in caption
     groups = page.locator(".vector-arrows")
     assert groups.count() == len(ROW)                              # one set per sphere, no click needed
