@@ -334,19 +334,6 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     return { images, renderer: r };
   }
 
-  function floatTarget(gl, size) {
-    const fbo = gl.createFramebuffer(), colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
-    gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA32F, size, size);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, size, size);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    return { fbo, free: () => { gl.deleteFramebuffer(fbo); gl.deleteRenderbuffer(colour); gl.deleteRenderbuffer(depth); } };
-  }
-
   // The 8-bit value the page would show of one channel: NaN stays NaN.
   const byte = (v) => (Number.isNaN(v) ? NaN : Math.round(255 * Math.min(Math.max(v, 0), 1)));
   // Per pixel, the largest difference of the RGB channels in 1/255 (a NaN against a number: 255).
@@ -393,7 +380,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
   function checkWith(list, size) {
     const gl = frame.renderer.gl;
     if (!frame.renderer.floatTargets) return { verdict: "error", error: "EXT_color_buffer_float" };
-    const target = floatTarget(gl, size);
+    const target = frame.renderer.floatTarget(size, size);
     const made = [];
     const draw = (code, defines) => { const d = drawAll(code, list, size, defines, target.fbo); made.push(d.renderer); return d; };
     try {

@@ -234,15 +234,8 @@ export class Renderer {
   probe(scene, meshKey, w, h, px, py, defines = []) {
     if (!this.floatTargets) throw new Error("the probe needs float framebuffers (EXT_color_buffer_float)");
     const gl = this.gl;
-    const fbo = gl.createFramebuffer();
-    const colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
-    gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA32F, w, h);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, w, h);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    const target = this.floatTarget(w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
     // Per pixel, except flat: there the values the triangle's one colour was computed from.
     const shading = scene.shading === "flat" ? ["SHADING_FLAT"] : [];
     const prog = this.program("shade.vert", "shade.frag", [...shading, ...defines, "PROBE"]);
@@ -282,10 +275,24 @@ export class Renderer {
     gl.disable(gl.SCISSOR_TEST);
     gl.bindVertexArray(null);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.deleteFramebuffer(fbo);
-    gl.deleteRenderbuffer(colour);
-    gl.deleteRenderbuffer(depth);
+    target.free();
     return result;
+  }
+
+  // A w x h float framebuffer with a depth buffer, to read what a shader computed without 8-bit
+  // rounding (the probe; the shader exercise's check): {fbo, free()}. Needs this.floatTargets.
+  floatTarget(w, h) {
+    const gl = this.gl;
+    const fbo = gl.createFramebuffer(), colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA32F, w, h);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return { fbo, free: () => { gl.deleteFramebuffer(fbo); gl.deleteRenderbuffer(colour); gl.deleteRenderbuffer(depth); } };
   }
 
   // RGBA bytes of the canvas, row 0 at the top (gl.readPixels gives the bottom row first).
