@@ -191,7 +191,8 @@ def test_the_code_survives_a_reload_round_trips_through_its_file_and_a_link(brow
     got.value.save_as(path)
     page.select_option("#shader-task", "diffuse")
     page.set_input_files("#shader-file", str(path))
-    assert page.input_value("#shader-task") == "spot"
+    # the file is read asynchronously (File.text()): its task comes with it
+    page.wait_for_function("document.querySelector('#shader-task').value === 'spot'", timeout=10000)
     assert page.input_value("#shader-code") == mine
     # the link: its address carries the code; opened, nothing of it runs before the button
     page.click("#shader-link")
