@@ -28,6 +28,12 @@ def violations(page, axe_source):
     return found
 
 
+def assert_no_violation(page, axe_source):
+    """axe-core finds no WCAG 2 A/AA violation in the page as it is now (each found one listed)."""
+    found = violations(page, axe_source)
+    assert found == [], json.dumps(found, indent=1)
+
+
 def open_lang(browser, lang):
     page = browser.page
     page.goto("about:blank")
@@ -46,8 +52,7 @@ def test_axe_finds_no_wcag_violation(browser, page, axe_source, lang):
     page.click("#drawer-button")
     page.evaluate("document.querySelectorAll('#drawer details').forEach((d) => { d.open = true; })")
     page.wait_for_function("document.getAnimations().every((a) => a.playState === 'finished')")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
     page.keyboard.press("Escape")
     page.select_option("#view-mode", "split")
     page.click("#help-button")
@@ -81,8 +86,7 @@ def test_axe_finds_no_violation_with_the_shader_source_open(browser, page, axe_s
     page.click("#drawer-button")
     page.click("#shader-button")
     page.wait_for_selector("#shader-source:not([hidden])")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
@@ -96,8 +100,7 @@ def test_axe_finds_no_violation_in_the_match_exercise(browser, page, axe_source,
     page.click("#match-check")
     page.click("#match-check")                         # two misses: the distance, the marks, "show the answer"
     page.wait_for_selector("#match-show:not([hidden])")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
@@ -108,16 +111,14 @@ def test_axe_finds_no_violation_in_the_shader_exercise(browser, page, axe_source
     page.click("#exercises-button")
     page.click("#exercise-tab-shader")
     page.wait_for_selector("#shader-code")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
     page.click("#shader-code")
     page.keyboard.press("Control+A")
     page.keyboard.type("float diffuseFactor(vec3 N, vec3 L) {\nreturn dot(N, L);\n}")
     page.click("#shader-check")
     page.wait_for_function("document.querySelector('#shader-result').dataset.verdict", timeout=120000)
     page.wait_for_selector("#shader-overlay:not([hidden])")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
@@ -135,5 +136,4 @@ def test_axe_finds_no_violation_in_the_compute_exercise(browser, page, axe_sourc
     page.keyboard.type("x")
     page.keyboard.press("Enter")
     page.click("#compute-show")
-    found = violations(page, axe_source)
-    assert found == [], json.dumps(found, indent=1)
+    assert_no_violation(page, axe_source)
