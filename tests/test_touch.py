@@ -24,22 +24,23 @@ def touch_page(browser, size, address):
     return context, page
 
 
-@pytest.fixture(scope="module")
-def phone(browser):
-    context, page = touch_page(browser, PHONE, "#lang=it")
+def touched(browser, size, address):
+    """The touch page for a module's tests, then closed: no console error while they ran."""
+    context, page = touch_page(browser, size, address)
     yield page
     errors = page.errors
     context.close()
     assert errors == []
+
+
+@pytest.fixture(scope="module")
+def phone(browser):
+    yield from touched(browser, PHONE, "#lang=it")
 
 
 @pytest.fixture(scope="module")
 def tablet(browser):
-    context, page = touch_page(browser, TABLET, "#step=5&lang=it")
-    yield page
-    errors = page.errors
-    context.close()
-    assert errors == []
+    yield from touched(browser, TABLET, "#step=5&lang=it")
 
 
 def box(page, selector):
