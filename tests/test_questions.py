@@ -4,6 +4,7 @@ the real controls in one page load: PageDown asks (the view frozen behind the qu
 clicked or picked with the keyboard gets its verdict, the answer in the view and the explanation
 with the probe's numbers; PageUp hides the parts again; the summary at the end, each miss a way
 back to its step."""
+from collections import Counter
 import json
 import re
 
@@ -73,6 +74,10 @@ def test_the_questions_follow_the_lecture():
         assert len(asked) == 1, (n, q["id"])
         for path, value in q["show"].get("scene", {}).items():
             at_path(lesson_scene(STEPS[n - 1]["scene"]), path.rsplit(".", 1)[0])   # the path is the scene's
+    # The right choice is not where a student guessing would put it: no place holds more than
+    # half the answers (a student's trial found 23 of 24 first).
+    places = Counter(q["answer"] for _, q in questions)
+    assert max(places.values()) <= len(questions) / 2, places
 
 
 def answer_at(page, n, q, pick, through):
