@@ -225,6 +225,16 @@ def test_a_link_over_the_limit_is_refused(shader_page):
 WORDS = {lang: json.loads((WEB / "i18n" / f"{lang}.json").read_text()) for lang in ("it", "en")}
 
 
+@pytest.mark.parametrize("lang", ["it", "en"])
+def test_the_specular_starters_say_what_the_check_holds_them_to(lang):
+    """The lecture writes (R·V)^n and (H·N)^n without the unlit side; the check holds a solution to
+    the project's shader, which gives no highlight where N·L <= 0 (and Blinn-Phong none where
+    L + V = 0). A student's trial wrote the lecture's formula and was refused for a rule no comment
+    had stated: each specular starter says it."""
+    assert "N·L ≤ 0" in WORDS[lang]["shaderStart.phong"]
+    assert "N·L ≤ 0" in WORDS[lang]["shaderStart.blinn"] and "L + V = 0" in WORDS[lang]["shaderStart.blinn"]
+
+
 def editor_geometry(page):
     """The editor's text box and its gutter: their boxes, how far the text reaches beyond the box,
     the scroll positions and the line height."""
