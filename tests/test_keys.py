@@ -189,16 +189,6 @@ def reset_camera(page, key, row):
     assert js(page, "lightingExplorer.scene.camera") == camera
 
 
-def step_by(by):
-    def check(page, key, row):
-        next_step(page)                       # a step back and a step on both exist
-        before = js(page, "lightingExplorer.step")
-        body_focus(page)
-        page.keyboard.press(key)
-        assert js(page, "lightingExplorer.step") == before + by, key
-    return check
-
-
 def part_by(by):
     """PageDown shows the step's first part (its question), PageUp hides it: the step stays."""
     def check(page, key, row):
@@ -384,7 +374,7 @@ CHECKS = {
     "handles": toggled("lightingExplorer.ui.handles"), "wire": toggled("lightingExplorer.ui.wire"),
     "animate": toggled("lightingExplorer.ui.playing"),
     "escape": escape, "closeDrawer": close_drawer, "closeShaderSource": close_shader_source, "blackout": blackout, "unblack": unblack,
-    "undo": undo, "redo": redo, "nextStep": step_by(1), "previousStep": step_by(-1),
+    "undo": undo, "redo": redo,
     "nextPart": part_by(1), "previousPart": part_by(-1), "closeSummary": close_summary,
     "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter, "overview": overview, "closeOverview": close_overview,
 }

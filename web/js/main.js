@@ -164,7 +164,7 @@ async function start() {
   setupShortcuts(store, {
     actions: { closeShaderSource: () => shaderSource.close(), drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },
       animate: animation.toggle, blackout: blackout.show, unblack: blackout.hide, undo: history.undo, redo: history.redo,
-      nextStep: lessonBar.next, previousStep: lessonBar.previous, nextPart: lessonBar.nextPart, previousPart: lessonBar.previousPart,
+      nextPart: lessonBar.nextPart, previousPart: lessonBar.previousPart,
       closeSummary: lessonBar.questions.closeSummary, firstStep: lessonBar.first, lastStep: lessonBar.last,
       jumpToStep: lessonBar.jumpTo, presenter: presenter.open, overview: lessonBar.overview, closeOverview: lessonBar.closeOverview },
     states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown, overview: () => lessonBar.overviewShown,

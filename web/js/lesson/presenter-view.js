@@ -50,11 +50,11 @@ const go = (message) => channel.postMessage(message);
 $("#presenter-prev").addEventListener("click", () => go({ by: -1 }));
 $("#presenter-next").addEventListener("click", () => go({ by: 1 }));
 // The main page's clicker rows, here moving the main window (its other keys act on the view, not here).
-const MOVES = new Set(["nextStep", "nextPart", "firstStep", "jumpToStep"]);
+const MOVES = new Set(["nextPart", "firstStep", "jumpToStep"]);
 const table = KEYS.filter((r) => [r.action].flat().some((a) => MOVES.has(a)));
 setupKeys({
   table,
-  actions: { nextStep: () => go({ by: 1 }), previousStep: () => go({ by: -1 }),
+  actions: {
     nextPart: () => go({ by: 1, parts: true }), previousPart: () => go({ by: -1, parts: true }), firstStep: () => go({ go: 1 }),
     lastStep: () => go({ go: shown.steps.length }), jumpToStep: (n) => go({ go: n }) },
   states: { black: () => false, lesson: () => true, lessonOrLeft: () => true },
