@@ -138,7 +138,11 @@ def angle_rate(page, which, frames=20):
     over `frames` animation frames, by the frames' own timestamps."""
     samples = page.evaluate(ANGLE_IN_FRAMES, frames)
     turned = sum((b[which] - a[which] + 540) % 360 - 180 for a, b in zip(samples, samples[1:]))
-    return turned / ((samples[-1][0] - samples[0][0]) / 1000)
+    # A frame longer than the animation's cap turns by the cap (MAX_STEP_S, view/animation.js: a
+    # hidden tab's pause); on a busy machine SwiftShader's frames can reach it.
+    cap = page.evaluate("import('./js/view/animation.js').then((m) => m.MAX_STEP_S)")
+    seconds = sum(min((b[0] - a[0]) / 1000, cap) for a, b in zip(samples, samples[1:]))
+    return turned / seconds
 
 
 def test_p_turns_the_light_and_p_again_stops_it_in_one_step_and_the_url_waits(browser, page):

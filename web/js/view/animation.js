@@ -6,7 +6,7 @@
 import { clone } from "../core/values.js";
 import { rangeOf } from "../scene/settings.js";
 
-const MAX_STEP_S = 1;   // seconds: a frame after a long pause (a hidden tab) turns at most this much
+export const MAX_STEP_S = 1;   // seconds: a frame after a long pause (a hidden tab) turns at most this much
 
 // v turned by `angle` radians about the vertical (y) axis.
 function turnY(v, angle) {
