@@ -9,7 +9,7 @@ import re
 
 import numpy as np
 
-from helpers import hook, pixels, state
+from helpers import hook, pixels, set_number, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT
 from reference.scene import load_scene
 
@@ -46,8 +46,9 @@ def at_path(scene, path):
     return scene
 
 
-def filled(text, probe):
-    """The explanation's {names} as the probe's numbers (2 decimals, the angle 1)."""
+def filled(text, probe, scene):
+    """The explanation's {names} as the probe's numbers (2 decimals, the angle 1), c1, c2, c3 the
+    scene's attenuation as written."""
     if probe is None:
         return text
     light, read = probe["lights"][0], probe["readout"]["lights"][0]
@@ -55,6 +56,7 @@ def filled(text, probe):
     numbers = {"NdotL": f(light["NdotL"]), "diffuse": f(light["diffuse"]), "specular": f(light["specular"]),
                "dot": f(read["dot"]), "att": f(light["att"]), "spot": f(light["spot"]), "d": f(read["d"]),
                "angle": "?" if read["angle"] is None else f"{read['angle']:.1f}", "rgb": ", ".join(map(str, probe["pixel8"]))}
+    numbers.update({f"c{i}": str(c) for i, c in enumerate(scene["lights"][0].get("attenuation", []), 1)})
     return re.sub(r"\{(\w+)\}", lambda m: numbers[m.group(1)], text)
 
 
@@ -75,6 +77,31 @@ def test_the_questions_follow_the_lecture():
             at_path(lesson_scene(STEPS[n - 1]["scene"]), path.rsplit(".", 1)[0])   # the path is the scene's
 
 
+UNFILLED = re.compile(r"\{\w+\}")       # a placeholder the filler left: "{dot}"
+
+
+def in_english(page, n, q, answered):
+    """The language key pressed with question q open: its prompt, choices, verdict, explanation and
+    the answer's line under the caption follow it (no unfilled {name}); pressed again, back to Italian."""
+    page.keyboard.press("l")
+    assert hook(page, "ui")["lang"] == "en"
+    assert page.locator("#question-prompt").inner_text() == q["prompt"]["en"], (n, q["id"])
+    choices = page.locator("#question-choices button").all_inner_texts()
+    assert choices == [f"{'ABCD'[i]}. {c['en']}" for i, c in enumerate(q["choices"])], (n, q["id"], choices)
+    verdict, explain = page.locator("#question-verdict").inner_text(), page.locator("#question-explain").inner_text()
+    if answered:
+        assert verdict in (WORDS["en"]["questionRight"], WORDS["en"]["questionWrong"].replace("{answer}", q["choices"][q["answer"]]["en"]),
+                           WORDS["en"]["questionShown"].replace("{answer}", q["choices"][q["answer"]]["en"])), (n, q["id"], verdict)
+        assert explain == filled(q["explain"]["en"], hook(page, "probe"), state(page)), (n, q["id"], explain)
+        assert not UNFILLED.search(explain) and "?" not in explain, (n, q["id"], explain)
+        if "reveal" in q:
+            assert page.locator("#lesson-reveals p").last.inner_text() == q["reveal"]["en"], (n, q["id"])
+    else:
+        assert verdict == WORDS["en"]["questionVote"] and explain == "", (n, q["id"])
+    page.keyboard.press("l")
+    assert hook(page, "ui")["lang"] == "it" and page.locator("#question-prompt").inner_text() == q["prompt"]["it"]
+
+
 def answer_at(page, n, q, pick, through):
     """Ask question q of step n (PageDown), pick choice `pick` (a click, or Tab and Enter), check the
     verdict, the explanation and the view's answer."""
@@ -93,6 +120,10 @@ def answer_at(page, n, q, pick, through):
         view = page.locator("#view").bounding_box()                      # a click on it probes nothing
         page.mouse.click(view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.3)
     assert state(page) == before_scene and hook(page, "ui")["probe"] == before_probe
+    if n == 10:                                                           # the lecturer's "l" with c3's question open
+        in_english(page, n, q, answered=False)
+        if through == "keys":
+            page.locator("#question-choices button").first.focus()
     if through == "click":
         page.locator("#question-choices button").nth(pick).click()
     else:                                                                 # the first choice has the focus
@@ -120,7 +151,14 @@ def answer_at(page, n, q, pick, through):
     if (n, q["id"]) in CHECKS:
         assert CHECKS[(n, q["id"])](probe), (n, q["id"], probe)
     explain = page.locator("#question-explain").inner_text()
-    assert explain == filled(q["explain"]["it"], probe) and "{" not in explain and "?" not in explain, (n, q["id"], explain)
+    assert explain == filled(q["explain"]["it"], probe, state(page)) and not UNFILLED.search(explain) and "?" not in explain, (n, q["id"], explain)
+    in_english(page, n, q, answered=True)
+    if (n, q["id"]) == (10, "c3") and through == "click":                # c3 changed live under the answer: its numbers follow
+        set_number(page.locator("#lesson-controls"), "lights.0.attenuation.2", 0.9)   # the card's own control
+        moved = hook(page, "probe")
+        assert state(page)["lights"][0]["attenuation"][2] == 0.9 and moved["lights"][0]["att"] < probe["lights"][0]["att"]
+        explain = page.locator("#question-explain").inner_text()
+        assert explain == filled(q["explain"]["it"], moved, state(page)) and "c₃ = 0.9" in explain, explain
 
 
 def walk(page, right_at, through, shots=False):
@@ -264,6 +302,11 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
     for n, step in enumerate(STEPS, 1):
         assert hook(page, "step") == n and state(page) == lesson_scene(step["scene"]), n
         assert page.evaluate(OVERLAPS) == [], n                                # the equation's lines apart
+        if n == 8:                     # the caption names the step's material menu (its key c opens the drawer)
+            menu = page.locator('#lesson-controls select[data-path="material.preset"]')
+            options = menu.locator("option").all_inner_texts()
+            assert "tasto c" not in card() and WORDS["it"]["param.material.preset"] in card()
+            assert WORDS["it"]["lessonControls"] in card() and {"plastica rossa", "rame lucido"} <= set(options)
         asked = [f["question"] for f in step["fragments"] if "question" in f]
         for f in step["fragments"]:
             page.keyboard.press("PageDown")
@@ -282,5 +325,9 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
                 page.wait_for_function(APART, timeout=5000)                     # the box beside the arrows
         page.keyboard.press("PageDown")
     assert page.locator("#summary").is_visible()
+    # a class that voted by hand answered nothing here: the summary says so, each question a way back
+    assert page.locator("#summary-score").inner_text() == WORDS["it"]["summaryNone"]
+    results = page.locator("#summary-list li").evaluate_all("ls => ls.map((l) => l.dataset.result)")
+    assert set(results) == {"open"} and page.locator("#summary-list li button").count() == len(results)
     close, rows = page.locator("#summary-close").bounding_box(), page.locator("#summary-list").bounding_box()
     assert close["y"] >= rows["y"] + rows["height"], (close, rows)            # "close" under the list, on no line

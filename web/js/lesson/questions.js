@@ -23,13 +23,14 @@ export function stepParts(step) {
 }
 
 // The probe's numbers an explanation names ({NdotL}, {diffuse}, {specular}, {dot}, {att}, {spot},
-// {d}, {angle}, {rgb}): the first light's, as the probe's panel has them; "?" where none was probed.
+// {d}, {angle}, {rgb}, {c1}, {c2}, {c3}): the first light's, as the probe's panel has them; "?" where none was probed.
 function probeNumbers(probe) {
   const f = (x) => (x === null || x === undefined ? "?" : x.toFixed(2));
   if (!probe) return {};
   const l = probe.values.lights[0] || {}, r = probe.readout.lights[0] || {};
   return { NdotL: f(l.NdotL), diffuse: f(l.diffuse), specular: f(l.specular), dot: f(r.dot), att: f(l.att),
-    spot: f(l.spot), d: f(r.d), angle: r.angle === null || r.angle === undefined ? "?" : r.angle.toFixed(1), rgb: probe.pixel8.join(", ") };
+    spot: f(l.spot), d: f(r.d), angle: r.angle === null || r.angle === undefined ? "?" : r.angle.toFixed(1), rgb: probe.pixel8.join(", "),
+    ...Object.fromEntries(((probe.scene.lights[0] || {}).attenuation || []).map((c, i) => [`c${i + 1}`, String(c)])) };
 }
 const filled = (text, numbers) => text.replace(/\{(\w+)\}/g, (all, k) => (k in numbers ? numbers[k] : all));
 
@@ -98,17 +99,15 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // focus: the first choice takes the focus (asked from the card's button: a student alone, Tab and Enter).
   function ask(q, focus = false) {
     box.hidden = false;
-    $("#question-prompt").textContent = inLang(q.prompt);
     choices.replaceChildren(...q.choices.map((c, i) => {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = `${"ABCD"[i]}. ${inLang(c)}`;
       b.addEventListener("click", () => choose(q, i));
       return b;
     }));
-    verdict.textContent = say(store.ui.lang, "questionVote");
+    open = { q, picked: undefined };
+    words();
     verdict.className = "";
-    explain.textContent = "";
     freeze(true);
     if (focus) choices.firstChild.focus({ preventScroll: true });
     place();
@@ -123,15 +122,30 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       b.classList.toggle("right", i === q.answer);
       b.classList.toggle("picked", i === picked);
     });
-    const right = inLang(q.choices[q.answer]);
-    verdict.textContent = picked === null ? say(store.ui.lang, "questionShown", { answer: right })
-      : picked === q.answer ? say(store.ui.lang, "questionRight") : say(store.ui.lang, "questionWrong", { answer: right });
     verdict.className = picked === null ? "" : picked === q.answer ? "right" : "wrong";
-    explain.textContent = filled(inLang(q.explain), probeNumbers(store.probe));
+    open = { q, picked };
+    words();
     // the caption's sentence that says the answer, shown with it (under the caption)
     if (q.reveal) { const p = document.createElement("p"); p.textContent = inLang(q.reveal); p.dataset.reveal = q.id; reveals.append(p); }
     place();
     return before;
+  }
+  // The open question's words in the page's language: its prompt, its choices, the verdict and, once
+  // answered, the explanation with the probe's numbers now (the scene changed: the probe looked again).
+  let open = null;          // {q, picked}: picked undefined while asked, null where the clicker showed it
+  function words() {
+    if (!open) return;
+    const { q, picked } = open, lang = store.ui.lang, right = inLang(q.choices[q.answer]);
+    $("#question-prompt").textContent = inLang(q.prompt);
+    [...choices.children].forEach((b, i) => { b.textContent = `${"ABCD"[i]}. ${inLang(q.choices[i])}`; });
+    verdict.textContent = picked === undefined ? say(lang, "questionVote") : picked === null ? say(lang, "questionShown", { answer: right })
+      : picked === q.answer ? say(lang, "questionRight") : say(lang, "questionWrong", { answer: right });
+    explain.textContent = picked === undefined ? "" : filled(inLang(q.explain), probeNumbers(store.probe));
+  }
+  // The lines shown under the caption (the parts' and the answers'), in the page's language.
+  function revealWords() {
+    const lines = done.flatMap((d) => (d.part.show ? (d.part.show.text ? [d.part.show.text] : []) : d.part.answer && d.part.answer.reveal ? [d.part.answer.reveal] : []));
+    [...reveals.children].forEach((p, i) => { if (lines[i]) p.textContent = inLang(lines[i]); });
   }
   function choose(q, i) {
     const key = `${store.ui.step}:${q.id}`;
@@ -159,7 +173,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   function previous() {
     const last = done.pop();
     if (!last) return false;
-    if (last.part.ask) { box.hidden = true; freeze(false); if (last.before) unapply(last.before); }
+    if (last.part.ask) { box.hidden = true; open = null; freeze(false); if (last.before) unapply(last.before); }
     else {
       unapply(last.before);
       if (last.part.answer) { if (last.part.answer.reveal) reveals.lastChild.remove(); ask(last.part.answer); }
@@ -171,6 +185,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // A step opened (or the lesson left): nothing of it shown yet.
   function reset() {
     done = [];
+    open = null;
     box.hidden = true;
     freeze(false);
     box.dataset.state = "";
@@ -193,11 +208,11 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   function toggleSummary(open = summary.hidden) {
     if (!open || !asks()) { setModal(summary, false); return; }
     const lang = store.ui.lang, list = $("#summary-list");
-    let right = 0, count = 0;
+    let right = 0, answered = 0;
     list.replaceChildren(...lesson.steps.flatMap((s, i) => (s.questions || []).map((q) => {
       const li = document.createElement("li"), got = first[`${i + 1}:${q.id}`];
-      count += 1;
       if (got) right += 1;
+      if (got !== undefined) answered += 1;
       li.dataset.result = got === undefined ? "open" : got ? "right" : "wrong";
       const result = got === undefined ? say(lang, "summaryOpen") : got ? say(lang, "summaryRight") : say(lang, "summaryWrong");
       li.append(`${i + 1}. ${inLang(q.prompt)} `, result);
@@ -210,7 +225,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       }
       return li;
     })));
-    $("#summary-score").textContent = say(lang, "summaryScore", { right, count });
+    // over the questions answered in this page only: a class that voted by hand answered none
+    $("#summary-score").textContent = answered ? say(lang, "summaryScore", { right, count: answered }) : say(lang, "summaryNone");
     setModal(summary, true);
     $("#summary-close").focus({ preventScroll: true });
   }
@@ -218,7 +234,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   $("#summary-open").addEventListener("click", () => toggleSummary(true));
   $("#lesson-part").addEventListener("click", () => next(true));
   store.subscribe(["step"], reset);
-  store.subscribe(["lang"], showButton);
+  store.subscribe(["lang"], () => { showButton(); words(); revealWords(); place(); });
+  store.subscribe(["probe"], () => { if (open && open.picked !== undefined) words(); });   // the explanation's numbers, the probe's now
   store.subscribe(["probe", "scene", "frozen", "view", "compare", "large"], place);   // the arrows drawn again (view/overlays.js)
   window.addEventListener("resize", place);
   reset();
