@@ -8,6 +8,7 @@ import json
 import re
 
 import numpy as np
+import pytest
 
 from helpers import hook, pixels, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT
@@ -284,3 +285,75 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
     assert page.locator("#summary").is_visible()
     close, rows = page.locator("#summary-close").bounding_box(), page.locator("#summary-list").bounding_box()
     assert close["y"] >= rows["y"] + rows["height"], (close, rows)            # "close" under the list, on no line
+
+
+# A student alone (issue 19 §1's trial): a phone and a tablet by touch, a laptop by mouse.
+SIZES = {"phone": ((390, 844), True), "tablet": ((820, 1180), True), "laptop": ((1366, 768), False)}
+# The rects of a selector's elements (CSS pixels: [left, top, right, bottom]) and whether the point
+# at each one's centre hits it (elementFromPoint: nothing over it, the status line included).
+RECTS = """(sel) => [...document.querySelectorAll(sel)].map((e) => { const r = e.getBoundingClientRect(),
+  hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+  return [r.left, r.top, r.right, r.bottom, Boolean(hit && e.contains(hit))]; })"""
+
+
+def in_sight(page, selector, within=None):
+    """Every element of `selector` whole inside the viewport (and inside the box `within`, not
+    scrolled out of it) and on top at its centre."""
+    width, height = page.viewport_size["width"], page.viewport_size["height"]
+    rects = page.evaluate(RECTS, selector)
+    assert rects, selector
+    outer = page.evaluate(RECTS, within)[0] if within else [0, 0, width, height]
+    for left, top, right, bottom, hit in rects:
+        assert max(0, outer[0]) <= left + 0.5 and right <= min(width, outer[2]) + 0.5 and max(0, outer[1]) <= top + 0.5 \
+            and bottom <= min(height, outer[3]) + 0.5 and hit, (selector, left, top, right, bottom, hit, outer)
+    return rects
+
+
+@pytest.mark.parametrize("size", SIZES)
+def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
+    """A student alone, by touch on a phone (390x844) and a tablet (820x1180), by mouse on a laptop
+    (1366x768), the whole lesson by the card's "next": each question's heading and every choice on
+    screen and on top where tapped, the verdict and the explanation in sight after the tap, the
+    view not under the box where the screen is narrow (it shows the answer), the box opaque and off
+    the pixel its answer probes on the laptop (step 5: the n = 100 highlight); past step 12's last
+    part, "next" opens the summary."""
+    (w, h), touch = SIZES[size]
+    context = browser.new_context(has_touch=touch, is_mobile=touch, viewport={"width": w, "height": h})
+    try:
+        page = context.new_page()
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(browser.url + "index.html#step=1&lang=it")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        press = (lambda loc: loc.tap()) if touch else (lambda loc: loc.click())
+        for n, step in enumerate(STEPS, 1):
+            for f in step["fragments"]:
+                press(page.locator("#lesson-next"))
+                if "question" not in f:
+                    continue
+                q = next(x for x in step["questions"] if x["id"] == f["question"])
+                assert page.locator("#question-prompt").inner_text() == q["prompt"]["it"], (size, n)
+                in_sight(page, "#question h2", "#question")
+                choices = in_sight(page, "#question-choices button", "#question")
+                assert len(choices) == len(q["choices"]), (size, n)
+                view = page.locator("#view").bounding_box()
+                b = page.evaluate(BOX)
+                if w <= 820:                                             # the box not over the view
+                    assert b[3] <= view["y"] + 1 or b[1] >= view["y"] + view["height"] - 1 or b[0] >= view["x"] + view["width"] - 1, (size, n, b, view)
+                else:
+                    color = page.evaluate("getComputedStyle(document.querySelector('#question')).backgroundColor")
+                    assert color.startswith("rgb(") or color.endswith(", 1)"), (size, color)   # opaque
+                    if (n, q["id"]) == (5, "peak"):                      # off the n = 100 highlight it asks about
+                        x, y = view["x"] + q["show"]["probe"][0] * view["width"], view["y"] + q["show"]["probe"][1] * view["height"]
+                        assert not (b[0] <= x <= b[2] and b[1] <= y <= b[3]), (size, n, b, (x, y))
+                press(page.locator("#question-choices button").nth((q["answer"] + 1) % len(q["choices"])))
+                assert page.locator("#question-verdict").inner_text().startswith("Sbagliato"), (size, n)
+                in_sight(page, "#question-verdict", "#question")
+                in_sight(page, "#question-explain", "#question")
+                in_sight(page, "#lesson-next")                           # the way on, in reach
+            assert hook(page, "step") == n, (size, n)
+            press(page.locator("#lesson-next"))                          # the next step; past the last part, the summary
+        assert page.locator("#summary").is_visible(), size
+        assert errors == []
+    finally:
+        context.close()

@@ -74,22 +74,61 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     return now;
   }
 
-  // The box at the view's foot; where it would cover the probe's arrows, beside them (the foot of the
-  // half they are not in), else at the top (over the light's handle, last): never over the probed pixel's diagram.
-  const PLACES = ["", "right", "left", "top"];
+  // Where the box goes. Narrow (a phone, a tablet upright: the step's card a sheet under the view)
+  // a sheet of its own over the card, under its nav (previous, next stay in reach), its own scroll:
+  // the whole view in sight. Wider, over the view: of its places (the foot, the top, a half of
+  // either) the first off the pixel the question asks about (its answer's probe) and the probe's
+  // arrows, covering the least of the lit picture (a small copy of the view, read back).
+  const PLACES = ["", "top", "right", "left", "top right", "top left"];
+  const narrow = window.matchMedia("(max-width: 820px)");
+  const sample = document.createElement("canvas");
+  let asked = null, follow = false;                   // the question in the box; answered: its verdict kept in sight
+  function litUnder(rects) {
+    const v = canvas.getBoundingClientRect(), w = (sample.width = 48), h = (sample.height = Math.max(1, Math.round(48 * v.height / v.width)));
+    const g = sample.getContext("2d", { willReadFrequently: true });
+    g.drawImage(canvas, 0, 0, w, h);
+    const px = g.getImageData(0, 0, w, h).data;
+    return (b) => {
+      let lit = 0;
+      for (let y = 0; y < h; y += 1) for (let x = 0; x < w; x += 1) {
+        const cx = v.left + (x + 0.5) * v.width / w, cy = v.top + (y + 0.5) * v.height / h, i = 4 * (y * w + x);
+        if (cx >= b.left && cx <= b.right && cy >= b.top && cy <= b.bottom && px[i] + px[i + 1] + px[i + 2] > 90) lit += 1;
+      }
+      return lit;
+    };
+  }
   function place() {
-    box.classList.remove(...PLACES.filter(Boolean));
+    box.classList.remove("top", "right", "left");
+    box.style.removeProperty("--question-top");
     if (box.hidden) return;
-    const arrows = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
-    if (!arrows.length) return;
-    const m = [Math.min(...arrows.map((r) => r.left)), Math.min(...arrows.map((r) => r.top)),
-      Math.max(...arrows.map((r) => r.right)), Math.max(...arrows.map((r) => r.bottom))];
-    const clear = () => { const b = box.getBoundingClientRect(); return b.right <= m[0] || m[2] <= b.left || b.bottom <= m[1] || m[3] <= b.top; };
-    for (const where of PLACES) {
-      if (where) box.classList.add(where);
-      if (clear()) return;
-      if (where) box.classList.remove(where);
+    if (narrow.matches && !document.documentElement.classList.contains("embed")) {   // ?embed: its frame's own (layout.css)
+      const nav = document.querySelector("#lesson:not([hidden]) .lesson-nav");
+      if (nav) box.style.setProperty("--question-top", `${Math.round(nav.getBoundingClientRect().bottom) + 2}px`);
+      if (follow) toAnswer();
+      return;
     }
+    const v = canvas.getBoundingClientRect();
+    const marks = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
+    const at = asked && asked.show && asked.show.probe;
+    if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
+    const lit = litUnder();
+    let best = null;
+    for (const where of PLACES) {
+      box.classList.remove("top", "right", "left");
+      if (where) box.classList.add(...where.split(" "));
+      const b = box.getBoundingClientRect();
+      const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
+      const score = (off ? 0 : 1e6) + lit(b);
+      if (!best || score < best.score) best = { where, score };
+    }
+    box.classList.remove("top", "right", "left");
+    if (best.where) box.classList.add(...best.where.split(" "));
+    if (follow) toAnswer();
+  }
+  // The verdict and the explanation in sight after the answer: the box scrolled to them.
+  function toAnswer() {
+    const end = explain.offsetTop + explain.offsetHeight - box.clientHeight;
+    box.scrollTop = Math.max(0, Math.min(verdict.offsetTop - 4, end + 4));
   }
 
   // The question box over the view: asked (the choices open, the view frozen) or answered.
@@ -111,6 +150,9 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     explain.textContent = "";
     freeze(true);
     if (focus) choices.firstChild.focus({ preventScroll: true });
+    asked = q;
+    follow = false;
+    box.scrollTop = 0;
     place();
   }
   // The answer: shown in the view, the right choice marked, the explanation with the probe's numbers;
@@ -130,6 +172,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     explain.textContent = filled(inLang(q.explain), probeNumbers(store.probe));
     // the caption's sentence that says the answer, shown with it (under the caption)
     if (q.reveal) { const p = document.createElement("p"); p.textContent = inLang(q.reveal); p.dataset.reveal = q.id; reveals.append(p); }
+    asked = q;
+    follow = true;
     place();
     return before;
   }
@@ -221,6 +265,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   store.subscribe(["lang"], showButton);
   store.subscribe(["probe", "scene", "frozen", "view", "compare", "large"], place);   // the arrows drawn again (view/overlays.js)
   window.addEventListener("resize", place);
+  narrow.addEventListener("change", place);
+  new ResizeObserver(() => place()).observe($("#lesson"));   // the card's sheet grown or shrunk: the box under its nav again
   reset();
   return { next, previous, reset, summary: () => toggleSummary(true), closeSummary: () => toggleSummary(false),
     get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; } };
