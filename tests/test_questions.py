@@ -309,6 +309,25 @@ def in_sight(page, selector, within=None):
     return rects
 
 
+def spheres(page, view, names):
+    """The CSS rects ([left, top, right, bottom]) of the object drawn in the panels labelled `names`
+    (each panel from its label to the next label right of it, or the view's edge, and down to the view's foot)."""
+    labels = page.locator(".panel-label").evaluate_all(
+        "ls => ls.map((l) => { const r = l.getBoundingClientRect(); return [l.textContent, r.left, r.top]; })")
+    px = pixels(page)
+    k = px.shape[1] / view["width"]
+    out = []
+    for name in names:
+        _, x, y = next(label for label in labels if label[0] == name)
+        right = min([a for t, a, c in labels if abs(c - y) < 2 and a > x + 2], default=view["x"] + view["width"])
+        x0, x1, y0 = int((x - view["x"] - 4) * k), int((right - view["x"] - 4) * k), int((y - view["y"] - 4) * k)
+        part = px[y0:, x0:x1, 3] > 0
+        rows, cols = np.nonzero(part.any(1))[0], np.nonzero(part.any(0))[0]
+        assert rows.size, name
+        out.append([view["x"] + (x0 + cols[0]) / k, view["y"] + (y0 + rows[0]) / k, view["x"] + (x0 + cols[-1] + 1) / k, view["y"] + (y0 + rows[-1] + 1) / k])
+    return out
+
+
 @pytest.mark.parametrize("size", SIZES)
 def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
     """A student alone, by touch on a phone (390x844) and a tablet (820x1180), by mouse on a laptop
@@ -343,9 +362,9 @@ def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
                 else:
                     color = page.evaluate("getComputedStyle(document.querySelector('#question')).backgroundColor")
                     assert color.startswith("rgb(") or color.endswith(", 1)"), (size, color)   # opaque
-                    if (n, q["id"]) == (5, "peak"):                      # off the n = 100 highlight it asks about
-                        x, y = view["x"] + q["show"]["probe"][0] * view["width"], view["y"] + q["show"]["probe"][1] * view["height"]
-                        assert not (b[0] <= x <= b[2] and b[1] <= y <= b[3]), (size, n, b, (x, y))
+                    if (n, q["id"]) == (5, "peak"):                      # off the n = 10 and n = 100 spheres it asks about
+                        for sphere in spheres(page, view, ("n = 10", "n = 100")):
+                            assert b[2] <= sphere[0] or sphere[2] <= b[0] or b[3] <= sphere[1] or sphere[3] <= b[1], (size, b, sphere)
                 press(page.locator("#question-choices button").nth((q["answer"] + 1) % len(q["choices"])))
                 assert page.locator("#question-verdict").inner_text().startswith("Sbagliato"), (size, n)
                 in_sight(page, "#question-verdict", "#question")
