@@ -49,7 +49,7 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
     };
     const bad = picture(pitfallDefines(key)), good = picture([]);
     frame.drawNow();                                      // the frame as it was, in the same task
-    result = { key, ...pictureDifference(bad.data, good.data, bad.width, panel.rect) };
+    result = { key, rect: String(panel.rect), ...pictureDifference(bad.data, good.data, bad.width, panel.rect) };
     show();
     // said where the drawer is closed too: one notice, the last pitfall's (it replaces the one before)
     if (announce) { announce = false; notify(line.textContent, "info", "pitfall"); }
@@ -116,6 +116,10 @@ export function createPitfalls({ store, frame, meshes, select, line }) {
   });
   store.subscribe(["lang"], show);
   window.addEventListener("resize", () => { if (store.ui.pitfall) schedule(); });   // a new size: new numbers
+  // The view resized by the page itself (the drawer's column opened or closed): measured again.
+  frame.afterDraw(({ panels }) => {
+    if (store.ui.pitfall && result && panels && panels[0] && String(panels[0].rect) !== result.rect) schedule();
+  });
   store.subscribe(["scene:new"], () => { if (store.scene !== opened) before = opened = null; });
   if (store.ui.pitfall) schedule();                   // a link with a pitfall: measured once drawn
   show();
