@@ -230,17 +230,24 @@ def test_predict_then_see_walked_right_and_wrong(open_page):
     assert state(page) == lesson_scene(STEPS[2]["scene"])
 
 
+def own_page(browser, size, touch, mobile=False):
+    """A page in a context of its own at `size` (a touch screen or a mouse), opened at step 1 in
+    Italian: (context, page, the page errors seen); the caller closes the context."""
+    context = browser.new_context(has_touch=touch, is_mobile=mobile, viewport={"width": size[0], "height": size[1]})
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(browser.url + "index.html#step=1&lang=it")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    return context, page, errors
+
+
 def test_next_goes_through_the_parts_on_a_tablet(browser):
     """On a tablet (touch, 1024x768) the card's "next" went to the next step past its questions: the
     button (a tap, Enter on it) and the arrow keys go through a step's parts as the clicker does, the
     question, then its answer; "previous" hides them again; past the last step's parts, the summary."""
-    context = browser.new_context(has_touch=True, viewport={"width": 1024, "height": 768})
+    context, page, errors = own_page(browser, (1024, 768), touch=True)
     try:
-        page = context.new_page()
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(browser.url + "index.html#step=1&lang=it")
-        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
         box, verdict = page.locator("#question"), page.locator("#question-verdict")
         first, second = STEPS[0]["questions"]
         page.locator("#lesson-next").tap()                                   # a tap: the first question
@@ -389,13 +396,8 @@ def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
     the pixel its answer probes on the laptop (step 5: the n = 100 highlight); past step 12's last
     part, "next" opens the summary."""
     (w, h), touch = SIZES[size]
-    context = browser.new_context(has_touch=touch, is_mobile=touch, viewport={"width": w, "height": h})
+    context, page, errors = own_page(browser, (w, h), touch=touch, mobile=touch)
     try:
-        page = context.new_page()
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(browser.url + "index.html#step=1&lang=it")
-        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
         press = (lambda loc: loc.tap()) if touch else (lambda loc: loc.click())
         for n, step in enumerate(STEPS, 1):
             for f in step["fragments"]:
