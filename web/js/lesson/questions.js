@@ -102,7 +102,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     box.classList.remove("top", "right", "left", "side");
     box.style.removeProperty("--question-top");
     if (box.hidden) return;
-    if (narrow.matches && !document.documentElement.classList.contains("embed")) {   // ?embed: its frame's own (layout.css)
+    if (document.documentElement.classList.contains("embed")) { if (follow) toAnswer(); return; }   // ?embed: its frame's own place (layout.css)
+    if (narrow.matches) {
       const nav = document.querySelector("#lesson:not([hidden]) .lesson-nav");
       if (nav) box.style.setProperty("--question-top", `${Math.round(nav.getBoundingClientRect().bottom) + 2}px`);
       if (follow) toAnswer();
