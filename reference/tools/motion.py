@@ -15,6 +15,8 @@ SIZES = [(1280, 720), (820, 1180)]
 MOVES = 40                 # pointer moves of a drag, PIXELS apart
 PIXELS = 6
 ANIMATION_S = 3.0
+ROUNDS = 3                 # each motion on and off this many times, the order alternating (the browser's
+                           # warm-up and the machine's drift fall on both sides); the median round kept
 
 # Each drawn frame's time and, where it was drawn smaller, its size: the renderer's draw() wrapped
 # (one panel per frame on the default page; the renderer's `into` is the smaller picture, else null).
@@ -88,14 +90,22 @@ def measure(quick=False):
     with Browser(SCENES) as b:
         for w, h in sizes:
             b.page.set_viewport_size({"width": w, "height": h})
+            runs = {}
+            for k in range(1 if quick else ROUNDS):
+                for adapt in (("on", "off") if k % 2 == 0 else ("off", "on")):
+                    for motion in motions:
+                        b.page.goto("about:blank")
+                        b.page.goto(b.url + "index.html" + ("" if adapt == "on" else "#adapt=0"))
+                        b.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+                        b.page.wait_for_timeout(700)          # the first frames' timer samples
+                        runs.setdefault((motion, adapt), []).append(_run(b.page, motion))
             by_motion = {}
-            for adapt in ("on", "off"):
-                for motion in motions:
-                    b.page.goto("about:blank")
-                    b.page.goto(b.url + "index.html" + ("" if adapt == "on" else "#adapt=0"))
-                    b.page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
-                    b.page.wait_for_timeout(700)          # the first frames' timer samples
-                    by_motion.setdefault(motion, {})[adapt] = _run(b.page, motion)
+            for (motion, adapt), rs in runs.items():
+                done = sorted((r for r in rs if r and r["fps"]), key=lambda r: r["fps"])
+                kept = done[len(done) // 2] if done else rs[0]
+                if kept:
+                    kept["rounds_fps"] = [r and r["fps"] for r in rs]
+                by_motion.setdefault(motion, {})[adapt] = kept
             for motion, r in by_motion.items():
                 on, off = r.get("on"), r.get("off")
                 r["fps_ratio"] = on["fps"] / off["fps"] if on and off and on["fps"] and off["fps"] else None
@@ -104,7 +114,8 @@ def measure(quick=False):
     out["what"] = (f"intervals between drawn frames of the default page (index.html) in headless Chromium (SwiftShader): "
                    f"a mouse drag of {MOVES} moves {PIXELS} px apart on the view (orbit) and on light 0's handle, "
                    f"and {ANIMATION_S:.0f} s of the animation; adaptive resolution on, and off (#adapt=0); "
-                   f"fps = 1000 / the median interval; wall_s: the scripted motion's wall time")
+                   f"fps = 1000 / the median interval; wall_s: the scripted motion's wall time; each the median of "
+                   f"{1 if quick else ROUNDS} rounds (rounds_fps), on and off alternating in order")
     return out
 
 
