@@ -365,3 +365,66 @@ def test_a_rebuilt_panel_leaves_one_live_control_per_parameter(browser, page):
     found = page.evaluate(ONE_CONTROL, path)
     assert found["count"] == 1 and found["inDrawer"] and found["duplicateIds"] == [], found
     assert page.locator("#lesson-controls").count() == 0
+
+
+# Issue 18 (trial 2), "controls beside what they change": at 1280x720 in 16-px text the step's card
+# ran past the screen's foot, so the step's own controls (In questo passo) of steps 1, 10 and 11 were
+# below it, and in large text the exponent's box was cut at the card's side; at 1920x1080 the
+# question's answer ran under the status line.
+CARD_PARTS = """() => { const card = document.querySelector('#lesson').getBoundingClientRect();
+  const first = document.querySelector('#lesson-controls input, #lesson-controls select');
+  const cut = [...document.querySelectorAll('#lesson *')].filter((e) => { const r = e.getBoundingClientRect();
+      return r.width > 0 && r.height > 0 && (r.left < card.left - 0.5 || r.right > card.right + 0.5
+        || (e.matches('input[type=number], input[type=text]') && e.scrollWidth > e.clientWidth + 1)); })
+    .map((e) => e.tagName + '#' + e.id + '.' + e.className);
+  const q = document.querySelector('.question'), s = document.querySelector('#status');
+  const a = q && q.getBoundingClientRect(), b = s.getBoundingClientRect();
+  const over = Boolean(a && a.height > 0 && b.height > 0 && s.textContent.trim() && getComputedStyle(s).visibility !== 'hidden' && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom);
+  return { first: first && (first.id ? '#' + first.id : null), cut, questionOverStatus: over }; }"""
+
+
+@pytest.mark.opens_page
+@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080)], ids=["1280x720", "1920x1080"])
+def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser, open_page, width, height):
+    """Every step, at each of its parts (PageDown), in both languages (the `l` key) and in normal and
+    large text (the `g` key): the first of the step's own controls and the step's plot are on the
+    screen with nothing over their centres, the side column not scrolled; nothing of the card runs
+    out of it sideways (a number box shows its whole value); the question is not under the status line."""
+    page = open_page("", width, height)
+    page.locator("#view").focus()
+    wrong = []
+    for lang, large in (("it", False), ("en", False), ("en", True), ("it", True)):
+        if page.evaluate("window.lightingExplorer.ui.lang") != lang:
+            page.keyboard.press("l")
+        if page.evaluate("document.body.classList.contains('large')") != large:
+            page.keyboard.press("g")
+        page.keyboard.press("Home")
+        for n in range(1, len(STEPS) + 1):
+            assert page.evaluate("window.lightingExplorer.step") == n
+            step = STEPS[n - 1]
+            plot = f"#lesson-figure [data-plot={step['panel']}]" if step.get("panel") in PLOTS else None
+            for part in range(20):                       # its arrival, then each of its parts
+                page.wait_for_timeout(50)
+                where = (lang, "large" if large else "normal", n, part)
+                assert page.evaluate("document.querySelector('.side').scrollTop") == 0, where
+                m = page.evaluate(CARD_PARTS)
+                if step["controls"]:
+                    seen = page.evaluate(UNCOVERED, "#lesson-controls :is(input, select)")
+                    if not (seen["on"] and seen["hit"]):
+                        wrong.append((where, "control", seen["what"]))
+                if plot:
+                    seen = page.evaluate(UNCOVERED, plot)
+                    if not (seen["on"] and seen["hit"]):
+                        wrong.append((where, "plot", seen["what"]))
+                if m["cut"]:
+                    wrong.append((where, "cut", m["cut"]))
+                if m["questionOverStatus"]:
+                    wrong.append((where, "question over the status line"))
+                page.keyboard.press("PageDown")
+                if page.locator("#summary").is_visible():   # past the last step's last part: the summary
+                    page.keyboard.press("Escape")
+                    break
+                if page.evaluate("window.lightingExplorer.step") != n:
+                    break
+            assert page.evaluate("window.lightingExplorer.step") == min(n + 1, len(STEPS)), where
+    assert wrong == [], "\n".join(map(str, wrong))

@@ -194,8 +194,44 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
         lent.push([ctl, mark]);
       }
     }
-    $("#lesson-figure").after(box);
+    // under the step's plot (before its note), else under the figure: the first control near what it changes
+    const plot = ["attenuation", "spot", "lobe"].includes(s.panel) && $(`#lesson-figure [data-plot=${s.panel}]`);
+    if (plot) plot.after(box);
+    else $("#lesson-figure").after(box);
   }
+
+  // The caption cut to the lines that leave the step's plot and its first own control in sight on a
+  // projector (the side column not scrolled for them); its button shows it whole, the column then scrolls.
+  const WIDE = matchMedia("(min-width: 821px)");
+  let whole = false, fitting = 0;   // the caption opened whole, until the step changes; a fit asked for
+  function fitCaption() {
+    fitting = 0;
+    const cap = $("#lesson-caption"), more = $("#lesson-more"), side = $(".side");
+    cap.classList.remove("clamped");
+    cap.style.webkitLineClamp = "";
+    more.hidden = true;
+    if (!step() || bar.hidden || !WIDE.matches) return;
+    const plot = [...$("#lesson-figure").querySelectorAll("[data-plot]")].find((e) => e.getBoundingClientRect().height > 0);
+    const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
+    const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
+    const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) - foot;   // px below the column's foot
+    if (!kept.length || past() <= 0) return;
+    more.hidden = false;
+    more.textContent = say(store.ui.lang, whole ? "lessonLess" : "lessonMore");
+    more.setAttribute("aria-expanded", String(whole));
+    if (whole) return;
+    const line = parseFloat(getComputedStyle(cap).lineHeight) || 20;
+    let keep = Math.max(1, Math.round(cap.getBoundingClientRect().height / line) - Math.ceil(past() / line));
+    cap.classList.add("clamped");
+    cap.style.webkitLineClamp = String(keep);
+    while (keep > 1 && past() > 0) cap.style.webkitLineClamp = String(--keep);
+  }
+  const refit = () => { if (!fitting) fitting = requestAnimationFrame(fitCaption); };
+  $("#lesson-more").addEventListener("click", () => { whole = !whole; fitCaption(); });
+  const sizes = new ResizeObserver(refit);   // the column (the window, the bar), the figure drawn
+  for (const e of [$(".side"), $("#lesson-figure")]) sizes.observe(e);
+  new MutationObserver(refit).observe($("#lesson-reveals"), { childList: true, subtree: true, characterData: true });
+  WIDE.addEventListener("change", refit);
 
   function show() {
     const n = step();
@@ -252,10 +288,14 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
   store.subscribe(["step"], putControlsFirst);
+  store.subscribe(["step"], () => { whole = false; });
+  store.subscribe(["step", "lang", "large"], refit);
   $("#controls").addEventListener("controls-built", putControlsFirst);   // a new scene, a language, a light added or removed
+  $("#controls").addEventListener("controls-built", refit);
   show();
   showFigures();
   putControlsFirst();
+  refit();
   // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
   const move = (by) => goTo(step() ? step() + by : left);
   // The clicker's next and previous (ui/keys.js): the step's parts first (lesson/questions.js), then

@@ -97,7 +97,7 @@ export function attenuationPlot(light, words, ds, physical, probedD = null) {
   const marks = probedD === null ? [] : [{ x: probedD, y: att(probedD), class: "probe-mark main" },
     { x: probedD, y: inverseSquare(probedD), class: "probe-mark physical" }];
   const fig = chart(words("attenuationPlot"), xr, [0, 1.1], words("distance"), [
-    { points: xs.map((d) => [d, att(d)]), class: "main", legend: words("legendLecture") },
+    { points: xs.map((d) => [d, att(d)]), class: "main", legend: words("legendLectureShort") },   // short: whole in the column in large text
     { points: xs.map((d) => [d, inverseSquare(d)]), class: "physical", legend: words("legendPhysical") },
   ], { x: ticks, y: [0, 0.5, 1] }, marks);
   const readout = document.createElement("p");
@@ -157,6 +157,16 @@ export function lobePlot(ns, words, probed = null) {
   return titled(root, name);
 }
 
+// A text's words in lines of at most `most` characters (the readout's line in 22-px text within W).
+function lineUp(text, most = 17) {
+  const lines = [];
+  for (const w of text.split(" ")) {
+    if (lines.length && `${lines[lines.length - 1]} ${w}`.length <= most) lines[lines.length - 1] += ` ${w}`;
+    else lines.push(w);
+  }
+  return lines;
+}
+
 // N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees, θ between
 // its normal N and the light's direction L (up): the patch receives about N cos θ of them, and
 // none past 90°, where it turns its back to the light (the lecture: "else 0, oggetto in ombra di se
@@ -164,7 +174,8 @@ export function lobePlot(ns, words, probed = null) {
 // then the count is N times that N·L, shown beside it. Returns {svg, received, expected}.
 export function tennisBalls(n, tilt, words, pixel = null) {
   const shadow = tilt > 90;
-  const lines = 3 + shadow + Boolean(pixel), LINE = 26;   // θ, the count, N cos θ (each within the figure's width in large text)
+  const own = shadow ? lineUp(words("selfShadow")) : [];   // "oggetto in ombra di se stesso" on two lines: whole in large text
+  const lines = 3 + own.length + Boolean(pixel), LINE = 26;   // θ, the count, N cos θ (each within the figure's width in large text)
   const TH = H + 40 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 22 px)
   const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
@@ -191,7 +202,7 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   const readout = svg("text", { x: 6, y: H + 8, class: "axis-label" });
   readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°;`), svg("tspan", { x: 6, dy: LINE }, `${words("received")}: ${received} / ${n};`),
     svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
-  if (shadow) readout.append(svg("tspan", { x: 6, dy: LINE }, words("selfShadow")));
+  for (const line of own) readout.append(svg("tspan", { x: 6, dy: LINE }, line));
   if (pixel) readout.append(svg("tspan", { x: 6, dy: LINE }, `${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`));
   root.append(readout);
   // N (the patch's normal) and L (towards the light, up) from the patch's centre, θ between them.

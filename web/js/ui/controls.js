@@ -29,7 +29,10 @@ const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.606
 function sliderMap(spec) {
   const [lo, hi] = spec.slider || [spec.min, spec.max];
   if (spec.scale === "cubic") {
-    return { lo: 0, hi: 1000, step: 1, toValue: (t) => hi * (t / 1000) ** 3, toSlider: (v) => 1000 * Math.cbrt(Math.max(v, 0) / hi) };
+    // the value to the spec's step (876.47, not 876.467491: the number box shows it whole)
+    const digits = spec.step ? Math.max(0, Math.ceil(-Math.log10(spec.step))) : null;
+    const toValue = (t) => { const v = hi * (t / 1000) ** 3; return digits === null ? v : Number(v.toFixed(digits)); };
+    return { lo: 0, hi: 1000, step: 1, toValue, toSlider: (v) => 1000 * Math.cbrt(Math.max(v, 0) / hi) };
   }
   return { lo, hi, step: spec.step || (spec.type === "int" ? 1 : (hi - lo) / 1000), toValue: Number, toSlider: Number };
 }
