@@ -219,7 +219,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) - foot;   // px below the column's foot
     if (!kept.length || past() <= 0) return;
     more.hidden = false;
-    more.textContent = say(store.ui.lang, whole ? "lessonLess" : "lessonMore");
+    more.textContent = whole ? say(store.ui.lang, "lessonLess") : say(store.ui.lang, "lessonMore");
     more.setAttribute("aria-expanded", String(whole));
     if (whole) return;
     const line = parseFloat(getComputedStyle(cap).lineHeight) || 20;
