@@ -194,12 +194,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
         lent.push([ctl, mark]);
       }
     }
-    // under the step's plot (before its note), else under the figure: the first control near what it
-    // changes (embedded, the figure is hidden and the controls drop down from the bar: never in it)
-    const embed = document.documentElement.classList.contains("embed");
-    const plot = !embed && ["attenuation", "spot", "lobe"].includes(s.panel) && $(`#lesson-figure [data-plot=${s.panel}]`);
-    if (plot) plot.after(box);
-    else $("#lesson-figure").after(box);
+    $("#lesson-figure").after(box);
   }
 
   // The caption cut to the lines that leave the step's plot and its first own control in sight on a
