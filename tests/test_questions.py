@@ -4,12 +4,14 @@ the real controls in one page load: PageDown asks (the view frozen behind the qu
 clicked or picked with the keyboard gets its verdict, the answer in the view and the explanation
 with the probe's numbers; PageUp hides the parts again; the summary at the end, each miss a way
 back to its step."""
+from collections import Counter
 import json
 import re
 
 import numpy as np
+import pytest
 
-from helpers import hook, pixels, state
+from helpers import hook, pixels, set_number, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT
 from reference.scene import load_scene
 
@@ -46,8 +48,9 @@ def at_path(scene, path):
     return scene
 
 
-def filled(text, probe):
-    """The explanation's {names} as the probe's numbers (2 decimals, the angle 1)."""
+def filled(text, probe, scene):
+    """The explanation's {names} as the probe's numbers (2 decimals, the angle 1), c1, c2, c3 the
+    scene's attenuation as written."""
     if probe is None:
         return text
     light, read = probe["lights"][0], probe["readout"]["lights"][0]
@@ -55,6 +58,7 @@ def filled(text, probe):
     numbers = {"NdotL": f(light["NdotL"]), "diffuse": f(light["diffuse"]), "specular": f(light["specular"]),
                "dot": f(read["dot"]), "att": f(light["att"]), "spot": f(light["spot"]), "d": f(read["d"]),
                "angle": "?" if read["angle"] is None else f"{read['angle']:.1f}", "rgb": ", ".join(map(str, probe["pixel8"]))}
+    numbers.update({f"c{i}": str(c) for i, c in enumerate(scene["lights"][0].get("attenuation", []), 1)})
     return re.sub(r"\{(\w+)\}", lambda m: numbers[m.group(1)], text)
 
 
@@ -73,6 +77,35 @@ def test_the_questions_follow_the_lecture():
         assert len(asked) == 1, (n, q["id"])
         for path, value in q["show"].get("scene", {}).items():
             at_path(lesson_scene(STEPS[n - 1]["scene"]), path.rsplit(".", 1)[0])   # the path is the scene's
+    # The right choice is not where a student guessing would put it: no place holds more than
+    # half the answers (a student's trial found 23 of 24 first).
+    places = Counter(q["answer"] for _, q in questions)
+    assert max(places.values()) <= len(questions) / 2, places
+
+
+UNFILLED = re.compile(r"\{\w+\}")       # a placeholder the filler left: "{dot}"
+
+
+def in_english(page, n, q, answered):
+    """The language key pressed with question q open: its prompt, choices, verdict, explanation and
+    the answer's line under the caption follow it (no unfilled {name}); pressed again, back to Italian."""
+    page.keyboard.press("l")
+    assert hook(page, "ui")["lang"] == "en"
+    assert page.locator("#question-prompt").inner_text() == q["prompt"]["en"], (n, q["id"])
+    choices = page.locator("#question-choices button").all_inner_texts()
+    assert choices == [f"{'ABCD'[i]}. {c['en']}" for i, c in enumerate(q["choices"])], (n, q["id"], choices)
+    verdict, explain = page.locator("#question-verdict").inner_text(), page.locator("#question-explain").inner_text()
+    if answered:
+        assert verdict in (WORDS["en"]["questionRight"], WORDS["en"]["questionWrong"].replace("{answer}", q["choices"][q["answer"]]["en"]),
+                           WORDS["en"]["questionShown"].replace("{answer}", q["choices"][q["answer"]]["en"])), (n, q["id"], verdict)
+        assert explain == filled(q["explain"]["en"], hook(page, "probe"), state(page)), (n, q["id"], explain)
+        assert not UNFILLED.search(explain) and "?" not in explain, (n, q["id"], explain)
+        if "reveal" in q:
+            assert page.locator("#lesson-reveals p").last.inner_text() == q["reveal"]["en"], (n, q["id"])
+    else:
+        assert verdict == WORDS["en"]["questionVote"] and explain == "", (n, q["id"])
+    page.keyboard.press("l")
+    assert hook(page, "ui")["lang"] == "it" and page.locator("#question-prompt").inner_text() == q["prompt"]["it"]
 
 
 def answer_at(page, n, q, pick, through):
@@ -93,6 +126,10 @@ def answer_at(page, n, q, pick, through):
         view = page.locator("#view").bounding_box()                      # a click on it probes nothing
         page.mouse.click(view["x"] + view["width"] * 0.3, view["y"] + view["height"] * 0.3)
     assert state(page) == before_scene and hook(page, "ui")["probe"] == before_probe
+    if n == 10:                                                           # the lecturer's "l" with c3's question open
+        in_english(page, n, q, answered=False)
+        if through == "keys":
+            page.locator("#question-choices button").first.focus()
     if through == "click":
         page.locator("#question-choices button").nth(pick).click()
     else:                                                                 # the first choice has the focus
@@ -120,7 +157,14 @@ def answer_at(page, n, q, pick, through):
     if (n, q["id"]) in CHECKS:
         assert CHECKS[(n, q["id"])](probe), (n, q["id"], probe)
     explain = page.locator("#question-explain").inner_text()
-    assert explain == filled(q["explain"]["it"], probe) and "{" not in explain and "?" not in explain, (n, q["id"], explain)
+    assert explain == filled(q["explain"]["it"], probe, state(page)) and not UNFILLED.search(explain) and "?" not in explain, (n, q["id"], explain)
+    in_english(page, n, q, answered=True)
+    if (n, q["id"]) == (10, "c3") and through == "click":                # c3 changed live under the answer: its numbers follow
+        set_number(page.locator("#lesson-controls"), "lights.0.attenuation.2", 0.9)   # the card's own control
+        moved = hook(page, "probe")
+        assert state(page)["lights"][0]["attenuation"][2] == 0.9 and moved["lights"][0]["att"] < probe["lights"][0]["att"]
+        explain = page.locator("#question-explain").inner_text()
+        assert explain == filled(q["explain"]["it"], moved, state(page)) and "c₃ = 0.9" in explain, explain
 
 
 def walk(page, right_at, through, shots=False):
@@ -186,17 +230,24 @@ def test_predict_then_see_walked_right_and_wrong(open_page):
     assert state(page) == lesson_scene(STEPS[2]["scene"])
 
 
+def own_page(browser, size, touch, mobile=False):
+    """A page in a context of its own at `size` (a touch screen or a mouse), opened at step 1 in
+    Italian: (context, page, the page errors seen); the caller closes the context."""
+    context = browser.new_context(has_touch=touch, is_mobile=mobile, viewport={"width": size[0], "height": size[1]})
+    page = context.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(browser.url + "index.html#step=1&lang=it")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    return context, page, errors
+
+
 def test_next_goes_through_the_parts_on_a_tablet(browser):
     """On a tablet (touch, 1024x768) the card's "next" went to the next step past its questions: the
     button (a tap, Enter on it) and the arrow keys go through a step's parts as the clicker does, the
     question, then its answer; "previous" hides them again; past the last step's parts, the summary."""
-    context = browser.new_context(has_touch=True, viewport={"width": 1024, "height": 768})
+    context, page, errors = own_page(browser, (1024, 768), touch=True)
     try:
-        page = context.new_page()
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(browser.url + "index.html#step=1&lang=it")
-        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
         box, verdict = page.locator("#question"), page.locator("#question-verdict")
         first, second = STEPS[0]["questions"]
         page.locator("#lesson-next").tap()                                   # a tap: the first question
@@ -264,6 +315,11 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
     for n, step in enumerate(STEPS, 1):
         assert hook(page, "step") == n and state(page) == lesson_scene(step["scene"]), n
         assert page.evaluate(OVERLAPS) == [], n                                # the equation's lines apart
+        if n == 8:                     # the caption names the step's material menu (its key c opens the drawer)
+            menu = page.locator('#lesson-controls select[data-path="material.preset"]')
+            options = menu.locator("option").all_inner_texts()
+            assert "tasto c" not in card() and WORDS["it"]["param.material.preset"] in card()
+            assert WORDS["it"]["lessonControls"] in card() and {"plastica rossa", "rame lucido"} <= set(options)
         asked = [f["question"] for f in step["fragments"] if "question" in f]
         for f in step["fragments"]:
             page.keyboard.press("PageDown")
@@ -282,5 +338,95 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
                 page.wait_for_function(APART, timeout=5000)                     # the box beside the arrows
         page.keyboard.press("PageDown")
     assert page.locator("#summary").is_visible()
+    # a class that voted by hand answered nothing here: the summary says so, each question a way back
+    assert page.locator("#summary-score").inner_text() == WORDS["it"]["summaryNone"]
+    results = page.locator("#summary-list li").evaluate_all("ls => ls.map((l) => l.dataset.result)")
+    assert set(results) == {"open"} and page.locator("#summary-list li button").count() == len(results)
     close, rows = page.locator("#summary-close").bounding_box(), page.locator("#summary-list").bounding_box()
     assert close["y"] >= rows["y"] + rows["height"], (close, rows)            # "close" under the list, on no line
+
+
+# A student alone (issue 19 §1's trial): a phone and a tablet by touch, a laptop by mouse.
+SIZES = {"phone": ((390, 844), True), "tablet": ((820, 1180), True), "laptop": ((1366, 768), False)}
+# The rects of a selector's elements (CSS pixels: [left, top, right, bottom]) and whether the point
+# at each one's centre hits it (elementFromPoint: nothing over it, the status line included).
+RECTS = """(sel) => [...document.querySelectorAll(sel)].map((e) => { const r = e.getBoundingClientRect(),
+  hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+  return [r.left, r.top, r.right, r.bottom, Boolean(hit && e.contains(hit))]; })"""
+
+
+def in_sight(page, selector, within=None):
+    """Every element of `selector` whole inside the viewport (and inside the box `within`, not
+    scrolled out of it) and on top at its centre."""
+    width, height = page.viewport_size["width"], page.viewport_size["height"]
+    rects = page.evaluate(RECTS, selector)
+    assert rects, selector
+    outer = page.evaluate(RECTS, within)[0] if within else [0, 0, width, height]
+    for left, top, right, bottom, hit in rects:
+        assert max(0, outer[0]) <= left + 0.5 and right <= min(width, outer[2]) + 0.5 and max(0, outer[1]) <= top + 0.5 \
+            and bottom <= min(height, outer[3]) + 0.5 and hit, (selector, left, top, right, bottom, hit, outer)
+    return rects
+
+
+def spheres(page, view, names):
+    """The CSS rects ([left, top, right, bottom]) of the object drawn in the panels labelled `names`
+    (each panel from its label to the next label right of it, or the view's edge, and down to the view's foot)."""
+    labels = page.locator(".panel-label").evaluate_all(
+        "ls => ls.map((l) => { const r = l.getBoundingClientRect(); return [l.textContent, r.left, r.top]; })")
+    px = pixels(page)
+    k = px.shape[1] / view["width"]
+    out = []
+    for name in names:
+        _, x, y = next(label for label in labels if label[0] == name)
+        right = min([a for t, a, c in labels if abs(c - y) < 2 and a > x + 2], default=view["x"] + view["width"])
+        x0, x1, y0 = int((x - view["x"] - 4) * k), int((right - view["x"] - 4) * k), int((y - view["y"] - 4) * k)
+        part = px[y0:, x0:x1, 3] > 0
+        rows, cols = np.nonzero(part.any(1))[0], np.nonzero(part.any(0))[0]
+        assert rows.size, name
+        out.append([view["x"] + (x0 + cols[0]) / k, view["y"] + (y0 + rows[0]) / k, view["x"] + (x0 + cols[-1] + 1) / k, view["y"] + (y0 + rows[-1] + 1) / k])
+    return out
+
+
+@pytest.mark.parametrize("size", SIZES)
+def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
+    """A student alone, by touch on a phone (390x844) and a tablet (820x1180), by mouse on a laptop
+    (1366x768), the whole lesson by the card's "next": each question's heading and every choice on
+    screen and on top where tapped, the verdict and the explanation in sight after the tap, the
+    view not under the box where the screen is narrow (it shows the answer), the box opaque and off
+    the pixel its answer probes on the laptop (step 5: the n = 100 highlight); past step 12's last
+    part, "next" opens the summary."""
+    (w, h), touch = SIZES[size]
+    context, page, errors = own_page(browser, (w, h), touch=touch, mobile=touch)
+    try:
+        press = (lambda loc: loc.tap()) if touch else (lambda loc: loc.click())
+        for n, step in enumerate(STEPS, 1):
+            for f in step["fragments"]:
+                press(page.locator("#lesson-next"))
+                if "question" not in f:
+                    continue
+                q = next(x for x in step["questions"] if x["id"] == f["question"])
+                assert page.locator("#question-prompt").inner_text() == q["prompt"]["it"], (size, n)
+                in_sight(page, "#question h2", "#question")
+                choices = in_sight(page, "#question-choices button", "#question")
+                assert len(choices) == len(q["choices"]), (size, n)
+                view = page.locator("#view").bounding_box()
+                b = page.evaluate(BOX)
+                if w <= 820:                                             # the box not over the view
+                    assert b[3] <= view["y"] + 1 or b[1] >= view["y"] + view["height"] - 1 or b[0] >= view["x"] + view["width"] - 1, (size, n, b, view)
+                else:
+                    color = page.evaluate("getComputedStyle(document.querySelector('#question')).backgroundColor")
+                    assert color.startswith("rgb(") or color.endswith(", 1)"), (size, color)   # opaque
+                    if (n, q["id"]) == (5, "peak"):                      # off the n = 10 and n = 100 spheres it asks about
+                        for sphere in spheres(page, view, ("n = 10", "n = 100")):
+                            assert b[2] <= sphere[0] or sphere[2] <= b[0] or b[3] <= sphere[1] or sphere[3] <= b[1], (size, b, sphere)
+                press(page.locator("#question-choices button").nth((q["answer"] + 1) % len(q["choices"])))
+                assert page.locator("#question-verdict").inner_text().startswith("Sbagliato"), (size, n)
+                in_sight(page, "#question-verdict", "#question")
+                in_sight(page, "#question-explain", "#question")
+                in_sight(page, "#lesson-next")                           # the way on, in reach
+            assert hook(page, "step") == n, (size, n)
+            press(page.locator("#lesson-next"))                          # the next step; past the last part, the summary
+        assert page.locator("#summary").is_visible(), size
+        assert errors == []
+    finally:
+        context.close()

@@ -23,13 +23,14 @@ export function stepParts(step) {
 }
 
 // The probe's numbers an explanation names ({NdotL}, {diffuse}, {specular}, {dot}, {att}, {spot},
-// {d}, {angle}, {rgb}): the first light's, as the probe's panel has them; "?" where none was probed.
+// {d}, {angle}, {rgb}, {c1}, {c2}, {c3}): the first light's, as the probe's panel has them; "?" where none was probed.
 function probeNumbers(probe) {
   const f = (x) => (x === null || x === undefined ? "?" : x.toFixed(2));
   if (!probe) return {};
   const l = probe.values.lights[0] || {}, r = probe.readout.lights[0] || {};
   return { NdotL: f(l.NdotL), diffuse: f(l.diffuse), specular: f(l.specular), dot: f(r.dot), att: f(l.att),
-    spot: f(l.spot), d: f(r.d), angle: r.angle === null || r.angle === undefined ? "?" : r.angle.toFixed(1), rgb: probe.pixel8.join(", ") };
+    spot: f(l.spot), d: f(r.d), angle: r.angle === null || r.angle === undefined ? "?" : r.angle.toFixed(1), rgb: probe.pixel8.join(", "),
+    ...Object.fromEntries(((probe.scene.lights[0] || {}).attenuation || []).map((c, i) => [`c${i + 1}`, String(c)])) };
 }
 const filled = (text, numbers) => text.replace(/\{(\w+)\}/g, (all, k) => (k in numbers ? numbers[k] : all));
 
@@ -74,22 +75,62 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     return now;
   }
 
-  // The box at the view's foot; where it would cover the probe's arrows, beside them (the foot of the
-  // half they are not in), else at the top (over the light's handle, last): never over the probed pixel's diagram.
-  const PLACES = ["", "right", "left", "top"];
+  // Where the box goes. Narrow (a phone, a tablet upright: the step's card a sheet under the view)
+  // a sheet of its own over the card, under its nav (previous, next stay in reach), its own scroll:
+  // the whole view in sight. Wider, over the view: of its places (the foot, the top, a half of
+  // either, a column at a side) the first off the pixel the question asks about (its answer's probe) and the probe's
+  // arrows, covering the least of the lit picture (a small copy of the view, read back).
+  const PLACES = ["", "top", "right", "left", "top right", "top left", "side left", "side right"];
+  const narrow = window.matchMedia("(max-width: 820px)");
+  const sample = document.createElement("canvas");
+  let asked = null, follow = false;                   // the question in the box; answered: its verdict kept in sight
+  function litUnder(rects) {
+    const v = canvas.getBoundingClientRect(), w = (sample.width = 48), h = (sample.height = Math.max(1, Math.round(48 * v.height / v.width)));
+    const g = sample.getContext("2d", { willReadFrequently: true });
+    g.drawImage(canvas, 0, 0, w, h);
+    const px = g.getImageData(0, 0, w, h).data;
+    return (b) => {
+      let lit = 0;
+      for (let y = 0; y < h; y += 1) for (let x = 0; x < w; x += 1) {
+        const cx = v.left + (x + 0.5) * v.width / w, cy = v.top + (y + 0.5) * v.height / h, i = 4 * (y * w + x);
+        if (cx >= b.left && cx <= b.right && cy >= b.top && cy <= b.bottom && px[i] + px[i + 1] + px[i + 2] > 90) lit += 1;
+      }
+      return lit;
+    };
+  }
   function place() {
-    box.classList.remove(...PLACES.filter(Boolean));
+    box.classList.remove("top", "right", "left", "side");
+    box.style.removeProperty("--question-top");
     if (box.hidden) return;
-    const arrows = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
-    if (!arrows.length) return;
-    const m = [Math.min(...arrows.map((r) => r.left)), Math.min(...arrows.map((r) => r.top)),
-      Math.max(...arrows.map((r) => r.right)), Math.max(...arrows.map((r) => r.bottom))];
-    const clear = () => { const b = box.getBoundingClientRect(); return b.right <= m[0] || m[2] <= b.left || b.bottom <= m[1] || m[3] <= b.top; };
-    for (const where of PLACES) {
-      if (where) box.classList.add(where);
-      if (clear()) return;
-      if (where) box.classList.remove(where);
+    if (document.documentElement.classList.contains("embed")) { if (follow) toAnswer(); return; }   // ?embed: its frame's own place (layout.css)
+    if (narrow.matches) {
+      const nav = document.querySelector("#lesson:not([hidden]) .lesson-nav");
+      if (nav) box.style.setProperty("--question-top", `${Math.round(nav.getBoundingClientRect().bottom) + 2}px`);
+      if (follow) toAnswer();
+      return;
     }
+    const v = canvas.getBoundingClientRect();
+    const marks = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
+    const at = asked && asked.show && asked.show.probe;
+    if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
+    const lit = litUnder();
+    let best = null;
+    for (const where of PLACES) {
+      box.classList.remove("top", "right", "left", "side");
+      if (where) box.classList.add(...where.split(" "));
+      const b = box.getBoundingClientRect();
+      const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
+      const score = (off ? 0 : 1e6) + lit(b);
+      if (!best || score < best.score) best = { where, score };
+    }
+    box.classList.remove("top", "right", "left", "side");
+    if (best.where) box.classList.add(...best.where.split(" "));
+    if (follow) toAnswer();
+  }
+  // The verdict and the explanation in sight after the answer: the box scrolled to them.
+  function toAnswer() {
+    const end = explain.offsetTop + explain.offsetHeight - box.clientHeight;
+    box.scrollTop = Math.max(0, Math.min(verdict.offsetTop - 4, end + 4));
   }
 
   // The question box over the view: asked (the choices open, the view frozen) or answered.
@@ -98,19 +139,20 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // focus: the first choice takes the focus (asked from the card's button: a student alone, Tab and Enter).
   function ask(q, focus = false) {
     box.hidden = false;
-    $("#question-prompt").textContent = inLang(q.prompt);
     choices.replaceChildren(...q.choices.map((c, i) => {
       const b = document.createElement("button");
       b.type = "button";
-      b.textContent = `${"ABCD"[i]}. ${inLang(c)}`;
       b.addEventListener("click", () => choose(q, i));
       return b;
     }));
-    verdict.textContent = say(store.ui.lang, "questionVote");
+    open = { q, picked: undefined };
+    words();
     verdict.className = "";
-    explain.textContent = "";
     freeze(true);
     if (focus) choices.firstChild.focus({ preventScroll: true });
+    asked = q;
+    follow = false;
+    box.scrollTop = 0;
     place();
   }
   // The answer: shown in the view, the right choice marked, the explanation with the probe's numbers;
@@ -123,15 +165,32 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       b.classList.toggle("right", i === q.answer);
       b.classList.toggle("picked", i === picked);
     });
-    const right = inLang(q.choices[q.answer]);
-    verdict.textContent = picked === null ? say(store.ui.lang, "questionShown", { answer: right })
-      : picked === q.answer ? say(store.ui.lang, "questionRight") : say(store.ui.lang, "questionWrong", { answer: right });
     verdict.className = picked === null ? "" : picked === q.answer ? "right" : "wrong";
-    explain.textContent = filled(inLang(q.explain), probeNumbers(store.probe));
+    open = { q, picked };
+    words();
     // the caption's sentence that says the answer, shown with it (under the caption)
     if (q.reveal) { const p = document.createElement("p"); p.textContent = inLang(q.reveal); p.dataset.reveal = q.id; reveals.append(p); }
+    asked = q;
+    follow = true;
     place();
     return before;
+  }
+  // The open question's words in the page's language: its prompt, its choices, the verdict and, once
+  // answered, the explanation with the probe's numbers now (the scene changed: the probe looked again).
+  let open = null;          // {q, picked}: picked undefined while asked, null where the clicker showed it
+  function words() {
+    if (!open) return;
+    const { q, picked } = open, lang = store.ui.lang, right = inLang(q.choices[q.answer]);
+    $("#question-prompt").textContent = inLang(q.prompt);
+    [...choices.children].forEach((b, i) => { b.textContent = `${"ABCD"[i]}. ${inLang(q.choices[i])}`; });
+    verdict.textContent = picked === undefined ? say(lang, "questionVote") : picked === null ? say(lang, "questionShown", { answer: right })
+      : picked === q.answer ? say(lang, "questionRight") : say(lang, "questionWrong", { answer: right });
+    explain.textContent = picked === undefined ? "" : filled(inLang(q.explain), probeNumbers(store.probe));
+  }
+  // The lines shown under the caption (the parts' and the answers'), in the page's language.
+  function revealWords() {
+    const lines = done.flatMap((d) => (d.part.show ? (d.part.show.text ? [d.part.show.text] : []) : d.part.answer && d.part.answer.reveal ? [d.part.answer.reveal] : []));
+    [...reveals.children].forEach((p, i) => { if (lines[i]) p.textContent = inLang(lines[i]); });
   }
   function choose(q, i) {
     const key = `${store.ui.step}:${q.id}`;
@@ -159,7 +218,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   function previous() {
     const last = done.pop();
     if (!last) return false;
-    if (last.part.ask) { box.hidden = true; freeze(false); if (last.before) unapply(last.before); }
+    if (last.part.ask) { box.hidden = true; open = null; freeze(false); if (last.before) unapply(last.before); }
     else {
       unapply(last.before);
       if (last.part.answer) { if (last.part.answer.reveal) reveals.lastChild.remove(); ask(last.part.answer); }
@@ -171,6 +230,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // A step opened (or the lesson left): nothing of it shown yet.
   function reset() {
     done = [];
+    open = null;
     box.hidden = true;
     freeze(false);
     box.dataset.state = "";
@@ -193,11 +253,11 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   function toggleSummary(open = summary.hidden) {
     if (!open || !asks()) { setModal(summary, false); return; }
     const lang = store.ui.lang, list = $("#summary-list");
-    let right = 0, count = 0;
+    let right = 0, answered = 0;
     list.replaceChildren(...lesson.steps.flatMap((s, i) => (s.questions || []).map((q) => {
       const li = document.createElement("li"), got = first[`${i + 1}:${q.id}`];
-      count += 1;
       if (got) right += 1;
+      if (got !== undefined) answered += 1;
       li.dataset.result = got === undefined ? "open" : got ? "right" : "wrong";
       const result = got === undefined ? say(lang, "summaryOpen") : got ? say(lang, "summaryRight") : say(lang, "summaryWrong");
       li.append(`${i + 1}. ${inLang(q.prompt)} `, result);
@@ -210,7 +270,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       }
       return li;
     })));
-    $("#summary-score").textContent = say(lang, "summaryScore", { right, count });
+    // over the questions answered in this page only: a class that voted by hand answered none
+    $("#summary-score").textContent = answered ? say(lang, "summaryScore", { right, count: answered }) : say(lang, "summaryNone");
     setModal(summary, true);
     $("#summary-close").focus({ preventScroll: true });
   }
@@ -218,9 +279,12 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   $("#summary-open").addEventListener("click", () => toggleSummary(true));
   $("#lesson-part").addEventListener("click", () => next(true));
   store.subscribe(["step"], reset);
-  store.subscribe(["lang"], showButton);
+  store.subscribe(["lang"], () => { showButton(); words(); revealWords(); place(); });
+  store.subscribe(["probe"], () => { if (open && open.picked !== undefined) words(); });   // the explanation's numbers, the probe's now
   store.subscribe(["probe", "scene", "frozen", "view", "compare", "large"], place);   // the arrows drawn again (view/overlays.js)
   window.addEventListener("resize", place);
+  narrow.addEventListener("change", place);
+  new ResizeObserver(() => place()).observe($("#lesson"));   // the card's sheet grown or shrunk: the box under its nav again
   reset();
   return { next, previous, reset, summary: () => toggleSummary(true), closeSummary: () => toggleSummary(false),
     get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; } };
