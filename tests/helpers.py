@@ -205,3 +205,9 @@ def next_step(page):
         if hook(page, "step") != was:
             return
     raise AssertionError(f"the next button left step {was}")
+
+
+def after_frames(page, n=2):
+    """Wait for n animation frames: what the page lays out in a frame after a change (lesson/lesson.js
+    fits the step's caption in the frame after the step's figure is built) is then in place."""
+    page.evaluate("(n) => new Promise((done) => { const f = (k) => k ? requestAnimationFrame(() => f(k - 1)) : done(); f(n); })", n)

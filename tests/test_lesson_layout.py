@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from conftest import drawer
-from helpers import clicker_next
+from helpers import after_frames, clicker_next
 from reference.paths import LESSON_FILE, ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -238,7 +238,7 @@ def drag_first_control(page, plot, shot=None):
     whether the slider's value, the view's pixels and the plot (selector or None) changed."""
     slider = page.locator("#lesson-controls input[type=range]").first
     slider.evaluate("(e) => e.scrollIntoView({ block: 'nearest' })")   # scrolled to as a student does, until it shows
-    page.wait_for_timeout(50)
+    after_frames(page)                            # the step's card laid out (its caption fitted)
     box = slider.bounding_box()
     low, high, value = (float(slider.evaluate(f"(e) => e.{k}")) for k in ("min", "max", "value"))
     x0 = box["x"] + 8 + (box["width"] - 16) * (value - low) / (high - low)    # on the thumb
@@ -383,13 +383,8 @@ CARD_PARTS = """() => { const card = document.querySelector('#lesson').getBoundi
   return { first: first && (first.id ? '#' + first.id : null), cut, questionOverStatus: over }; }"""
 
 
-# Large text at 1280x720 still fails at steps 4, 5 and 10 (an equation's term wider than the column;
-# the plot's readout under it pushes the first control past the foot): left open, said by xfail.
-LARGE_OPEN = pytest.mark.xfail(strict=True, reason="large text, 1280x720: steps 4, 5, 10 not yet fitted")
-
-
 @pytest.mark.opens_page
-@pytest.mark.parametrize("width, height, large", [(1280, 720, False), pytest.param(1280, 720, True, marks=LARGE_OPEN),
+@pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1280, 720, True),
                                                   (1920, 1080, False), (1920, 1080, True)],
                          ids=["1280x720", "1280x720-large", "1920x1080", "1920x1080-large"])
 def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser, open_page, width, height, large):
@@ -411,7 +406,7 @@ def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser,
             step = STEPS[n - 1]
             plot = f"#lesson-figure [data-plot={step['panel']}]" if step.get("panel") in PLOTS else None
             for part in range(20):                       # its arrival, then each of its parts
-                page.wait_for_timeout(50)
+                after_frames(page)
                 where = (lang, "large" if large else "normal", n, part)
                 assert page.evaluate("document.querySelector('.side').scrollTop") == 0, where
                 m = page.evaluate(CARD_PARTS)

@@ -206,12 +206,15 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const cap = $("#lesson-caption"), more = $("#lesson-more"), side = $(".side");
     cap.classList.remove("clamped");
     cap.style.webkitLineClamp = "";
+    $("#lesson-figure").classList.remove("fitted");
+    for (const e of $("#lesson-reveals").children) { e.classList.remove("clamped"); e.style.webkitLineClamp = ""; }
     more.hidden = true;
     if (!step() || bar.hidden || !WIDE.matches) return;
     const plot = [...$("#lesson-figure").querySelectorAll("[data-plot]")].find((e) => e.getBoundingClientRect().height > 0);
     const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
-    const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) - foot;   // px below the column's foot
+    // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
+    const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) + side.scrollTop - foot;
     if (!kept.length || past() <= 0) return;
     more.hidden = false;
     more.textContent = whole ? say(store.ui.lang, "lessonLess") : say(store.ui.lang, "lessonMore");
@@ -222,8 +225,27 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     cap.classList.add("clamped");
     cap.style.webkitLineClamp = String(keep);
     while (keep > 1 && past() > 0) cap.style.webkitLineClamp = String(--keep);
+    // Still past at one line (large text, the step's parts revealed): the parts revealed before the
+    // last one cut to a line each, then the plot drawn smaller, to half its height.
+    for (const e of [...$("#lesson-reveals").children].slice(0, -1)) {
+      if (past() <= 0) break;
+      e.classList.add("clamped");
+      e.style.webkitLineClamp = "1";
+    }
+    const drawing = plot && (plot.matches("svg") ? plot : plot.querySelector("svg"));
+    if (drawing && past() > 0) {     // on the figure, not the drawing: a plot redrawn (a slider dragged) keeps it
+      const h = drawing.getBoundingClientRect().height;
+      $("#lesson-figure").style.setProperty("--plot-most", `${Math.max(h / 2, h - past())}px`);
+      $("#lesson-figure").classList.add("fitted");
+    }
   }
-  const refit = () => { if (!fitting) fitting = requestAnimationFrame(fitCaption); };
+  // Not while a pointer is down (a slider dragged: its plot redrawn must not move it under the hand).
+  let held = false, owed = false;
+  const refit = () => { if (held) owed = true; else if (!fitting) fitting = requestAnimationFrame(fitCaption); };
+  addEventListener("pointerdown", () => { held = true; }, true);
+  for (const type of ["pointerup", "pointercancel"]) {
+    addEventListener(type, () => { held = false; if (owed) { owed = false; refit(); } }, true);
+  }
   $("#lesson-more").addEventListener("click", () => { whole = !whole; fitCaption(); });
   const sizes = new ResizeObserver(refit);   // the column (the window, the bar), the figure drawn
   for (const e of [$(".side"), $("#lesson-figure")]) sizes.observe(e);

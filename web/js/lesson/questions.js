@@ -80,7 +80,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // the whole view in sight. Wider, over the view: of its places (the foot, the top, a half of
   // either, a column at a side) the first off the pixel the question asks about (its answer's probe) and the probe's
   // arrows, covering the least of the lit picture (a small copy of the view, read back).
-  const PLACES = ["", "top", "right", "left", "top right", "top left", "side left", "side right"];
+  const PLACES = ["", "top", "right", "left", "top right", "top left", "column left", "column right"];
   const narrow = window.matchMedia("(max-width: 820px)");
   const sample = document.createElement("canvas");
   let asked = null, follow = false;                   // the question in the box; answered: its verdict kept in sight
@@ -99,7 +99,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     };
   }
   function place() {
-    box.classList.remove("top", "right", "left", "side");
+    box.classList.remove("top", "right", "left", "column");
     box.style.removeProperty("--question-top");
     if (box.hidden) return;
     if (document.documentElement.classList.contains("embed")) { if (follow) toAnswer(); return; }   // ?embed: its frame's own place (layout.css)
@@ -116,14 +116,14 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     const lit = litUnder();
     let best = null;
     for (const where of PLACES) {
-      box.classList.remove("top", "right", "left", "side");
+      box.classList.remove("top", "right", "left", "column");
       if (where) box.classList.add(...where.split(" "));
       const b = box.getBoundingClientRect();
       const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
       const score = (off ? 0 : 1e6) + lit(b);
       if (!best || score < best.score) best = { where, score };
     }
-    box.classList.remove("top", "right", "left", "side");
+    box.classList.remove("top", "right", "left", "column");
     if (best.where) box.classList.add(...best.where.split(" "));
     if (follow) toAnswer();
   }

@@ -202,7 +202,7 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   const readout = svg("text", { x: 6, y: H + 8, class: "axis-label" });
   readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°;`), svg("tspan", { x: 6, dy: LINE }, `${words("received")}: ${received} / ${n};`),
     svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
-  for (const line of own) readout.append(svg("tspan", { x: 6, dy: LINE }, line));
+  own.forEach((line, i) => readout.append(svg("tspan", { x: 6, dy: LINE }, i < own.length - 1 ? `${line} ` : line)));   // its words apart in the text read out
   if (pixel) readout.append(svg("tspan", { x: 6, dy: LINE }, `${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`));
   root.append(readout);
   // N (the patch's normal) and L (towards the light, up) from the patch's centre, θ between them.
