@@ -163,6 +163,10 @@ def stepped(expression, values):
 
 
 def to_view(page, key, row):
+    """A digit: a view, outside the lesson (in it a step's number: test_in_the_lesson_digits_are_...)."""
+    if js(page, "lightingExplorer.step"):
+        page.click("#lesson-exit")
+        body_focus(page)
     page.keyboard.press("1" if row["arg"] != "single" else "2")
     page.keyboard.press(key)
     assert js(page, "lightingExplorer.ui.view") == row["arg"]
@@ -435,3 +439,42 @@ def test_a_text_box_keeps_the_keys_the_table_gives_it(page):
     box.focus()
     page.keyboard.press("PageDown")                      # the clicker: the step's first part (its question)
     assert page.locator("#question").is_visible()
+
+
+def test_in_the_lesson_digits_are_a_step_number_not_a_view(browser, page):
+    """Lecturer's trial 3: typing 10 then Enter switched the comparison of step 3 to one view on
+    the way (1 chose the single view), under a caption that speaks of left and right. In the lesson
+    the digits are a step's number (as Reveal.js's); outside it they choose the view."""
+    body_focus(page)
+    page.keyboard.press("Home")
+    for _ in range(2):
+        next_step(page)
+    body_focus(page)
+    assert js(page, "lightingExplorer.step") == 3
+    view = js(page, "lightingExplorer.ui.view")
+    assert view != "single"                                       # step 3: without and with, side by side
+    page.keyboard.press("1")
+    assert js(page, "lightingExplorer.ui.view") == view           # the step's own comparison stays
+    page.keyboard.press("0")
+    page.keyboard.press("Enter")
+    assert js(page, "lightingExplorer.step") == 10
+    page.click("#lesson-exit")
+    body_focus(page)
+    page.keyboard.press("1")
+    assert js(page, "lightingExplorer.ui.view") == "single"       # outside the lesson: a view
+
+
+def test_the_clicker_in_the_overview_leaves_the_step_where_it_is(browser, page):
+    """Lecturer's trial 3: PageDown with the overview open moved the lesson on behind it (a question
+    came up under the dimmed layer). With the overview open only its own keys act: Esc, o."""
+    body_focus(page)
+    page.keyboard.press("Home")
+    page.keyboard.press("o")
+    assert page.locator("#overview").is_visible()
+    for key in ("PageDown", "ArrowRight", "End", "a"):
+        page.keyboard.press(key)
+        assert js(page, "lightingExplorer.step") == 1 and page.locator("#question").is_hidden(), key
+        assert page.locator("#overview").is_visible(), key
+    assert js(page, "lightingExplorer.scene.terms.ambient") == js(page, "lightingExplorer.scene.terms.ambient")
+    page.keyboard.press("o")
+    assert page.locator("#overview").is_hidden() and js(page, "lightingExplorer.step") == 1

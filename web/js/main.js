@@ -169,7 +169,7 @@ async function start() {
       jumpToStep: lessonBar.jumpTo, presenter: presenter.open, overview: lessonBar.overview, closeOverview: lessonBar.closeOverview },
     states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown, overview: () => lessonBar.overviewShown,
       summary: () => lessonBar.questions.summaryShown,
-      lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left) },
+      lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left), outsideLesson: () => !lessonBar.shown },
   });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui, store.ctx.materials));
   store.subscribe(["scene", "lang", "view", "compare"], showStatus);

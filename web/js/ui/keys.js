@@ -8,7 +8,9 @@
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
 //            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "summary" (the questions' summary open), "lessonOrLeft" (a step shown, or a lesson left),
-//            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's)
+//            "outsideLesson" (no lesson step shown: there the digits are a step's number),
+//            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's);
+//            while the overview is open only its own rows ("overview", and its key o) act, as in a dialog
 //   box      what it does while a text box has the focus (ui/text-box.js isTextBox): "typed" (the
 //            letter is typed, the key ignored), "works" (it acts there too), "own" (the box's own:
 //            its undo), "control" (in any input, menu or text area the control's own: a slider's arrows)
@@ -29,10 +31,10 @@ export const KEYS = [
   { keys: ["n"], action: "specularModel", words: "keySpecularModel", when: "page", box: "typed" },
   { keys: ["m"], action: "mesh", words: "keyMesh", when: "page", box: "typed" },
   // The views in the contract's order (tests/test_keys.py holds them to it).
-  { keys: ["1"], action: "view", arg: "single", words: "keyViewSingle", when: "page", box: "typed" },
-  { keys: ["2"], action: "view", arg: "split", words: "keyViewSplit", when: "page", box: "typed" },
-  { keys: ["3"], action: "view", arg: "terms", words: "keyViewTerms", when: "page", box: "typed" },
-  { keys: ["4"], action: "view", arg: "shininess", words: "keyViewShininess", when: "page", box: "typed" },
+  { keys: ["1"], action: "view", arg: "single", words: "keyViewSingle", when: "outsideLesson", box: "typed" },
+  { keys: ["2"], action: "view", arg: "split", words: "keyViewSplit", when: "outsideLesson", box: "typed" },
+  { keys: ["3"], action: "view", arg: "terms", words: "keyViewTerms", when: "outsideLesson", box: "typed" },
+  { keys: ["4"], action: "view", arg: "shininess", words: "keyViewShininess", when: "outsideLesson", box: "typed" },
   { keys: ["r"], action: "resetCamera", words: "keyResetCamera", when: "page", box: "typed" },
   { keys: ["f"], action: "fullscreen", words: "keyFullscreen", when: "page", box: "typed" },
   { keys: ["g"], action: "large", words: "keyLarge", when: "page", box: "typed" },
@@ -63,7 +65,7 @@ export const KEYS = [
   { keys: ["ArrowRight", "ArrowLeft"], action: ["nextPart", "previousPart"], words: "keyArrows", when: "lesson", box: "control" },
   // Home and End: the lesson's first and last step (in a slider or a menu its own ends)
   { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },
-  // a step's number typed, then Enter: that step (the digits 1-4 still choose a view on the way)
+  // a step's number typed, then Enter: that step (in a lesson the digits choose no view on the way)
   { keys: ["Enter"], label: "keyJumpLabel", action: "jumpToStep", words: "keyJump", when: "number", box: "typed" },
   // the overview (as Reveal.js's o): the steps' titles, one to pick; Esc closes it
   { keys: ["o"], action: "overview", words: "keyOverview", when: "lessonOrLeft", box: "typed" },
@@ -138,8 +140,10 @@ export function setupKeys({ actions, states, table = KEYS }) {
     number = typed === "" ? null : Number(typed);
     const digit = /^[0-9]$/.test(e.key) && !e.ctrlKey && !e.metaKey && !e.altKey && !black && !isTextBox(e.target);
     typed = digit ? (typed + e.key).slice(-3) : (["Shift", "Control", "Alt", "Meta"].includes(e.key) ? typed : "");
+    const dialog = Boolean(states.overview && states.overview(e));   // the overview open: its rows alone
     for (const b of BINDINGS) {
       if ((b.row.when === "black") !== black || !matches(b, e) || !holds(b.row, e) || !allowed(b.row, e.target)) continue;
+      if (dialog && b.row.when !== "overview" && b.action !== "overview") continue;
       e.preventDefault();
       if (black) e.stopImmediatePropagation();
       if (!(black && e.repeat)) actions[b.action](b.row.when === "number" ? number : b.row.arg);
