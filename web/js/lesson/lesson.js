@@ -197,6 +197,61 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $("#lesson-figure").after(box);
   }
 
+  // The caption cut to the lines that leave the step's plot and its first own control in sight on a
+  // projector (the side column not scrolled for them); its button shows it whole, the column then scrolls.
+  const WIDE = matchMedia("(min-width: 821px)");
+  let whole = false, fitting = 0;   // the caption opened whole, until the step changes; a fit asked for
+  function fitCaption() {
+    fitting = 0;
+    const cap = $("#lesson-caption"), more = $("#lesson-more"), side = $(".side");
+    cap.classList.remove("clamped");
+    cap.style.webkitLineClamp = "";
+    $("#lesson-figure").classList.remove("fitted");
+    for (const e of $("#lesson-reveals").children) { e.classList.remove("clamped"); e.style.webkitLineClamp = ""; }
+    more.hidden = true;
+    if (!step() || bar.hidden || !WIDE.matches) return;
+    const plot = [...$("#lesson-figure").querySelectorAll("[data-plot]")].find((e) => e.getBoundingClientRect().height > 0);
+    const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
+    const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
+    // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
+    const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) + side.scrollTop - foot;
+    if (!kept.length || past() <= 0) return;
+    more.hidden = false;
+    more.textContent = whole ? say(store.ui.lang, "lessonLess") : say(store.ui.lang, "lessonMore");
+    more.setAttribute("aria-expanded", String(whole));
+    if (whole) return;
+    const line = parseFloat(getComputedStyle(cap).lineHeight) || 20;
+    let keep = Math.max(1, Math.round(cap.getBoundingClientRect().height / line) - Math.ceil(past() / line));
+    cap.classList.add("clamped");
+    cap.style.webkitLineClamp = String(keep);
+    while (keep > 1 && past() > 0) cap.style.webkitLineClamp = String(--keep);
+    // Still past at one line (large text, the step's parts revealed): the parts revealed before the
+    // last one cut to a line each, then the plot drawn smaller, to half its height.
+    for (const e of [...$("#lesson-reveals").children].slice(0, -1)) {
+      if (past() <= 0) break;
+      e.classList.add("clamped");
+      e.style.webkitLineClamp = "1";
+    }
+    const drawing = plot && (plot.matches("svg") ? plot : plot.querySelector("svg"));
+    if (drawing && past() > 0) {     // on the figure, not the drawing: a plot redrawn (a slider dragged) keeps it
+      const h = drawing.getBoundingClientRect().height;
+      $("#lesson-figure").style.setProperty("--plot-most", `${Math.max(h / 2, h - past())}px`);
+      $("#lesson-figure").classList.add("fitted");
+    }
+  }
+  // Not while a pointer is down (a slider dragged: its plot redrawn must not move it under the hand).
+  let held = false, owed = false;
+  const refit = () => { if (held) owed = true; else if (!fitting) fitting = requestAnimationFrame(fitCaption); };
+  addEventListener("pointerdown", () => { held = true; }, true);
+  for (const type of ["pointerup", "pointercancel"]) {
+    addEventListener(type, () => { held = false; if (owed) { owed = false; refit(); } }, true);
+  }
+  $("#lesson-more").addEventListener("click", () => { whole = !whole; fitCaption(); });
+  const sizes = new ResizeObserver(refit);   // the column (the window, the bar), the figure drawn
+  for (const e of [$(".side"), $("#lesson-figure")]) sizes.observe(e);
+  new MutationObserver(refit).observe($("#lesson-reveals"), { childList: true, subtree: true, characterData: true });
+  WIDE.addEventListener("change", refit);
+
   function show() {
     const n = step();
     bar.hidden = !n;
@@ -252,10 +307,14 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
   store.subscribe(["step"], putControlsFirst);
+  store.subscribe(["step"], () => { whole = false; });
+  store.subscribe(["step", "lang", "large"], refit);
   $("#controls").addEventListener("controls-built", putControlsFirst);   // a new scene, a language, a light added or removed
+  $("#controls").addEventListener("controls-built", refit);
   show();
   showFigures();
   putControlsFirst();
+  refit();
   // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
   const move = (by) => goTo(step() ? step() + by : left);
   // The clicker's next and previous (ui/keys.js): the step's parts first (lesson/questions.js), then
