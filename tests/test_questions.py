@@ -430,3 +430,52 @@ def test_a_student_alone_sees_each_whole_question_and_its_answer(browser, size):
         assert errors == []
     finally:
         context.close()
+
+
+def test_an_answers_numbers_never_show_their_placeholders(open_page):
+    """Student's trial 3 (phone, step 6): the answer shown, then «n × 4» ticked as the caption asks:
+    the explanation read "N·H = {dot} e (N·H)^n = {specular}" (the change let the probe go). Without a
+    probe it says where the numbers come from; a pixel probed again fills them."""
+    page = open_page("#step=6&lang=it")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    for _ in range(8):
+        page.keyboard.press("PageDown")
+        text = page.locator("#question-explain").inner_text() if page.locator("#question").is_visible() else ""
+        if "N·H" in text:
+            break
+    assert "N·H" in text and not UNFILLED.search(text), text
+    page.click("#blinn-match")
+    assert page.locator("#blinn-match").is_checked()
+    text = page.locator("#question-explain").inner_text()
+    assert not UNFILLED.search(text), text
+    if hook(page, "probe") is None:
+        assert WORDS["it"]["questionProbeAgain"] in text, text
+        view = page.locator("#view").bounding_box()
+        page.mouse.click(view["x"] + view["width"] * 0.75, view["y"] + view["height"] * 0.45)
+        text = page.locator("#question-explain").inner_text()
+        assert hook(page, "probe") is not None and "?" not in text and WORDS["it"]["questionProbeAgain"] not in text, text
+
+
+def test_a_part_shown_after_an_answer_closes_the_answer_and_the_counter_ends(open_page):
+    """Both trials 3 (step 12): past the second answer the next part switched the comparison to flat |
+    per vertex while the answered card stayed, its explanation now about the other panel; and the
+    part counter read "parte 5 di 5" before and after the last part. The part shown closes the answer
+    (PageUp brings it back, the comparison back too); once every part is shown the counter says so."""
+    page = open_page("#step=12&lang=it")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    fragments = STEPS[11]["fragments"]
+    count = sum(2 if "question" in f else 1 for f in fragments)
+    assert "show" in fragments[-1] and "question" in fragments[-2]
+    for _ in range(count - 1):
+        page.keyboard.press("PageDown")
+    assert page.locator("#question").is_visible()                        # the last answer
+    counter = page.locator("#lesson-part").inner_text()
+    compare = hook(page, "ui")["compare"]
+    page.keyboard.press("PageDown")                                      # the last part: a comparison shown
+    assert hook(page, "ui")["compare"] == fragments[-1]["show"]["ui"]["compare"] != compare
+    assert page.locator("#question").is_hidden()
+    assert page.locator("#lesson-part").inner_text() != counter
+    assert page.locator("#lesson-part").inner_text() == WORDS["it"]["lessonPartsAll"].replace("{count}", str(count))
+    page.keyboard.press("PageUp")
+    assert hook(page, "ui")["compare"] == compare and page.locator("#question").is_visible()
+    assert page.locator("#lesson-part").inner_text() == counter

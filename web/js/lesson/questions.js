@@ -185,7 +185,10 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     [...choices.children].forEach((b, i) => { b.textContent = `${"ABCD"[i]}. ${inLang(q.choices[i])}`; });
     verdict.textContent = picked === undefined ? say(lang, "questionVote") : picked === null ? say(lang, "questionShown", { answer: right })
       : picked === q.answer ? say(lang, "questionRight") : say(lang, "questionWrong", { answer: right });
-    explain.textContent = picked === undefined ? "" : filled(inLang(q.explain), probeNumbers(store.probe));
+    // no probe (a change let it go): its numbers "?" and where they come from, until a pixel is probed again
+    const text = inLang(q.explain), gone = !store.probe && /\{\w+\}/.test(text);
+    explain.textContent = picked === undefined ? "" : gone ? `${text.replace(/\{\w+\}/g, "?")} ${say(lang, "questionProbeAgain")}`
+      : filled(text, probeNumbers(store.probe));
   }
   // The lines shown under the caption (the parts' and the answers'), in the page's language.
   function revealWords() {
@@ -206,11 +209,13 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     let before = null;
     if (part.ask) { before = fresh(); ask(part.ask, focus); }
     else if (part.answer) before = answer(part.answer, null);
-    else {
+    let closed = null;     // the answer a part shown closes (its explanation spoke of the view before the part)
+    if (!part.ask && !part.answer) {
+      if (open && !box.hidden) { closed = open; box.hidden = true; open = null; freeze(false); }
       before = apply(part.show.show);
       if (part.show.text) { const p = document.createElement("p"); p.textContent = inLang(part.show.text); reveals.append(p); }
     }
-    done.push({ part, before });
+    done.push({ part, before, closed });
     showButton();
     return true;
   }
@@ -223,6 +228,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       unapply(last.before);
       if (last.part.answer) { if (last.part.answer.reveal) reveals.lastChild.remove(); ask(last.part.answer); }
       else if (last.part.show.text) reveals.lastChild.remove();
+      if (last.closed) { open = last.closed; box.hidden = false; words(); place(); }   // the answer it had closed
     }
     showButton();
     return true;
@@ -242,7 +248,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     const b = $("#lesson-part"), all = parts().length;
     b.hidden = all === 0;
     b.disabled = done.length >= all;
-    b.textContent = say(store.ui.lang, "lessonPart", { n: Math.min(done.length + 1, all), count: all });
+    b.textContent = done.length >= all ? say(store.ui.lang, "lessonPartsAll", { count: all })
+      : say(store.ui.lang, "lessonPart", { n: done.length + 1, count: all });
     $("#lesson-prev").disabled = store.ui.step === 1 && done.length === 0;   // at step 1, "previous" hides its parts
     $("#summary-open").hidden = store.ui.step !== lesson.steps.length || !asks();
   }
