@@ -278,3 +278,18 @@ def test_playable_with_the_keyboard_alone(browser, open_page):
     page.keyboard.press("ArrowDown")                   # the menu, by its keys: level 3
     page.wait_for_function("window.lightingExplorer.exercises.match.level === 3")
     assert hook(page, "ui.exercise") == "match"
+
+
+def test_back_to_the_lesson_closes_the_exercise(open_page):
+    """Laptop trial 3: from the drawer, "back to the lesson (step 6)" left the match exercise open
+    over the lesson's card, its two halves both the lesson's scene. A lesson step shown closes the
+    exercise, as an exercise opened leaves the lesson."""
+    page = open_page("#step=6&lang=en")
+    page.click("#exercises-button")
+    page.wait_for_selector("#exercise-match:not([hidden])")
+    assert hook(page, "step") is None
+    page.click("#drawer-button")
+    page.click("#lesson-start")
+    assert hook(page, "step") == 6
+    assert page.locator("#exercise").is_hidden() and hook(page, "ui")["exercise"] == ""
+    assert page.get_attribute("#exercises-button", "aria-pressed") == "false"

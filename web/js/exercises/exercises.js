@@ -56,6 +56,8 @@ export function setupExercises(rooms) {
     $(".side").scrollTop = 0;
   }
   store.subscribe(["exercise", "lang"], show);
+  // a lesson step shown (the drawer's "back to the lesson", a link's step) closes the exercise
+  store.subscribe(["step"], () => { if (store.ui.step && store.ui.exercise) store.set({ exercise: "" }); });
   show();
   return { get open() { return open; }, kinds: Object.fromEntries(Object.entries(kinds).map(([k, v]) => [k, v.room])) };
 }
