@@ -122,3 +122,37 @@ def test_on_a_tablet_the_four_spheres_fill_their_panels_and_the_legend_is_the_pl
         return parseFloat(getComputedStyle(t).fontSize) * svg.getBoundingClientRect().width / svg.viewBox.baseVal.width; }""")
     title_px = float(re.sub("px", "", title.evaluate("e => getComputedStyle(e).fontSize")))
     assert legend_px <= 1.5 * title_px, (legend_px, title_px)   # the legend's text is the plot's size
+
+
+def test_on_a_phone_a_swipe_that_starts_on_a_slider_scrolls_and_moves_no_value(phone):
+    """Touch trial 3: swiping the lesson's card up to read it moved whatever slider the finger
+    landed on (the light's D.x from -1 to 0.53), and the scene changed unnoticed. A vertical swipe
+    scrolls; a slider moves under a sideways drag."""
+    page = phone
+    cdp = page.context.new_cdp_session(page)
+    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    page.evaluate("location.hash = '#step=1&lang=it'")
+    page.wait_for_function("window.lightingExplorer.step === 1")
+    slider = page.locator("#lesson-controls input[type=range]").first
+    slider.evaluate("(e) => e.scrollIntoView({ block: 'center' })")
+    page.wait_for_timeout(200)
+    b = slider.bounding_box()
+    value, x, y = slider.evaluate("(e) => e.value"), b["x"] + b["width"] * 0.8, b["y"] + b["height"] / 2
+    where = page.evaluate("() => [scrollY, ...[...document.querySelectorAll('*')].filter((e) => e.scrollTop > 0).map((e) => e.scrollTop)]")
+    touch("touchStart", [(x, y)])
+    for i in range(1, 11):
+        touch("touchMove", [(x, y - 12 * i)])
+    touch("touchEnd", [])
+    page.wait_for_timeout(300)
+    assert slider.evaluate("(e) => e.value") == value
+    assert page.evaluate("() => [scrollY, ...[...document.querySelectorAll('*')].filter((e) => e.scrollTop > 0).map((e) => e.scrollTop)]") != where
+    b = slider.bounding_box()                                  # sideways: the slider moves
+    x, y = b["x"] + b["width"] * 0.5, b["y"] + b["height"] / 2
+    touch("touchStart", [(x, y)])
+    for i in range(1, 11):
+        touch("touchMove", [(x + 8 * i, y)])
+    touch("touchEnd", [])
+    page.wait_for_timeout(300)
+    assert slider.evaluate("(e) => e.value") != value
+    assert page.evaluate("window.lightingExplorer.scene.lights[0].direction[0]") == float(slider.evaluate("(e) => e.value"))

@@ -4,7 +4,7 @@
 import { loadContext } from "./scene/scene.js";
 import { parseTeapot } from "./mesh/shapes.js";
 import { loadShaderFiles } from "./gl/shaders.js";
-import { Controls } from "./ui/controls.js";
+import { Controls, keepSlidersFromSwipes } from "./ui/controls.js";
 import { say } from "./ui/i18n.js";
 import { WebGLUnavailable } from "./core/errors.js";
 import { createStore } from "./store.js";
@@ -45,6 +45,7 @@ const canvas = $("#view");
 // language, its values read again after any change of the scene.
 function setupControls(store) {
   const controls = new Controls($("#controls"), store.ctx, (path, value) => store.editScene(path, value));
+  keepSlidersFromSwipes();   // a swipe over a slider scrolls and leaves its value (ui/controls.js)
   controls.onClamp = (text) => notify(text);
   const sizeLine = $("#drawing-size");   // kept: a rebuild of the panel would drop it with the old controls
   const build = () => {

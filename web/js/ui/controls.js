@@ -280,3 +280,25 @@ export class Controls {
     return box;
   }
 }
+
+
+// A finger that lands on a slider sets its value there at once; if the finger then swipes up or down
+// the browser scrolls (touch-action: pan-y, style.css) and cancels the pointer: the value it had is
+// put back (a student scrolling the card moved the light's direction unnoticed).
+export function keepSlidersFromSwipes(root = document) {
+  let held = null;   // {slider, value, id}: the slider a finger is on, its value before
+  root.addEventListener("pointerdown", (e) => {
+    held = e.pointerType === "touch" && e.target.matches && e.target.matches("input[type=range]")
+      ? { slider: e.target, value: e.target.value, id: e.pointerId } : null;
+  }, true);
+  root.addEventListener("pointerup", () => { held = null; }, true);
+  root.addEventListener("pointercancel", (e) => {
+    if (!held || e.pointerId !== held.id) return;
+    const { slider, value } = held;
+    held = null;
+    if (slider.value === value) return;
+    slider.value = value;
+    slider.dispatchEvent(new Event("input", { bubbles: true }));
+    slider.dispatchEvent(new Event("change", { bubbles: true }));
+  }, true);
+}
