@@ -479,3 +479,25 @@ def test_a_part_shown_after_an_answer_closes_the_answer_and_the_counter_ends(ope
     page.keyboard.press("PageUp")
     assert hook(page, "ui")["compare"] == compare and page.locator("#question").is_visible()
     assert page.locator("#lesson-part").inner_text() == counter
+
+
+def test_the_question_box_leaves_the_steps_table_in_sight(open_page):
+    """Lecturer's and laptop trials 3 (step 8): both questions' boxes lay over the lecture's table of
+    materials, though the first asks to read its numbers. At 1280x720 and 1920x1080 the box is off
+    the table while asked and once answered."""
+    page = open_page("#step=8&lang=it", 1280, 720)
+    for size in ((1280, 720), (1920, 1080)):
+        page.set_viewport_size({"width": size[0], "height": size[1]})
+        page.evaluate("location.hash = '#step=1&lang=it'")
+        page.wait_for_function("window.lightingExplorer.step === 1")
+        page.evaluate("location.hash = '#step=8&lang=it'")
+        page.wait_for_function("window.lightingExplorer.step === 8")
+        page.locator("body").click(position={"x": 5, "y": 5})
+        table = page.locator("#material-slide")
+        assert table.is_visible(), size
+        for part in range(4):                                # two questions, each asked and answered
+            page.keyboard.press("PageDown")
+            page.wait_for_timeout(100)
+            a, b = page.locator("#question").bounding_box(), table.bounding_box()
+            apart = a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"] or a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"]
+            assert page.locator("#question").is_visible() and apart, (size, part, a, b)

@@ -113,6 +113,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     const marks = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
     const at = asked && asked.show && asked.show.probe;
     if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
+    // a figure the step shows over the view (the lecture's table of materials): kept in sight too
+    const figures = [...wrap.querySelectorAll(".material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
     const lit = litUnder();
     let best = null;
     for (const where of PLACES) {
@@ -120,7 +122,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       if (where) box.classList.add(...where.split(" "));
       const b = box.getBoundingClientRect();
       const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
-      const score = (off ? 0 : 1e6) + lit(b);
+      const onFigure = figures.some((m) => !(b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top));
+      const score = (off ? 0 : 1e6) + (onFigure ? 1e5 : 0) + lit(b);
       if (!best || score < best.score) best = { where, score };
     }
     box.classList.remove("top", "right", "left", "column");
