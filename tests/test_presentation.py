@@ -107,6 +107,33 @@ def test_the_drawer_opens_by_button_and_key_takes_the_focus_and_closes_on_escape
     assert not drawer.is_visible()
 
 
+HELP_ROWS = """() => { const box = document.querySelector('#help .help-box'), close = document.querySelector('#help-close').getBoundingClientRect();
+  const items = [...document.querySelectorAll('#shortcut-list dt, #shortcut-list dd')];
+  const narrowest = Math.min(...items.filter((e) => e.matches('dd')).map((e) => e.getBoundingClientRect().width));
+  box.scrollTop = box.scrollHeight;
+  const c = document.querySelector('#help-close').getBoundingClientRect();
+  const under = items.filter((e) => { const r = e.getBoundingClientRect();
+    return r.bottom > c.top + 1 && r.top < c.bottom - 1 && r.right > c.left && r.left < c.right; }).map((e) => e.textContent);
+  const last = items[items.length - 1].getBoundingClientRect();
+  return { narrowest, under, lastInSight: last.bottom <= innerHeight && last.top >= 0, fontPx: parseFloat(getComputedStyle(items[1]).fontSize) }; }"""
+
+
+@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080)])
+def test_the_help_reads_whole_on_a_projector(browser, page, width, height):
+    """Lecturer's trial 3 (1280x720): the help's meanings were squeezed into columns a word wide,
+    one long key label widening its column, "chiudi" lay over the list and its last rows were cut.
+    Each meaning is at least 12 em wide, the list scrolls to its last row, and the close button
+    covers none of it."""
+    page.set_viewport_size({"width": width, "height": height})
+    page.locator("#view").focus()
+    page.keyboard.press("?")
+    assert page.locator("#help").is_visible()
+    m = page.evaluate(HELP_ROWS)
+    page.keyboard.press("Escape")
+    assert m["narrowest"] >= 12 * m["fontPx"], m
+    assert m["under"] == [] and m["lastInSight"], m
+
+
 def test_large_text_scales_what_a_room_reads(browser, page):
     sizes = """() => {
       const px = (sel) => parseFloat(getComputedStyle(document.querySelector(sel)).fontSize);
