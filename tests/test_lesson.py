@@ -948,8 +948,8 @@ def highlight_sizes(px, threshold=160):
 def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(open_page):
     """Step 6's Phong half showed (N·H)^n when probed, and its caption said "similar results"
     while Blinn-Phong's highlight was clearly larger at the same n. Probed, each half shows its own
-    formula; the caption says why (N·H's angle about half R·V's) and that n about 4 times larger
-    matches; the view bar's "n × 4" box sets the Blinn half's n to 4 n, and the two highlights'
+    formula; the caption (after its questions' answers, which it must not give first) says why
+    (N·H's angle about half R·V's) and that n about 4 times larger matches; the view bar's "n × 4" box sets the Blinn half's n to 4 n, and the two highlights'
     sizes (pixels over a threshold) come within 25 % of each other, from over 2 times apart. (The
     step's light came from behind, grazing: there 4 n halved the Phong highlight; it is in front now,
     where the bench's best factor is near 4.)"""
@@ -967,7 +967,7 @@ def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(o
         assert italic[own] in equation and italic[other] not in equation, (half, equation)
         assert italic[own] in values and italic[other] not in values, (half, values)
     caption = page.locator("#lesson-caption").inner_text()
-    assert "risultati simili" in caption and "metà" in caption and "3,55" in caption and "4" in caption
+    assert "risultati simili" in caption and "metà" not in caption and "3,55" not in caption   # the votes first
     left, right = highlight_sizes(pixels(page))
     assert right > 2 * left, (left, right)
     page.locator("#blinn-match").check()                           # the view bar's "n × 4"
@@ -975,6 +975,11 @@ def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(o
     left, right = highlight_sizes(pixels(page))
     assert abs(right - left) < 0.25 * left, (left, right)
     assert page.locator(".panel-label").all_text_contents()[1].endswith("n × 4 = 120")
+    page.locator("#view").focus()
+    for _ in range(4):                                              # the two questions, each asked and answered
+        page.keyboard.press("PageDown")
+    card = caption + " " + page.locator("#lesson-reveals").inner_text()
+    assert "metà" in card and "3,55" in card and "4 volte" in card, card   # why, and n about 4 times larger
 # ---------------------------------------------------------------------------------------------
 # Step 10: the physical 1/d^2 beside the lecture's min(1/(c1 + c2 d + c3 d^2), 1)
 

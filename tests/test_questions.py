@@ -287,6 +287,7 @@ TELLS = {
     (3, "flat"): ["disco piatto", "un solo colore"], (3, "shadow"): ["è nero", "appena visibile"],
     (4, "view"): ["solo da N e L", "nello stesso modo"], (4, "colour"): ["componente per componente"],
     (5, "smaller"): ["più piccol"], (5, "peak"): ["il picco resta"],
+    (6, "larger"): ["più largo"], (6, "match"): ["4 volte"],
     (8, "metal"): ["k_s colorato", "colore del metallo"], (8, "chrome"): ["più piccoli e brillanti"],
     (9, "far"): ["solo perché diminuisce N·L"], (9, "sun"): ["costante"],
     (12, "lost"): ["cade tra i vertici"],

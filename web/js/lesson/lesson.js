@@ -200,8 +200,9 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // The caption cut to the lines that leave the step's plot and its first own control in sight on a
   // projector (the side column not scrolled for them); its button shows it whole, the column then scrolls.
   const WIDE = matchMedia("(min-width: 821px)");
-  let whole = false, fitting = 0;   // the caption opened whole, until the step changes; a fit asked for
-  function fitCaption() {
+  let whole = false, fitting = 0, madeHeight = -1;   // the caption opened whole, until the step changes; a fit asked for; the figure's height the last fit left
+  function fitCaption() { fitNow(); madeHeight = $("#lesson-figure").getBoundingClientRect().height; }
+  function fitNow() {
     fitting = 0;
     const cap = $("#lesson-caption"), more = $("#lesson-more"), side = $(".side");
     cap.classList.remove("clamped");
@@ -247,7 +248,11 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     addEventListener(type, () => { held = false; if (owed) { owed = false; refit(); } }, true);
   }
   $("#lesson-more").addEventListener("click", () => { whole = !whole; fitCaption(); });
-  const sizes = new ResizeObserver(refit);   // the column (the window, the bar), the figure drawn
+  // the column (the window, the bar), the figure drawn; not the figure's size the fit itself made
+  const sizes = new ResizeObserver((entries) => {
+    if (entries.every((e) => e.target === $("#lesson-figure") && Math.abs(e.target.getBoundingClientRect().height - madeHeight) < 0.5)) return;
+    refit();
+  });
   for (const e of [$(".side"), $("#lesson-figure")]) sizes.observe(e);
   new MutationObserver(refit).observe($("#lesson-reveals"), { childList: true, subtree: true, characterData: true });
   WIDE.addEventListener("change", refit);
