@@ -579,6 +579,9 @@ def test_keyboard_shortcuts_and_help(browser, page):
     assert state(page)["specular_model"] == "phong"
     page.keyboard.press("m")
     assert state(page)["mesh"]["shape"] == "plane"
+    if page.evaluate("window.lightingExplorer.step"):      # in a lesson the digits are a step's number (ui/keys.js)
+        page.click("#lesson-exit")
+        page.evaluate("document.activeElement && document.activeElement.blur()")
     page.keyboard.press("2")
     assert page.locator("#view-mode").input_value() == "split"
     page.keyboard.press("g")

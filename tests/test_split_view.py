@@ -30,6 +30,9 @@ def test_side_by_side_shows_the_whole_torus_in_each_half(page):
     single = pixels(page)
     lo, hi = covered_columns(single)
     assert 0 < lo and hi < single.shape[1] - 1            # the single view frames it whole
+    if page.evaluate("window.lightingExplorer.step"):      # in a lesson the digits are a step's number (ui/keys.js)
+        page.click("#lesson-exit")
+        page.evaluate("document.activeElement && document.activeElement.blur()")
     page.keyboard.press("2")
     page.select_option("#split-layout", "side")
     page.wait_for_timeout(100)
