@@ -11,7 +11,7 @@ from PIL import Image
 
 from conftest import assert_matches_golden, drawer, open_all_groups
 import helpers
-from helpers import leaves, open_en, set_number, set_through_controls, state
+from helpers import after_frames, leaves, open_en, set_number, set_through_controls, state
 from reference import lighting
 from reference.contract import SHAPES
 from reference.paths import OUTPUT, SCENES
@@ -150,10 +150,6 @@ def test_probe_draws_the_vectors(browser):
 # ---------------------------------------------------------------------------------------------
 # The probe keeps its pixel while the scene changes, and gives n, d and the spot's angle
 
-def next_frames(page):
-    page.evaluate("new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
-
-
 def fmt(x):
     """A number as the readout writes it (four decimals, no trailing zeros)."""
     return f"{x:.4f}".rstrip("0").rstrip(".")
@@ -162,7 +158,7 @@ def fmt(x):
 def probe_holds_the_canvas_pixel(page, x, y):
     """The probe still at (x, y): its 8-bit colour (from the shader's float colour) is the canvas's
     pixel there, and the readout shows it. Returns the probe."""
-    next_frames(page)
+    after_frames(page)
     probe = helpers.hook(page, "probe")
     assert probe is not None and probe["pixel"] == [x, y]
     eight = np.round(255 * np.clip(probe["colour"], 0, 1)).astype(int)
@@ -318,7 +314,7 @@ def test_the_labels_stay_off_the_arrows_in_the_diagram_and_in_the_view_even_at_g
              "middle": (int(cols[len(cols) // 2]), row)}
     for where, (x, y) in picks.items():
         assert click_pixel(page, x, y) is not None
-        next_frames(page)
+        after_frames(page)
         assert_labels_clear(page.evaluate(DIAGRAM_MARKS), f"diagram, {where}")
         assert_labels_clear(page.evaluate(VIEW_MARKS), f"view, {where}")
     assert browser.console_errors == []

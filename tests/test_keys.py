@@ -6,7 +6,7 @@ import json
 import re
 
 
-from helpers import next_step
+from helpers import after_frames, next_step
 from reference.contract import CONTRACT
 from reference.paths import WEB
 
@@ -39,10 +39,6 @@ def help_keys(page):
 
 def js(page, expression):
     return page.evaluate(f"JSON.parse(JSON.stringify({expression}))")
-
-
-def settle(page):
-    page.evaluate("new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
 
 
 def body_focus(page):
@@ -87,7 +83,7 @@ def test_every_key_that_does_something_is_in_the_help(page):
     for key in CANDIDATES:
         before = page.evaluate(SNAPSHOT)
         page.keyboard.press(key)
-        settle(page)
+        after_frames(page)
         if page.evaluate(SNAPSHOT) != before:
             acting.append(key)
         if page.evaluate("!document.querySelector('#blackout').hidden"):
@@ -149,7 +145,7 @@ def toggled(expression):
     def check(page, key, row):
         before = js(page, expression)
         page.keyboard.press(key)
-        settle(page)
+        after_frames(page)
         assert js(page, expression) == (not before), (key, expression)
     return check
 
