@@ -3,7 +3,10 @@ with an independent synchronised measurement (two timings compared) is build.py 
 (reference/tools/frametime.py; bench.json's frame_time_readout): beside two busy CPU loops the
 comparison failed here, so it is no test; tests/test_bench.py checks the bench records it."""
 
+import re
+
 from conftest import drawer
+from reference.paths import WEB
 
 
 def test_frame_time_readout_names_its_method_in_italian(browser):
@@ -88,3 +91,40 @@ def test_a_drag_draws_at_a_lower_resolution_and_the_full_one_comes_back_at_rest(
     assert page.evaluate("window.readouts.length") > 0
     assert [r for r in page.evaluate("window.readouts") if r["reduced"]] == []
     assert page.evaluate(RESTED_AGAINST_STILL) == 0
+
+
+# Each replacement of the probe's numbers (#probe-values, panels/probe.js) while it is watched: its time.
+WATCH_PROBE_NUMBERS = """() => {
+  window.probeShown = [];
+  new MutationObserver(() => window.probeShown.push(performance.now()))
+    .observe(document.querySelector('#probe-values'), { childList: true });
+}"""
+
+# The probed pixel's 8-bit colour as the probe tells it, and the canvas's own pixel there, as drawn now.
+PROBE_AGAINST_CANVAS = """() => {
+  const he = window.lightingExplorer, [x, y] = he.ui.probe.split(',').map(Number);
+  const p = he.renderer.readPixels(), k = 4 * (y * p.width + x);
+  return [he.probe.pixel8, [p.data[k], p.data[k + 1], p.data[k + 2]]];
+}"""
+
+
+def pace_ms():
+    """store.js's PACE_MS: the least interval of a panel beside the view while something moves."""
+    return int(re.search(r"export const PACE_MS = (\d+);", (WEB / "js" / "store.js").read_text()).group(1))
+
+
+def test_the_panels_beside_the_view_follow_the_animation_paced_and_catch_up_when_it_stops(open_page):
+    page = open_page("#lang=it")
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)   # a pixel of the object probed
+    page.wait_for_function("window.lightingExplorer.probe !== null")
+    page.evaluate(WATCH_PROBE_NUMBERS)
+    page.locator("#view").focus()
+    page.keyboard.press("p")                       # the light turns about the object
+    page.wait_for_function("window.probeShown.length >= 4", timeout=60000)   # the numbers follow it
+    page.keyboard.press("p")                       # and stops
+    shown, canvas = page.evaluate(PROBE_AGAINST_CANVAS)
+    assert shown == canvas                         # at once the numbers are the pixel's as it stopped
+    times = page.evaluate("window.probeShown")
+    gaps = [b - a for a, b in zip(times, times[1:])]
+    assert min(gaps) >= pace_ms() - 1, gaps        # ten times a second at most: the frames go to the view

@@ -22,6 +22,9 @@ KEPT_BY_TESTS = ("/js/", "/shaders/", "/data/", "/lesson/", "/style.css", "/layo
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):
+    # Connections kept open between requests, as any static host keeps them: the page asks for its
+    # eighty files at once, and HTTP/1.0's connection per file cost the first frame tens of ms.
+    protocol_version = "HTTP/1.1"
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
                       ".js": "text/javascript", ".glsl": "text/plain; charset=utf-8",
                       ".json": "application/json", ".tsv": "text/tab-separated-values; charset=utf-8",

@@ -57,7 +57,7 @@ function setupControls(store) {
   let fromFile = Boolean(store.scene.mesh.file);   // a mesh file has other controls than a shape
   store.subscribe(["scene"], () => {
     if (Boolean(store.scene.mesh.file) !== fromFile) { fromFile = !fromFile; build(); } else controls.sync();
-  });
+  }, { paced: true });   // the controls follow a drag of the view's handles ten times a second (store.js)
   build();
 }
 
@@ -173,7 +173,7 @@ async function start() {
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left), outsideLesson: () => !lessonBar.shown },
   });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui, store.ctx.materials));
-  store.subscribe(["scene", "lang", "view", "compare"], showStatus);
+  store.subscribe(["scene", "lang", "view", "compare"], showStatus, { paced: true });
 
   reportProblems([...lesson.problems, ...opening.problems]);
   frame.drawNow();

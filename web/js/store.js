@@ -11,6 +11,7 @@ import { DEFAULT_UI, SETTING, keysWhere } from "./scene/settings.js";
 // Settings whose change makes the probed pixel meaningless (scene/settings.js dropsProbe); any other
 // change keeps the probe at its pixel, where panels/probe.js looks again.
 const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
+export const PACE_MS = 100;   // a paced subscriber's least interval while something moves (subscribe)
 
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
@@ -21,6 +22,27 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
   const beforeChange = (path) => { for (const fn of watchers) fn(path); };
   let changed = new Set();
   let queued = false;
+  let pacing = () => false;   // whether the paced subscribers wait now (something moves: view/frame.js)
+
+  // A paced subscriber, while pacing() holds, hears at most every PACE_MS (the topics gathered in
+  // between): the panels beside the view follow a drag or the animation ten times a second, and the
+  // frames go to the picture (drawing the page around it costs a software renderer more than the view).
+  function hear(s, topics) {
+    if (!s.paced) { s.fn(topics); return; }
+    for (const t of topics) s.waiting.add(t);
+    const wait = s.last + PACE_MS - performance.now();
+    if (pacing() && wait > 0) { s.timer = s.timer || setTimeout(() => tell(s), wait); return; }
+    tell(s);
+  }
+  function tell(s) {
+    clearTimeout(s.timer);
+    s.timer = 0;
+    if (!s.waiting.size) return;
+    const topics = s.waiting;
+    s.waiting = new Set();
+    s.last = performance.now();
+    try { s.fn(topics); } catch (e) { onError(e); }
+  }
 
   function note(...topics) {
     for (const t of topics) changed.add(t);
@@ -35,7 +57,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
       changed = new Set();
       for (const s of subscribers) {
         if (!s.topics.some((t) => now.has(t))) continue;
-        try { s.fn(now); } catch (e) { onError(e); }   // the others still hear of it
+        try { hear(s, now); } catch (e) { onError(e); }   // the others still hear of it
       }
     }
   }
@@ -140,9 +162,14 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     },
     clearProbe,
 
-    // fn(topics) after each task that changed any of `topics`.
-    subscribe(topics, fn) { subscribers.push({ topics, fn }); },
+    // fn(topics) after each task that changed any of `topics`; `paced`: at most every PACE_MS while
+    // something moves (a panel beside the view, never the picture or what the pointer holds).
+    subscribe(topics, fn, { paced = false } = {}) { subscribers.push({ topics, fn, paced, waiting: new Set(), last: -Infinity, timer: 0 }); },
     flush,
+    // The paced subscribers wait while isMoving() (view/frame.js); catchUp(): they hear now what waits
+    // (a drag ended, the animation stopped).
+    paceWhile(isMoving) { pacing = isMoving; },
+    catchUp() { for (const s of subscribers) if (s.paced) tell(s); },
   };
   return store;
 }

@@ -87,9 +87,9 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   lightSelect.addEventListener("change", () => store.set({ light: Number(lightSelect.value) || 0 }));
   raysInput.addEventListener("input", () => store.set({ tennis: Number(raysInput.value) }));
   tiltInput.addEventListener("input", () => store.set({ tilt: Number(tiltInput.value) }));
-  store.subscribe(["scene.lights", "light", "lang"], showLightChoice);
-  store.subscribe(["scene.lights", "scene.material", "scene.mesh", "scene.transform", "light", "lang", "probe", "view"], showPlots);
-  store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); });   // tied to the pixel, or no longer
+  store.subscribe(["scene.lights", "light", "lang"], showLightChoice, { paced: true });
+  store.subscribe(["scene.lights", "scene.material", "scene.mesh", "scene.transform", "light", "lang", "probe", "view"], showPlots, { paced: true });
+  store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); }, { paced: true });   // tied to the pixel, or no longer
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
   showLightChoice();
   showPlots();

@@ -51,7 +51,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   }
   store.subscribe(LOOKS_AGAIN, () => {
     if (store.ui.probe && !queued) { queued = true; queueMicrotask(lookAgain); }
-  });
+  }, { paced: true });
   frame.afterDraw(({ w, h }) => {
     if (!store.ui.probe || !size || (w === size[0] && h === size[1])) return;
     const probe = store.probe, pixel = probe && pixelOf(probe.values.P, frame.panels, probe.panel);
@@ -78,8 +78,8 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     equationBox.replaceChildren(...(lesson ? lessonEquation(model, terms, lesson, wordsIn(store.ui.lang)) : [generalEquation(model, terms)]));
   };
 
-  store.subscribe(["probe", "lang"], showValues);
-  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe"], showEquation);
+  store.subscribe(["probe", "lang"], showValues, { paced: true });
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe"], showEquation, { paced: true });
   showValues();
   showEquation();
 

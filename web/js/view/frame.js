@@ -57,8 +57,13 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   let name = null;
   // While something moves, a lower resolution that keeps the frame in its budget (view/adaptive.js);
   // not while a probe is kept (its numbers and its pixel are the full picture's) or where `adapt` is off.
-  const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe, onRest: () => { if (last.reduced) request(); } });
+  const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe,
+    onRest: () => { store.catchUp(); if (last.reduced) request(); } });
   let drawnScale = 1;
+  // During a drag or the animation the panels beside the view follow at most every PACE_MS (store.js),
+  // where `adapt` is on; they catch up when the pointer lets go or the animation stops.
+  store.paceWhile(() => store.ui.adapt && (store.ui.playing || adaptive.dragging));
+  store.subscribe(["playing"], () => { if (!store.ui.playing) store.catchUp(); });
   const moving = () => { if (store.ui.playing) adaptive.moved(); return adaptive.scale < 1; };
 
   // The canvas sized for the store's view (a drawing buffer that changes size is cleared). On a
@@ -155,7 +160,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
 
   store.subscribe(DRAWN, request);
   window.addEventListener("resize", request);
-  watchMovement(window, adaptive.moved);
+  watchMovement(window, adaptive.moved, () => { adaptive.released(); store.catchUp(); });
   canvas.addEventListener("webglcontextlost", (e) => { e.preventDefault(); lost = true; onLost(); });
   canvas.addEventListener("webglcontextrestored", () => {
     lost = false;
