@@ -379,19 +379,13 @@ def test_step_8_shows_the_lectures_table_with_its_numbers(page):
     assert rows[0][1] == "smeraldo" and rows[10][1] == "bronzo lucido"          # the names in Italian
     heads = table.locator("thead th").all_inner_texts()
     assert [h.replace("\n", "").strip() for h in heads] == ["materiale", "ka", "kd", "ks", "n"]
-    # readable: the whole slide inside the view, nothing cut, no smaller than 11 px
+    # readable: a column beside the view (never over the object), on screen, nothing cut across
+    # (its rows scroll), no smaller than 16 px (tests/test_presentation.py measures it as a room reads)
     slide, view = page.locator("#material-slide").bounding_box(), page.locator("#view").bounding_box()
-    assert slide["x"] >= view["x"] and slide["y"] >= view["y"], (slide, view)
-    assert slide["x"] + slide["width"] <= view["x"] + view["width"] and slide["y"] + slide["height"] <= view["y"] + view["height"]
-    assert page.evaluate("(e => e.scrollWidth <= e.clientWidth && e.scrollHeight <= e.clientHeight)(document.querySelector('#material-slide'))")
-    assert min(table.locator("td").evaluate_all("cs => cs.map((c) => parseFloat(getComputedStyle(c).fontSize))")) >= 11
-    # beside the object, not over it: at most 3 % of the object's pixels under the slide
-    px = pixels(page)
-    covered = px[..., 3] == 255
-    h, w = covered.shape
-    right = int((slide["x"] + slide["width"] - view["x"]) * w / view["width"]) + 1
-    bottom = int((slide["y"] + slide["height"] - view["y"]) * h / view["height"]) + 1
-    assert covered[:bottom, :right].sum() <= 0.03 * covered.sum(), (covered[:bottom, :right].sum(), covered.sum())
+    assert slide["x"] + slide["width"] <= view["x"], (slide, view)
+    assert slide["x"] >= 0 and slide["y"] >= 0 and slide["y"] + slide["height"] <= 720, slide
+    assert page.evaluate("(e => e.scrollWidth <= e.clientWidth)(document.querySelector('#material-slide'))")
+    assert min(table.locator("td").evaluate_all("cs => cs.map((c) => parseFloat(getComputedStyle(c).fontSize))")) >= 16
     note = page.locator("#material-slide .material-slide-note").inner_text()
     for words in ("Polished Brass", "0.744597", "0.774597", "11.204", "11.264"):
         assert words in note, (words, note)

@@ -302,6 +302,13 @@ ROOM = """() => {
   html('panelLabel', '.panel-label'); html('status', '#status'); html('title', '#lesson-title');
   html('caption', '#lesson-caption'); html('equation', '#equation math'); html('plotTitle', '.plot-title');
   svgText('tick', '.tick-label'); svgText('legend', '.legend'); svgText('tennis', '#tennis-figure svg text');
+  // the lecture's table of materials (step 8): its smallest text (a subscript too) and its worst contrast
+  const table = document.querySelector('#material-slide');
+  if (table && table.getClientRects().length) {
+    const cells = [...table.querySelectorAll('caption, th, td, sub, p')];
+    out.materialTable = [Math.min(...cells.map((e) => parseFloat(getComputedStyle(e).fontSize))),
+      Math.min(...cells.map((e) => contrast(e, getComputedStyle(e).color)))];
+  }
   return out;
 }"""
 
@@ -315,7 +322,7 @@ def room_reads(page):
 def room_sizes(browser):
     """What a room reads at 1280x720 and 1920x1080, normal and large text, at step 1 (the tennis
     readout, the caption), step 5 (the four spheres' labels, the lobe's plot, the equation) and
-    step 10 (the attenuation plot's ticks),
+    step 8 (the lecture's table of materials), step 10 (the attenuation plot's ticks),
     Italian: one page per size, large text by its key, the steps by the clicker."""
     sizes = {}
     for width, height in [(1280, 720), (1920, 1080)]:
@@ -325,7 +332,7 @@ def room_sizes(browser):
                 page.locator("#view").focus()
                 page.keyboard.press("g")
             reads = room_reads(page)
-            for step in (5, 10):                           # the clicker's way there, each step's parts first
+            for step in (5, 8, 10):                        # the clicker's way there, each step's parts first
                 while hook(page, "step") != step:
                     clicker_next(page)
                 page.wait_for_timeout(100)
@@ -339,7 +346,7 @@ def room_sizes(browser):
     return sizes
 
 
-READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis"]
+READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "materialTable"]
 
 
 def test_a_room_reads_16_px_at_1280x720_and_large_text_is_1_3_times_that(room_sizes):
@@ -360,6 +367,39 @@ def test_what_a_room_reads_has_a_contrast_of_7_to_1(room_sizes):
     for key, reads in room_sizes.items():
         for name in READ:
             assert reads[name][1] >= 7, (key, name, reads[name])
+
+
+STEP_8 = """() => {
+  const r = (e) => e.getBoundingClientRect();
+  const box = document.querySelector('#material-slide'), view = r(document.querySelector('#view'));
+  const row = box.querySelector('tr[aria-current=true]'), t = r(box);
+  const shown = row && ((b) => b.top >= t.top - 1 && b.bottom <= t.bottom + 1 && b.left >= t.left - 1 && b.right <= t.right + 1)(r(row));
+  return { table: [t.left, t.top, t.right, t.bottom], view: [view.left, view.top, view.right, view.bottom],
+    row: row && row.dataset.material, rowInSight: shown, across: box.scrollWidth <= box.clientWidth,
+    onTop: row && box.contains(document.elementFromPoint((r(row).left + r(row).right) / 2, (r(row).top + r(row).bottom) / 2)) };
+}"""
+
+
+@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080)])
+def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_panel(browser, width, height):
+    """Step 8 showed the lecture's table of materials at 11 px over the view's left: at a size a room
+    reads it does not fit there. The view splits: the table a column beside the object, never over
+    it, on screen whole across (its rows scroll), the row of the material in use marked and in sight
+    (after a pick from the step's menu too), the object filling at least 60 % of its panel."""
+    browser.console_errors.clear()
+    page = open_page(browser, width, height, "#step=8&lang=it")
+    for preset in (None, "Chrome", "Emerald"):
+        if preset:
+            page.locator('#lesson-controls select[data-path="material.preset"]').select_option(preset)
+            page.wait_for_timeout(200)
+        m = page.evaluate(STEP_8)
+        (tl, tt, tr, tb), (vl, vt, vr, vb) = m["table"], m["view"]
+        assert tr <= vl or vr <= tl, m                                 # beside the view, not over it
+        assert tl >= 0 and tr <= width and tt >= 0 and tb <= height and m["across"], m
+        assert m["row"] == state(page)["material"]["preset"] and m["rowInSight"] and m["onTop"], (preset, m)
+        shares = object_shares(page)
+        assert shares and all(s >= 0.6 for _, s in shares), (preset, shares)
+    assert browser.console_errors == []
 
 
 def object_shares(page):

@@ -45,8 +45,24 @@ export function createMaterialTable({ store, box }) {
     const note = cell("p", words("materialTableNote"));
     note.className = "note material-slide-note";
     box.replaceChildren(table, note);
+    mark();
+  }
+
+  // The row of the material in use marked, and scrolled into the table's sight (its own scroll only).
+  function mark() {
+    for (const row of box.querySelectorAll("tbody tr")) {
+      row.setAttribute("aria-current", String(row.dataset.material === store.scene.material.preset));
+    }
+    requestAnimationFrame(() => {
+      const row = box.querySelector("tr[aria-current=true]");
+      if (!row || !box.clientHeight) return;
+      const b = box.getBoundingClientRect(), r = row.getBoundingClientRect(), head = box.querySelector("thead").getBoundingClientRect().height;
+      if (r.top < b.top + head) box.scrollTop -= b.top + head - r.top;
+      else if (r.bottom > b.top + box.clientHeight) box.scrollTop += r.bottom - b.top - box.clientHeight;
+    });
   }
 
   store.subscribe(["lang"], show);
+  store.subscribe(["scene", "step"], mark);
   show();
 }

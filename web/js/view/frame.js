@@ -32,6 +32,15 @@ export function shortRendererName(full) {
   return (api ? api[1] : s) || full;
 }
 
+// The width the stage's children beside the view take (with their gaps) where the stage is a row
+// (step 8's table of materials, style.css); 0 where they sit above or under it.
+function besideWidth(stage, wrap) {
+  const style = getComputedStyle(stage);
+  if (style.display !== "flex" || !style.flexDirection.startsWith("row")) return 0;
+  const gap = parseFloat(style.columnGap) || 0;
+  return [...stage.children].filter((e) => e !== wrap && e.getClientRects().length).reduce((w, e) => w + e.getBoundingClientRect().width + gap, 0);
+}
+
 // The renderer's name, honestly: gl.RENDERER where it names the GPU (Firefox, which deprecates the
 // debug extension), else the debug extension's, except WebKit's "Apple GPU", which it says of every
 // GPU: off Apple's machines WebKit's own "WebKit WebGL" is the true answer.
@@ -69,10 +78,12 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     const stage = canvas.closest(".stage"), wrap = canvas.parentElement;
     const box = stage.getBoundingClientRect();
     const fills = window.innerWidth > 820 || embedded();
-    // The room left by whatever else the stage shows (nothing now; a caption above it once cut the view).
-    const others = [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
+    // The room left by whatever else the stage shows: beside the view (step 8's table, style.css) its
+    // width, above or under it its height.
+    const besideW = besideWidth(stage, wrap);
+    const others = besideW ? 0 : [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
     const roomH = fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6);
-    const layout = canvasLayout(store.ui, store.scene, box.width, roomH, window.devicePixelRatio);
+    const layout = canvasLayout(store.ui, store.scene, box.width - besideW, roomH, window.devicePixelRatio);
     renderer.resize(layout.w, layout.h);
     canvas.style.width = `${layout.css[0]}px`;
     canvas.style.height = `${layout.css[1]}px`;
@@ -173,7 +184,8 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   function linkView() {
     const drawer = canvas.ownerDocument.querySelector(".layout > .drawer.open");
     if (!drawer || getComputedStyle(drawer).position === "fixed") return null;
-    const roomW = canvas.closest(".stage").getBoundingClientRect().width, roomH = parseFloat(canvas.style.height);
+    const stage = canvas.closest(".stage");
+    const roomW = stage.getBoundingClientRect().width - besideWidth(stage, canvas.parentElement), roomH = parseFloat(canvas.style.height);
     const gap = parseFloat(getComputedStyle(drawer.parentElement).columnGap) || 0;
     const { w, h } = canvasLayout(store.ui, store.scene, roomW + drawer.getBoundingClientRect().width + gap, roomH, window.devicePixelRatio);
     return { w, h, panels: panels(store, w, h, wordsIn(store.ui.lang)) };
