@@ -134,6 +134,50 @@ def test_each_step_shows_its_own_plot(browser, lang):
     assert all(page.locator(".side .plots #plots-figures [data-plot]").nth(i).is_visible() for i in range(3))
 
 
+LEGEND_ON_CURVES = """(plot) => {
+  const svg = [...document.querySelectorAll(`#lesson-figure [data-plot=${plot}] svg.plot`)].find((e) => e.getBoundingClientRect().height > 0);
+  if (!svg) return null;
+  // the legend's box (its words and the short line of each series' style), on the screen
+  const parts = [...svg.querySelectorAll('.legend, .legend-key')].map((e) => e.getBoundingClientRect());
+  if (!parts.length) return null;
+  const box = parts.reduce((u, r) => ({ l: Math.min(u.l, r.left), t: Math.min(u.t, r.top), r: Math.max(u.r, r.right), b: Math.max(u.b, r.bottom) }),
+    { l: Infinity, t: Infinity, r: -Infinity, b: -Infinity });
+  // each curve's points on the screen (a clipped curve's only where it is drawn: inside the plot's frame)
+  const frame = svg.querySelector('rect.frame'), f = frame && frame.getBoundingClientRect();
+  const on = [];
+  for (const path of svg.querySelectorAll('path.series')) {
+    const m = path.getScreenCTM(), n = path.getTotalLength();
+    for (let k = 0; k <= 2000; k++) {
+      const q = path.getPointAtLength((n * k) / 2000).matrixTransform(m);
+      if (path.hasAttribute('clip-path') && f && (q.x < f.left || q.x > f.right || q.y < f.top || q.y > f.bottom)) continue;
+      if (q.x >= box.l && q.x <= box.r && q.y >= box.t && q.y <= box.b) on.push([path.getAttribute('class'), Math.round(q.x), Math.round(q.y)]);
+    }
+  }
+  return { box, on: on.slice(0, 5), count: on.length };
+}"""
+
+
+@pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1920, 1080, False), (1280, 720, True)])
+def test_the_plots_legends_sit_where_no_curve_goes(browser, width, height, large):
+    """The legends of the attenuation plot (step 10) and of the lobes (step 5) were drawn over the
+    curves (the physical 1/d^2 ran through "min(..., 1)"): no point of any curve falls in a legend's
+    box, in Italian, by the clicker; at step 10 also with c1 and c2 moved in the step's controls."""
+    page = open_lesson(browser, width, height, "it", large)
+    for step, plot in ((5, "lobe"), (10, "attenuation")):
+        while page.evaluate("window.lightingExplorer.step") != step:
+            clicker_next(page)
+        after_frames(page)
+        m = page.evaluate(LEGEND_ON_CURVES, plot)
+        assert m and m["count"] == 0, (step, m)
+    sliders = page.locator('#lesson-controls input[type=range][data-path^="lights.0.attenuation"]')
+    for k, key in ((0, "Home"), (1, "Home"), (0, "End")):      # c1 to 0, c2 to 0, c1 to its most
+        sliders.nth(k).press(key)
+        after_frames(page)
+        m = page.evaluate(LEGEND_ON_CURVES, "attenuation")
+        assert m and m["count"] == 0, (k, key, m)
+    assert browser.console_errors == []
+
+
 def visible_empty_headings(page):
     """The side column's visible headings with nothing visible under them (up to the next heading)."""
     return page.evaluate("""() => [...document.querySelectorAll('.side section.probe > h2, .side section.plots > h2')]

@@ -14,8 +14,11 @@
   const centres = [...tops].sort((a, b) => a - b);
   const rows = centres.filter((c, i) => i === 0 || c - centres[i - 1] > 8).length;
   const v = document.querySelector("#view").getBoundingClientRect();
+  // the share: the view's with the figure a step shows beside it (step 8's table: the stage split in two)
+  const beside = [...document.querySelectorAll(".stage > .material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
+  const [l, t, r, b] = beside.reduce(([l, t, r, b], e) => [Math.min(l, e.left), Math.min(t, e.top), Math.max(r, e.right), Math.max(b, e.bottom)], [v.left, v.top, v.right, v.bottom]);
   const eq = document.querySelector("#equation").getBoundingClientRect();
-  return { overflowing, rows, view: [v.left, v.top, v.right, v.bottom], share: (v.width * v.height) / (innerWidth * innerHeight),
+  return { overflowing, rows, view: [v.left, v.top, v.right, v.bottom], share: ((r - l) * (b - t)) / (innerWidth * innerHeight),
     inside: v.left >= 0 && v.top >= 0 && v.right <= innerWidth && v.bottom <= innerHeight,
     equationInSight: eq.height > 0 && eq.bottom <= innerHeight && eq.top >= 0,
     docScroll: [document.documentElement.scrollWidth, document.documentElement.scrollHeight] };

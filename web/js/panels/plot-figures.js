@@ -27,12 +27,13 @@ function titled(root, text) {
   return fig;
 }
 
-// A legend at the plot area's bottom left: [{text, class}], a short line of each series' style (the
-// one plot with a legend, the attenuation's, falls from the top left: its bottom left stays clear).
+// A legend in a strip of its own above the plot area, where no curve goes: [{text, class}], one row
+// each (LEGEND_ROW high: 22-px words in large text), a short line of each series' style.
+const LEGEND_ROW = 26;
 function legend(root, items) {
   items.forEach((item, i) => {
-    const y = H - M.b - 8 - (items.length - 1 - i) * 22, x = M.l + 6;
-    root.append(svg("line", { x1: x, x2: x + 18, y1: y - 4, y2: y - 4, class: `series ${item.class}` }));
+    const y = LEGEND_ROW * i + 21, x = M.l + 6;
+    root.append(svg("line", { x1: x, x2: x + 18, y1: y - 5, y2: y - 5, class: `series ${item.class} legend-key` }));
     root.append(svg("text", { x: x + 22, y, class: "legend", "text-anchor": "start" }, item.text));
   });
 }
@@ -40,7 +41,11 @@ function legend(root, items) {
 // A line chart: series [{points: [[x, y]], class, legend?}], axes from xr, yr; marks [{x, y, class}]:
 // a dot on a curve (class "probe-mark ..."), with a dashed vertical line at each x.
 function chart(name, xr, yr, xlabel, series, ticks = {}, marks = []) {
-  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
+  const named = series.filter((s) => s.legend);
+  const strip = named.length ? named.length * LEGEND_ROW + 4 : 0;     // the legend's strip, above the plot
+  const svgRoot = svg("svg", { viewBox: `0 0 ${W} ${H + strip}`, class: "plot", role: "img", "aria-label": name });
+  const root = svg("g", { transform: `translate(0 ${strip})` });
+  svgRoot.append(root);
   const sx = (x) => M.l + ((x - xr[0]) / (xr[1] - xr[0])) * (W - M.l - M.r);
   const sy = (y) => H - M.b - ((y - yr[0]) / (yr[1] - yr[0])) * (H - M.t - M.b);
   root.append(svg("rect", { x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, class: "frame" }));
@@ -67,9 +72,8 @@ function chart(name, xr, yr, xlabel, series, ticks = {}, marks = []) {
   for (const mk of marks.filter((k) => k.x >= xr[0] && k.x <= xr[1])) {
     root.append(svg("circle", { cx: sx(mk.x).toFixed(2), cy: sy(Math.min(mk.y, yr[1])).toFixed(2), r: 3.5, class: mk.class }));
   }
-  const named = series.filter((s) => s.legend);
-  if (named.length) legend(root, named.map((s) => ({ text: s.legend, class: s.class })));
-  return titled(root, name);
+  if (named.length) legend(svgRoot, named.map((s) => ({ text: s.legend, class: s.class })));
+  return titled(svgRoot, name);
 }
 
 const range = (a, b, n) => Array.from({ length: n + 1 }, (_, i) => a + ((b - a) * i) / n);
@@ -125,15 +129,17 @@ export function spotPlot(light, words, angle = null) {
 
 // The specular lobes as a polar plot: r(theta) = cos(theta)^n about the mirror direction, one
 // for each n of `ns` (the shininess row's four, or the scene's one), each in its colour and named
-// in a legend at the top left, clear of the widest lobe (n = 1: a circle of diameter r).
+// in a legend at the top left; the lobes then stand to the right, clear of it (the widest, n = 1, is
+// a circle of diameter r: within r/2 of the axis).
 // probed: {n, dot} of the probed pixel (its n and R·V or N·H), marked on its lobe at its angle α
 // from R (or N) with its (cos α)^n, or null.
 export function lobePlot(ns, words, probed = null) {
   const shown = ns.map((n) => Number(n.toPrecision(4)));
   const name = `${words("lobePlot")}, n = ${shown.join(", ")}`;
   const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot", role: "img", "aria-label": name });
-  const cx = W / 2, cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
-  root.append(svg("line", { x1: cx - r, x2: cx + r, y1: cy, y2: cy, class: "tick" }));
+  const cy = H - 12, r = Math.min(W / 2 - 10, cy - M.t);      // the lobe stays below the title
+  const cx = ns.length > 1 ? W - 6 - r / 2 : W / 2;              // beside the legend where there is one
+  root.append(svg("line", { x1: Math.max(2, cx - r), x2: Math.min(W - 2, cx + r), y1: cy, y2: cy, class: "tick" }));
   root.append(svg("line", { x1: cx, x2: cx, y1: cy, y2: cy - r, class: "tick" }));
   ns.forEach((n, k) => {
     const pts = range(-90, 90, 360).map((deg) => {
@@ -144,8 +150,8 @@ export function lobePlot(ns, words, probed = null) {
     const colour = ns.length > 1 ? `lobe-${k}` : "main";
     root.append(svg("path", { d: pts.map(([x, y], i) => `${i ? "L" : "M"}${x.toFixed(2)},${y.toFixed(2)}`).join(""), class: `series ${colour}`, "data-n": String(shown[k]) }));
     if (ns.length < 2) return;
-    const y = M.t + 16 + 20 * k;
-    root.append(svg("line", { x1: 4, x2: 16, y1: y - 4, y2: y - 4, class: `series ${colour}` }));
+    const y = M.t + 18 + 24 * k;
+    root.append(svg("line", { x1: 4, x2: 16, y1: y - 5, y2: y - 5, class: `series ${colour} legend-key` }));
     root.append(svg("text", { x: 19, y, class: "legend" }, `n = ${shown[k]}`));
   });
   if (probed) {          // the probed pixel: α = arccos(R·V), its (cos α)^n along that direction
