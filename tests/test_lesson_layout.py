@@ -178,6 +178,39 @@ def test_the_plots_legends_sit_where_no_curve_goes(browser, width, height, large
     assert browser.console_errors == []
 
 
+CUT_SELECTS = """() => {
+  const c = document.createElement('canvas').getContext('2d');
+  return [...document.querySelectorAll('select')].filter((s) => s.getClientRects().length && getComputedStyle(s).visibility !== 'hidden' && !s.closest('[inert]'))
+    .map((s) => {
+      const st = getComputedStyle(s), o = s.options[s.selectedIndex], text = o ? o.text : '';
+      c.font = `${st.fontStyle} ${st.fontWeight} ${st.fontSize} ${st.fontFamily}`;
+      // the chosen label's width against the box's room for it (the arrow drawn in the right padding)
+      const room = s.clientWidth - parseFloat(st.paddingLeft) - parseFloat(st.paddingRight);
+      return [s.id || s.dataset.path, text, c.measureText(text).width, room];
+    }).filter(([, , need, room]) => need > room + 1);     // a glyph cut, not the canvas's and the layout's sub-pixels
+}"""
+
+
+def test_no_select_cuts_its_chosen_label(browser):
+    """Italian at 1280x720, the bar's "sequenza di lucentezza", "per vertice | per fragment" and the
+    drawer's "per vertice (Gouraud)" were cut in their boxes: at each step of the lesson, by the
+    clicker, the drawer open with every group, each visible select holds its chosen label whole."""
+    page = open_lesson(browser, 1280, 720, "it", False)
+    drawer(page)
+    page.evaluate("document.querySelectorAll('#drawer details').forEach((d) => { d.open = true; })")
+    page.locator("#view").focus()
+    cut = {}
+    for n in range(1, len(STEPS) + 1):
+        assert page.evaluate("window.lightingExplorer.step") == n
+        after_frames(page)
+        if page.evaluate(CUT_SELECTS):
+            cut[n] = page.evaluate(CUT_SELECTS)
+        if n < len(STEPS):
+            clicker_next(page)
+    assert cut == {}, cut
+    assert browser.console_errors == []
+
+
 def visible_empty_headings(page):
     """The side column's visible headings with nothing visible under them (up to the next heading)."""
     return page.evaluate("""() => [...document.querySelectorAll('.side section.probe > h2, .side section.plots > h2')]
