@@ -151,8 +151,11 @@ async function start() {
   const drawer = setupDrawer({ drawer: $("#drawer"), button: $("#drawer-button"), closeButton: $("#drawer-close"),
     onChange: () => window.dispatchEvent(new Event("resize")) });
   // so too where the page itself resizes the stage: on a narrow screen the lesson's card, a bottom
-  // sheet, narrows it (layout.css); the panels' labels and handles were left where they were
-  new ResizeObserver(() => requestAnimationFrame(() => window.dispatchEvent(new Event("resize")))).observe($(".stage"));
+  // sheet, narrows it (layout.css); the panels' labels and handles were left where they were; and
+  // step 8's table of materials, shown beside the view, takes its room (view/frame.js)
+  const resized = new ResizeObserver(() => requestAnimationFrame(() => window.dispatchEvent(new Event("resize"))));
+  resized.observe($(".stage"));
+  resized.observe($("#material-slide"));
   const animation = createAnimation({ store, history, frame });
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
