@@ -186,6 +186,36 @@ def test_the_presenter_view_shows_the_notes_and_follows_the_main_window_both_way
     view.close()
 
 
+def test_the_presenter_view_shows_the_part_revealed_and_the_question_asked_with_its_answer(open_page):
+    """PageDown in the main window reveals step 4's parts (its two questions, each asked then
+    answered): the presenter's window says which part of how many is shown, and the question the room
+    is asked with its answer, before the class sees it."""
+    page = open_page("#step=4")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    questions = STEPS[3]["questions"]
+    view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('4.')", timeout=10000)
+    assert view.locator("#now-parts").inner_text() == "parte 0 di 4"
+    assert not view.locator("#question-box").is_visible()
+    page.bring_to_front()
+    page.locator("body").click(position={"x": 5, "y": 5})
+    for k, (q, answered) in enumerate([(questions[0], False), (questions[0], True), (questions[1], False)], start=1):
+        page.keyboard.press("PageDown")
+        view.wait_for_function(f"document.querySelector('#now-parts').textContent === 'parte {k} di 4'", timeout=10000)
+        assert view.locator("#question-box").is_visible()
+        assert view.locator("#asked").inner_text() == q["prompt"]["it"]
+        right = "ABCD"[q["answer"]] + ". " + q["choices"][q["answer"]]["it"]
+        assert right in view.locator("#asked-answer").inner_text()
+        assert view.locator("#asked-state").inner_text() == ("risposta mostrata alla classe" if answered else "la classe vota: risposta non ancora mostrata")
+    page.keyboard.press("PageUp")
+    view.wait_for_function("document.querySelector('#now-parts').textContent === 'parte 2 di 4'", timeout=10000)
+    assert view.locator("#question-box").is_visible() == page.locator("#question").is_visible()   # as the class sees it
+    if page.locator("#question").is_visible():
+        assert view.locator("#asked").inner_text() == page.locator("#question-prompt").inner_text()
+    view.close()
+
+
 def test_every_step_has_notes_for_the_lecturer_in_both_languages():
     for s in STEPS:
         assert set(s["notes"]) == {"it", "en"} and all(len(t) > 80 for t in s["notes"].values()), s["scene"]

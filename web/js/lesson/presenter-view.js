@@ -7,7 +7,7 @@ import { PRESENTER_CHANNEL } from "./presenter.js";
 
 const $ = (sel) => document.querySelector(sel);
 const channel = new BroadcastChannel(PRESENTER_CHANNEL);
-let shown = { step: null, left: null, lang: document.documentElement.lang || "it", steps: [] };
+let shown = { step: null, left: null, lang: document.documentElement.lang || "it", steps: [], parts: null };
 const opened = Date.now();
 
 // A step's words in `lang`, in English where the lesson has none in it.
@@ -31,8 +31,23 @@ function show() {
   $("#notes").textContent = n ? inLang(steps[n - 1].notes, lang) : "";
   $("#next-title").textContent = n && n < steps.length ? titleOf(n + 1, lang) : say(lang, "presenterLast");
   $("#next-caption").textContent = n && n < steps.length ? inLang(steps[n].caption, lang) : "";
+  showParts(n, lang);
   $("#presenter-prev").disabled = !n || n <= 1;
   $("#presenter-next").disabled = !n || n >= steps.length;
+}
+
+// The step's parts shown of how many (PageDown's), and the question the room is asked with its
+// answer: the lecturer reads it before the class sees it.
+function showParts(n, lang) {
+  const parts = n === shown.step && shown.parts, q = parts && parts.asking;
+  $("#now-parts").textContent = !parts ? "" : parts.count ? say(lang, "presenterParts", { n: parts.shown, count: parts.count }) : say(lang, "presenterNoParts");
+  const asked = q && shown.steps[n - 1].questions.find((x) => x.id === q.id);
+  $("#question-box").hidden = !asked;
+  if (!asked) return;
+  $("#question-label").textContent = say(lang, "presenterQuestion");
+  $("#asked").textContent = inLang(asked.prompt, lang);
+  $("#asked-answer").textContent = say(lang, "presenterAnswer", { answer: `${"ABCD"[asked.answer]}. ${inLang(asked.choices[asked.answer], lang)}` });
+  $("#asked-state").textContent = say(lang, q.answered ? "presenterAnswered" : "presenterAsked");
 }
 
 // The clock: the time of day and the time since this window opened (the class's length so far).

@@ -5,13 +5,18 @@
 export const PRESENTER_CHANNEL = "lighting-explorer-presenter";
 
 // The words a step gives the presenter's window (its scene stays here).
-const wordsOf = (s) => ({ title: s.title, caption: s.caption, notes: s.notes || {} });
+const wordsOf = (s) => ({ title: s.title, caption: s.caption, notes: s.notes || {},
+  questions: (s.questions || []).map((q) => ({ id: q.id, prompt: q.prompt, choices: q.choices, answer: q.answer })) });
 
 // lesson: the lesson's card and moves (lesson/lesson.js setupLesson); button: the one that opens the window.
 export function setupPresenter({ store, lesson, button }) {
   const channel = new BroadcastChannel(PRESENTER_CHANNEL);
-  const tell = () => channel.postMessage({ step: store.ui.step, left: lesson.left, lang: store.ui.lang, steps: lesson.steps.map(wordsOf) });
+  // parts: the step's parts shown of how many, and the question asked (lesson/questions.js)
+  const q = lesson.questions;
+  const tell = () => channel.postMessage({ step: store.ui.step, left: lesson.left, lang: store.ui.lang, steps: lesson.steps.map(wordsOf),
+    parts: { shown: q.shown, count: q.count, asking: q.asking } });
   store.subscribe(["step", "lang"], tell);
+  q.onChange(tell);
   // hello: a presenter's window opened (or reloaded); go: a step by its number; by: a step on (+1) or back (-1),
   // parts: the clicker's, the step's parts first (lesson/questions.js)
   channel.addEventListener("message", ({ data }) => {

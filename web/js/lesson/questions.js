@@ -41,6 +41,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   const reveals = $("#lesson-reveals"), summary = $("#summary");
   const wrap = canvas.closest(".view-wrap");
   let done = [];            // the presses shown at this step: {part, before}
+  const watchers = [];      // told after every part shown or hidden (the presenter's window, lesson/presenter.js)
   const first = {};         // "step:id" -> the first choice was right (true) or wrong (false)
   const inLang = (w) => w[store.ui.lang] || w.en;   // a lesson's own words, by language
   const parts = () => (store.ui.step ? stepParts(lesson.steps[store.ui.step - 1]) : []);
@@ -203,6 +204,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     if (!(key in first)) first[key] = i === q.answer;
     const last = done[done.length - 1];
     if (last && last.part.ask === q) done.push({ part: { answer: q }, before: answer(q, i) });
+    showButton();
   }
 
   // The next part of the step, if it has one left (true), else false (the lesson moves on).
@@ -255,6 +257,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       : say(store.ui.lang, "lessonPart", { n: done.length + 1, count: all });
     $("#lesson-prev").disabled = store.ui.step === 1 && done.length === 0;   // at step 1, "previous" hides its parts
     $("#summary-open").hidden = store.ui.step !== lesson.steps.length || !asks();
+    for (const f of watchers) f();
   }
   // whether the lesson asks anything (a lecturer's may not: then it has no summary)
   const asks = () => lesson.steps.some((s) => (s.questions || []).length > 0);
@@ -297,5 +300,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   new ResizeObserver(() => place()).observe($("#lesson"));   // the card's sheet grown or shrunk: the box under its nav again
   reset();
   return { next, previous, reset, summary: () => toggleSummary(true), closeSummary: () => toggleSummary(false),
-    get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; } };
+    get summaryShown() { return !summary.hidden; }, get shown() { return done.length; }, get first() { return { ...first }; },
+    get count() { return parts().length; }, onChange: (f) => watchers.push(f),
+    // the question in the box: its id, and whether its answer is shown (null: none asked)
+    get asking() { return open && !box.hidden ? { id: open.q.id, answered: open.picked !== undefined } : null; } };
 }
