@@ -384,6 +384,28 @@ CARD_PARTS = """() => { const card = document.querySelector('#lesson').getBoundi
 
 
 @pytest.mark.opens_page
+def test_step_1s_answers_leave_the_tennis_figure_they_speak_of_in_sight(browser, open_page):
+    """Step 1's answers speak of the figure ("la figura, inclinata a 90°, lo mostra"): at 1280x720 in
+    Italian, at every part PageDown reveals up to the last answer the tennis figure lies whole on the
+    screen with nothing over its centre, the side column not scrolled (in large text the step's own
+    controls alone leave it no room: not held here)."""
+    page = open_page("#step=1&lang=it")
+    page.locator("#view").focus()
+    wrong = []
+    for part in range(5):                                # its arrival, two questions asked and answered
+        after_frames(page)
+        seen = page.evaluate(UNCOVERED, "#lesson-figure #tennis-figure svg")
+        if not (seen["on"] and seen["hit"] and page.evaluate(INSIDE, "#lesson-figure #tennis-figure svg")):
+            wrong.append((part, seen["what"], page.evaluate("document.querySelector('#tennis-figure svg').getBoundingClientRect().bottom")))
+        assert page.evaluate("document.querySelector('.side').scrollTop") == 0, part
+        if part < 4:
+            page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    assert page.locator("#question-explain").inner_text() == STEPS[0]["questions"][1]["explain"]["it"]   # the answer shown
+    assert wrong == [], "\n".join(map(str, wrong))
+
+
+@pytest.mark.opens_page
 @pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1280, 720, True),
                                                   (1920, 1080, False), (1920, 1080, True)],
                          ids=["1280x720", "1280x720-large", "1920x1080", "1920x1080-large"])

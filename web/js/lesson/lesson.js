@@ -211,7 +211,8 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     for (const e of $("#lesson-reveals").children) { e.classList.remove("clamped"); e.style.webkitLineClamp = ""; }
     more.hidden = true;
     if (!step() || bar.hidden || !WIDE.matches) return;
-    const plot = [...$("#lesson-figure").querySelectorAll("[data-plot]")].find((e) => e.getBoundingClientRect().height > 0);
+    // the step's plot, or the tennis figure (step 1's answers speak of it: "la figura ... lo mostra")
+    const plot = [...$("#lesson-figure").querySelectorAll("[data-plot], #tennis-figure")].find((e) => e.getBoundingClientRect().height > 0);
     const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
     // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
