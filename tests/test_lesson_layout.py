@@ -386,14 +386,18 @@ CARD_PARTS = """() => { const card = document.querySelector('#lesson').getBoundi
 @pytest.mark.opens_page
 def test_step_1s_answers_leave_the_tennis_figure_they_speak_of_in_sight(browser, open_page):
     """Step 1's answers speak of the figure ("la figura, inclinata a 90°, lo mostra"): at 1280x720 in
-    Italian, at every part PageDown reveals up to the last answer the tennis figure lies whole on the
-    screen with nothing over its centre, the side column not scrolled (in large text the step's own
+    Italian, at every part PageDown reveals up to the last answer (the caption read whole before the
+    first) the tennis figure lies whole on the screen with nothing over its centre, the side column not scrolled (in large text the step's own
     controls alone leave it no room: not held here)."""
     page = open_page("#step=1&lang=it")
     page.locator("#view").focus()
     wrong = []
     for part in range(5):                                # its arrival, two questions asked and answered
         after_frames(page)
+        if part == 0:
+            assert page.locator("#lesson-more").is_hidden()  # arrived: the caption whole
+            page.keyboard.press("PageDown")
+            continue
         seen = page.evaluate(UNCOVERED, "#lesson-figure #tennis-figure svg")
         if not (seen["on"] and seen["hit"] and page.evaluate(INSIDE, "#lesson-figure #tennis-figure svg")):
             wrong.append((part, seen["what"], page.evaluate("document.querySelector('#tennis-figure svg').getBoundingClientRect().bottom")))

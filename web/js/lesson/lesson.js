@@ -211,8 +211,10 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     for (const e of $("#lesson-reveals").children) { e.classList.remove("clamped"); e.style.webkitLineClamp = ""; }
     more.hidden = true;
     if (!step() || bar.hidden || !WIDE.matches) return;
-    // the step's plot, or the tennis figure (step 1's answers speak of it: "la figura ... lo mostra")
-    const plot = [...$("#lesson-figure").querySelectorAll("[data-plot], #tennis-figure")].find((e) => e.getBoundingClientRect().height > 0);
+    // the step's plot; the tennis figure once the step's parts are under way (step 1's questions and
+    // answers speak of it: "la figura ... lo mostra"), its caption read whole before
+    const figures = questions.shown ? "[data-plot], #tennis-figure" : "[data-plot]";
+    const plot = [...$("#lesson-figure").querySelectorAll(figures)].find((e) => e.getBoundingClientRect().height > 0);
     const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
     // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
@@ -256,6 +258,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   });
   for (const e of [$(".side"), $("#lesson-figure")]) sizes.observe(e);
   new MutationObserver(refit).observe($("#lesson-reveals"), { childList: true, subtree: true, characterData: true });
+  questions.onChange(refit);     // a part shown or hidden (a question asked adds no line, yet keeps the figure now)
   WIDE.addEventListener("change", refit);
 
   function show() {
