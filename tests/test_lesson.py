@@ -216,6 +216,26 @@ def test_the_presenter_view_shows_the_part_revealed_and_the_question_asked_with_
     view.close()
 
 
+def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
+    """Step 1's own control "direzione D" says what D is, in sight beside it (the lecture's L is the
+    incident ray's direction towards the light, L = -D/|D|), in both languages (the `l` key)."""
+    page = open_page("#step=1&lang=it")
+    page.locator("#view").focus()
+    for lang, words in (("it", "dove viaggia la luce"), ("en", "the way the light travels")):
+        if page.evaluate("window.lightingExplorer.ui.lang") != lang:
+            page.keyboard.press("l")
+        ctl = page.locator("#lesson-controls .ctl", has=page.locator("[data-path='lights.0.direction.0']"))
+        hint = ctl.locator(".ctl-hint")
+        assert hint.is_visible(), lang
+        text = hint.inner_text()
+        assert words in text and "L = −D/|D|" in text, text
+        box = hint.bounding_box()
+        assert box["y"] >= 0 and box["y"] + box["height"] <= 720, box
+        at = page.evaluate("([x, y]) => document.elementFromPoint(x, y).closest('.ctl-hint') !== null",
+                           [box["x"] + box["width"] / 2, box["y"] + box["height"] / 2])
+        assert at, lang
+
+
 def test_every_step_has_notes_for_the_lecturer_in_both_languages():
     for s in STEPS:
         assert set(s["notes"]) == {"it", "en"} and all(len(t) > 80 for t in s["notes"].values()), s["scene"]

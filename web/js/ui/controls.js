@@ -108,6 +108,14 @@ export class Controls {
       spec.unit ? el("span", { class: "unit", text: ` (${say(this.lang, `unit.${spec.unit}`)})` }) : null);
   }
 
+  // A light's D in the lecture's words, under its caption (issue 18: "direzione D" was read nowhere):
+  // where the light travels; the lecture's L, towards the light, is -D/|D| for a directional light.
+  directionHint(path) {
+    if (path.filter((p) => typeof p === "string").join(".") !== "lights.direction") return null;
+    const spot = getAt(this.scene, path.slice(0, -1)).type === "spot";
+    return el("p", { class: "ctl-hint", text: spot ? say(this.lang, "directionHintSpot") : say(this.lang, "directionHint") });
+  }
+
   // A slider (where there is a range) and a number box for the exact value.
   // suffix: what tells this box from its row's others (" x", " r"), for its name to a screen reader.
   numberPair(spec, path, index, get, set, suffix = "") {
@@ -162,6 +170,8 @@ export class Controls {
     const id = `c${++uid}`;
     const named = COMPONENTS[spec.key];
     wrap.append(this.caption(named ? { ...spec, symbol: null } : spec, path, id));
+    const hint = this.directionHint(path);
+    if (hint) wrap.append(hint);
     (named || ["x", "y", "z"]).forEach((axis, i) => {
       const comp = { ...spec, type: "number", min: spec.min, max: spec.max };
       const { slider, box } = this.numberPair(comp, path, i, () => getAt(this.scene, path)[i], (v) => {
