@@ -105,6 +105,40 @@ def test_the_probe_draws_thick_arrows_with_heads_and_apart_labels(browser, page)
     assert set(shafts()) == {4}
 
 
+# Every name over the view (the vectors' and the panels'): [text, left, top, right, bottom] in CSS px.
+NAMES = """() => [...document.querySelectorAll('.vector-label, .panel-label')].map((l) => {
+  const r = l.getBoundingClientRect(); return [l.textContent, r.left, r.top, r.right, r.bottom]; })"""
+
+
+@pytest.mark.opens_page
+def test_the_shininess_panels_show_one_arrow_set_each_and_no_name_over_another(browser, open_page):
+    """Step 5 (n = 1, 5, 10, 100, one panel each, at 1280x720 in Italian): each panel's vectors at its
+    highlight; a click at the n = 100 panel's highlight (where N, L, V, R, H crowd) probes it and that
+    panel then shows the probe's five vectors instead, still one set a panel; no two names' boxes overlap
+    (the sets' names avoid each other's and the panels' labels)."""
+    page = open_page("#step=5&lang=it")
+    page.wait_for_timeout(200)
+    sets = page.locator("svg.vector-arrows")
+    assert sets.count() == 4
+    # where the n = 100 panel's arrows start: its highlight's point (the last panel's set)
+    layer = sets.nth(3).bounding_box()
+    x, y = sets.nth(3).locator("g[data-vector=N] line").first.evaluate("l => [+l.getAttribute('x1'), +l.getAttribute('y1')]")
+    page.mouse.click(layer["x"] + x + 2, layer["y"] + y + 2)
+    page.wait_for_function("window.lightingExplorer.probe !== null")
+    page.wait_for_timeout(200)
+    assert sets.count() == 4, "a panel shows two arrow sets"
+    assert sorted(sets.nth(3).locator("g[data-vector]").evaluate_all("gs => gs.map(g => g.dataset.vector)")) == ["H", "L", "N", "R", "V"]
+    for large in (False, True):
+        if large:
+            page.keyboard.press("g")
+            page.wait_for_timeout(200)
+        names = page.evaluate(NAMES)
+        assert len(names) == 4 + 3 * 4 + 5
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                assert a[3] <= b[1] or b[3] <= a[1] or a[4] <= b[2] or b[4] <= a[2], (large, a, b)
+
+
 def diagram_file(page, tmp_path):
     with page.expect_download() as d:
         page.click("#export-diagram")

@@ -35,20 +35,24 @@ function crosses([p, q], b) {
 // Labels [{x, y, w, h}] (x, y: the centre each would have) moved, in place, to the nearest centre
 // on rings about it where its box, `pad` wider, overlaps no label placed before it and crosses no
 // segment (the arrows: [[x0, y0], [x1, y1]]), inside `bounds` [x0, y0, x1, y1] where given, and
-// off every box of `avoid` ([x0, y0, x1, y1]: the light handles' badges).
+// off every box of `avoid` ([x0, y0, x1, y1]: the light handles' badges, other panels' names).
+// Where no such centre is near, the nearest off the other names alone (over an arrow, never over a name).
 export function placeLabels(labels, segments, { pad = 2, bounds = null, avoid = [] } = {}) {
   const placed = avoid.slice();
   const boxAt = (l, x, y) => [x - l.w / 2 - pad, y - l.h / 2 - pad, x + l.w / 2 + pad, y + l.h / 2 + pad];
   const inside = (b) => !bounds || (b[0] >= bounds[0] && b[1] >= bounds[1] && b[2] <= bounds[2] && b[3] <= bounds[3]);
-  const free = (b) => inside(b) && !placed.some((p) => overlap(p, b)) && !segments.some((s) => crosses(s, b));
+  const apart = (b) => inside(b) && !placed.some((p) => overlap(p, b));
+  const free = (b) => apart(b) && !segments.some((s) => crosses(s, b));
   for (const l of labels) {
     const step = Math.max(l.h, 6) / 2;
     let at = null;
-    for (let ring = 0; ring <= 16 && !at; ring++) {
-      const around = ring ? 8 + 4 * ring : 1;
-      for (let k = 0; k < around && !at; k++) {
-        const a = (2 * Math.PI * k) / around, x = l.x + ring * step * Math.cos(a), y = l.y + ring * step * Math.sin(a);
-        if (free(boxAt(l, x, y))) at = [x, y];
+    for (const ok of [free, apart]) {
+      for (let ring = 0; ring <= (ok === free ? 16 : 40) && !at; ring++) {
+        const around = ring ? 8 + 4 * ring : 1;
+        for (let k = 0; k < around && !at; k++) {
+          const a = (2 * Math.PI * k) / around, x = l.x + ring * step * Math.cos(a), y = l.y + ring * step * Math.sin(a);
+          if (ok(boxAt(l, x, y))) at = [x, y];
+        }
       }
     }
     if (at) [l.x, l.y] = at;

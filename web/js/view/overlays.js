@@ -158,15 +158,20 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     // (they would give the answer away); the guides go over the student's half, clipped to it.
     const guided = store.target ? list.find((p) => !p.secret) : (store.ui.view === "single" || wipe) && { scene: store.scene, rect: [0, 0, w, h] };
     if (guided && store.ui.guides) showGuides(guided, sx, sy, Boolean(store.target));
-    // the shininess row: N, L, R, V at each sphere's highlight, on its edge (view/views.js)
+    // the names placed so far (the panels' labels, then each set's vectors'): a set's names avoid them
+    const view = overlay.getBoundingClientRect();
+    const taken = [...overlay.querySelectorAll(".panel-label")].map((e) => e.getBoundingClientRect())
+      .map((r) => [r.left - view.left, r.top - view.top, r.right - view.left, r.bottom - view.top]);
+    const probe = store.probe, probed = probe && probe.panel < list.length && !list[probe.panel].secret ? probe.panel : -1;
+    // the shininess row: N, L, R, V at each sphere's highlight, on its edge (view/views.js); the
+    // probed panel shows the probe's vectors instead (one set a panel)
     if (store.ui.view === "shininess" && !store.target) {
-      for (const p of list) {
-        const edge = highlightEdge(p.scene, store.ui.light);
-        if (edge) showVectors(p, edge, w, h, sx, sy, ["N", "L", "R", "V"]);
-      }
+      list.forEach((p, k) => {
+        const edge = k !== probed && highlightEdge(p.scene, store.ui.light);
+        if (edge) showVectors(p, edge, w, h, sx, sy, taken, ["N", "L", "R", "V"]);
+      });
     }
-    const probe = store.probe;
-    if (probe && probe.panel < list.length && !list[probe.panel].secret) showVectors(list[probe.panel], probe.values, w, h, sx, sy);
+    if (probed >= 0) showVectors(list[probed], probe.values, w, h, sx, sy, taken);
   }
 
   // The live lights' handles over panel k, each clamped into its scissor (class "outside" where it was off it).
@@ -239,7 +244,8 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
   // (CSS pixels), and its name at its tip.
   // The vectors of a point (the probe's values, or a highlight's) from that point: an arrow each,
   // in an SVG layer over the canvas (CSS pixels), and its name at its tip; `names`: those drawn.
-  function showVectors(panel, values, w, h, sx, sy, names) {
+  // taken: the boxes of the names placed before ([x0, y0, x1, y1], CSS px): avoided, and this set's added.
+  function showVectors(panel, values, w, h, sx, sy, taken, names) {
     const vp = viewProjection(panel.scene.camera, panel.rect[2], panel.rect[3]);
     const from = onScreen(vp, panel.rect, values.P);
     if (!from) return;
@@ -276,7 +282,8 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       const x = parseFloat(g.style.left), y = parseFloat(g.style.top), half = 0.8 * parseFloat(getComputedStyle(g).fontSize) + 2;
       return [x - half, y - half, x + half, y + half];
     });
-    placeLabels(labels, segments, { bounds: [0, 0, w * sx, h * sy], avoid: badges });
+    placeLabels(labels, segments, { bounds: [0, 0, w * sx, h * sy], avoid: badges.concat(taken) });
+    for (const l of labels) taken.push([l.x - l.w / 2, l.y - l.h / 2, l.x + l.w / 2, l.y + l.h / 2]);
     for (const l of labels) {
       const x = l.x, y = l.y + 0.7 * l.h;   // the anchor of the box centred at (l.x, l.y)
       l.d.style.left = `${x}px`;
