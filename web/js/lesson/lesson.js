@@ -212,7 +212,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     more.hidden = true;
     if (!step() || bar.hidden || !WIDE.matches) return;
     // the step's plot; the tennis figure once the step's parts are under way (step 1's questions and
-    // answers speak of it: "la figura ... lo mostra"), its caption read whole before
+    // answers name the figure, whose angle they ask about), its caption read whole before
     const figures = questions.shown ? "[data-plot], #tennis-figure" : "[data-plot]";
     const plot = [...$("#lesson-figure").querySelectorAll(figures)].find((e) => e.getBoundingClientRect().height > 0);
     const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);

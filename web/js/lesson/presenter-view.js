@@ -47,7 +47,7 @@ function showParts(n, lang) {
   $("#question-label").textContent = say(lang, "presenterQuestion");
   $("#asked").textContent = inLang(asked.prompt, lang);
   $("#asked-answer").textContent = say(lang, "presenterAnswer", { answer: `${"ABCD"[asked.answer]}. ${inLang(asked.choices[asked.answer], lang)}` });
-  $("#asked-state").textContent = say(lang, q.answered ? "presenterAnswered" : "presenterAsked");
+  $("#asked-state").textContent = q.answered ? say(lang, "presenterAnswered") : say(lang, "presenterAsked");
 }
 
 // The clock: the time of day and the time since this window opened (the class's length so far).
