@@ -164,14 +164,13 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       .map((r) => [r.left - view.left, r.top - view.top, r.right - view.left, r.bottom - view.top]);
     const probe = store.probe, probed = probe && probe.panel < list.length && !list[probe.panel].secret ? probe.panel : -1;
     // the shininess row: N, L, R, V at each sphere's highlight, on its edge (view/views.js); the
-    // probed panel shows the probe's vectors instead (one set a panel)
-    if (store.ui.view === "shininess" && !store.target) {
-      list.forEach((p, k) => {
-        const edge = k !== probed && highlightEdge(p.scene, store.ui.light);
-        if (edge) showVectors(p, edge, w, h, sx, sy, taken, ["N", "L", "R", "V"]);
-      });
-    }
-    if (probed >= 0) showVectors(list[probed], probe.values, w, h, sx, sy, taken);
+    // probed panel shows the probe's vectors instead (one set a panel, in the panels' order)
+    const row = store.ui.view === "shininess" && !store.target;
+    list.forEach((p, k) => {
+      const edge = row && k !== probed && highlightEdge(p.scene, store.ui.light);
+      if (edge) showVectors(p, edge, w, h, sx, sy, taken, ["N", "L", "R", "V"]);
+      else if (k === probed) showVectors(p, probe.values, w, h, sx, sy, taken);
+    });
   }
 
   // The live lights' handles over panel k, each clamped into its scissor (class "outside" where it was off it).
