@@ -3,6 +3,7 @@ wiped, each whole (the torus not cropped), each labelled in the page's words; ve
 fragment shading side by side, held to the reference."""
 
 import numpy as np
+import pytest
 
 from conftest import drawer
 import helpers
@@ -114,3 +115,43 @@ def test_split_view_shows_vertex_and_fragment_side_by_side(browser, page):
     page.mouse.move(box["x"] + box["width"] * 0.25, box["y"] + 20, steps=4)
     page.mouse.up()
     page.wait_for_function("location.hash.includes('div=0.25')")    # written once the drag has stopped
+
+
+# Every control the bar shows, with where it is on screen (the split's menus, its checkbox and button).
+BAR_BOXES = """() => [...document.querySelectorAll('header.top button, header.top select, header.top input, header.top label')]
+    .filter((e) => e.checkVisibility()).map((e) => { const r = e.getBoundingClientRect();
+        return [e.id || e.tagName, Math.round(r.left), Math.round(r.right), Math.round(r.top), Math.round(r.bottom)]; })
+    .filter((b) => b[2] - b[1] > 0)"""
+
+
+@pytest.mark.parametrize("width, height", [(390, 844), (844, 390)])
+def test_on_a_phone_the_split_bar_fits_the_screen(browser, width, height):
+    """A student's phone (issue 18): the split's menus, its n x 4 box and the reset-camera button ran
+    off the right edge (the bar scrolled sideways, the ? beyond the screen in landscape). Opened
+    through the bar's menus and the lesson's own step, each comparison and layout: every control of
+    the bar inside the screen."""
+    context = browser.new_context(has_touch=True, is_mobile=True, viewport={"width": width, "height": height})
+    page = context.new_page()
+    try:
+        page.goto(browser.url + "index.html#step=5&lang=it")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        for _ in range(8):                                      # past step 5's parts to step 6: Phong | Blinn-Phong
+            if page.evaluate("window.lightingExplorer.step") == 6:
+                break
+            page.locator("#lesson-next").tap()
+            page.wait_for_timeout(100)
+        assert page.evaluate("window.lightingExplorer.step") == 6
+        seen = [("step 6", page.evaluate(BAR_BOXES))]
+        page.locator("#lesson-exit").tap()
+        page.select_option("#view-mode", "split")
+        for compare in page.eval_on_selector_all("#compare option", "os => os.map((o) => o.value)"):
+            page.select_option("#compare", compare)
+            for layout in ("side", "wipe"):
+                page.select_option("#split-layout", layout)
+                seen.append((compare + " " + layout, page.evaluate(BAR_BOXES)))
+        for name, boxes in seen:
+            assert len(boxes) >= 5, (name, boxes)
+            out = [b for b in boxes if b[1] < 0 or b[2] > width or b[3] < 0 or b[4] > height]
+            assert out == [], (name, out)
+    finally:
+        context.close()
