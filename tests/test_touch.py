@@ -2,12 +2,14 @@
 with no keyboard and no hover, one page load each for the module. What they met: the status line
 over the bottom panels, keyboard hints where there is no keyboard, a help with no gestures, a top
 bar of five rows, small spheres under a huge legend."""
+import json
 import re
 
 import numpy as np
 import pytest
 
 from helpers import pixels
+from reference.paths import PARAMS_FILE
 
 PHONE, TABLET = (390, 844), (820, 1180)
 
@@ -156,3 +158,55 @@ def test_on_a_phone_a_swipe_that_starts_on_a_slider_scrolls_and_moves_no_value(p
     page.wait_for_timeout(300)
     assert slider.evaluate("(e) => e.value") != value
     assert page.evaluate("window.lightingExplorer.scene.lights[0].direction[0]") == float(slider.evaluate("(e) => e.value"))
+
+
+def contract_step(path):
+    """The contract's step (params.json) of the field a control's data-path names ("lights.0.ambient.1"),
+    or None where the field has none (a colour: its slider is its intensity's)."""
+    spec = {"type": "object", "fields": json.loads(PARAMS_FILE.read_text())["scene"]["fields"]}
+    for part in path.split("."):
+        if spec["type"] == "list":
+            spec = spec["item"]
+        elif spec["type"] == "object":
+            spec = next(f for f in spec["fields"] if f["key"] == part)
+    return spec.get("step")
+
+
+def decimals(text):
+    return len(text.split(".")[1]) if "." in text else 0
+
+
+def test_on_a_phone_a_sideways_drag_on_a_slider_leaves_its_numbers_rounded_to_its_step(phone):
+    """Touch trial (issue 18): after a finger's drag on a slider the number boxes showed
+    0.2825999999999999 (a colour's r after its intensity slider). Every slider of the step's card
+    dragged sideways by touch (CDP touch events): each number box of the card has no more decimals
+    than its field's step (the contract's; a colour's channels the intensity slider's)."""
+    page = phone
+    cdp = page.context.new_cdp_session(page)
+    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    for step in (3, 4, 6, 10):
+        page.evaluate(f"location.hash = '#step={step}&lang=it'")
+        page.wait_for_function(f"window.lightingExplorer.step === {step}")
+        sliders = page.locator("#lesson-controls input[type=range]")
+        assert sliders.count() >= 1
+        for i in range(sliders.count()):
+            slider = sliders.nth(i)
+            slider.evaluate("(e) => e.scrollIntoView({ block: 'center' })")
+            page.wait_for_timeout(100)
+            b = slider.bounding_box()
+            x, y = b["x"] + 0.3 * b["width"], b["y"] + b["height"] / 2
+            touch("touchStart", [(x, y)])
+            for k in range(1, 8):
+                touch("touchMove", [(x + 7.3 * k, y)])
+            touch("touchEnd", [])
+        page.wait_for_timeout(100)
+        boxes = page.locator("#lesson-controls input[type=number]").evaluate_all("""(bs) => bs.map((b) => {
+            const path = b.dataset.path, own = document.querySelector(`#lesson-controls input[type=range][data-path="${path}"]`);
+            const colour = document.querySelector(`#lesson-controls input[data-role=intensity][data-path="${path.replace(/\\.\\d$/, '')}"]`);
+            return [path, b.value, (own || colour || {}).step || null]; })""")
+        assert boxes, step
+        for path, value, slider_step in boxes:
+            step_of = contract_step(path) or float(slider_step)
+            allowed = decimals(repr(step_of).rstrip("0").rstrip(".") if step_of % 1 else "0")
+            assert decimals(value) <= allowed, (step, path, value, step_of)

@@ -25,16 +25,21 @@ const APPLIES_TO = CONTRACT.light_fields.applies_to;
 const COMPONENTS = { attenuation: ["c_1", "c_2", "c_3"] };
 const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
 
+// A value rounded to a step's decimals (0.2826, not 0.2825999999999999: the number box shows it whole).
+const toStep = (step) => { const digits = Math.max(0, Math.ceil(-Math.log10(step) - 1e-9)); return (v) => Number(v.toFixed(digits)); };
+// A colour's intensity slider: its step, and what a channel is rounded to after it moved.
+const INTENSITY_STEP = 0.001;
+
 // Slider position <-> value: linear, or cubic (fine-grained near 0, e.g. shininess 0..1000).
 function sliderMap(spec) {
   const [lo, hi] = spec.slider || [spec.min, spec.max];
   if (spec.scale === "cubic") {
     // the value to the spec's step (876.47, not 876.467491: the number box shows it whole)
-    const digits = spec.step ? Math.max(0, Math.ceil(-Math.log10(spec.step))) : null;
-    const toValue = (t) => { const v = hi * (t / 1000) ** 3; return digits === null ? v : Number(v.toFixed(digits)); };
-    return { lo: 0, hi: 1000, step: 1, toValue, toSlider: (v) => 1000 * Math.cbrt(Math.max(v, 0) / hi) };
+    const round = spec.step ? toStep(spec.step) : (v) => v;
+    return { lo: 0, hi: 1000, step: 1, toValue: (t) => round(hi * (t / 1000) ** 3), toSlider: (v) => 1000 * Math.cbrt(Math.max(v, 0) / hi) };
   }
-  return { lo, hi, step: spec.step || (spec.type === "int" ? 1 : (hi - lo) / 1000), toValue: Number, toSlider: Number };
+  const step = spec.step || (spec.type === "int" ? 1 : (hi - lo) / 1000);
+  return { lo, hi, step, toValue: spec.step ? (t) => toStep(spec.step)(Number(t)) : Number, toSlider: Number };
 }
 
 export class Controls {
@@ -182,7 +187,7 @@ export class Controls {
     const id = `c${++uid}`;
     const key = path.join(".");
     const picker = el("input", { type: "color", id, "data-path": key, "data-role": "colour" });
-    const intensity = el("input", { type: "range", min: 0, max: 1, step: 0.001, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(path)} ${this.words("intensity")}` });
+    const intensity = el("input", { type: "range", min: 0, max: 1, step: INTENSITY_STEP, "data-path": key, "data-role": "intensity", "aria-label": `${this.label(path)} ${this.words("intensity")}` });
     const get = () => getAt(this.scene, path);
     const split = () => { const c = get(); const m = Math.max(...c); return { m, hue: m > 0 ? c.map((x) => x / m) : [1, 1, 1] }; };
     const hex = (c) => "#" + c.map((x) => Math.round(255 * x).toString(16).padStart(2, "0")).join("");
@@ -191,7 +196,7 @@ export class Controls {
     });
     intensity.addEventListener("input", () => {
       const { hue } = split();
-      this.emit(path, hue.map((x) => x * Number(intensity.value)));
+      this.emit(path, hue.map((x) => toStep(INTENSITY_STEP)(x * Number(intensity.value))));   // each channel to the slider's step
     });
     const exact = el("div", { class: "row exact" });
     ["r", "g", "b"].forEach((channel, i) => {
