@@ -522,7 +522,13 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     shafts = field_shafts(page)
     assert len(shafts) >= 16
     towards = -np.array(light["direction"], float)
-    assert distances_to(shafts, projected(page, towards, 0.0)).max() < 2.0   # parallel in the world
+    # parallel on the screen too (lecturer's trial, issue 18: perspective fanned them out from their
+    # vanishing point): a light at infinity, drawn as an orthographic cue, L's direction at the plane's centre
+    d = shafts[:, 2:] - shafts[:, :2]
+    angles = np.degrees(np.arctan2(d[:, 1], d[:, 0]))
+    centre, along = projected(page, [0, 0, 0]), projected(page, 0.3 * towards)
+    expected = np.degrees(np.arctan2(*(along - centre)[::-1]))
+    assert np.abs((angles - expected + 180) % 360 - 180).max() <= 1.0, (angles, expected)
     assert distances_to(shafts, projected(page, light["position"])).max() > 20   # not at a point
     lit = pixels(page)
     covered = lit[..., 3] == 255

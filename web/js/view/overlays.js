@@ -219,12 +219,18 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       }
     } else if (plane) {
       const colour = `rgb(${VECTOR_COLOURS.L.map((c) => Math.round(255 * c)).join(",")})`;
+      // a directional light is at infinity: one screen arrow, L's at the plane's centre, at every point
+      // (an orthographic cue: in perspective the parallel arrows would fan out from their vanishing point)
+      const middle = plane.at(0, 0), c0 = css(middle);
+      const c1 = light.type === "directional" && c0 && length(light.direction) > 1e-6
+        ? css(add(middle, scale(normalize(light.direction), -FIELD_LENGTH))) : null;
+      const sun = c1 && [c1[0] - c0[0], c1[1] - c0[1]];
       for (let i = 0; i < FIELD; i++) {
         for (let j = 0; j < FIELD; j++) {
           const p = plane.at(-1 + (2 * (i + 0.5)) / FIELD, -1 + (2 * (j + 0.5)) / FIELD);
           const towards = light.type === "directional" ? scale(light.direction, -1) : sub(light.position, p);
           if (!(length(towards) > 1e-6)) continue;
-          const a = css(p), b = css(add(p, scale(normalize(towards), FIELD_LENGTH)));
+          const a = css(p), b = sun ? a && [a[0] + sun[0], a[1] + sun[1]] : css(add(p, scale(normalize(towards), FIELD_LENGTH)));
           if (!a || !b) continue;
           const g = arrowShape(a[0], a[1], b[0], b[1], colour, FIELD_SIZES);
           g.dataset.field = "L";
