@@ -502,3 +502,32 @@ def test_the_question_box_leaves_the_steps_table_in_sight(open_page):
             a, b = page.locator("#question").bounding_box(), table.bounding_box()
             apart = a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"] or a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"]
             assert page.locator("#question").is_visible() and apart, (size, part, a, b)
+
+
+def test_in_large_text_each_question_box_shows_whole(open_page):
+    """Lecturer's trial (issue 18, 1920x1080, large text, step 6): the question's box was cut, its
+    words scrolled inside it and the choices were not all in sight. In large text (its button) at
+    1920x1080 and 1280x720, every step's every question, asked and answered: nothing of the box
+    scrolls (scrollHeight <= clientHeight + 1) and the box lies inside the screen."""
+    page = open_page("#step=1&lang=it", 1920, 1080)
+    page.click("#large-text")
+    assert page.locator("#large-text").get_attribute("aria-pressed") == "true"
+    cut = []
+    for size in ((1920, 1080), (1280, 720)):
+        page.set_viewport_size({"width": size[0], "height": size[1]})
+        for n, step in enumerate(STEPS, 1):
+            page.evaluate(f"location.hash = '#step={n}&lang=it'")
+            page.wait_for_function(f"window.lightingExplorer.step === {n}")
+            page.locator("body").click(position={"x": 5, "y": 5})
+            for f in step["fragments"]:
+                if "question" not in f:
+                    continue
+                for moment in ("asked", "answered"):
+                    page.keyboard.press("PageDown")
+                    page.wait_for_timeout(100)
+                    m = page.locator("#question").evaluate("""(b) => { const r = b.getBoundingClientRect();
+                        return { shown: b.checkVisibility(), scroll: b.scrollHeight, client: b.clientHeight,
+                          inside: r.left >= 0 && r.top >= 0 && r.right <= innerWidth && r.bottom <= innerHeight }; }""")
+                    if not (m["shown"] and m["scroll"] <= m["client"] + 1 and m["inside"]):
+                        cut.append((size, n, f["question"], moment, m))
+    assert cut == [], cut

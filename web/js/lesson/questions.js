@@ -81,6 +81,9 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // either, a column at a side) the first off the pixel the question asks about (its answer's probe) and the probe's
   // arrows, covering the least of the lit picture (a small copy of the view, read back).
   const PLACES = ["", "top", "right", "left", "top right", "top left", "column left", "column right"];
+  const LARGER = ["tall", "tall top", "column wide left", "column wide right"];   // only where none of those holds the words whole (large text)
+  const SHAPES = ["top", "right", "left", "column", "tall", "wide"];
+  const SCALES = [1, 0.92, 0.85, 0.78, 0.72];   // the box's words smaller only where no place holds them whole
   const narrow = window.matchMedia("(max-width: 820px)");
   const sample = document.createElement("canvas");
   let asked = null, follow = false;                   // the question in the box; answered: its verdict kept in sight
@@ -99,8 +102,9 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     };
   }
   function place() {
-    box.classList.remove("top", "right", "left", "column");
+    box.classList.remove(...SHAPES);
     box.style.removeProperty("--question-top");
+    box.style.removeProperty("--question-scale");
     if (box.hidden) return;
     if (document.documentElement.classList.contains("embed")) { if (follow) toAnswer(); return; }   // ?embed: its frame's own place (layout.css)
     if (narrow.matches) {
@@ -116,18 +120,27 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     // a figure the step shows over the view (the lecture's table of materials): kept in sight too
     const figures = [...wrap.querySelectorAll(".material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
     const lit = litUnder();
+    const put = (where) => { box.classList.remove(...SHAPES); if (where) box.classList.add(...where.split(" ")); };
     let best = null;
-    for (const where of PLACES) {
-      box.classList.remove("top", "right", "left", "column");
-      if (where) box.classList.add(...where.split(" "));
-      const b = box.getBoundingClientRect();
-      const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
-      const onFigure = figures.some((m) => !(b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top));
-      const score = (off ? 0 : 1e6) + (onFigure ? 1e5 : 0) + lit(b);
-      if (!best || score < best.score) best = { where, score };
+    // the words whole first (nothing scrolls inside the box), then off the marks, off the figure, over the least light
+    search: for (const scale of SCALES) {
+      if (scale !== 1) box.style.setProperty("--question-scale", String(scale));
+      for (const places of [PLACES, LARGER]) {
+        for (const where of places) {
+          put(where);
+          const b = box.getBoundingClientRect();
+          const whole = box.scrollHeight <= box.clientHeight + 1;
+          const off = marks.every((m) => b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top);
+          const onFigure = figures.some((m) => !(b.right <= m.left || m.right <= b.left || b.bottom <= m.top || m.bottom <= b.top));
+          const score = (whole ? 0 : 1e7) + (off ? 0 : 1e6) + (onFigure ? 1e5 : 0) + lit(b);
+          if (!best || score < best.score) best = { where, score, scale };
+        }
+        if (best.score < 1e7) break search;      // a place holds it whole at this size
+      }
     }
-    box.classList.remove("top", "right", "left", "column");
-    if (best.where) box.classList.add(...best.where.split(" "));
+    put(best.where);
+    if (best.scale !== 1) box.style.setProperty("--question-scale", String(best.scale));
+    else box.style.removeProperty("--question-scale");
     if (follow) toAnswer();
   }
   // The verdict and the explanation in sight after the answer: the box scrolled to them.
