@@ -533,3 +533,21 @@ def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser,
                     break
             assert page.evaluate("window.lightingExplorer.step") == min(n + 1, len(STEPS)), where
     assert wrong == [], "\n".join(map(str, wrong))
+
+
+@pytest.mark.opens_page
+@pytest.mark.parametrize("n, path", [(4, "lights.0.direction.2"), (11, "lights.0.exponent")])
+def test_a_steps_controls_the_lecturer_answers_with_are_in_sight_at_each_part(browser, open_page, n, path):
+    """The lecturer's trial at 1280x720: step 4's light direction D ("and with the light behind?") and
+    step 11's spot exponent lay under the projector's edge once the step's parts were shown (the card
+    kept only its first control in sight); the caption now makes room for every control of the step."""
+    page = open_page(f"#step={n}&lang=it", 1280, 720)
+    page.locator("#view").focus()
+    for part in range(20):
+        after_frames(page)
+        assert page.evaluate("document.querySelector('.side').scrollTop") == 0, part
+        seen = page.evaluate(UNCOVERED, f'#lesson-controls input[data-path="{path}"]')
+        assert seen["on"] and seen["hit"], (part, seen["what"])
+        page.keyboard.press("PageDown")
+        if page.evaluate("window.lightingExplorer.step") != n:
+            break

@@ -197,7 +197,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $("#lesson-figure").after(box);
   }
 
-  // The caption cut to the lines that leave the step's plot and its first own control in sight on a
+  // The caption cut to the lines that leave the step's plot and its own controls in sight on a
   // projector (the side column not scrolled for them); its button shows it whole, the column then scrolls.
   const WIDE = matchMedia("(min-width: 821px)");
   let whole = false, fitting = 0, madeHeight = -1;   // the caption opened whole, until the step changes; a fit asked for; the figure's height the last fit left
@@ -215,9 +215,12 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     // answers name the figure, whose angle they ask about), its caption read whole before
     const figures = questions.shown ? "[data-plot], #tennis-figure" : "[data-plot]";
     const plot = [...$("#lesson-figure").querySelectorAll(figures)].find((e) => e.getBoundingClientRect().height > 0);
-    const kept = [plot, $("#lesson-controls .ctl")].filter(Boolean);
+    // the caption makes room for every own control of the step; the parts and the plot, for its first
+    const own = [...$("#lesson-controls").querySelectorAll(".ctl")];
+    const all = [plot, ...own].filter(Boolean), first = [plot, own[0]].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
     // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
+    let kept = all;
     const past = () => Math.max(...kept.map((e) => e.getBoundingClientRect().bottom)) + side.scrollTop - foot;
     if (!kept.length || past() <= 0) return;
     more.hidden = false;
@@ -229,6 +232,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     cap.classList.add("clamped");
     cap.style.webkitLineClamp = String(keep);
     while (keep > 1 && past() > 0) cap.style.webkitLineClamp = String(--keep);
+    kept = first;
     // Still past at one line (large text, the step's parts revealed): the parts revealed before the
     // last one cut to a line each, then the plot drawn smaller, to half its height.
     for (const e of [...$("#lesson-reveals").children].slice(0, -1)) {
