@@ -210,3 +210,37 @@ def test_on_a_phone_a_sideways_drag_on_a_slider_leaves_its_numbers_rounded_to_it
             step_of = contract_step(path) or float(slider_step)
             allowed = decimals(repr(step_of).rstrip("0").rstrip(".") if step_of % 1 else "0")
             assert decimals(value) <= allowed, (step, path, value, step_of)
+
+
+@pytest.mark.parametrize("step", [1, 10])        # a directional light's handle; a point light's
+def test_on_a_phone_a_finger_dragging_a_lights_handle_leaves_its_numbers_at_their_steps(phone, step):
+    """Touch trial (issue 18): after a finger dragged step 1's light handle, the direction's boxes
+    showed -1.05992246, -0.13029190..., cut at the box's edge, and x = -1.06 beside its slider pinned
+    at -1. The handle's numbers are its sliders' (the contract's step), a directional light's D a unit
+    vector within its sliders' range."""
+    page = phone
+    cdp = page.context.new_cdp_session(page)
+    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    page.evaluate(f"location.hash = '#step={step}&lang=it'")
+    page.wait_for_function(f"window.lightingExplorer.step === {step}")
+    page.evaluate("window.scrollTo(0, 0)")
+    page.wait_for_timeout(300)
+    handle = page.locator('.gizmo[data-light="0"][data-role="main"]').first
+    b = handle.bounding_box()
+    x, y = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
+    touch("touchStart", [(x, y)])
+    for k in range(1, 9):
+        touch("touchMove", [(x - 9 * k, y + 5 * k)])
+    touch("touchEnd", [])
+    page.wait_for_timeout(300)
+    light = page.evaluate("window.lightingExplorer.scene.lights[0]")
+    field = "direction" if light["type"] == "directional" else "position"
+    values = light[field]
+    assert all(decimals(repr(v)) <= 2 for v in values), values           # the contract's step: 0.01
+    assert contract_step(f"lights.0.{field}") == 0.01
+    if field == "direction":
+        assert abs(float(np.linalg.norm(values)) - 1) < 0.02 and all(-1 <= v <= 1 for v in values), values
+    shown = page.locator(f'#controls input[type=number][data-path^="lights.0.{field}."], '
+                         f'#lesson-controls input[type=number][data-path^="lights.0.{field}."]').evaluate_all("(bs) => bs.map((b) => b.value)")
+    assert shown and all(decimals(v) <= 2 for v in shown), shown

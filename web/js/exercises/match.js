@@ -6,7 +6,7 @@
 // the second; the scores kept in the browser (localStorage), exported as a small file, reset.
 // The targets come from the link's seed (exercises/random.js), so one link gives everyone the same.
 import { clone } from "../core/values.js";
-import { CONTRACT } from "../scene/contract.js";
+import { CONTRACT, fieldAt } from "../scene/contract.js";
 import { validate } from "../scene/scene.js";
 import { showShape } from "../scene/shape-view.js";
 import { say, valueWords } from "../ui/i18n.js";
@@ -87,14 +87,6 @@ export function targetValues(seed, level) {
     const values = params.map((p) => rng.pick(p.values));
     if (values.some((v, i) => v !== params[i].start)) return values;
   }
-}
-
-// The contract's field at a dotted path ("lights.cutoff": a light's item field).
-function fieldAt(fields, path) {
-  const [head, ...rest] = path.split(".");
-  const f = fields.find((x) => x.key === head);
-  if (!rest.length) return f;
-  return fieldAt(f.type === "list" ? f.item.fields : f.fields, rest.join("."));
 }
 
 function el(tag, attrs = {}, ...children) {

@@ -9,6 +9,14 @@ export const PARAMS = await fetch(new URL("../../data/params.json", import.meta.
 });
 export const CONTRACT = PARAMS.contract;
 
+// The scene's field at a dotted path ("lights.cutoff": a light's item field), from `fields`.
+export function fieldAt(fields, path) {
+  const [head, ...rest] = path.split(".");
+  const f = fields.find((x) => x.key === head);
+  if (!rest.length) return f;
+  return fieldAt(f.type === "list" ? f.item.fields : f.fields, rest.join("."));
+}
+
 // Name -> position in the list: the number the shaders know it by.
 export const indexOf = (list) => Object.fromEntries(list.map((name, i) => [name, i]));
 

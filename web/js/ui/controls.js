@@ -1,7 +1,7 @@
 // ui/controls.js: the control panel, built from data/params.json. Every parameter gets the control
 // its type asks for; each element carries data-path (e.g. "lights.0.cutoff") so that a test, a
 // shortcut or a script can find it, and the Python reference validates the same keys.
-import { getAt } from "../core/values.js";
+import { getAt, toStep } from "../core/values.js";
 import { CONTRACT } from "../scene/contract.js";
 import { enumValues } from "../scene/scene.js";
 import { say, subscripted, valueWords } from "./i18n.js";
@@ -25,8 +25,6 @@ const APPLIES_TO = CONTRACT.light_fields.applies_to;
 const COMPONENTS = { attenuation: ["c_1", "c_2", "c_3"] };
 const fmtNum = (v) => String(v);   // the value in use, every digit of it (0.60648, not 0.61)
 
-// A value rounded to a step's decimals (0.2826, not 0.2825999999999999: the number box shows it whole).
-const toStep = (step) => { const digits = Math.max(0, Math.ceil(-Math.log10(step) - 1e-9)); return (v) => Number(v.toFixed(digits)); };
 // A colour's intensity slider: its step, and what a channel is rounded to after it moved.
 const INTENSITY_STEP = 0.001;
 

@@ -11,13 +11,18 @@
 // show changes; `marks` keeps what was placed, in the canvas's pixels, for an image that includes
 // them (view/snapshot.js).
 import { valueWords, wordsIn } from "../ui/i18n.js";
-import { CONTRACT } from "../scene/contract.js";
+import { CONTRACT, PARAMS, fieldAt } from "../scene/contract.js";
 import { SETTING, redrawnBy } from "../scene/settings.js";
 import { highlightEdge, panels, probeSegments } from "./views.js";
 import { invert4, modelMatrix, normalMatrix, projectPoint, viewProjection } from "../math/matrices.js";
 import { add, cross, dot, length, normalize, rayPlane, scale, sub } from "../math/vectors.js";
 import { followPointer, placeIn } from "./drag.js";
+import { toStep } from "../core/values.js";
 import { ARROW_SIZES, FIELD_SIZES, VECTOR_COLOURS, arrowGeometry, placeLabels } from "./arrows.js";
+
+// A light's position and direction rounded as their sliders round them (the contract's `step`).
+const POSITION_STEP = toStep(fieldAt(PARAMS.scene.fields, "lights.position").step);
+const DIRECTION_STEP = toStep(fieldAt(PARAMS.scene.fields, "lights.direction").step);
 
 // The store's topics the overlays show.
 const SHOWN = ["scene", "frozen", "target", ...redrawnBy("overlays")];
@@ -319,9 +324,11 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
         : rayPlane(near, sub(far, near), start, forward);
       if (!p) return;
       held = { panel: k, light: i, role, point: p };
-      const aim = (d) => { if (length(d) > 1e-6) store.editScene(["lights", i, "direction"], d); };
-      if (light.type === "directional") aim(sub(camera.target, p));
-      else if (role === "main") store.editScene(["lights", i, "position"], p);
+      // the light's numbers at their controls' steps, as a slider gives them (a handle's exact point is
+      // no more the lesson's than -1.05992246 is); a directional light's D of length 1
+      const aim = (d) => { const D = d.map(DIRECTION_STEP); if (length(D) > 1e-6) store.editScene(["lights", i, "direction"], D); };
+      if (light.type === "directional") aim(normalize(sub(camera.target, p)));
+      else if (role === "main") store.editScene(["lights", i, "position"], p.map(POSITION_STEP));
       else aim(sub(p, light.position));
     }, (ev, cancelled) => {
       held = null;
