@@ -1376,3 +1376,22 @@ def test_build_lesson_check_on_a_file_that_is_no_lesson(capsys, tmp_path, text, 
     assert len(r.stderr.strip().splitlines()) == 1 and word in r.stderr
     r = run_here(capsys, "lesson", "check", tmp_path / "absent.json")
     assert r.returncode == 1 and "absent.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_after_the_exercises_the_top_bar_has_the_way_back_to_the_lesson(page):
+    """The student's trial (laptop): after "chiudi" in the exercises the top bar had no lesson
+    button, and only PageDown (unknown to a first-time user) brought the lesson back. The bar's
+    button, in sight without opening the drawer, resumes at the step that was left."""
+    page.evaluate("location.hash = '#step=3&lang=it'")
+    page.wait_for_function("window.lightingExplorer.step === 3")
+    page.click("#exercises-button")
+    page.wait_for_selector("#exercise:not([hidden])")
+    page.click("#exercise-close")
+    assert page.evaluate("window.lightingExplorer.step") is None
+    button = page.locator("header #lesson-start")
+    assert button.is_visible() and "3" in button.inner_text() and "lezione" in button.inner_text()
+    b = button.bounding_box()
+    assert b["y"] + b["height"] <= page.viewport_size["height"] and b["x"] + b["width"] <= page.viewport_size["width"]
+    button.click()
+    assert page.evaluate("window.lightingExplorer.step") == 3
+    assert button.is_hidden()                            # in the lesson the bar does not offer it
