@@ -244,3 +244,19 @@ def test_on_a_phone_a_finger_dragging_a_lights_handle_leaves_its_numbers_at_thei
     shown = page.locator(f'#controls input[type=number][data-path^="lights.0.{field}."], '
                          f'#lesson-controls input[type=number][data-path^="lights.0.{field}."]').evaluate_all("(bs) => bs.map((b) => b.value)")
     assert shown and all(decimals(v) <= 2 for v in shown), shown
+
+
+def test_on_a_phone_the_lessons_captions_name_the_touch_way_where_they_name_a_click_or_a_key(phone):
+    """Touch trial (issue 18): on a phone step 2 said "Accendi e spegni ogni termine con a, d, s, e"
+    and steps 1, 7 and 11 "Clicca ...": a phone has no keys and no mouse. Where a caption names a
+    click it names the tap too, and where it names the terms' keys, their boxes."""
+    page = phone
+    steps = page.evaluate("window.lightingExplorer.lesson.length")
+    for n in range(1, steps + 1):
+        page.evaluate(f"location.hash = '#step={n}&lang=it'")
+        page.wait_for_function(f"window.lightingExplorer.step === {n}")
+        caption = page.locator("#lesson-caption").text_content()
+        if re.search(r"\b[Cc]licca", caption):
+            assert "tocca" in caption, (n, caption)
+        if re.search(r"\ba, d, s, e\b", caption):
+            assert "casell" in caption, (n, caption)
