@@ -963,13 +963,14 @@ def test_step_5_draws_the_four_lobes_and_the_vectors_at_each_highlight(open_page
         assert 0.25 < probe["lights"][0]["specular"] < 0.75, (n, probe["lights"][0])
         angles.append(np.degrees(np.arccos(probe["lights"][0]["RdotV"])))
         # the lobe plot marks the probed pixel: at its angle α from R, on its sphere's lobe ((cos α)^n)
-        geo = lobe.locator("svg").evaluate("""(s) => { const h = s.querySelector('line.tick'), m = s.querySelector('circle.probe-mark');
-            return m && [+h.getAttribute('x1'), +h.getAttribute('x2'), +h.getAttribute('y1'), +m.getAttribute('cx'), +m.getAttribute('cy')]; }""")
+        # the plot's axis R: the vertical tick from the lobes' origin, as long as the radius r
+        geo = lobe.locator("svg").evaluate("""(s) => { const a = s.querySelectorAll('line.tick')[1], m = s.querySelector('circle.probe-mark');
+            return m && [+a.getAttribute('x1'), +a.getAttribute('y1'), +a.getAttribute('y2'), +m.getAttribute('cx'), +m.getAttribute('cy')]; }""")
         assert geo is not None, "no mark on the lobe plot"
-        x1, x2, cy, mx, my = geo
+        cx, cy, top, mx, my = geo
         alpha, v = np.arccos(probe["lights"][0]["RdotV"]), max(probe["lights"][0]["RdotV"], 0) ** n
-        r = (x2 - x1) / 2
-        assert abs(abs(mx - (x1 + x2) / 2) - r * v * np.sin(alpha)) < 0.5 and abs((cy - my) - r * v * np.cos(alpha)) < 0.5, (n, geo)
+        r = cy - top
+        assert abs(abs(mx - cx) - r * v * np.sin(alpha)) < 0.5 and abs((cy - my) - r * v * np.cos(alpha)) < 0.5, (n, geo)
         # the highlight's peak: from the brightest pixels' centre (at n = 1 a wide white blob,
         # diffuse and specular clamped together), uphill in what the probe reads
         band = px[ry:ry + rh, rx:rx + rw, :3].astype(int).sum(axis=2)

@@ -216,7 +216,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     const figures = questions.shown ? "[data-plot], #tennis-figure" : "[data-plot]";
     const plot = [...$("#lesson-figure").querySelectorAll(figures)].find((e) => e.getBoundingClientRect().height > 0);
     // the caption makes room for every own control of the step; the parts and the plot, for its first
-    const own = [...$("#lesson-controls").querySelectorAll(".ctl")];
+    const own = [...document.querySelectorAll("#lesson-controls .ctl")];   // a step may have none
     const all = [plot, ...own].filter(Boolean), first = [plot, own[0]].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
     // px below the column's foot, as if the column were not scrolled (a student may have scrolled it)
