@@ -339,12 +339,58 @@ def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
                 page.wait_for_function(APART, timeout=5000)                     # the box beside the arrows
         page.keyboard.press("PageDown")
     assert page.locator("#summary").is_visible()
-    # a class that voted by hand answered nothing here: the summary says so, each question a way back
-    assert page.locator("#summary-score").inner_text() == WORDS["it"]["summaryNone"]
+    # a class that voted by hand answered nothing here, but saw every answer: the summary says so, each question a way back
+    count = sum(len(s["questions"]) for s in STEPS)
+    assert page.locator("#summary-score").inner_text() == WORDS["it"]["summaryClass"].replace("{shown}", str(count)).replace("{count}", str(count))
     results = page.locator("#summary-list li").evaluate_all("ls => ls.map((l) => l.dataset.result)")
-    assert set(results) == {"open"} and page.locator("#summary-list li button").count() == len(results)
+    assert set(results) == {"shown"} and page.locator("#summary-list li button").count() == len(results)
     close, rows = page.locator("#summary-close").bounding_box(), page.locator("#summary-list").bounding_box()
     assert close["y"] >= rows["y"] + rows["height"], (close, rows)            # "close" under the list, on no line
+
+
+INERT = "() => [...document.body.children].filter((e) => e.inert).map((e) => e.id || e.tagName)"
+
+
+def test_a_step_key_closes_the_summary_and_it_tells_the_answers_shown(open_page):
+    """Lecturer's trial (issue 18): PageDown past step 12 opened the summary; Home and "6"+Enter then
+    changed the step behind it, the summary stayed and the page was left inert. A key that changes the
+    step closes the summary first and goes; PageUp closes it alone. The answers the clicker showed to
+    the class are in the summary as shown (their right choice), not as unanswered."""
+    page = open_page("#step=12&lang=it")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    last = STEPS[11]
+
+    def to_summary():
+        for _ in range(len(last["fragments"]) + 3 + 1):
+            if page.locator("#summary").is_visible():
+                return
+            page.keyboard.press("PageDown")
+        assert page.locator("#summary").is_visible()
+
+    to_summary()
+    rows = page.locator("#summary-list li")
+    results = rows.evaluate_all("ls => ls.map((l) => l.dataset.result)")
+    expected = [("shown" if n == 12 else "open") for n, s in enumerate(STEPS, 1) for _ in s["questions"]]
+    assert results == expected
+    for q, row in zip(last["questions"], rows.all()[-len(last["questions"]):]):
+        told = WORDS["it"]["summaryShown"].replace("{answer}", f"{'ABCD'[q['answer']]}. {q['choices'][q['answer']]['it']}")
+        assert told in row.inner_text() and WORDS["it"]["summaryOpen"] not in row.inner_text()
+    assert page.locator("#summary-score").inner_text() != WORDS["it"]["summaryNone"]
+    page.keyboard.press("Home")                           # the first step, the summary gone, the page usable
+    assert page.locator("#summary").is_hidden() and hook(page, "step") == 1 and page.evaluate(INERT) == []
+    page.click("#lesson-next", timeout=5000)
+    assert page.locator("#question").is_visible()         # the card's button acted: step 1's question
+    for keys, step in ((["End"], 12), (["6", "Enter"], 6)):
+        page.keyboard.press("End")
+        to_summary()
+        for key in keys:
+            page.keyboard.press(key)
+        assert page.locator("#summary").is_hidden() and hook(page, "step") == step and page.evaluate(INERT) == [], keys
+    page.keyboard.press("End")
+    to_summary()
+    page.keyboard.press("PageUp")                         # back: the summary closed, step 12 as it was
+    assert page.locator("#summary").is_hidden() and hook(page, "step") == 12 and page.evaluate(INERT) == []
+    assert page.locator("#lesson-part").is_disabled()      # its parts all still shown
 
 
 # A student alone (issue 19 §1's trial): a phone and a tablet by touch, a laptop by mouse.

@@ -299,6 +299,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
         return li;
       }));
       toggleHelp(false);          // one dialog at a time (the help's would leave this one inert)
+      questions.closeSummary();
       setModal(overview, true);
       list.children[at - 1].firstChild.focus({ preventScroll: true });
     } else setModal(overview, false);
@@ -332,12 +333,18 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     if (step() && questions.next()) return;
     if (step() === count) questions.summary(); else move(1);
   };
-  const previousPart = () => { if (!(step() && questions.previous())) move(-1); };
+  // Back from the summary (PageDown opened it past the last part): the summary closed, the last step as it was.
+  const previousPart = () => {
+    if (questions.summaryShown) questions.closeSummary();
+    else if (!(step() && questions.previous())) move(-1);
+  };
+  // a key that changes the step (Home, End, a number) closes the summary first, then goes
+  const going = (n) => { questions.closeSummary(); goTo(n); };
   return {
     goTo, next: () => move(1), previous: () => move(-1), probeStep, nextPart, previousPart, questions,
-    first: () => goTo(1), last: () => goTo(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
+    first: () => going(1), last: () => going(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
     // a typed step number (ui/keys.js "number"): that step, where the lesson has it
-    jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) goTo(n); },
+    jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) going(n); },
     get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; }, get overviewShown() { return !overview.hidden; },
   };
 }

@@ -43,6 +43,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   let done = [];            // the presses shown at this step: {part, before}
   const watchers = [];      // told after every part shown or hidden (the presenter's window, lesson/presenter.js)
   const first = {};         // "step:id" -> the first choice was right (true) or wrong (false)
+  const shown = {};         // "step:id" -> its answer shown by the clicker (to the class), whoever chose
   const inLang = (w) => w[store.ui.lang] || w.en;   // a lesson's own words, by language
   const parts = () => (store.ui.step ? stepParts(lesson.steps[store.ui.step - 1]) : []);
 
@@ -226,7 +227,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     if (!part) return false;
     let before = null;
     if (part.ask) { before = fresh(); ask(part.ask, focus); }
-    else if (part.answer) before = answer(part.answer, null);
+    else if (part.answer) { before = answer(part.answer, null); shown[`${store.ui.step}:${part.answer.id}`] = true; }
     let closed = null;     // the answer a part shown closes (its explanation spoke of the view before the part)
     if (!part.ask && !part.answer) {
       if (open && !box.hidden) { closed = open; box.hidden = true; open = null; freeze(false); }
@@ -253,6 +254,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   }
   // A step opened (or the lesson left): nothing of it shown yet.
   function reset() {
+    toggleSummary(false);     // a step changed under the summary (Home, End, a number): the page not left inert
     done = [];
     open = null;
     box.hidden = true;
@@ -275,17 +277,21 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // whether the lesson asks anything (a lecturer's may not: then it has no summary)
   const asks = () => lesson.steps.some((s) => (s.questions || []).length > 0);
 
-  // The summary: per step with questions, each question right first time, missed, or not answered.
+  // The summary: per step with questions, each question right first time, missed, its answer shown
+  // to the class (the clicker's press), or not answered.
   function toggleSummary(open = summary.hidden) {
-    if (!open || !asks()) { setModal(summary, false); return; }
+    if (!open || !asks()) { if (!summary.hidden) setModal(summary, false); return; }
     const lang = store.ui.lang, list = $("#summary-list");
-    let right = 0, answered = 0;
+    let right = 0, answered = 0, toClass = 0, count = 0;
     list.replaceChildren(...lesson.steps.flatMap((s, i) => (s.questions || []).map((q) => {
-      const li = document.createElement("li"), got = first[`${i + 1}:${q.id}`];
+      const li = document.createElement("li"), got = first[`${i + 1}:${q.id}`], seen = got === undefined && shown[`${i + 1}:${q.id}`];
+      count += 1;
       if (got) right += 1;
       if (got !== undefined) answered += 1;
-      li.dataset.result = got === undefined ? "open" : got ? "right" : "wrong";
-      const result = got === undefined ? say(lang, "summaryOpen") : got ? say(lang, "summaryRight") : say(lang, "summaryWrong");
+      if (seen) toClass += 1;
+      li.dataset.result = seen ? "shown" : got === undefined ? "open" : got ? "right" : "wrong";
+      const result = seen ? say(lang, "summaryShown", { answer: `${"ABCD"[q.answer]}. ${inLang(q.choices[q.answer])}` })
+        : got === undefined ? say(lang, "summaryOpen") : got ? say(lang, "summaryRight") : say(lang, "summaryWrong");
       li.append(`${i + 1}. ${inLang(q.prompt)} `, result);
       if (!got) {
         const b = document.createElement("button");
@@ -297,7 +303,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       return li;
     })));
     // over the questions answered in this page only: a class that voted by hand answered none
-    $("#summary-score").textContent = answered ? say(lang, "summaryScore", { right, count: answered }) : say(lang, "summaryNone");
+    $("#summary-score").textContent = answered ? say(lang, "summaryScore", { right, count: answered })
+      : toClass ? say(lang, "summaryClass", { shown: toClass, count }) : say(lang, "summaryNone");
     setModal(summary, true);
     $("#summary-close").focus({ preventScroll: true });
   }
