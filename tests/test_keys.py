@@ -11,7 +11,7 @@ from reference.contract import CONTRACT
 from reference.paths import WEB
 
 # The help's spelling of a key (its own convention: the ones a lecturer reads on a keyboard).
-NAMES = {"Escape": "Esc", "ArrowRight": "→", "ArrowLeft": "←"}
+NAMES = {"Escape": "Esc", "ArrowRight": "→", "ArrowLeft": "←", "ArrowDown": "↓", "ArrowUp": "↑"}
 
 
 def help_name(key):
@@ -266,6 +266,41 @@ def overview(page, key, row):
     assert page.locator("#overview").is_hidden() and js(page, "lightingExplorer.step") == 9
 
 
+# The overview's buttons marked selected (one, clearly: its own outline), and the focused one's index.
+SELECTED = """() => { const b = [...document.querySelectorAll('#overview-list button')];
+  return { marked: b.flatMap((x, i) => (x.classList.contains('selected') ? [i] : [])), focused: b.indexOf(document.activeElement),
+    outline: b.filter((x) => x.classList.contains('selected')).map((x) => getComputedStyle(x).outlineStyle) }; }"""
+
+
+def overview_move(page, key, row):
+    """In the overview the clicker's keys and the arrows move the selection (as Reveal.js's), the
+    step behind stays; the selected one marked (and focused)."""
+    count = len(json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))["steps"])
+    at = js(page, "lightingExplorer.step")
+    page.keyboard.press("o")
+    assert page.evaluate(SELECTED)["marked"] == [at - 1]
+    by = 1 if key in ("PageDown", "ArrowRight", "ArrowDown") else -1
+    page.keyboard.press(key)
+    page.keyboard.press(key)
+    want = max(0, min(count - 1, at - 1 + 2 * by))
+    got = page.evaluate(SELECTED)
+    assert got["marked"] == [want] and got["focused"] == want and got["outline"] != ["none"], (key, got)
+    assert js(page, "lightingExplorer.step") == at and page.locator("#overview").is_visible(), key
+    page.keyboard.press("Escape")
+    assert page.locator("#overview").is_hidden()
+
+
+def overview_open(page, key, row):
+    """Enter in the overview opens the selected step (moved there by the clicker)."""
+    count = len(json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))["steps"])
+    page.keyboard.press("Home")
+    page.keyboard.press("o")
+    for _ in range(3):
+        page.keyboard.press("PageDown")
+    page.keyboard.press(key)
+    assert js(page, "lightingExplorer.step") == min(count, 4) and page.locator("#overview").is_hidden()
+
+
 def close_overview(page, key, row):
     """Esc in the overview closes it alone: the probed pixel stays."""
     probe_object(page)
@@ -377,6 +412,7 @@ CHECKS = {
     "undo": undo, "redo": redo,
     "nextPart": part_by(1), "previousPart": part_by(-1), "closeSummary": close_summary,
     "firstStep": to_end, "lastStep": to_end, "jumpToStep": jump, "presenter": presenter, "overview": overview, "closeOverview": close_overview,
+    "overviewNext": overview_move, "overviewPrevious": overview_move, "overviewOpen": overview_open,
 }
 
 
@@ -474,3 +510,18 @@ def test_the_clicker_in_the_overview_leaves_the_step_where_it_is(browser, page):
     assert js(page, "lightingExplorer.scene.terms.ambient") == js(page, "lightingExplorer.scene.terms.ambient")
     page.keyboard.press("o")
     assert page.locator("#overview").is_hidden() and js(page, "lightingExplorer.step") == 1
+
+
+def test_the_clicker_moves_the_overviews_selection_and_enter_opens_it(browser, page):
+    """Lecturer's trial (issue 18): PageDown and PageUp did nothing inside the overview. As in
+    Reveal.js, they (and the arrows) move its selection, marked; Enter opens the selected step."""
+    body_focus(page)
+    page.keyboard.press("Home")
+    page.keyboard.press("o")
+    for key, want in (("PageDown", 1), ("PageDown", 2), ("PageUp", 1), ("ArrowDown", 2), ("ArrowRight", 3), ("ArrowLeft", 2)):
+        page.keyboard.press(key)
+        got = page.evaluate(SELECTED)
+        assert got["marked"] == [want] and got["focused"] == want, (key, got)
+        assert js(page, "lightingExplorer.step") == 1, key
+    page.keyboard.press("Enter")
+    assert page.locator("#overview").is_hidden() and js(page, "lightingExplorer.step") == 3

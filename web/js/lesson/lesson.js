@@ -295,14 +295,31 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
         b.textContent = `${i + 1}. ${inLanguage(s.title, lang)}`;
         if (i + 1 === at) b.setAttribute("aria-current", "step");
         b.addEventListener("click", () => goTo(i + 1));
+        b.addEventListener("focus", () => select(i));   // Tab moves the selection too
         li.append(b);
         return li;
       }));
       toggleHelp(false);          // one dialog at a time (the help's would leave this one inert)
       questions.closeSummary();
       setModal(overview, true);
-      list.children[at - 1].firstChild.focus({ preventScroll: true });
+      select(at - 1);
     } else setModal(overview, false);
+  }
+  // The overview's selection (as Reveal.js's): one step marked and focused; the clicker's keys and
+  // the arrows move it (ui/keys.js "overview"), Enter opens it.
+  let selected = 0;
+  const choices = () => [...$("#overview-list").querySelectorAll("button")];
+  function select(i) {
+    const all = choices();
+    selected = Math.max(0, Math.min(all.length - 1, i));
+    all.forEach((b, j) => b.classList.toggle("selected", j === selected));
+    if (document.activeElement !== all[selected]) all[selected].focus({ preventScroll: true });
+    all[selected].scrollIntoView({ block: "nearest" });
+  }
+  // Enter: the focused button of the overview ("close" included), else the selected step
+  function openSelected() {
+    const a = document.activeElement;
+    if (a && a.matches("button") && overview.contains(a)) a.click(); else goTo(selected + 1);
   }
   $("#overview-close").addEventListener("click", () => toggleOverview(false));
   // The card's buttons (a click, a tap, Enter on them) go as the clicker does: the step's parts first.
@@ -343,6 +360,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   return {
     goTo, next: () => move(1), previous: () => move(-1), probeStep, nextPart, previousPart, questions,
     first: () => going(1), last: () => going(count), overview: () => toggleOverview(), closeOverview: () => toggleOverview(false),
+    overviewNext: () => select(selected + 1), overviewPrevious: () => select(selected - 1), overviewOpen: openSelected,
     // a typed step number (ui/keys.js "number"): that step, where the lesson has it
     jumpTo: (n) => { if (Number.isInteger(n) && n >= 1 && n <= count) going(n); },
     get steps() { return lesson.steps; }, get shown() { return Boolean(step()); }, get left() { return left; }, get overviewShown() { return !overview.hidden; },

@@ -1,8 +1,8 @@
 // ui/keys.js: the page's one key table, its one keydown listener, and the help generated from it.
 // A row is a binding and a row of the help (#shortcut-list):
 //   keys     KeyboardEvent.key values, a modifier before a "+" ("Ctrl+z": Ctrl or Cmd; "Shift+"):
-//            alternatives (b, .) doing one action, or, where `action` is a list, a pair of
-//            opposite actions, key i doing action i (PageDown / PageUp)
+//            alternatives (b, .) doing one action, or, where `action` is a list, pairs of
+//            opposite actions, key i doing action i (PageDown / PageUp; ↓ / ↑ / → / ←)
 //   action   the name an action is registered under (setupKeys); `arg` is passed to it
 //   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
@@ -69,6 +69,10 @@ export const KEYS = [
   { keys: ["Enter"], label: "keyJumpLabel", action: "jumpToStep", words: "keyJump", when: "number", box: "typed" },
   // the overview (as Reveal.js's o): the steps' titles, one to pick; Esc closes it
   { keys: ["o"], action: "overview", words: "keyOverview", when: "lessonOrLeft", box: "typed" },
+  // in the overview (as Reveal.js's): the clicker's keys and the arrows move its selection, Enter opens it
+  { keys: ["PageDown", "PageUp"], action: ["overviewNext", "overviewPrevious"], words: "keyOverviewClicker", when: "overview", box: "works" },
+  { keys: ["ArrowDown", "ArrowUp", "ArrowRight", "ArrowLeft"], action: ["overviewNext", "overviewPrevious", "overviewNext", "overviewPrevious"], words: "keyOverviewArrows", when: "overview", box: "works" },
+  { keys: ["Enter"], action: "overviewOpen", words: "keyOverviewOpen", when: "overview", box: "works" },
   // the presenter's window: this step, the next, its notes and a clock (lesson/presenter.js)
   { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonOrLeft", box: "typed" },
   { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
@@ -82,7 +86,7 @@ export const KEYS = [
 // A touch screen: the primary pointer coarse and no hover (the query layout.css hides the keys' hints with).
 export const TOUCH_SCREEN = "(hover: none) and (pointer: coarse)";
 
-const NAMES = { Escape: "Esc", ArrowRight: "→", ArrowLeft: "←" };
+const NAMES = { Escape: "Esc", ArrowRight: "→", ArrowLeft: "←", ArrowDown: "↓", ArrowUp: "↑" };
 
 // A key as written in the help ("Ctrl+Shift+z" -> "Ctrl+Shift+Z", "Escape" -> "Esc").
 export function keyName(key) {
