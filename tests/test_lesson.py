@@ -196,23 +196,71 @@ def test_the_presenter_view_shows_the_part_revealed_and_the_question_asked_with_
     view = opened.value
     questions = STEPS[3]["questions"]
     view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('4.')", timeout=10000)
-    assert view.locator("#now-parts").inner_text() == "parte 0 di 4"
+    assert view.locator("#now-parts").inner_text() == "▼ parte 1 di 4"
     assert not view.locator("#question-box").is_visible()
     page.bring_to_front()
     page.locator("body").click(position={"x": 5, "y": 5})
     for k, (q, answered) in enumerate([(questions[0], False), (questions[0], True), (questions[1], False)], start=1):
         page.keyboard.press("PageDown")
-        view.wait_for_function(f"document.querySelector('#now-parts').textContent === 'parte {k} di 4'", timeout=10000)
+        view.wait_for_function(f"document.querySelector('#now-parts').textContent === '▼ parte {k + 1} di 4'", timeout=10000)
         assert view.locator("#question-box").is_visible()
         assert view.locator("#asked").inner_text() == q["prompt"]["it"]
         right = "ABCD"[q["answer"]] + ". " + q["choices"][q["answer"]]["it"]
         assert right in view.locator("#asked-answer").inner_text()
         assert view.locator("#asked-state").inner_text() == ("risposta mostrata alla classe" if answered else "la classe vota: risposta non ancora mostrata")
     page.keyboard.press("PageUp")
-    view.wait_for_function("document.querySelector('#now-parts').textContent === 'parte 2 di 4'", timeout=10000)
+    view.wait_for_function("document.querySelector('#now-parts').textContent === '▼ parte 3 di 4'", timeout=10000)
     assert view.locator("#question-box").is_visible() == page.locator("#question").is_visible()   # as the class sees it
     if page.locator("#question").is_visible():
         assert view.locator("#asked").inner_text() == page.locator("#question-prompt").inner_text()
+    view.close()
+
+
+def test_the_presenter_view_counts_the_parts_as_the_main_window_shows_their_text_and_the_black_screen(open_page):
+    """Lecturer's trial (issue 18): the presenter's window said "parte 3 di 4" where the main window's
+    button said "▼ parte 4 di 4", named no part's text, and showed nothing while the screen was black.
+    Its counter says what the main window's button says; it lists the parts revealed (their text) and
+    the one that comes next; "b" in the main window shows "schermo nero" there, any key takes it away."""
+    page = open_page("#step=4&lang=it")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('4.')", timeout=10000)
+    page.bring_to_front()
+    page.locator("body").click(position={"x": 5, "y": 5})
+    same = "document.querySelector('#now-parts').textContent === {}"
+
+    def parts_of(n):
+        """The texts a step's presses reveal, in order (a part's line, a question, its answer)."""
+        step, out = STEPS[n - 1], []
+        for f in step["fragments"]:
+            if "question" in f:
+                q = next(x for x in step["questions"] if x["id"] == f["question"])
+                out += [q["prompt"]["it"], q["choices"][q["answer"]]["it"]]
+            else:
+                out.append(f["text"]["it"])
+        return out
+
+    for n, presses in ((4, 4), (12, 5)):
+        texts = parts_of(n)
+        for k in range(presses + 1):
+            view.wait_for_function(same.format(json.dumps(page.locator("#lesson-part").inner_text())), timeout=10000)
+            shown = view.locator("#parts-shown li").all_inner_texts()
+            assert len(shown) == k and all(t in line for t, line in zip(texts, shown)), (n, k, shown)
+            nxt = view.locator("#part-next").inner_text()
+            assert (texts[k] in nxt) if k < len(texts) else nxt == "", (n, k, nxt)
+            if k < presses:
+                page.keyboard.press("PageDown")
+        if n == 4:
+            for key in ("1", "2", "Enter"):
+                page.keyboard.press(key)
+            view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('12.')", timeout=10000)
+    assert view.locator("#black-state").is_hidden()
+    page.keyboard.press("b")
+    view.wait_for_function("!document.querySelector('#black-state').hidden", timeout=10000)
+    assert view.locator("#black-state").inner_text() == "schermo nero"
+    page.keyboard.press("x")
+    view.wait_for_function("document.querySelector('#black-state').hidden", timeout=10000)
     view.close()
 
 

@@ -163,7 +163,7 @@ async function start() {
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
   setupLessonMaker({ store, lesson: lessonBar, box: $("#lesson-maker") });
   const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
-  const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open") });
+  const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open"), blackout });
   // The key table's actions and places that are not the store's own (ui/keys.js).
   setupShortcuts(store, {
     actions: { closeShaderSource: () => shaderSource.close(), drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },

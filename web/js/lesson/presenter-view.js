@@ -32,21 +32,37 @@ function show() {
   $("#next-title").textContent = n && n < steps.length ? titleOf(n + 1, lang) : say(lang, "presenterLast");
   $("#next-caption").textContent = n && n < steps.length ? inLang(steps[n].caption, lang) : "";
   showParts(n, lang);
+  $("#black-state").hidden = !shown.black;             // the screen blacked in the main window (b)
+  $("#black-state").textContent = say(lang, "presenterBlack");
   $("#presenter-prev").disabled = !n || n <= 1;
   $("#presenter-next").disabled = !n || n >= steps.length;
 }
 
-// The step's parts shown of how many (PageDown's), and the question the room is asked with its
-// answer: the lecturer reads it before the class sees it.
+// The step's parts as the main window's button counts them (the next to reveal, or all shown), the
+// text of those revealed and of the next, and the question the room is asked with its answer: the
+// lecturer reads what the room sees, and what comes, before the class sees it.
 function showParts(n, lang) {
-  const parts = n === shown.step && shown.parts, q = parts && parts.asking;
-  $("#now-parts").textContent = !parts ? "" : parts.count ? say(lang, "presenterParts", { n: parts.shown, count: parts.count }) : say(lang, "presenterNoParts");
-  const asked = q && shown.steps[n - 1].questions.find((x) => x.id === q.id);
+  const parts = n === shown.step && shown.parts, q = parts && parts.asking, step = n && shown.steps[n - 1];
+  $("#now-parts").textContent = !parts ? "" : !parts.count ? say(lang, "presenterNoParts")
+    : parts.shown >= parts.count ? say(lang, "lessonPartsAll", { count: parts.count }) : say(lang, "lessonPart", { n: parts.shown + 1, count: parts.count });
+  const all = (parts && step.parts) || [];
+  const question = (id) => step.questions.find((x) => x.id === id);
+  const answerOf = (x) => `${"ABCD"[x.answer]}. ${inLang(x.choices[x.answer], lang)}`;
+  const textOf = (p) => (p.ask ? say(lang, "presenterPartAsk", { prompt: inLang(question(p.ask).prompt, lang) })
+    : p.answer ? say(lang, "presenterAnswer", { answer: answerOf(question(p.answer)) }) : p.text ? inLang(p.text, lang) : say(lang, "presenterPartView"));
+  $("#parts-shown").replaceChildren(...all.slice(0, parts ? parts.shown : 0).map((p) => {
+    const li = document.createElement("li");
+    li.textContent = textOf(p);
+    return li;
+  }));
+  const next = parts && all[parts.shown];
+  $("#part-next").textContent = next ? say(lang, "presenterPartNext", { part: textOf(next) }) : "";
+  const asked = q && question(q.id);
   $("#question-box").hidden = !asked;
   if (!asked) return;
   $("#question-label").textContent = say(lang, "presenterQuestion");
   $("#asked").textContent = inLang(asked.prompt, lang);
-  $("#asked-answer").textContent = say(lang, "presenterAnswer", { answer: `${"ABCD"[asked.answer]}. ${inLang(asked.choices[asked.answer], lang)}` });
+  $("#asked-answer").textContent = say(lang, "presenterAnswer", { answer: answerOf(asked) });
   $("#asked-state").textContent = q.answered ? say(lang, "presenterAnswered") : say(lang, "presenterAsked");
 }
 

@@ -8,9 +8,11 @@ export function setupBlackout() {
   layer.hidden = true;
   layer.setAttribute("aria-hidden", "true");
   document.body.append(layer);
-  const hide = () => { layer.hidden = true; };
+  const watchers = [];      // told when it shows or goes (the presenter's window, lesson/presenter.js)
+  const set = (on) => { if (layer.hidden === on) { layer.hidden = !on; for (const f of watchers) f(); } };
+  const hide = () => set(false);
   // A click on the layer: the page under it never sees the press (no probe, no orbit).
   for (const type of ["pointerdown", "pointerup", "mousedown"]) layer.addEventListener(type, (e) => e.stopPropagation());
   layer.addEventListener("click", (e) => { e.stopPropagation(); hide(); });
-  return { show: () => { layer.hidden = false; }, hide, get shown() { return !layer.hidden; } };
+  return { show: () => set(true), hide, get shown() { return !layer.hidden; }, onChange: (f) => watchers.push(f) };
 }
