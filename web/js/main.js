@@ -163,14 +163,15 @@ async function start() {
   const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
   setupLessonMaker({ store, lesson: lessonBar, box: $("#lesson-maker") });
   const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
-  const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open") });
+  const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open"), blackout });
   // The key table's actions and places that are not the store's own (ui/keys.js).
   setupShortcuts(store, {
     actions: { closeShaderSource: () => shaderSource.close(), drawer: () => drawer.toggle(), closeDrawer: () => drawer.toggle(false), escape: () => { drawer.toggle(false); speed.cancel(); },
       animate: animation.toggle, blackout: blackout.show, unblack: blackout.hide, undo: history.undo, redo: history.redo,
       nextPart: lessonBar.nextPart, previousPart: lessonBar.previousPart,
       closeSummary: lessonBar.questions.closeSummary, firstStep: lessonBar.first, lastStep: lessonBar.last,
-      jumpToStep: lessonBar.jumpTo, presenter: presenter.open, overview: lessonBar.overview, closeOverview: lessonBar.closeOverview },
+      jumpToStep: lessonBar.jumpTo, presenter: presenter.open, overview: lessonBar.overview, closeOverview: lessonBar.closeOverview,
+      overviewNext: lessonBar.overviewNext, overviewPrevious: lessonBar.overviewPrevious, overviewOpen: lessonBar.overviewOpen },
     states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown, overview: () => lessonBar.overviewShown,
       summary: () => lessonBar.questions.summaryShown,
       lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left), outsideLesson: () => !lessonBar.shown },
