@@ -482,6 +482,37 @@ def test_a_part_shown_after_an_answer_closes_the_answer_and_the_counter_ends(ope
     assert page.locator("#lesson-part").inner_text() == counter
 
 
+def test_step_12s_last_part_shows_flat_shadings_one_colour_per_triangle(open_page):
+    """Lecturer's trial 4 (step 12): the last part, "flat | per vertex: flat gives one colour per
+    triangle", came on the answer's mesh of detail 4 under the magenta wireframe, which covered the
+    shading: no triangle's colour could be seen. At that part the flat half shows triangles large
+    enough to read, each one colour (a region of one exact RGB), neighbours different, and the
+    wireframe covers under 5 % of the sphere."""
+    from scipy import ndimage
+    page = open_page("#step=12&lang=it")
+    page.locator("body").click(position={"x": 5, "y": 5})
+    count = sum(2 if "question" in f else 1 for f in STEPS[11]["fragments"])
+    for _ in range(count):
+        page.keyboard.press("PageDown")
+    assert hook(page, "ui")["compare"] == "flat-vertex"
+    page.wait_for_timeout(300)
+    rgb = pixels(page)[:, :, :3].astype(int)
+    flat = rgb[:, : rgb.shape[1] // 2]                                   # the left panel: flat
+    sphere = flat.sum(axis=2) > 30
+    wire = sphere & (flat[:, :, 0] - flat[:, :, 1] > 40)                 # magenta: R over G (the blue sphere has R <= G)
+    assert wire.sum() < 0.05 * sphere.sum(), (wire.sum(), sphere.sum())
+    # regions of one exact colour inside the sphere: a triangle's interior each
+    key = (flat[:, :, 0] << 16) | (flat[:, :, 1] << 8) | flat[:, :, 2]
+    regions = []
+    for colour in np.unique(key[sphere]):
+        labels, n = ndimage.label((key == colour) & sphere)
+        sizes = np.bincount(labels.ravel())[1:]
+        regions += [(int(colour), int(size)) for size in sizes if size >= 40]
+    assert len(regions) >= 20, len(regions)
+    assert len({c for c, _ in regions}) >= 20                            # neighbouring triangles differ
+    assert sum(size for _, size in regions) >= 0.5 * sphere.sum(), (sum(size for _, size in regions), sphere.sum())
+
+
 def test_the_question_box_leaves_the_steps_table_in_sight(open_page):
     """Lecturer's and laptop trials 3 (step 8): both questions' boxes lay over the lecture's table of
     materials, though the first asks to read its numbers. At 1280x720 and 1920x1080 the box is off
