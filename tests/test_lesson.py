@@ -591,6 +591,22 @@ def test_step_9_draws_the_l_field_parallel_or_converging_with_the_type_and_stays
     assert distances_to(field_shafts(page), bulb).max() < 2.0            # back to the bulb
 
 
+def test_step_9s_own_controls_follow_the_light_type(open_page):
+    """Lecturer's trial 4 (step 9): the light turned "direzionale" in the step's own card, the card
+    still offered "posizione P_l" and no direction. Through the card's type menu: a directional
+    light shows its direction D and no position, a point light its position and no direction, a
+    spot both."""
+    page = open_page("#step=9&lang=it")
+    card = page.locator("#lesson-controls")
+    shown = lambda field: card.locator(".ctl", has=page.locator(f'[data-path^="lights.0.{field}"]')).locator("visible=true").count() > 0
+    assert shown("position") and not shown("direction")                  # the step's bulb
+    for kind, position, direction in (("directional", False, True), ("spot", True, True), ("point", True, False)):
+        card.locator('select[data-path="lights.0.type"]').select_option(kind)
+        page.wait_for_timeout(100)
+        assert state(page)["lights"][0]["type"] == kind
+        assert (shown("position"), shown("direction")) == (position, direction), kind
+
+
 BADGES_AND_LABELS = """() => {
   const box = (r) => [r.left, r.top, r.right, r.bottom];
   const badges = [...document.querySelectorAll('.gizmo')].map((g) => {
@@ -899,11 +915,11 @@ def test_every_control_of_a_step_changes_what_the_step_shows(open_page):
     still = []
     for n in range(1, len(STEPS) + 1):
         assert hook(page, "step") == n
-        count = page.locator("#lesson-controls .ctl").count()
+        count = page.locator("#lesson-controls .ctl:visible").count()   # a light's field its type uses
         assert count > 0 or not STEPS[n - 1]["controls"], n
         for i in range(count):
             before = pixels(page)
-            moved = move(page, page.locator("#lesson-controls .ctl").nth(i))
+            moved = move(page, page.locator("#lesson-controls .ctl:visible").nth(i))
             if np.array_equal(pixels(page), before):
                 still.append((n, moved))
             # the step afresh: away and back, by the clicker's keys (the drawer covers the buttons;

@@ -5,6 +5,7 @@
 // PageUp (what presentation clickers send; the keys in ui/keys.js), all through the step's parts first. The step is a setting of the store (ui.step, 1-based,
 // null outside the lesson), so it is in the URL like the others (scene/io.js).
 import { DEFAULT_UI, keysWhere } from "../scene/settings.js";
+import { CONTRACT } from "../scene/contract.js";
 import { say } from "../ui/i18n.js";
 import { clone } from "../core/values.js";
 import { setModal } from "../ui/modal.js";
@@ -172,7 +173,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // (into a panel since built anew, if it was: gone with it); a panel built anew gives its own.
   const lent = [];   // [control, placeholder] in the card
   function putControlsFirst() {
-    for (const [ctl, mark] of lent.splice(0)) mark.replaceWith(ctl);
+    for (const [ctl, mark] of lent.splice(0)) { ctl.hidden = false; mark.replaceWith(ctl); }
     const old = $("#lesson-controls");
     if (old) old.remove();
     const s = step() && lesson.steps[step() - 1];
@@ -195,6 +196,19 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       }
     }
     $("#lesson-figure").after(box);
+    followLightType();
+  }
+  // A light's field in the card shown only where the light's type uses it (the contract's light_fields):
+  // a directional light its direction D, a point light its position P_l, a spot both and its cone.
+  function followLightType() {
+    let changed = false;
+    for (const [ctl] of lent) {
+      const at = /^lights\.(\d+)\.(\w+)/.exec(ctl.querySelector("[data-path]")?.dataset.path || "");
+      const light = at && store.scene.lights[Number(at[1])], uses = at && CONTRACT.light_fields.applies_to[at[2]];
+      const hide = Boolean(light && uses && !uses.includes(light.type));
+      if (ctl.hidden !== hide) { ctl.hidden = hide; changed = true; }
+    }
+    if (changed) refit();
   }
 
   // The caption cut to the lines that leave the step's plot and its first own control in sight on a
@@ -316,6 +330,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   store.subscribe(["step", "lang"], show);
   store.subscribe(["step"], showFigures);
   store.subscribe(["step"], putControlsFirst);
+  store.subscribe(["scene.lights"], followLightType);
   store.subscribe(["step"], () => { whole = false; });
   store.subscribe(["step", "lang", "large"], refit);
   $("#controls").addEventListener("controls-built", putControlsFirst);   // a new scene, a language, a light added or removed
