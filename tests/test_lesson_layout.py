@@ -486,6 +486,40 @@ def test_step_1s_answers_leave_the_tennis_figure_they_speak_of_in_sight(browser,
     assert wrong == [], "\n".join(map(str, wrong))
 
 
+# Every text of the tennis figure: its size on the screen (an SVG text's font size times the SVG's
+# drawn scale) and its contrast against what lies under it.
+FIGURE_TEXT = """() => {
+  const lum = (c) => { const v = c.match(/[\\d.]+/g).slice(0, 3).map(Number).map((x) => { x /= 255; return x <= 0.03928 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; });
+    return 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2]; };
+  const under = (e) => { for (let a = e; a; a = a.parentElement) { const b = getComputedStyle(a).backgroundColor;
+    if (b && b !== "transparent" && !/rgba\\(.*, 0\\)$/.test(b)) return b; } return "rgb(0, 0, 0)"; };
+  const figure = document.querySelector('#lesson-figure #tennis-figure');
+  return [...figure.querySelectorAll('*')].filter((e) => [...e.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim())).map((e) => {
+    const cs = getComputedStyle(e), svg = e.closest('svg'), scale = svg ? svg.getScreenCTM().a : 1;
+    const ink = svg ? cs.fill : cs.color, a = lum(ink), b = lum(under(e));
+    return { text: e.textContent.trim(), px: parseFloat(cs.fontSize) * scale, contrast: (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05) };
+  }); }"""
+
+
+def test_step_1s_figure_text_is_readable_from_the_back_of_the_room(open_page):
+    """Lecturer's trial 4 (step 1): once the card fit drew the tennis figure smaller, its readout
+    (θ, "riceve", N cos θ) was about 9 px grey and its L, N labels about 7 px. At 1280x720 in
+    Italian, at every part PageDown reveals, every text of the figure is at least 16 px on the
+    screen however the figure is scaled, at a contrast of at least 7:1."""
+    page = open_page("#step=1&lang=it")
+    page.locator("#view").focus()
+    wrong = []
+    for part in range(5):                                # its arrival, two questions asked and answered
+        after_frames(page)
+        texts = page.evaluate(FIGURE_TEXT)
+        assert any("θ =" in t["text"] for t in texts) and any(t["text"] == "N" for t in texts), texts
+        wrong += [(part, t) for t in texts if t["px"] < 16 or t["contrast"] < 7]
+        if part < 4:
+            page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 1
+    assert wrong == [], "\n".join(map(str, wrong))
+
+
 @pytest.mark.opens_page
 @pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1280, 720, True),
                                                   (1920, 1080, False), (1920, 1080, True)],

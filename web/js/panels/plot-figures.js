@@ -163,27 +163,15 @@ export function lobePlot(ns, words, probed = null) {
   return titled(root, name);
 }
 
-// A text's words in lines of at most `most` characters (the readout's line in 22-px text within W).
-function lineUp(text, most = 17) {
-  const lines = [];
-  for (const w of text.split(" ")) {
-    if (lines.length && `${lines[lines.length - 1]} ${w}`.length <= most) lines[lines.length - 1] += ` ${w}`;
-    else lines.push(w);
-  }
-  return lines;
-}
-
 // N parallel rays fall straight down on a patch of width 1 tilted by `tilt` degrees, θ between
 // its normal N and the light's direction L (up): the patch receives about N cos θ of them, and
 // none past 90°, where it turns its back to the light (the lecture: "else 0, oggetto in ombra di se
 // stesso"). pixel: {NdotL} of the probed pixel the tilt was set from (panels/plots.js), or null;
-// then the count is N times that N·L, shown beside it. Returns {svg, received, expected}.
+// then the count is N times that N·L, shown beside it. Returns {svg, readout, received, expected}:
+// readout the lines (θ, the count, N cos θ) shown as the page's text under the figure, whatever its scale.
 export function tennisBalls(n, tilt, words, pixel = null) {
   const shadow = tilt > 90;
-  const own = shadow ? lineUp(words("selfShadow")) : [];   // "oggetto in ombra di se stesso" on two lines: whole in large text
-  const lines = 3 + own.length + Boolean(pixel), LINE = 26;   // θ, the count, N cos θ (each within the figure's width in large text)
-  const TH = H + 40 + LINE * (lines - 2);  // room under the patch for the readout's lines (they fit in large text, 22 px)
-  const root = svg("svg", { viewBox: `0 0 ${W} ${TH}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
+  const root = svg("svg", { viewBox: `0 0 ${W} ${H}`, class: "plot tennis", role: "img", "aria-label": words("tennis") });
   // The patch turns about (cx, y0) and stays inside the figure at any tilt, clear of the caption
   // at the bottom: half its width fits between the rays' start and the caption.
   const top = 12, bottom = H - 24, y0 = (top + bottom) / 2, patch = bottom - top;
@@ -204,13 +192,10 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   const cosTheta = pixel ? pixel.NdotL : c;
   const expected = n * Math.max(cosTheta, 0);
   const shown = Number(tilt.toFixed(1));
-  // the first text: the readout, its first line's top under the balls that missed (bottom + 6), in large text too
-  const readout = svg("text", { x: 6, y: H + 8, class: "axis-label" });
-  readout.append(svg("tspan", { x: 6 }, `θ = ${shown}°;`), svg("tspan", { x: 6, dy: LINE }, `${words("received")}: ${received} / ${n};`),
-    svg("tspan", { x: 6, dy: LINE }, shadow ? "N cos θ < 0 → 0:" : `N cos θ = ${expected.toFixed(2)}`));
-  own.forEach((line, i) => readout.append(svg("tspan", { x: 6, dy: LINE }, i < own.length - 1 ? `${line} ` : line)));   // its words apart in the text read out
-  if (pixel) readout.append(svg("tspan", { x: 6, dy: LINE }, `${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`));
-  root.append(readout);
+  // the readout: θ, the count, N cos θ ("oggetto in ombra di se stesso" past 90°), the pixel's N·L
+  const readout = [`θ = ${shown}°;`, `${words("received")}: ${received} / ${n};`,
+    shadow ? `N cos θ < 0 → 0: ${words("selfShadow")}` : `N cos θ = ${expected.toFixed(2)}`];
+  if (pixel) readout.push(`${words("tennisPixel")} = ${pixel.NdotL.toFixed(3)}`);
   // N (the patch's normal) and L (towards the light, up) from the patch's centre, θ between them.
   const R = 44, sizes = { shaft: 2, head: 8, width: 7 };
   const N = [-s, -c], L = [0, -1];          // figure coordinates, y down
@@ -233,5 +218,5 @@ export function tennisBalls(n, tilt, words, pixel = null) {
   root.append(svg("text", { x: cx + 6, y: y0 - R + 6, class: "vector-name", fill: rgb(VECTOR_COLOURS.L), "data-label": "L" }, "L"),
     svg("text", { x: nx, y: ny + 4, class: "vector-name", fill: rgb(VECTOR_COLOURS.N), "text-anchor": "middle", "data-label": "N" }, "N"),
     svg("text", { x: thetaAt[0], y: thetaAt[1] + 4, class: "angle-name", "text-anchor": "middle", "data-angle": "theta" }, "θ"));
-  return { svg: root, received, expected };
+  return { svg: root, readout, received, expected };
 }

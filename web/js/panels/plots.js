@@ -71,15 +71,30 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     if (dot !== null) store.set({ tilt: thetaOf(dot) });
   }
 
+  const resized = new ResizeObserver(() => fitTennisLabels());   // the figure drawn larger or smaller: its names refitted
   function showTennis() {
     raysInput.value = String(store.ui.tennis);
     tiltInput.value = String(store.ui.tilt);
     document.querySelector("#tennis-tilt-value").textContent = `${store.ui.tilt}°`;   // the angle, beside its slider
     document.querySelector("#tennis-n-value").textContent = String(store.ui.tennis);  // the rays, beside theirs
     const dot = probedDot(), tied = dot !== null && thetaOf(dot) === store.ui.tilt;   // the tilt is still the pixel's
-    const { svg, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, wordsIn(store.ui.lang), tied ? { NdotL: dot } : null);
-    tennisBox.replaceChildren(svg);
+    const { svg, readout, received, expected } = tennisBalls(store.ui.tennis, store.ui.tilt, wordsIn(store.ui.lang), tied ? { NdotL: dot } : null);
+    const lines = document.createElement("p");   // the readout as the page's text: its size whatever the figure's
+    lines.className = "tennis-readout";
+    for (const line of readout) { const span = document.createElement("span"); span.textContent = line; lines.append(span); }
+    tennisBox.replaceChildren(svg, lines);
+    resized.disconnect();
+    resized.observe(svg);
+    fitTennisLabels();
     tennis = { received, expected };
+  }
+  // The figure's names (L, N, θ) as large on the screen as the page's text (1 rem) however the figure
+  // is drawn (the lesson's card draws it smaller): their size in the figure's units, 1 rem / its scale.
+  function fitTennisLabels() {
+    const svg = tennisBox.querySelector("svg"), scale = svg && svg.getBoundingClientRect().width && svg.getScreenCTM().a;
+    if (!scale) return;
+    const size = Math.ceil((100 * parseFloat(getComputedStyle(document.documentElement).fontSize)) / scale) / 100;
+    for (const t of svg.querySelectorAll("text")) t.style.fontSize = `${size}px`;
   }
 
   rangeOf(raysInput, "tennis");            // the sliders' ranges: the settings table's
@@ -91,6 +106,7 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
   store.subscribe(["scene.lights", "scene.material", "scene.mesh", "scene.transform", "light", "lang", "probe", "view"], showPlots, { paced: true });
   store.subscribe(["probe", "light"], () => { followProbe(); showTennis(); }, { paced: true });   // tied to the pixel, or no longer
   store.subscribe(["tennis", "tilt", "lang"], showTennis);
+  store.subscribe(["large"], () => requestAnimationFrame(fitTennisLabels));   // 1 rem changed
   showLightChoice();
   showPlots();
   showTennis();
