@@ -741,12 +741,12 @@ def test_the_tennis_patch_stays_in_its_figure_and_the_tilt_shows_its_angle(brows
     assert page.locator("#tennis-tilt-value").inner_text() == f"{tilt}°"
     fig = page.locator("#tennis-figure svg")
     inside = fig.evaluate("""svg => {
-        const box = svg.viewBox.baseVal, caption = svg.querySelector('text').getBBox();
+        const box = svg.viewBox.baseVal;   // the readout under the figure, as the page's text
         return [...svg.querySelectorAll('line.patch, circle, line.ray, [data-vector] *, [data-label], [data-arc]')].every((e) => {
           const b = e.getBBox();
           return b.x >= box.x && b.y >= box.y && b.x + b.width <= box.x + box.width
-            && b.y + b.height <= caption.y;
+            && b.y + b.height <= box.y + box.height;
         });
     }""")
     assert inside
-    assert f"θ = {tilt}°" in fig.locator("text").first.text_content()
+    assert f"θ = {tilt}°" in page.locator("#tennis-figure .tennis-readout").inner_text()

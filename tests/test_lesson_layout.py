@@ -248,8 +248,9 @@ def test_a_heading_whose_content_moved_is_hidden_and_comes_back(browser, page):
 
 
 READOUT = """() => { const svg = document.querySelector('#lesson-figure #tennis-figure svg'), box = svg.viewBox.baseVal;
-  const b = svg.querySelector('text').getBBox();
-  return [b.x >= box.x, b.y >= box.y, b.x + b.width <= box.x + box.width, b.y + b.height <= box.y + box.height + 0.5]; }"""
+  const all = [...svg.querySelectorAll('text')].map((t) => t.getBBox());   // its names (L, N, θ) whole in the figure
+  return [all.every((b) => b.x >= box.x), all.every((b) => b.y >= box.y), all.every((b) => b.x + b.width <= box.x + box.width),
+    all.every((b) => b.y + b.height <= box.y + box.height + 0.5)]; }"""
 
 
 @pytest.mark.parametrize("lang", ["it", "en"])
@@ -260,14 +261,14 @@ def test_large_text_cuts_nothing_in_steps_1_and_7(browser, lang):
     m = page.evaluate(MEASURE)
     assert m["overflowing"] == [], m["overflowing"]
     assert page.evaluate(READOUT) == [True] * 4
-    assert "N cos θ" in page.locator("#lesson-figure #tennis-figure svg text").first.text_content()
+    assert "N cos θ" in page.locator("#lesson-figure #tennis-figure .tennis-readout").inner_text()
     rays = page.locator("#lesson-figure #tennis-n")
     assert page.locator("#tennis-n-value").inner_text() == rays.input_value() == "12"
     rays.focus()
     page.keyboard.press("ArrowRight")                    # the slider's own key moves it, not the step
     assert page.locator("#tennis-n-value").inner_text() == "13"
     assert page.evaluate("window.lightingExplorer.step") == 1
-    assert "/ 13;" in page.locator("#lesson-figure #tennis-figure svg text").first.text_content()
+    assert "/ 13;" in page.locator("#lesson-figure #tennis-figure .tennis-readout").inner_text()
     for _ in range(6):
         clicker_next(page)
     assert page.evaluate("window.lightingExplorer.step") == 7

@@ -302,6 +302,7 @@ ROOM = """() => {
   html('panelLabel', '.panel-label'); html('status', '#status'); html('title', '#lesson-title');
   html('caption', '#lesson-caption'); html('equation', '#equation math'); html('plotTitle', '.plot-title');
   svgText('tick', '.tick-label'); svgText('legend', '.legend'); svgText('tennis', '#tennis-figure svg text');
+  html('tennisReadout', '#tennis-figure .tennis-readout');
   // the lecture's table of materials (step 8): its smallest text (a subscript too) and its worst contrast
   const table = document.querySelector('#material-slide');
   if (table && table.getClientRects().length) {
@@ -346,7 +347,7 @@ def room_sizes(browser):
     return sizes
 
 
-READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "materialTable"]
+READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "tennisReadout", "materialTable"]
 
 
 def test_a_room_reads_16_px_at_1280x720_and_large_text_is_1_3_times_that(room_sizes):
