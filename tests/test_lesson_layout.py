@@ -68,7 +68,7 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
     key = f"{width}x{height} {'large' if large else 'normal'} {lang}"
     SHARES[key] = {}
     for n in range(1, len(STEPS) + 1):
-        page.wait_for_timeout(50)
+        after_frames(page, 4)   # the step laid out: a stage that changed size resizes the view a frame or two later (step 8)
         assert page.evaluate("window.lightingExplorer.step") == n
         m = step_measure(page)
         SHARES[key][n] = round(m["share"], 4)
