@@ -198,15 +198,21 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $("#lesson-figure").after(box);
     followLightType();
   }
-  // A light's field in the card shown only where the light's type uses it (the contract's light_fields):
-  // a directional light its direction D, a point light its position P_l, a spot both and its cone.
+  // A light's field in the card only where the light's type uses it (the contract's light_fields): a
+  // directional light its direction D, a point light its position P_l, a spot both and its cone. A
+  // field its type does not use goes back to the drawer meanwhile (its one live control stays at hand).
   function followLightType() {
     let changed = false;
-    for (const [ctl] of lent) {
+    for (const entry of lent) {
+      const [ctl, mark] = entry;
       const at = /^lights\.(\d+)\.(\w+)/.exec(ctl.querySelector("[data-path]")?.dataset.path || "");
       const light = at && store.scene.lights[Number(at[1])], uses = at && CONTRACT.light_fields.applies_to[at[2]];
-      const hide = Boolean(light && uses && !uses.includes(light.type));
-      if (ctl.hidden !== hide) { ctl.hidden = hide; changed = true; }
+      const aside = Boolean(light && uses && !uses.includes(light.type));
+      const card = $("#lesson-controls");
+      if (!card || aside === !card.contains(ctl)) continue;
+      if (aside) { entry.inCard = entry.inCard || document.createComment("card"); ctl.replaceWith(entry.inCard); mark.after(ctl); }
+      else if (entry.inCard) entry.inCard.after(ctl);
+      changed = true;
     }
     if (changed) refit();
   }
