@@ -111,6 +111,7 @@ def lesson_texts(browser):
             return walks[lang]
         page, out = browser.page, []
         page.set_viewport_size({"width": 1280, "height": 720})
+        page.goto("about:blank")       # a new document: not the last test's, whatever it left open (the help)
         steps = len(json.loads((WEB / "lesson" / "lesson.json").read_text())["steps"])
         for step in range(1, steps + 1):
             page.goto(browser.url + f"index.html#step={step}&lang={lang}")

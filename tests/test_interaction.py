@@ -333,7 +333,12 @@ def test_n_switches_phong_and_blinn_phong(page):
 
 def test_the_help_lists_the_new_keys_in_both_languages(page):
     page.keyboard.press("h")
-    entries = lambda: dict(zip(page.locator("#shortcut-list dt").all_inner_texts(), page.locator("#shortcut-list dd").all_inner_texts()))
+    def entries():
+        """{keys: their meanings joined}: the same keys may act in two places (the lesson, its overview)."""
+        out = {}
+        for k, v in zip(page.locator("#shortcut-list dt").all_inner_texts(), page.locator("#shortcut-list dd").all_inner_texts()):
+            out[k] = f"{out[k]} | {v}" if k in out else v
+        return out
     it = entries()
     assert "Phong" in it["n"] and "b" not in it
     assert "nero" in it["b, ."]

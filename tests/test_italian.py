@@ -32,7 +32,7 @@ SHARED = {
     "slide",              # Italian lecturers say "la slide" (the lecture's slide of materials, step 8)
     "Polished", "Brass",  # the slide's own row name, quoted as it is written there (step 8: «Polished Brass»)
     "all",                # Italian's elided "alla" before a vowel: «porta all'esploratore libero» (step 12)
-    "half",               # the lecture's term: il vettore «half-way» (H), as the slide writes it
+    "half", "way",        # the lecture's term: il vettore «half-way» (H), as the slide writes it (both its halves)
     "diff", "spec",       # the lecture's subscripts, as its slides write them: I_diff = I_luce diff · k_materiale diff, I_spec
 }
 

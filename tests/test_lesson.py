@@ -17,7 +17,7 @@ import pytest
 
 from conftest import drawer, assert_matches_golden
 from helpers import click_pixel, clicker_next, next_step, open_at, pixels, run_here, state
-from reference.paths import LESSON, LESSON_FILE, OUTPUT, SCENES, WEB
+from reference.paths import LESSON, LESSON_FILE, OUTPUT, PARAMS_FILE, SCENES, WEB
 from reference.lesson import check_lesson, format_lesson_error
 from reference.scene import load_scene
 
@@ -78,7 +78,12 @@ def test_pagedown_walks_the_whole_lesson(browser, page):
         assert page.locator("#lesson-caption").inner_text() == step["caption"]["it"]
         assert page.locator("#lesson-title").inner_text().startswith(f"{n}. ")
         first = page.locator("#lesson-controls [data-path]").evaluate_all("es => es.map((e) => e.dataset.path)")
+        lights = page.evaluate("window.lightingExplorer.scene.lights")
+        uses = json.loads(PARAMS_FILE.read_text())["contract"]["light_fields"]["applies_to"]
         for path in step["controls"]:
+            at = re.match(r"lights\.(\d+)\.(\w+)", path)
+            if at and at.group(2) in uses and lights[int(at.group(1))]["type"] not in uses[at.group(2)]:
+                continue                                  # a field the light's type does not use stays in the drawer
             assert any(p == path or p.startswith(path + ".") for p in first), (n, path, first)
         if step["panel"] == "materials":                  # the lecture's slide, over the view's left
             assert page.locator("#material-slide table").is_visible()
@@ -417,7 +422,8 @@ def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step
     covered = lit[..., 3] == 255
     assert lit[covered][:, :3].mean() > 0.5 * lit_point[covered].mean()      # lit, as under the bulb
     assert step_box.locator('select[data-path="lights.0.type"]').count() == 1  # still among the step's controls
-    assert step_box.locator('[data-path="lights.0.position.0"]').count() >= 1
+    assert step_box.locator('[data-path="lights.0.direction.0"]').count() >= 1   # its D in the step, now that its type uses one
+    assert step_box.locator('[data-path="lights.0.position.0"]').count() == 0    # and its position aside, in the drawer
 
 
 @pytest.mark.opens_page
@@ -866,7 +872,7 @@ def test_step_1_the_tennis_figure_takes_the_probed_pixels_angle(page):
     90°, receives 0 balls, said in the lecture's words (oggetto in ombra di se stesso)."""
     assert hook(page, "step") == 1
     figure = page.locator("#lesson-figure #tennis-figure svg")
-    readout = lambda: figure.locator("text").first.text_content()
+    readout = lambda: page.locator("#lesson-figure #tennis-figure .tennis-readout").inner_text()   # the page's text under it
     for name in ("N", "L"):                                     # the normal and the light, drawn and named
         assert figure.locator(f'[data-vector="{name}"] line').count() == 1
         assert figure.locator(f'text[data-label="{name}"]').text_content() == name
@@ -1082,7 +1088,7 @@ def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(o
         assert italic[own] in equation and italic[other] not in equation, (half, equation)
         assert italic[own] in values and italic[other] not in values, (half, values)
     caption = page.locator("#lesson-caption").inner_text()
-    assert "risultati simili" in caption and "metà" not in caption and "3,55" not in caption   # the votes first
+    assert "risultati simili" in caption and "metà" not in caption and "3.55" not in caption   # the votes first
     left, right = highlight_sizes(pixels(page))
     assert right > 2 * left, (left, right)
     page.locator("#blinn-match").check()                           # the view bar's "n × 4"
@@ -1094,7 +1100,7 @@ def test_step_6_each_half_has_its_formula_and_n_times_4_matches_the_highlights(o
     for _ in range(4):                                              # the two questions, each asked and answered
         page.keyboard.press("PageDown")
     card = caption + " " + page.locator("#lesson-reveals").inner_text()
-    assert "metà" in card and "3,55" in card and "4 volte" in card, card   # why, and n about 4 times larger
+    assert "metà" in card and "3.55" in card and "4 volte" in card, card   # why, and n about 4 times larger
 # ---------------------------------------------------------------------------------------------
 # Step 10: the physical 1/d^2 beside the lecture's min(1/(c1 + c2 d + c3 d^2), 1)
 
