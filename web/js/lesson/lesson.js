@@ -288,8 +288,10 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   function show() {
     const n = step();
     bar.hidden = !n;
-    $("#lesson-start").hidden = Boolean(n) || !count;
-    $("#lesson-start").textContent = left ? say(store.ui.lang, "lessonResume", { n: left }) : say(store.ui.lang, "lessonStart");
+    for (const b of document.querySelectorAll(".lesson-start")) {   // the top bar's, and the drawer's (a phone's bar has no room)
+      b.hidden = Boolean(n) || !count;
+      b.textContent = left ? say(store.ui.lang, "lessonResume", { n: left }) : say(store.ui.lang, "lessonStart");
+    }
     document.body.dataset.lessonPanel = (n && lesson.steps[n - 1].panel) || "";
     if (!n) return;
     const s = lesson.steps[n - 1], lang = store.ui.lang;
@@ -349,7 +351,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // The card's buttons (a click, a tap, Enter on them) go as the clicker does: the step's parts first.
   $("#lesson-prev").addEventListener("click", () => previousPart());
   $("#lesson-next").addEventListener("click", () => nextPart());
-  $("#lesson-start").addEventListener("click", () => goTo(left || 1));
+  for (const b of document.querySelectorAll(".lesson-start")) b.addEventListener("click", () => goTo(left || 1));
   $("#lesson-exit").addEventListener("click", () => store.set({ step: null }));
   // Left however it was (the button, a scene imported, a mesh opened, a scene link, a pitfall, undo):
   // the clicker and the drawer's button resume at the step it was left at.
