@@ -149,8 +149,11 @@ def test_on_a_phone_a_swipe_that_starts_on_a_slider_scrolls_and_moves_no_value(p
     page.wait_for_timeout(300)
     assert slider.evaluate("(e) => e.value") == value
     assert page.evaluate("() => [scrollY, ...[...document.querySelectorAll('*')].filter((e) => e.scrollTop > 0).map((e) => e.scrollTop)]") != where
+    slider.evaluate("(e) => e.scrollIntoView({ block: 'center' })")  # the swipe may have carried it
+    page.wait_for_timeout(200)                                 # under the sheet's sticky step bar
     b = slider.bounding_box()                                  # sideways: the slider moves
     x, y = b["x"] + b["width"] * 0.5, b["y"] + b["height"] / 2
+    assert page.evaluate("([x, y]) => document.elementFromPoint(x, y).matches('input[type=range]')", [x, y])
     touch("touchStart", [(x, y)])
     for i in range(1, 11):
         touch("touchMove", [(x + 8 * i, y)])
