@@ -6,6 +6,7 @@ comparison failed here, so it is no test; tests/test_bench.py checks the bench r
 import re
 
 from conftest import drawer
+from helpers import explorer_document
 from reference.paths import WEB
 
 
@@ -128,3 +129,41 @@ def test_the_panels_beside_the_view_follow_the_animation_paced_and_catch_up_when
     times = page.evaluate("window.probeShown")
     gaps = [b - a for a, b in zip(times, times[1:])]
     assert min(gaps) >= pace_ms() - 1, gaps        # ten times a second at most: the frames go to the view
+
+
+# Frames of a scripted cost fed to the page's own adaptive resolution (view/adaptive.js): `cost(scale)`
+# the time in ms of a frame drawn at that scale; the scale it draws at after each of `frames` frames,
+# as the frame does it (each sample learnt with the scale of the frame it measured).
+FED_COSTS = """async ([fixed, perPixels, frames]) => {
+  const a = await import('./js/view/adaptive.js');
+  const adaptive = a.createAdaptive({ enabled: () => true, onRest: () => {} });
+  const scales = [];
+  for (let i = 0; i < 6; i++) adaptive.learn(fixed + perPixels, 1);    // at rest, full resolution
+  for (let i = 0; i < frames; i++) {
+    adaptive.moved(true);                                            // a drag goes on
+    const k = adaptive.scale;
+    scales.push(k);
+    adaptive.learn(fixed + perPixels * k * k, k);
+  }
+  return { scales, budget: a.FRAME_BUDGET_MS };
+}"""
+
+
+def test_a_smaller_picture_that_saves_no_time_is_not_kept(browser):
+    """Software WebGL (SwiftShader here): a frame's time is mostly a fixed part that a smaller picture
+    does not save. The resolution went down at each frame to its least (the frame's time divided by
+    scale² read as a full frame ever dearer) and stayed there, blurred, no faster. Fed frames of a
+    fixed 40 ms and 2 ms of pixels, it tries a smaller size and goes back to the full one."""
+    got = explorer_document(browser).evaluate(FED_COSTS, [40.0, 2.0, 12])
+    assert min(got["scales"]) < 1                     # it tried
+    assert got["scales"][-3:] == [1, 1, 1], got       # and, saving nothing, kept the full picture
+
+
+def test_a_picture_bound_by_its_pixels_is_drawn_at_the_scale_that_fits_the_budget(browser):
+    """Pixels dear (the GPU's work grows with them): the scale settles where the frame fits the budget
+    and not far under it (a + b·scale² from two sizes, not the pixels alone)."""
+    fixed, per_pixels = 4.0, 60.0
+    got = explorer_document(browser).evaluate(FED_COSTS, [fixed, per_pixels, 20])
+    last = got["scales"][-1]
+    assert last < 1 and fixed + per_pixels * last * last <= got["budget"], got
+    assert fixed + per_pixels * (last + 0.1) ** 2 > got["budget"], got      # not needlessly small

@@ -9,55 +9,57 @@
 // drew in the last second.
 const SAMPLE_MS = 250, KEEP = 7, FPS_WINDOW_MS = 1000;
 
-// onSample(ms): each sample as it is taken (view/adaptive.js learns the resolution from it).
+// onSample(ms, tag): each sample as it is taken, with the tag its frame's begin(tag) was given (a GPU
+// query answers a frame or two later: view/adaptive.js learns the resolution from the frame measured).
 export function createFrameTimer(gl, onSample = () => {}) {
   const ext = gl.getExtension("EXT_disjoint_timer_query_webgl2");
   const method = ext ? "gpu" : "sync";
   const px = new Uint8Array(4);
   const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
   const samples = [], drawn = [];
-  let lastSample = -Infinity, t0 = 0, sampling = false, query = null, pending = null;
+  let lastSample = -Infinity, t0 = 0, sampling = false, query = null, pending = null, tag, pendingTag, syncTag;
 
   function collect() {             // a GPU query's answer, once it has one
     if (!pending || !gl.getQueryParameter(pending, gl.QUERY_RESULT_AVAILABLE)) return;
     const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
-    if (!disjoint) push(gl.getQueryParameter(pending, gl.QUERY_RESULT) / 1e6);
+    if (!disjoint) push(gl.getQueryParameter(pending, gl.QUERY_RESULT) / 1e6, pendingTag);
     gl.deleteQuery(pending);
     pending = null;
   }
 
-  function push(ms) {
+  function push(ms, measured) {
     samples.push(ms);
     if (samples.length > KEEP) samples.shift();
-    onSample(ms);
+    onSample(ms, measured);
   }
 
   return {
     method,
-    // Around the frame's GL commands.
-    begin() {
+    // Around the frame's GL commands; `frameTag` comes back with the frame's sample.
+    begin(frameTag) {
       const now = performance.now();
       drawn.push(now);
       while (drawn.length && drawn[0] < now - FPS_WINDOW_MS) drawn.shift();
       if (ext) {
         collect();
-        if (!pending) { query = gl.createQuery(); gl.beginQuery(ext.TIME_ELAPSED_EXT, query); }
+        if (!pending) { query = gl.createQuery(); gl.beginQuery(ext.TIME_ELAPSED_EXT, query); tag = frameTag; }
         return;
       }
       sampling = now - lastSample >= SAMPLE_MS;
       if (!sampling) return;
       sync();
+      syncTag = frameTag;
       t0 = performance.now();
     },
     end() {
       if (ext) {
-        if (query) { gl.endQuery(ext.TIME_ELAPSED_EXT); pending = query; query = null; }
+        if (query) { gl.endQuery(ext.TIME_ELAPSED_EXT); pending = query; pendingTag = tag; query = null; }
         return;
       }
       if (!sampling) return;
       sync();
       const t1 = performance.now();
-      push(t1 - t0);
+      push(t1 - t0, syncTag);
       lastSample = t1;
       sampling = false;
     },

@@ -68,7 +68,6 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   // not while a probe is kept (its numbers and its pixel are the full picture's) or where `adapt` is off.
   const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe,
     onRest: () => { store.catchUp(); if (last.reduced) request(); } });
-  let drawnScale = 1;
   // During a drag or the animation the panels beside the view follow at most every PACE_MS (store.js),
   // where `adapt` is on; they catch up when the pointer lets go or the animation stops.
   store.paceWhile(() => store.ui.adapt && (store.ui.playing || adaptive.dragging));
@@ -110,9 +109,9 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     const k = reducible ? adaptive.scale : 1;
     const [dw, dh] = k < 1 ? [Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k))] : [w, h];
     const drawn = k < 1 ? panels(store, dw, dh, wordsIn(store.ui.lang)) : list;
-    timer = timer || createFrameTimer(renderer.gl, (ms) => adaptive.learn(ms, drawnScale));
-    drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
-    timer.begin();
+    timer = timer || createFrameTimer(renderer.gl, (ms, measured) => adaptive.learn(ms, measured));
+    const drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
+    timer.begin(drawnScale);          // the sample, when it comes, is of this frame's scale
     if (k < 1) renderer.drawInto([dw, dh]);
     try {
       // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
