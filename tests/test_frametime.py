@@ -73,7 +73,8 @@ def orbit_drag(page, dx=90, steps=9):
 
 
 def test_a_drag_draws_at_a_lower_resolution_and_the_full_one_comes_back_at_rest(open_page):
-    page = open_page()                                   # 1280x720, in Italian: SwiftShader is over budget there
+    # four lights over a full-HD view, in Italian: over the budget in software (SwiftShader) however quiet the machine
+    page = open_page("?scene=scenes/several-lights.json", 1920, 1080)
     page.evaluate(WATCH_READOUT)
     orbit_drag(page)
     # at rest: the readout no longer says reduced, and the picture is a still frame's, pixel for pixel
