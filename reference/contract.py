@@ -35,6 +35,19 @@ PROBE_OUTPUTS = {name: i for i, name in enumerate(CONTRACT["probe_outputs"])}
 PITFALLS = {p["key"]: tuple(p["defines"]) for p in CONTRACT["pitfalls"]}
 
 
+def field_at(path):
+    """The scene field (params.json's "scene") a control's data-path names: "lights.0.direction.0" ->
+    the light's `direction` field (a list's index and a vector's component name no field of their own),
+    as web/js/scene/contract.js fieldAt finds it."""
+    spec = load_params()["scene"]
+    for part in path.split("."):
+        if spec["type"] == "list":
+            spec = spec["item"]
+        elif spec["type"] == "object":
+            spec = next(f for f in spec["fields"] if f["key"] == part)
+    return spec
+
+
 def glsl_name(*parts):
     """'LIGHT', 'blinn-phong' -> 'LIGHT_BLINN_PHONG'; 'PROBE_OUTPUT', 'I_ambient' -> 'PROBE_OUTPUT_I_AMBIENT'."""
     return "_".join(re.sub(r"[^0-9A-Za-z]+", "_", p).upper() for p in parts)

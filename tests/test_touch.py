@@ -2,14 +2,13 @@
 with no keyboard and no hover, one page load each for the module. What they met: the status line
 over the bottom panels, keyboard hints where there is no keyboard, a help with no gestures, a top
 bar of five rows, small spheres under a huge legend."""
-import json
 import re
 
 import numpy as np
 import pytest
 
 from helpers import pixels
-from reference.paths import PARAMS_FILE
+from reference.contract import field_at
 
 PHONE, TABLET = (390, 844), (820, 1180)
 
@@ -164,15 +163,9 @@ def test_on_a_phone_a_swipe_that_starts_on_a_slider_scrolls_and_moves_no_value(p
 
 
 def contract_step(path):
-    """The contract's step (params.json) of the field a control's data-path names ("lights.0.ambient.1"),
-    or None where the field has none (a colour: its slider is its intensity's)."""
-    spec = {"type": "object", "fields": json.loads(PARAMS_FILE.read_text())["scene"]["fields"]}
-    for part in path.split("."):
-        if spec["type"] == "list":
-            spec = spec["item"]
-        elif spec["type"] == "object":
-            spec = next(f for f in spec["fields"] if f["key"] == part)
-    return spec.get("step")
+    """The contract's step of the field a control's data-path names ("lights.0.ambient.1"), or None
+    where the field has none (a colour: its slider is its intensity's)."""
+    return field_at(path).get("step")
 
 
 def decimals(text):
