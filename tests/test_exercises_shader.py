@@ -148,6 +148,30 @@ def test_a_nan_gets_its_message_and_the_page_draws_again(shader_page):
     page.keyboard.press("d")
 
 
+# Code that is NaN at part of the surface only: per pixel where N.L < 0 (scene 1), and only at a
+# vertex right at the light, d = 0 (the scene lit per vertex).
+PARTIAL_NANS = [
+    ("diffuse", "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn sqrt(c) * sqrt(c);\n}"),
+    ("attenuation", "float attenuation(float d, vec3 c) {\nfloat q = c.x + c.y * d + c.z * d * d;\nreturn min(1.0, d / (d * q));\n}"),
+]
+
+
+@pytest.mark.parametrize("task,code", PARTIAL_NANS, ids=[t for t, _ in PARTIAL_NANS])
+def test_a_nan_names_a_pixel_where_the_table_shows_yours_nan_and_the_reference_not(shader_page, task, code):
+    """The pixel the NaN message names is one where the table under it (the probe at that pixel,
+    and for a scene lit per vertex the picture's colour there) shows NaN in yours, a number in the reference's."""
+    page = shader_page
+    page.select_option("#shader-task", task)
+    type_code(page, code)
+    verdict, text, _ = check(page)
+    assert verdict == "nan", text
+    xy = text.split("pixel (")[1].split(")")[0]
+    assert page.text_content("#shader-terms caption") == f"Al pixel ({xy}), termine per termine"
+    rows = page.eval_on_selector_all("#shader-terms tr", "rs => rs.map(r => [...r.cells].map(c => c.textContent))")
+    assert any("NaN" in yours and "NaN" not in ref for _, yours, ref in rows[1:]), rows
+    assert not any("NaN" in ref for _, _, ref in rows[1:]), rows
+
+
 def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
     page = shader_page
     before = pixels(page)

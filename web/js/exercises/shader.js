@@ -336,19 +336,21 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
 
   // The 8-bit value the page would show of one channel: NaN stays NaN.
   const byte = (v) => (Number.isNaN(v) ? NaN : Math.round(255 * Math.min(Math.max(v, 0), 1)));
-  // Per pixel, the largest difference of the RGB channels in 1/255 (a NaN against a number: 255).
+  // Per pixel, the largest difference of the RGB channels in 1/255 (a NaN against a number: 255);
+  // nan: the pixels where yours is NaN and the reference's a number (a NaN in both is no difference).
   function difference(a, b) {
     const n = a.length / 4, diff = new Float32Array(n);
-    let nan = false;
+    const nan = [];
     for (let p = 0; p < n; p++) {
-      let d = 0;
+      let d = 0, mineOnly = false;
       for (let c = 0; c < 3; c++) {
         const x = byte(a[4 * p + c]), y = byte(b[4 * p + c]);
-        if (Number.isNaN(x)) nan = true;
         if (Number.isNaN(x) && Number.isNaN(y)) continue;
+        if (Number.isNaN(x)) mineOnly = true;
         d = Math.max(d, Number.isNaN(x) || Number.isNaN(y) ? 255 : Math.abs(x - y));
       }
       diff[p] = d;
+      if (mineOnly) nan.push(p);
     }
     return { diff, nan };
   }
@@ -390,30 +392,53 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
       if (stopped >= 0) return { verdict: "loop", sceneIndex: stopped };
       const ref = draw(projectFunction(frame.renderer.files["lighting.glsl"], task), []);
       let worst = { d: -1 };
-      let nan = false;
-      ref.images.forEach((img, s) => {
-        const { diff, nan: n } = difference(mine.images[s], img);
-        nan = nan || n;
-        diff.forEach((d, p) => { if (d > worst.d) worst = { d, s, p, diff }; });
-      });
+      const diffs = ref.images.map((img, s) => difference(mine.images[s], img));
+      diffs.forEach(({ diff }, s) => diff.forEach((d, p) => { if (d > worst.d) worst = { d, s, p, diff }; }));
+      const nan = diffs.some((x) => x.nan.length > 0);
       if (worst.d <= 1 && !nan) return { verdict: "pass" };
+      if (nan) worst = nanPixel(list, size, diffs, mine) || worst;
       let pitfall = null;
       for (const [key, text] of Object.entries(task.pitfalls)) {
         const it = draw(text, taskDefines());
         if (!same(it.images, ref.images) && same(it.images, mine.images)) { pitfall = key; break; }
       }
-      // The worst pixel, y from the top (readPixels gives the bottom row first).
+      // The worst pixel (or the NaN named), y from the top (readPixels gives the bottom row first).
       const px = worst.p % size, py = size - 1 - Math.floor(worst.p / size);
       const { scene } = list[worst.s];
       const key = meshes.ensure(frame.renderer, scene);
-      const probes = [mine.renderer.probe(scene, key, size, size, px, py, taskDefines()),
+      const probes = [worst.probe || mine.renderer.probe(scene, key, size, size, px, py, taskDefines()),
         ref.renderer.probe(scene, key, size, size, px, py, [])];
+      // Lit per vertex, the picture's colour is the vertices' interpolated, not the probe's (at the pixel).
+      const atVertex = scene.shading === "vertex";
+      const drawn = atVertex ? [mine.images[worst.s], ref.images[worst.s]].map((img) => Array.from(img.slice(4 * worst.p, 4 * worst.p + 3))) : null;
       return { verdict: nan ? "nan" : "miss", worst: worst.d, scene: list[worst.s].name, sceneIndex: worst.s, px, py, size,
-        images: [mine.images[worst.s], ref.images[worst.s]], diff: worst.diff, pitfall, probes };
+        images: [mine.images[worst.s], ref.images[worst.s]], diff: worst.diff, pitfall, probes, atVertex, drawn };
     } finally {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       if (!gl.isContextLost()) { target.free(); made.forEach(dropPrograms); }
     }
+  }
+
+  // The NaN to name: a pixel where yours is NaN and the reference's a number, and where the probe
+  // (the equation at that pixel) shows the NaN too. Scenes lit per pixel first: there the probe
+  // computes what drew the pixel; lit per vertex, the NaN comes from a vertex and may not be at the pixel.
+  const PROBES_PER_SCENE = 8;
+  function nanPixel(list, size, diffs, mine) {
+    const perVertex = (s) => (list[s].scene.shading === "vertex" ? 1 : 0);
+    const order = diffs.map((_, s) => s).filter((s) => diffs[s].nan.length > 0).sort((a, b) => perVertex(a) - perVertex(b));
+    if (!order.length) return null;
+    const hasNaN = (pr) => pr && (pr.colour.some(Number.isNaN) || pr.lights.some((t) => TERM_ROWS.some(([k]) => Number.isNaN(t[k]))));
+    for (const s of order) {
+      const { nan } = diffs[s], { scene } = list[s];
+      const key = meshes.ensure(frame.renderer, scene);
+      for (let k = 0; k < Math.min(PROBES_PER_SCENE, nan.length); k++) {
+        const p = nan[Math.floor((k * nan.length) / Math.min(PROBES_PER_SCENE, nan.length))];
+        const probe = mine.renderer.probe(scene, key, size, size, p % size, size - 1 - Math.floor(p / size), taskDefines());
+        if (hasNaN(probe)) return { d: diffs[s].diff[p], s, p, diff: diffs[s].diff, probe };
+      }
+    }
+    const s = order[0];
+    return { d: diffs[s].diff[diffs[s].nan[0]], s, p: diffs[s].nan[0], diff: diffs[s].diff };
   }
 
   function show(result) {
@@ -431,7 +456,7 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
       lost: () => say(l, "shaderCheck.lost"),
       loop: () => say(l, "shaderCheck.loop", { scene: r.sceneIndex + 1, limit: LOOP_LIMIT }),
       error: () => say(l, "shaderCheck.error", { error: r.error }),
-      nan: () => say(l, "shaderCheck.nan", { scene: r.sceneIndex + 1, x: r.px, y: r.py }),
+      nan: () => say(l, r.atVertex ? "shaderCheck.nanVertex" : "shaderCheck.nan", { scene: r.sceneIndex + 1, x: r.px, y: r.py }),
       miss: () => say(l, "shaderCheck.miss", { worst: r.worst, scene: r.sceneIndex + 1, x: r.px, y: r.py }),
     };
     ui.verdict.textContent = verdicts[r.verdict]();
@@ -465,7 +490,9 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
     const colour = (c) => c.map(fmt).join(", ");
     ui.terms.append(el("tr", { className: "off" }, el("th", { scope: "row", textContent: say(l, "shaderCheck.colour") }),
       el("td", { textContent: colour(mine.colour) }), el("td", { textContent: colour(ref.colour) })));
-    if (!told && !r.pitfall) ui.hint.textContent = say(l, "shaderCheck.colourOnly");
+    if (r.drawn) ui.terms.append(el("tr", { className: "off" }, el("th", { scope: "row", textContent: say(l, "shaderCheck.drawn") }),
+      el("td", { textContent: colour(r.drawn[0]) }), el("td", { textContent: colour(r.drawn[1]) })));
+    if (!told && !r.pitfall && !r.atVertex) ui.hint.textContent = say(l, "shaderCheck.colourOnly");
   }
 
   // Yours | the project's | where they differ (black: within 1/255; red, brighter the larger, to 32/255).
