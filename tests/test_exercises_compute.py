@@ -1,11 +1,12 @@
 """Compute the pixel (issue 19 §3, web/js/exercises/compute.js): the exercise shows a probed pixel's
 N, L, V (3 decimals), its light and material; the student types N·L, the diffuse and specular terms
-and the 8-bit colour through the keyboard, and each is held to the shader's own number. Here the
+and the 8-bit colour through the keyboard, and each is held to what the shown numbers give. Here the
 answers are computed by hand, in float64, from the numbers the page shows (never from the page's
 own checking), then typed: right, then with each of the lecture's mistakes, each getting its step
 named. The seed in a link gives the same exercise in a fresh page. One page load for most of it."""
 import json
 import math
+import re
 
 import pytest
 
@@ -136,6 +137,34 @@ def test_the_shown_numbers_are_the_probes_and_a_hand_calculation_passes(compute_
         verdict, mistake, words = answer(page, step, typed(step, right[step]))
         assert (verdict, mistake) == ("right", ""), (step, words)
         assert words.startswith(WORDS["it"]["compute.right"].split("{")[0]), words
+
+
+def shown_vectors(page):
+    """N, L, V as the page shows them to the student (its text), parsed back."""
+    text = page.locator(".compute-given").text_content()
+    got = {k: re.search(rf"(?<![A-Za-z]){k}=\(([^)]*)\)", text) for k in "NLV"}
+    return {k: [float(c) for c in m.group(1).split(",")] for k, m in got.items()}
+
+
+def test_the_shown_answer_is_the_one_computed_from_the_shown_numbers(compute_page):
+    """For several pixels: the answer "show" gives, and the one a right verdict names, are what a
+    hand computes in float64 from the numbers shown (to 3 decimals), so a student who computes from
+    them is never told another number."""
+    page = compute_page
+    for _ in range(8):
+        ex, scene = exercise(page)
+        right, _ = by_hand({"shown": shown_vectors(page)}, scene)
+        page.click("#compute-show")
+        text = page.text_content("#compute-solution")
+        ndotl = float(re.search(r"N·L = (-?[\d.]+)", text).group(1))
+        diffuse, specular, colour = ([float(c) for c in v.split(",")] for v in re.findall(r"\(([^)]*)\)", text))
+        assert abs(ndotl - right["ndotl"][0]) <= 0.0005 + 1e-9, (text, right)
+        for got, want in ((diffuse, right["diffuse"]), (specular, right["specular"])):
+            assert max(abs(a - b) for a, b in zip(got, want)) <= 0.0005 + 1e-9, (text, right)
+        assert colour == right["colour"], (text, right)
+        verdict, _, words = answer(page, "ndotl", [f"{right['ndotl'][0]:.3f}"])
+        assert verdict == "right" and f"{round(right['ndotl'][0], 3):g}" in words, words
+        new_pixel(page)
 
 
 @pytest.mark.parametrize("wanted", [

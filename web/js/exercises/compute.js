@@ -5,8 +5,8 @@
 // probe's panel is hidden while this is open: style.css); the student types, step by step,
 // N·L, the diffuse term I_d k_d max(N·L, 0), the specular term I_s k_s max(R·V, 0)^n (Phong) or
 // I_s k_s max(N·H, 0)^n (Blinn-Phong), then the 8-bit colour round(255 min(sum, 1)).
-// Each answer is held to the shader's number within what a hand calculation from the shown
-// numbers can reach (tolerances() below says how); a wrong one that is one of the lecture's
+// Each answer is computed from the shown numbers (float64: what a hand gets from them) and held to
+// it within tolerances() below (the shown N, L, V are the shader's own, rounded); a wrong one that is one of the lecture's
 // mistakes (the max forgotten, R instead of H, the exponent, the ambient, the 255, the clamp)
 // gets that step named. Built with the DOM: nothing is inserted as HTML.
 import { say, valueWords } from "../ui/i18n.js";
@@ -86,7 +86,7 @@ function byHand({ N, L, V }, scene) {
   const sum = (...terms) => [0, 1, 2].map((i) => terms.reduce((s, t) => s + t[i], m.emission[i]));
   const eight = (v) => v.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1)));
   const total = sum(ambient, diffuse, specular);
-  return { NL, NV, R, H, LV: lengthLV, D, n, phong, Id, Is, raise, total,
+  return { NL, NV, R, H, LV: lengthLV, D, n, phong, Id, Is, raise, diffuse, specular, total, eight: eight(total),
     mistakes: {
       ndotl: { lReversed: -NL, nv: NV },
       diffuse: { noMax: NL < 0 ? Id.map((c) => c * NL) : null, noCos: Id },
@@ -174,9 +174,9 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     const light = found.lights[0];
     const shown = { N: found.N.map(round3), L: light.L.map(round3), V: found.V.map(round3) };
     const hand = byHand(shown, scene);
-    const eight = found.colour.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1)));
+    // the answers are computed from the numbers shown (float64), so a hand that uses them gets them
     ex = { seed, try: tried, scene, pixel, shown, hand, tol: tolerances(shown, hand),
-      answers: { ndotl: light.NdotL, diffuse: light.I_diffuse, specular: light.I_specular, colour: eight, clamped: found.colour } };
+      answers: { ndotl: hand.NL, diffuse: hand.diffuse, specular: hand.specular, colour: hand.eight } };
     for (const s of STEPS) delete verdicts[s];
   }
 
