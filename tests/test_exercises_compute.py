@@ -271,3 +271,32 @@ def test_a_new_pixel_keeps_the_lecturers_seed_and_the_match_score(compute_page, 
     fresh.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
     again = hook(fresh, "exercises.compute.exercise")
     assert {k: again[k] for k in ("seed", "try", "pixel", "shown")} == {k: first[k] for k in ("seed", "try", "pixel", "shown")}
+
+
+TAB_BOXES = """() => [...document.querySelectorAll('#exercise-tabs button')].map((b) => {
+  const r = b.getBoundingClientRect(), at = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+  return {top: r.top, left: r.left, right: r.right, height: r.height, seen: b.contains(at), panelRight: document.querySelector('#exercise').getBoundingClientRect().right,
+          closeHeight: document.querySelector('#exercise-close').getBoundingClientRect().height};
+})"""
+
+
+@pytest.mark.parametrize("size", [(1366, 768), (1280, 720), (390, 844)], ids=lambda s: f"{s[0]}x{s[1]}")
+def test_the_exercise_tabs_sit_on_one_row_on_a_laptop_and_in_reach_on_a_phone(compute_page, size):
+    """The three tabs (each name whole, on one line as the close button's) on one row at 1366x768
+    and 1280x720, inside their panel; on a phone each in the screen and uncovered (wrapped if need be)."""
+    page = compute_page
+    before = page.viewport_size
+    page.set_viewport_size({"width": size[0], "height": size[1]})
+    try:
+        page.wait_for_timeout(300)
+        page.locator("#exercise-tabs").scroll_into_view_if_needed()
+        tabs = page.evaluate(TAB_BOXES)
+        assert all(abs(t["height"] - t["closeHeight"]) < 1 for t in tabs), tabs          # one line each
+        assert all(t["seen"] for t in tabs), tabs                                         # nothing over them
+        if size[0] >= 1280:
+            assert len({round(t["top"]) for t in tabs}) == 1, tabs                       # one row
+            assert all(t["right"] <= t["panelRight"] for t in tabs), tabs
+        else:
+            assert all(t["left"] >= 0 and t["right"] <= size[0] for t in tabs), tabs
+    finally:
+        page.set_viewport_size(before)
