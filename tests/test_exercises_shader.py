@@ -170,6 +170,11 @@ def test_a_nan_names_a_pixel_where_the_table_shows_yours_nan_and_the_reference_n
     rows = page.eval_on_selector_all("#shader-terms tr", "rs => rs.map(r => [...r.cells].map(c => c.textContent))")
     assert any("NaN" in yours and "NaN" not in ref for _, yours, ref in rows[1:]), rows
     assert not any("NaN" in ref for _, _, ref in rows[1:]), rows
+    # the picture of yours shows that pixel as a NaN (magenta), and its note says what magenta is
+    x, y = (int(c) for c in xy.split(","))
+    rgb = page.evaluate(f"Array.from(document.querySelector('#shader-diff').getContext('2d').getImageData({x}, {y}, 1, 1).data.slice(0, 3))")
+    assert rgb == [255, 0, 255], rgb
+    assert "magenta i NaN" in page.text_content("#shader-diff-note")
 
 
 def test_a_long_loop_gets_its_message_and_the_page_draws_again(shader_page):
