@@ -456,7 +456,8 @@ export function createShaderExercise({ store, frame, meshes, canvas, box }) {
       lost: () => say(l, "shaderCheck.lost"),
       loop: () => say(l, "shaderCheck.loop", { scene: r.sceneIndex + 1, limit: LOOP_LIMIT }),
       error: () => say(l, "shaderCheck.error", { error: r.error }),
-      nan: () => say(l, r.atVertex ? "shaderCheck.nanVertex" : "shaderCheck.nan", { scene: r.sceneIndex + 1, x: r.px, y: r.py }),
+      nan: () => (r.atVertex ? say(l, "shaderCheck.nanVertex", { scene: r.sceneIndex + 1, x: r.px, y: r.py })
+        : say(l, "shaderCheck.nan", { scene: r.sceneIndex + 1, x: r.px, y: r.py })),
       miss: () => say(l, "shaderCheck.miss", { worst: r.worst, scene: r.sceneIndex + 1, x: r.px, y: r.py }),
     };
     ui.verdict.textContent = verdicts[r.verdict]();
