@@ -1,11 +1,12 @@
 """Compute the pixel (issue 19 §3, web/js/exercises/compute.js): the exercise shows a probed pixel's
 N, L, V (3 decimals), its light and material; the student types N·L, the diffuse and specular terms
-and the 8-bit colour through the keyboard, and each is held to the shader's own number. Here the
+and the 8-bit colour through the keyboard, and each is held to what the shown numbers give. Here the
 answers are computed by hand, in float64, from the numbers the page shows (never from the page's
 own checking), then typed: right, then with each of the lecture's mistakes, each getting its step
 named. The seed in a link gives the same exercise in a fresh page. One page load for most of it."""
 import json
 import math
+import re
 
 import pytest
 
@@ -138,6 +139,34 @@ def test_the_shown_numbers_are_the_probes_and_a_hand_calculation_passes(compute_
         assert words.startswith(WORDS["it"]["compute.right"].split("{")[0]), words
 
 
+def shown_vectors(page):
+    """N, L, V as the page shows them to the student (its text), parsed back."""
+    text = page.locator(".compute-given").text_content()
+    got = {k: re.search(rf"(?<![A-Za-z]){k}=\(([^)]*)\)", text) for k in "NLV"}
+    return {k: [float(c) for c in m.group(1).split(",")] for k, m in got.items()}
+
+
+def test_the_shown_answer_is_the_one_computed_from_the_shown_numbers(compute_page):
+    """For several pixels: the answer "show" gives, and the one a right verdict names, are what a
+    hand computes in float64 from the numbers shown (to 3 decimals), so a student who computes from
+    them is never told another number."""
+    page = compute_page
+    for _ in range(8):
+        ex, scene = exercise(page)
+        right, _ = by_hand({"shown": shown_vectors(page)}, scene)
+        page.click("#compute-show")
+        text = page.text_content("#compute-solution")
+        ndotl = float(re.search(r"N·L = (-?[\d.]+)", text).group(1))
+        diffuse, specular, colour = ([float(c) for c in v.split(",")] for v in re.findall(r"\(([^)]*)\)", text))
+        assert abs(ndotl - right["ndotl"][0]) <= 0.0005 + 1e-9, (text, right)
+        for got, want in ((diffuse, right["diffuse"]), (specular, right["specular"])):
+            assert max(abs(a - b) for a, b in zip(got, want)) <= 0.0005 + 1e-9, (text, right)
+        assert colour == right["colour"], (text, right)
+        verdict, _, words = answer(page, "ndotl", [f"{right['ndotl'][0]:.3f}"])
+        assert verdict == "right" and f"{round(right['ndotl'][0], 3):g}" in words, words
+        new_pixel(page)
+
+
 @pytest.mark.parametrize("wanted", [
     [("ndotl", "lReversed"), ("ndotl", "nv"), ("diffuse", "noCos")],
     [("diffuse", "noMax")],
@@ -242,3 +271,32 @@ def test_a_new_pixel_keeps_the_lecturers_seed_and_the_match_score(compute_page, 
     fresh.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
     again = hook(fresh, "exercises.compute.exercise")
     assert {k: again[k] for k in ("seed", "try", "pixel", "shown")} == {k: first[k] for k in ("seed", "try", "pixel", "shown")}
+
+
+TAB_BOXES = """() => [...document.querySelectorAll('#exercise-tabs button')].map((b) => {
+  const r = b.getBoundingClientRect(), at = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+  return {top: r.top, left: r.left, right: r.right, height: r.height, seen: b.contains(at), panelRight: document.querySelector('#exercise').getBoundingClientRect().right,
+          closeHeight: document.querySelector('#exercise-close').getBoundingClientRect().height};
+})"""
+
+
+@pytest.mark.parametrize("size", [(1366, 768), (1280, 720), (390, 844)], ids=lambda s: f"{s[0]}x{s[1]}")
+def test_the_exercise_tabs_sit_on_one_row_on_a_laptop_and_in_reach_on_a_phone(compute_page, size):
+    """The three tabs (each name whole, on one line as the close button's) on one row at 1366x768
+    and 1280x720, inside their panel; on a phone each in the screen and uncovered (wrapped if need be)."""
+    page = compute_page
+    before = page.viewport_size
+    page.set_viewport_size({"width": size[0], "height": size[1]})
+    try:
+        page.wait_for_timeout(300)
+        page.locator("#exercise-tabs").scroll_into_view_if_needed()
+        tabs = page.evaluate(TAB_BOXES)
+        assert all(abs(t["height"] - t["closeHeight"]) < 1 for t in tabs), tabs          # one line each
+        assert all(t["seen"] for t in tabs), tabs                                         # nothing over them
+        if size[0] >= 1280:
+            assert len({round(t["top"]) for t in tabs}) == 1, tabs                       # one row
+            assert all(t["right"] <= t["panelRight"] for t in tabs), tabs
+        else:
+            assert all(t["left"] >= 0 and t["right"] <= size[0] for t in tabs), tabs
+    finally:
+        page.set_viewport_size(before)
