@@ -117,7 +117,9 @@ def test_a_syntax_error_is_shown_on_the_students_own_line(shader_page):
     page = shader_page
     page.select_option("#shader-task", "diffuse")
     type_code(page, "float diffuseFactor(vec3 N, vec3 L) {\nfloat c = dot(N, L);\nreturn max(c 0.0);\n}")
-    page.wait_for_selector("#shader-errors li")
+    # the page compiles as it is typed: the list is the whole text's once it names line 3 (under load
+    # a compile of the text half typed showed its own error first)
+    page.wait_for_function("(document.querySelector('#shader-errors li') || {}).textContent?.startsWith('riga 3:')")
     errors = page.locator("#shader-errors li").all_text_contents()
     assert errors and errors[0].startswith("riga 3:"), errors
     assert "sintassi" in errors[0], errors
