@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from conftest import drawer
-from helpers import after_frames, clicker_next
+from helpers import after_frames, clicker_next, hook
 from reference.paths import LESSON_FILE, ROOT
 
 MEASURE = (Path(__file__).parent / "js" / "measure-layout.js").read_text(encoding="utf-8")
@@ -57,6 +57,53 @@ def step_measure(page):
     return m
 
 
+WALKS = {}   # key -> (records, what the walk raised or None): one walk of the lesson read by several tests
+
+
+def shared_walk(key, walk):
+    """walk(records) once per key for the module: the tests that look at the same walk (the same
+    page, size, language, text size and keys pressed) read its records, each asserting its own on
+    them in its own order; what the walk raised is raised in each of them after its records."""
+    if key not in WALKS:
+        records = []
+        try:
+            walk(records)
+            WALKS[key] = (records, None)
+        except Exception as e:                   # an assertion of the walk's own (open_lesson's), a step not left
+            WALKS[key] = (records, e)
+    return WALKS[key]
+
+
+def layout_at_arrival(page):
+    """What test_every_step_keeps_the_whole_view_in_sight reads of a step just arrived at, once
+    it is laid out: a stage that changed size resizes the view a frame or two later (step 8)."""
+    return {"step": hook(page, "step"), "measure": step_measure(page),
+            "caption": page.locator("#lesson-caption").inner_text()}
+
+
+def lesson_walk(browser, width, height, lang, large):
+    """open_lesson's page walked by the clicker through every step (test_every_step_keeps_the_whole_view_in_sight
+    and test_each_step_shows_its_own_plot): at each step's arrival the plots in its figure, then,
+    4 frames later, its layout; after the last step the console's errors, then the lesson left and
+    the side column's plots. Records: [{plots, physical, layout}, ..., {errors}, {back}]."""
+    def walk(out):
+        page = open_lesson(browser, width, height, lang, large)
+        for n in range(1, len(STEPS) + 1):
+            at = {"plots": figure_plots(page)}
+            if n == 10:
+                at["physical"] = page.locator("#lesson-figure [data-plot=attenuation] path.series.physical").count()
+            after_frames(page, 4)
+            at["layout"] = layout_at_arrival(page)
+            out.append(at)
+            if n < len(STEPS):
+                clicker_next(page)                # a step's parts first
+        out.append({"errors": list(browser.console_errors)})
+        page.click("#lesson-exit")
+        side = page.locator(".side .plots #plots-figures [data-plot]")
+        out.append({"back": (side.count(), [side.nth(i).is_visible() for i in range(3)])})
+    return shared_walk(("lesson", width, height, lang, large), walk)
+
+
 @pytest.mark.parametrize("width, height, large, lang", [
     (1280, 720, False, "it"), (1280, 720, False, "en"), (1280, 720, True, "it"), (1280, 720, True, "en"),
     (1920, 1080, False, "it"), (1920, 1080, True, "it")])
@@ -64,13 +111,19 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
     """Defect 1: the caption above the view pushed the canvas ~200 px below a 720-px screen.
     The title, caption and nav buttons are inside the viewport itself (atop the side column, with
     no scrolling), in every step."""
-    page = open_lesson(browser, width, height, lang, large)
+    if lang == "it" and (width, height, large) in CARD_WALKS:    # the same walk as the card's test's Italian one
+        records, raised = card_walk(browser, width, height, large)
+        layouts = [r["layout"] for r in records if "layout" in r]
+        errors = next((r["errors_it"] for r in records if "errors_it" in r), None)
+    else:
+        records, raised = lesson_walk(browser, width, height, lang, large)
+        layouts = [r["layout"] for r in records if "layout" in r]
+        errors = next((r["errors"] for r in records if "errors" in r), None)
     key = f"{width}x{height} {'large' if large else 'normal'} {lang}"
     SHARES[key] = {}
-    for n in range(1, len(STEPS) + 1):
-        after_frames(page, 4)   # the step laid out: a stage that changed size resizes the view a frame or two later (step 8)
-        assert page.evaluate("window.lightingExplorer.step") == n
-        m = step_measure(page)
+    for n, at in zip(range(1, len(STEPS) + 1), layouts):
+        assert at["step"] == n
+        m = at["measure"]
         SHARES[key][n] = round(m["share"], 4)
         assert m["inside"], (n, m["view"])
         assert m["share"] >= 0.70, (n, m["share"])
@@ -78,10 +131,10 @@ def test_every_step_keeps_the_whole_view_in_sight(browser, width, height, large,
         assert m["docScroll"] == [width, height], (n, m["docScroll"])
         assert m["inSide"] and m["title"] and all(m["nav"]), (n, m)
         assert m["caption"], (n, "the caption runs past the foot of the screen")   # in large text too
-        assert page.locator("#lesson-caption").inner_text() == STEPS[n - 1]["caption"][lang]
-        if n < len(STEPS):
-            clicker_next(page)                    # a step's parts first
-    assert browser.console_errors == []
+        assert at["caption"] == STEPS[n - 1]["caption"][lang]
+    if raised:
+        raise raised
+    assert len(layouts) == len(STEPS) and errors == []
     OUTPUT.mkdir(exist_ok=True)
     (OUTPUT / "layout-shares-lesson.json").write_text(json.dumps({"shares": SHARES}, indent=1, sort_keys=True))
 
@@ -113,25 +166,25 @@ def figure_plots(page):
 def test_each_step_shows_its_own_plot(browser, lang):
     """Defect 2: steps 5, 10 and 11 all showed the whole plots box (the wrong plot, or titles
     alone). Each shows exactly its own plot, with its curve, in sight; and the plots go back."""
-    page = open_lesson(browser, 1280, 720, lang, False)
+    records, raised = lesson_walk(browser, 1280, 720, lang, False)   # test_every_step_keeps_the_whole_view_in_sight's walk
     want = {5: "lobe", 10: "attenuation", 11: "spot"}
-    for n in range(1, 13):
-        plots = figure_plots(page)
+    for n, at in zip(range(1, 13), [r for r in records if "plots" in r]):
+        plots = at["plots"]
         if n in want:
             assert len(plots) == 1, (n, plots)
             title, points, inside = plots[0]
             assert title.startswith(PLOT_TITLES[want[n]][lang]), (n, title)
             assert points > 20 and inside, (n, plots)
             if n == 10:                                  # the lecture's curve and the physical 1/d^2
-                assert page.locator("#lesson-figure [data-plot=attenuation] path.series.physical").count() == 1
+                assert at["physical"] == 1
         else:
             assert plots == [], (n, plots)
-        if n < 12:
-            clicker_next(page)
+    if raised:
+        raise raised
     # back in the side column after the lesson, all three (step 12's point light: its note in the spot's place)
-    page.click("#lesson-exit")
-    assert page.locator(".side .plots #plots-figures [data-plot]").count() == 3
-    assert all(page.locator(".side .plots #plots-figures [data-plot]").nth(i).is_visible() for i in range(3))
+    count, visible = records[-1]["back"]
+    assert count == 3
+    assert all(visible)
 
 
 LEGEND_ON_CURVES = """(plot) => {
@@ -521,53 +574,95 @@ def test_step_1s_figure_text_is_readable_from_the_back_of_the_room(open_page):
     assert wrong == [], "\n".join(map(str, wrong))
 
 
-@pytest.mark.opens_page
+CARD_WALKS = {(1280, 720, True), (1920, 1080, False), (1920, 1080, True)}   # test_every_step_keeps_the_whole_view_in_sight's too
+
+
+def card_walk(browser, width, height, large):
+    """The page opened at width x height, walked by PageDown through every step, at each of its
+    parts, in Italian then in English (the `l` key, Home), in normal or large text (the `g` key), as
+    test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling walks it; at each part, 2
+    frames after it shows: the side column's scroll, CARD_PARTS, the first of the step's own
+    controls and the step's plot (UNCOVERED). In Italian, at each step's arrival, 2 frames later
+    (4 in all), the layout test_every_step_keeps_the_whole_view_in_sight reads, and the console's
+    errors after the last step's. Records: [{lang, n, step, parts: [{...}], after}, {errors_it}, ...
+    {errors}], the last the console's errors over the whole walk (open_page's check)."""
+    def walk(out):
+        page = browser.page
+        page.set_viewport_size({"width": width, "height": height})
+        browser.console_errors.clear()
+        page.goto("about:blank")                  # a new document, as open_page opens it
+        page.goto(browser.url + "index.html")
+        page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+        page.locator("#view").focus()
+        for lang in ("it", "en"):
+            if page.evaluate("window.lightingExplorer.ui.lang") != lang:
+                page.keyboard.press("l")
+            if page.evaluate("document.body.classList.contains('large')") != large:
+                page.keyboard.press("g")
+                page.wait_for_timeout(100)        # as open_lesson waits after it
+            page.keyboard.press("Home")
+            for n in range(1, len(STEPS) + 1):
+                step = STEPS[n - 1]
+                plot = f"#lesson-figure [data-plot={step['panel']}]" if step.get("panel") in PLOTS else None
+                at = {"lang": lang, "n": n, "step": hook(page, "step"), "parts": []}
+                out.append(at)
+                for part in range(20):                       # its arrival, then each of its parts
+                    after_frames(page)
+                    seen = {"scrollTop": page.evaluate("document.querySelector('.side').scrollTop"),
+                            "card": page.evaluate(CARD_PARTS)}
+                    if step["controls"]:
+                        seen["control"] = page.evaluate(UNCOVERED, "#lesson-controls :is(input, select)")
+                    if plot:
+                        seen["plot"] = page.evaluate(UNCOVERED, plot)
+                    at["parts"].append(seen)
+                    if part == 0 and lang == "it":
+                        after_frames(page)
+                        at["layout"] = layout_at_arrival(page)
+                        if n == len(STEPS):
+                            out.append({"errors_it": list(browser.console_errors)})
+                    page.keyboard.press("PageDown")
+                    if page.locator("#summary").is_visible():   # past the last step's last part: the summary
+                        page.keyboard.press("Escape")
+                        break
+                    if hook(page, "step") != n:
+                        break
+                at["after"] = hook(page, "step")
+        out.append({"errors": list(browser.console_errors)})
+    return shared_walk(("card", width, height, large), walk)
+
+
 @pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1280, 720, True),
                                                   (1920, 1080, False), (1920, 1080, True)],
                          ids=["1280x720", "1280x720-large", "1920x1080", "1920x1080-large"])
-def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser, open_page, width, height, large):
+def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser, width, height, large):
     """Every step, at each of its parts (PageDown), in both languages (the `l` key) and in normal and
     large text (the `g` key): the first of the step's own controls and the step's plot are on the
     screen with nothing over their centres, the side column not scrolled; nothing of the card runs
-    out of it sideways (a number box shows its whole value); the question is not under the status line."""
-    page = open_page("", width, height)
-    page.locator("#view").focus()
+    out of it sideways (a number box shows its whole value); the question is not under the status line.
+    (One walk per size, card_walk's, which test_every_step_keeps_the_whole_view_in_sight reads too.)"""
+    records, raised = card_walk(browser, width, height, large)
     wrong = []
-    for lang in ("it", "en"):
-        if page.evaluate("window.lightingExplorer.ui.lang") != lang:
-            page.keyboard.press("l")
-        if page.evaluate("document.body.classList.contains('large')") != large:
-            page.keyboard.press("g")
-        page.keyboard.press("Home")
-        for n in range(1, len(STEPS) + 1):
-            assert page.evaluate("window.lightingExplorer.step") == n
-            step = STEPS[n - 1]
-            plot = f"#lesson-figure [data-plot={step['panel']}]" if step.get("panel") in PLOTS else None
-            for part in range(20):                       # its arrival, then each of its parts
-                after_frames(page)
-                where = (lang, "large" if large else "normal", n, part)
-                assert page.evaluate("document.querySelector('.side').scrollTop") == 0, where
-                m = page.evaluate(CARD_PARTS)
-                if step["controls"]:
-                    seen = page.evaluate(UNCOVERED, "#lesson-controls :is(input, select)")
-                    if not (seen["on"] and seen["hit"]):
-                        wrong.append((where, "control", seen["what"]))
-                if plot:
-                    seen = page.evaluate(UNCOVERED, plot)
-                    if not (seen["on"] and seen["hit"]):
-                        wrong.append((where, "plot", seen["what"]))
-                if m["cut"]:
-                    wrong.append((where, "cut", m["cut"]))
-                if m["questionOverStatus"]:
-                    wrong.append((where, "question over the status line"))
-                page.keyboard.press("PageDown")
-                if page.locator("#summary").is_visible():   # past the last step's last part: the summary
-                    page.keyboard.press("Escape")
-                    break
-                if page.evaluate("window.lightingExplorer.step") != n:
-                    break
-            assert page.evaluate("window.lightingExplorer.step") == min(n + 1, len(STEPS)), where
+    for at in (r for r in records if "parts" in r):
+        lang, n = at["lang"], at["n"]
+        assert at["step"] == n
+        for part, seen in enumerate(at["parts"]):
+            where = (lang, "large" if large else "normal", n, part)
+            assert seen["scrollTop"] == 0, where
+            m = seen["card"]
+            if "control" in seen and not (seen["control"]["on"] and seen["control"]["hit"]):
+                wrong.append((where, "control", seen["control"]["what"]))
+            if "plot" in seen and not (seen["plot"]["on"] and seen["plot"]["hit"]):
+                wrong.append((where, "plot", seen["plot"]["what"]))
+            if m["cut"]:
+                wrong.append((where, "cut", m["cut"]))
+            if m["questionOverStatus"]:
+                wrong.append((where, "question over the status line"))
+        assert at["after"] == min(n + 1, len(STEPS)), where
+    if raised:
+        raise raised
+    assert [(r["lang"], r["n"]) for r in records if "parts" in r] == [(g, n) for g in ("it", "en") for n in range(1, len(STEPS) + 1)]
     assert wrong == [], "\n".join(map(str, wrong))
+    assert records[-1]["errors"] == []                   # open_page's check: no console error, no uncaught exception
 
 
 @pytest.mark.opens_page
