@@ -85,14 +85,19 @@ def lesson_walk(browser, width, height, lang, large):
     """open_lesson's page walked by the clicker through every step (test_every_step_keeps_the_whole_view_in_sight
     and test_each_step_shows_its_own_plot): at each step's arrival the plots in its figure, then,
     4 frames later, its layout; after the last step the console's errors, then the lesson left and
-    the side column's plots. Records: [{plots, physical, layout}, ..., {errors}, {back}]."""
+    the side column's plots; at steps 5 and 10, 2 frames after arrival, whether a curve runs through
+    the plot's legend (test_the_plots_legends_sit_where_no_curve_goes). Records: [{plots, physical,
+    legend, layout}, ..., {errors}, {back}]."""
     def walk(out):
         page = open_lesson(browser, width, height, lang, large)
         for n in range(1, len(STEPS) + 1):
             at = {"plots": figure_plots(page)}
             if n == 10:
                 at["physical"] = page.locator("#lesson-figure [data-plot=attenuation] path.series.physical").count()
-            after_frames(page, 4)
+            after_frames(page)
+            if n in LEGENDS:                      # test_the_plots_legends_sit_where_no_curve_goes's, 2 frames after arrival
+                at["legend"] = (hook(page, "step"), page.evaluate(LEGEND_ON_CURVES, LEGENDS[n]))
+            after_frames(page)                    # 4 frames in all
             at["layout"] = layout_at_arrival(page)
             out.append(at)
             if n < len(STEPS):
@@ -210,18 +215,41 @@ LEGEND_ON_CURVES = """(plot) => {
 }"""
 
 
+LEGENDS = {5: "lobe", 10: "attenuation"}   # the steps whose plot has a legend
+
+
 @pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1920, 1080, False), (1280, 720, True)])
 def test_the_plots_legends_sit_where_no_curve_goes(browser, width, height, large):
     """The legends of the attenuation plot (step 10) and of the lobes (step 5) were drawn over the
     curves (the physical 1/d^2 ran through "min(..., 1)"): no point of any curve falls in a legend's
     box, in Italian, by the clicker; at step 10 also with c1 and c2 moved in the step's controls."""
-    page = open_lesson(browser, width, height, "it", large)
-    for step, plot in ((5, "lobe"), (10, "attenuation")):
-        while page.evaluate("window.lightingExplorer.step") != step:
-            clicker_next(page)
-        after_frames(page)
-        m = page.evaluate(LEGEND_ON_CURVES, plot)
+    if (width, height, large) == (1280, 720, False):     # the walk of test_every_step_keeps_the_whole_view_in_sight
+        records, raised = lesson_walk(browser, width, height, "it", large)
+        errors = next((r["errors"] for r in records if "errors" in r), None)
+    else:                                                # the Italian walk of test_the_steps_own_controls_and_plot_...
+        records, raised = card_walk(browser, width, height, large)
+        errors = next((r["errors_it"] for r in records if "errors_it" in r), None)
+    legends = dict(r["legend"] for r in records if "legend" in r)   # {step: LEGEND_ON_CURVES} read at that step
+    for step, plot in LEGENDS.items():
+        if raised and step not in legends:
+            raise raised
+        m = legends[step]
         assert m and m["count"] == 0, (step, m)
+    if raised and errors is None:
+        raise raised
+    assert errors == []
+    # step 10's controls moved: the step opened by its link (the walk above came to it by the clicker)
+    page = browser.page
+    page.set_viewport_size({"width": width, "height": height})
+    browser.console_errors.clear()
+    page.goto("about:blank")
+    page.goto(browser.url + "index.html#step=10&lang=it")
+    page.wait_for_function("window.lightingExplorer && window.lightingExplorer.ready", timeout=60000)
+    page.locator("#view").focus()
+    if large:
+        page.keyboard.press("g")
+    assert page.evaluate("document.body.classList.contains('large')") == large
+    after_frames(page)
     sliders = page.locator('#lesson-controls input[type=range][data-path^="lights.0.attenuation"]')
     for k, key in ((0, "Home"), (1, "Home"), (0, "End")):      # c1 to 0, c2 to 0, c1 to its most
         sliders.nth(k).press(key)
@@ -583,7 +611,8 @@ def card_walk(browser, width, height, large):
     test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling walks it; at each part, 2
     frames after it shows: the side column's scroll, CARD_PARTS, the first of the step's own
     controls and the step's plot (UNCOVERED). In Italian, at each step's arrival, 2 frames later
-    (4 in all), the layout test_every_step_keeps_the_whole_view_in_sight reads, and the console's
+    (4 in all), the layout test_every_step_keeps_the_whole_view_in_sight reads (and, at steps 5 and
+    10, test_the_plots_legends_sit_where_no_curve_goes's legends before it), and the console's
     errors after the last step's. Records: [{lang, n, step, parts: [{...}], after}, {errors_it}, ...
     {errors}], the last the console's errors over the whole walk (open_page's check)."""
     def walk(out):
@@ -615,6 +644,8 @@ def card_walk(browser, width, height, large):
                     if plot:
                         seen["plot"] = page.evaluate(UNCOVERED, plot)
                     at["parts"].append(seen)
+                    if part == 0 and lang == "it" and n in LEGENDS:   # test_the_plots_legends_sit_where_no_curve_goes's
+                        at["legend"] = (hook(page, "step"), page.evaluate(LEGEND_ON_CURVES, LEGENDS[n]))
                     if part == 0 and lang == "it":
                         after_frames(page)
                         at["layout"] = layout_at_arrival(page)
