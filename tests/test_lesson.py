@@ -269,6 +269,43 @@ def test_the_presenter_view_counts_the_parts_as_the_main_window_shows_their_text
     view.close()
 
 
+IN_SIGHT = """(sel) => { const e = document.querySelector(sel), r = e.getBoundingClientRect();
+  const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+  return r.width > 0 && r.top >= 0 && r.bottom <= innerHeight && r.right <= innerWidth && !!hit && e.contains(hit); }"""
+
+
+def test_the_presenter_views_step_controls_and_clock_are_in_sight_at_a_laptops_window_sizes(open_page):
+    """Lecturer's trial (issue 18): in the presenter's window at 960x640 (the size it opens at, a
+    laptop's window beside the projector) previous and next were below the fold. At 960x640 and
+    1280x720, on every step and with step 4's parts shown, previous, next, the counter and the
+    clock are in sight without scrolling; the notes scroll in their own box if long."""
+    page = open_page("#step=1&lang=it")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    for width, height in ((960, 640), (1280, 720)):
+        view.set_viewport_size({"width": width, "height": height})
+        view.bring_to_front()
+        view.evaluate("window.scrollTo(0, 0)")
+        for n in range(1, len(STEPS) + 1):
+            if n > 1:
+                view.click("#presenter-next")
+            view.wait_for_function(f"document.querySelector('#now-title').textContent.startsWith('{n}.')", timeout=10000)
+            if n == 4:                                   # its parts shown, a question asked: the longest box
+                for _ in range(3):
+                    view.keyboard.press("PageDown")
+                view.wait_for_function("document.querySelector('#now-parts').textContent === '▼ parte 4 di 4'", timeout=10000)
+            for sel in ("#presenter-prev", "#presenter-next", "#now-count", "#clock"):
+                assert view.evaluate(IN_SIGHT, sel), (width, height, n, sel)
+            assert view.evaluate("document.scrollingElement.scrollTop") == 0
+            assert view.evaluate("document.scrollingElement.scrollHeight <= innerHeight"), (width, height, n)   # one screen: the notes scroll in their box
+        view.click("#presenter-prev")                    # back to the first step for the next size
+        for _ in range(len(STEPS) - 2):
+            view.click("#presenter-prev")
+        view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('1.')", timeout=10000)
+    view.close()
+
+
 def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
     """Step 1's own control "direzione D" says what D is, in sight beside it (the lecture's L is the
     incident ray's direction towards the light, L = -D/|D|), in both languages (the `l` key)."""
