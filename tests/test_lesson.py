@@ -326,6 +326,26 @@ def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
         assert at, lang
 
 
+def test_the_direction_hint_follows_the_light_type_chosen_in_the_steps_card(open_page):
+    """Student's trial (issue 18): at step 9, the light made a spot in the card's select, D's hint
+    still said a directional light's words (L = -D/|D|). It follows the type at once: a spot's D is
+    where it points (the lecture's spot_direction, its cone's axis), a directional light's D the way
+    its rays travel, L = -D/|D|."""
+    page = open_page("#step=9&lang=it")
+    kind = page.locator("#lesson-controls select[data-path='lights.0.type']")
+    hint = page.locator("#lesson-controls .ctl:has([data-path='lights.0.direction.0']) .ctl-hint")
+    for light in ("spot", "directional", "spot", "point", "directional"):
+        kind.select_option(light)
+        if light == "point":                             # no D: none in the card
+            page.wait_for_function("!document.querySelector(\"#lesson-controls [data-path='lights.0.direction.0']\")")
+            continue
+        text = hint.inner_text()
+        if light == "spot":
+            assert "dove punta il faretto" in text and "−D/|D|" not in text, text
+        else:
+            assert "dove viaggia la luce" in text and "L = −D/|D|" in text, text
+
+
 def test_every_step_has_notes_for_the_lecturer_in_both_languages():
     for s in STEPS:
         assert set(s["notes"]) == {"it", "en"} and all(len(t) > 80 for t in s["notes"].values()), s["scene"]

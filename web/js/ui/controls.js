@@ -112,11 +112,15 @@ export class Controls {
   }
 
   // A light's D in the lecture's words, under its caption (issue 18: "direzione D" was read nowhere):
-  // where the light travels; the lecture's L, towards the light, is -D/|D| for a directional light.
+  // where the light travels; the lecture's L, towards the light, is -D/|D| for a directional light;
+  // a spot's D is where it points (spot_direction). Its words follow the light's type as it changes.
   directionHint(path) {
     if (path.filter((p) => typeof p === "string").join(".") !== "lights.direction") return null;
-    const spot = getAt(this.scene, path.slice(0, -1)).type === "spot";
-    return el("p", { class: "ctl-hint", text: spot ? say(this.lang, "directionHintSpot") : say(this.lang, "directionHint") });
+    const hint = el("p", { class: "ctl-hint" });
+    const words = () => { hint.textContent = say(this.lang, getAt(this.scene, path.slice(0, -1)).type === "spot" ? "directionHintSpot" : "directionHint"); };
+    words();
+    this.syncers.push(words);
+    return hint;
   }
 
   // A slider (where there is a range) and a number box for the exact value.
