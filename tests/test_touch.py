@@ -263,3 +263,49 @@ def test_on_a_phone_the_lessons_captions_name_the_touch_way_where_they_name_a_cl
             assert "tocca" in caption, (n, caption)
         if re.search(r"\ba, d, s, e\b", caption):
             assert "casell" in caption, (n, caption)
+
+
+# Every panel of the page under the lesson's sheet: each visible one (the view, the side column's
+# sections, each plot) with its centre brought to the middle of the room above the sheet, or as near
+# as the page scrolls; what lies at its centre.
+UNDER_SHEET = """() => {
+  const sheet = document.querySelector('#lesson').getBoundingClientRect().top, bad = [];
+  for (const e of document.querySelectorAll('.stage, .side > :not(#lesson), .side figure')) {
+    let r = e.getBoundingClientRect();
+    if (!r.width || !r.height || e.closest('#lesson')) continue;
+    window.scrollTo(0, scrollY + (r.top + r.bottom) / 2 - sheet / 2);
+    r = e.getBoundingClientRect();
+    const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+    if (!e.contains(hit)) bad.push([e.id || e.className, Math.round((r.top + r.bottom) / 2), hit && (hit.id || hit.className || hit.tagName)]);
+  }
+  return bad; }"""
+
+
+@pytest.mark.parametrize("step", [9, 11])
+def test_on_a_phone_in_the_lesson_no_panel_stays_under_the_sheet(phone, step):
+    """Touch trial (issue 18): on a phone in the lesson the side column's plots (attenuation, spot,
+    lobes) scrolled under the step's sheet. Swiped up to the page's end (CDP touch on the sheet),
+    the column's last panel ends above the sheet; and every visible panel can be brought where
+    what lies at its centre is itself, not the sheet."""
+    page = phone
+    cdp = page.context.new_cdp_session(page)
+    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    page.evaluate(f"location.hash = '#step={step}&lang=it'")
+    page.wait_for_function(f"window.lightingExplorer.step === {step}")
+    page.evaluate("window.scrollTo(0, 0)")
+    where = "[scrollY, document.querySelector('#lesson').scrollTop]"
+    for _ in range(30):                                  # swipes up until neither the sheet nor the page scrolls further
+        before = page.evaluate(where)
+        touch("touchStart", [(195, 800)])
+        for i in range(1, 11):
+            touch("touchMove", [(195, 800 - 30 * i)])
+        touch("touchEnd", [])
+        page.wait_for_timeout(150)
+        if page.evaluate(where) == before:
+            break
+    assert page.evaluate("scrollY + innerHeight >= document.documentElement.scrollHeight - 1")
+    last = page.evaluate("[...document.querySelectorAll('.side > :not(#lesson)')].filter((e) => e.getBoundingClientRect().height > 0).pop().getBoundingClientRect().bottom")
+    assert last <= box(page, "#lesson")["y"] + 1, last
+    assert page.evaluate(UNDER_SHEET) == []
+    page.evaluate("window.scrollTo(0, 0)")
