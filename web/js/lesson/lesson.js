@@ -235,7 +235,8 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     // answers name the figure, whose angle they ask about), its caption read whole before
     const figures = questions.shown ? "[data-plot], #tennis-figure" : "[data-plot]";
     const plot = [...$("#lesson-figure").querySelectorAll(figures)].find((e) => e.getBoundingClientRect().height > 0);
-    // the caption makes room for every own control of the step; the parts and the plot, for its first
+    // the caption and the parts make room for every own control of the step (steps 5 and 11's D lay
+    // below the foot when the parts made room for the first alone); the plot, for its first
     const own = [...document.querySelectorAll("#lesson-controls .ctl")];   // a step may have none
     const all = [plot, ...own].filter(Boolean), first = [plot, own[0]].filter(Boolean);
     const foot = Math.min(side.getBoundingClientRect().bottom, innerHeight) - 4;
@@ -252,7 +253,6 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     cap.classList.add("clamped");
     cap.style.webkitLineClamp = String(keep);
     while (keep > 1 && past() > 0) cap.style.webkitLineClamp = String(--keep);
-    kept = first;
     // Still past at one line (large text, the step's parts revealed): the parts revealed before the
     // last one cut to a line each, then the plot drawn smaller, to half its height.
     for (const e of [...$("#lesson-reveals").children].slice(0, -1)) {
@@ -260,6 +260,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       e.classList.add("clamped");
       e.style.webkitLineClamp = "1";
     }
+    kept = first;
     const drawing = plot && (plot.matches("svg") ? plot : plot.querySelector("svg"));
     if (drawing && past() > 0) {     // on the figure, not the drawing: a plot redrawn (a slider dragged) keeps it
       const h = drawing.getBoundingClientRect().height;
