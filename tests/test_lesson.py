@@ -269,6 +269,43 @@ def test_the_presenter_view_counts_the_parts_as_the_main_window_shows_their_text
     view.close()
 
 
+IN_SIGHT = """(sel) => { const e = document.querySelector(sel), r = e.getBoundingClientRect();
+  const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+  return r.width > 0 && r.top >= 0 && r.bottom <= innerHeight && r.right <= innerWidth && !!hit && e.contains(hit); }"""
+
+
+def test_the_presenter_views_step_controls_and_clock_are_in_sight_at_a_laptops_window_sizes(open_page):
+    """Lecturer's trial (issue 18): in the presenter's window at 960x640 (the size it opens at, a
+    laptop's window beside the projector) previous and next were below the fold. At 960x640 and
+    1280x720, on every step and with step 4's parts shown, previous, next, the counter and the
+    clock are in sight without scrolling; the notes scroll in their own box if long."""
+    page = open_page("#step=1&lang=it")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    for width, height in ((960, 640), (1280, 720)):
+        view.set_viewport_size({"width": width, "height": height})
+        view.bring_to_front()
+        view.evaluate("window.scrollTo(0, 0)")
+        for n in range(1, len(STEPS) + 1):
+            if n > 1:
+                view.click("#presenter-next")
+            view.wait_for_function(f"document.querySelector('#now-title').textContent.startsWith('{n}.')", timeout=10000)
+            if n == 4:                                   # its parts shown, a question asked: the longest box
+                for _ in range(3):
+                    view.keyboard.press("PageDown")
+                view.wait_for_function("document.querySelector('#now-parts').textContent === '▼ parte 4 di 4'", timeout=10000)
+            for sel in ("#presenter-prev", "#presenter-next", "#now-count", "#clock"):
+                assert view.evaluate(IN_SIGHT, sel), (width, height, n, sel)
+            assert view.evaluate("document.scrollingElement.scrollTop") == 0
+            assert view.evaluate("document.scrollingElement.scrollHeight <= innerHeight"), (width, height, n)   # one screen: the notes scroll in their box
+        view.click("#presenter-prev")                    # back to the first step for the next size
+        for _ in range(len(STEPS) - 2):
+            view.click("#presenter-prev")
+        view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('1.')", timeout=10000)
+    view.close()
+
+
 def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
     """Step 1's own control "direzione D" says what D is, in sight beside it (the lecture's L is the
     incident ray's direction towards the light, L = -D/|D|), in both languages (the `l` key)."""
@@ -287,6 +324,26 @@ def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
         at = page.evaluate("([x, y]) => document.elementFromPoint(x, y).closest('.ctl-hint') !== null",
                            [box["x"] + box["width"] / 2, box["y"] + box["height"] / 2])
         assert at, lang
+
+
+def test_the_direction_hint_follows_the_light_type_chosen_in_the_steps_card(open_page):
+    """Student's trial (issue 18): at step 9, the light made a spot in the card's select, D's hint
+    still said a directional light's words (L = -D/|D|). It follows the type at once: a spot's D is
+    where it points (the lecture's spot_direction, its cone's axis), a directional light's D the way
+    its rays travel, L = -D/|D|."""
+    page = open_page("#step=9&lang=it")
+    kind = page.locator("#lesson-controls select[data-path='lights.0.type']")
+    hint = page.locator("#lesson-controls .ctl:has([data-path='lights.0.direction.0']) .ctl-hint")
+    for light in ("spot", "directional", "spot", "point", "directional"):
+        kind.select_option(light)
+        if light == "point":                             # no D: none in the card
+            page.wait_for_function("!document.querySelector(\"#lesson-controls [data-path='lights.0.direction.0']\")")
+            continue
+        text = hint.inner_text()
+        if light == "spot":
+            assert "dove punta il faretto" in text and "−D/|D|" not in text, text
+        else:
+            assert "dove viaggia la luce" in text and "L = −D/|D|" in text, text
 
 
 def test_every_step_has_notes_for_the_lecturer_in_both_languages():
