@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from helpers import click_pixel, hook, open_at, pixels
+from reference.paths import LESSON
 
 SEED = 4242
 LEVELS = range(1, 8)
@@ -278,6 +279,24 @@ def test_playable_with_the_keyboard_alone(browser, open_page):
     page.keyboard.press("ArrowDown")                   # the menu, by its keys: level 3
     page.wait_for_function("window.lightingExplorer.exercises.match.level === 3")
     assert hook(page, "ui.exercise") == "match"
+
+
+def test_back_to_the_lesson_from_an_exercise_shows_the_steps_own_scene(open_page):
+    """Student's trial (laptop): from the exercises (match, then compute), "lezione, passo 1" showed
+    the compute exercise's orange sphere under Lambert's caption: the exercise, closed by the step
+    after the step's scene was loaded, put back the scene it had found. Back in the lesson the step's
+    own scene shows, as its file has it."""
+    page = open_page("#step=1&lang=it")
+    own = json.loads((LESSON / "01-lambert.json").read_text())["lights"][0]["direction"]
+    page.click("#exercises-button")
+    page.wait_for_selector("#exercise-match:not([hidden])")
+    page.click("#exercise-tabs [data-kind=compute]")
+    page.wait_for_selector("#exercise-compute:not([hidden])")
+    page.click("header #lesson-start")
+    page.wait_for_function("window.lightingExplorer.step === 1")
+    page.wait_for_timeout(200)
+    assert hook(page, "ui")["exercise"] == ""
+    assert hook(page, "scene")["lights"][0]["direction"] == own
 
 
 def test_back_to_the_lesson_closes_the_exercise(open_page):

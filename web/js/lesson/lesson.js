@@ -134,6 +134,9 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     toggleOverview(false);
     n = Math.max(1, Math.min(count, n));
     questions.reset();        // the step opens as its scene file has it: none of its parts shown
+    // an exercise open closes first: closing, it puts back the scene it found (exercises/compute.js),
+    // which must come before the step's, not over it
+    if (store.ui.exercise) { store.set({ exercise: "" }); store.flush(); }
     store.loadScene(clone(lesson.steps[n - 1].scene));
     store.set(stepSettings(lesson, n));
     history.clear();          // the clicker's step is not an edit to undo: this step's edits are
