@@ -269,6 +269,29 @@ def test_the_presenter_view_counts_the_parts_as_the_main_window_shows_their_text
     view.close()
 
 
+def test_the_clicker_blacks_the_screen_from_the_presenters_window_too(open_page):
+    """Lecturer's trial (issue 18): the presenter's window takes the focus when it opens, so the
+    clicker's keys go there; PageDown moved the main window, but "b" left the projector showing the
+    step. "b" (or ".") in the presenter's window blacks the main window, as there; the next key takes
+    the black away and does nothing else (the step stays)."""
+    page = open_page("#step=8&lang=it")
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('8.')", timeout=10000)
+    view.bring_to_front()
+    for key in ("b", "."):
+        view.keyboard.press(key)
+        page.wait_for_function("!document.querySelector('#blackout').hidden", timeout=10000)
+        view.wait_for_function("!document.querySelector('#black-state').hidden", timeout=10000)
+        view.keyboard.press("PageDown")                  # any key: the black goes, nothing else
+        page.wait_for_function("document.querySelector('#blackout').hidden", timeout=10000)
+        view.wait_for_function("document.querySelector('#black-state').hidden", timeout=10000)
+        assert page.evaluate("window.lightingExplorer.step") == 8
+        assert page.locator("#lesson-part").inner_text().startswith("▼ parte 1 di")    # no part revealed
+    view.close()
+
+
 IN_SIGHT = """(sel) => { const e = document.querySelector(sel), r = e.getBoundingClientRect();
   const hit = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
   return r.width > 0 && r.top >= 0 && r.bottom <= innerHeight && r.right <= innerWidth && !!hit && e.contains(hit); }"""
@@ -291,10 +314,13 @@ def test_the_presenter_views_step_controls_and_clock_are_in_sight_at_a_laptops_w
             if n > 1:
                 view.click("#presenter-next")
             view.wait_for_function(f"document.querySelector('#now-title').textContent.startsWith('{n}.')", timeout=10000)
-            if n == 4:                                   # its parts shown, a question asked: the longest box
-                for _ in range(3):
+            if n in (4, 5):                              # its parts shown, a question asked: the longest box; step 5's all four
+                for _ in range(3 if n == 4 else 4):
                     view.keyboard.press("PageDown")
-                view.wait_for_function("document.querySelector('#now-parts').textContent === '▼ parte 4 di 4'", timeout=10000)
+                done = "▼ parte 4 di 4" if n == 4 else "▲ tutte e 4"
+                view.wait_for_function(f"document.querySelector('#now-parts').textContent === '{done}'", timeout=10000)
+                # the part just revealed in sight, its box scrolled to it (the trial: the list stopped at item 3)
+                assert view.evaluate(IN_SIGHT, "#parts-shown li:last-child"), (width, height)
             for sel in ("#presenter-prev", "#presenter-next", "#now-count", "#clock"):
                 assert view.evaluate(IN_SIGHT, sel), (width, height, n, sel)
             assert view.evaluate("document.scrollingElement.scrollTop") == 0

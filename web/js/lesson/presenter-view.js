@@ -32,6 +32,9 @@ function show() {
   $("#next-title").textContent = n && n < steps.length ? titleOf(n + 1, lang) : say(lang, "presenterLast");
   $("#next-caption").textContent = n && n < steps.length ? inLang(steps[n].caption, lang) : "";
   showParts(n, lang);
+  // the part last revealed in sight, its step's box scrolled to it where the box scrolls (960x640)
+  const latest = $("#parts-shown").lastElementChild;
+  if (latest) latest.scrollIntoView({ block: "nearest" });
   $("#black-state").hidden = !shown.black;             // the screen blacked in the main window (b)
   $("#black-state").textContent = say(lang, "presenterBlack");
   $("#presenter-prev").disabled = !n || n <= 1;
@@ -80,15 +83,17 @@ channel.addEventListener("message", ({ data }) => {
 const go = (message) => channel.postMessage(message);
 $("#presenter-prev").addEventListener("click", () => go({ by: -1 }));
 $("#presenter-next").addEventListener("click", () => go({ by: 1 }));
-// The main page's clicker rows, here moving the main window (its other keys act on the view, not here).
-const MOVES = new Set(["nextPart", "firstStep", "jumpToStep"]);
+// The main page's clicker rows, here moving the main window (its other keys act on the view, not
+// here), the black screen with them: the window has the focus once opened, so the clicker's keys come here.
+const MOVES = new Set(["nextPart", "firstStep", "jumpToStep", "blackout", "unblack"]);
 const table = KEYS.filter((r) => [r.action].flat().some((a) => MOVES.has(a)));
 setupKeys({
   table,
   actions: {
     nextPart: () => go({ by: 1, parts: true }), previousPart: () => go({ by: -1, parts: true }), firstStep: () => go({ go: 1 }),
-    lastStep: () => go({ go: shown.steps.length }), jumpToStep: (n) => go({ go: n }) },
-  states: { black: () => false, lesson: () => true, lessonOrLeft: () => true },
+    lastStep: () => go({ go: shown.steps.length }), jumpToStep: (n) => go({ go: n }),
+    blackout: () => go({ black: true }), unblack: () => go({ black: false }) },
+  states: { black: () => Boolean(shown.black), lesson: () => true, lessonOrLeft: () => true },
 });
 show();
 tick();

@@ -24,9 +24,10 @@ export function setupPresenter({ store, lesson, button, blackout }) {
   q.onChange(tell);
   blackout.onChange(tell);
   // hello: a presenter's window opened (or reloaded); go: a step by its number; by: a step on (+1) or back (-1),
-  // parts: the clicker's, the step's parts first (lesson/questions.js)
+  // parts: the clicker's, the step's parts first (lesson/questions.js); black: the black screen shown or taken away
   channel.addEventListener("message", ({ data }) => {
     if (data.hello) tell();
+    else if (data.black !== undefined) (data.black ? blackout.show : blackout.hide)();
     else if (data.go) lesson.goTo(data.go);
     else if (data.by && data.parts) (data.by > 0 ? lesson.nextPart : lesson.previousPart)();
     else if (data.by) (data.by > 0 ? lesson.next : lesson.previous)();
