@@ -701,8 +701,7 @@ def test_the_steps_own_controls_and_plot_are_in_sight_without_scrolling(browser,
 # once the caption was at one line, the parts and the plot made room for the first control alone.
 @pytest.mark.opens_page
 @pytest.mark.parametrize("n, path, width, height", [(4, "lights.0.direction.2", 1280, 720), (11, "lights.0.exponent", 1280, 720),
-                                                    pytest.param(5, "lights.0.direction.2", 1280, 720, marks=pytest.mark.xfail(strict=True,
-                                                        reason="step 5's two colours and D (and its hint) are taller than the card leaves at 1280x720: not fixed yet")),
+                                                    (5, "lights.0.direction.2", 1280, 720),
                                                     (11, "lights.0.direction.2", 1280, 720)])
 def test_a_steps_controls_the_lecturer_answers_with_are_in_sight_at_each_part(browser, open_page, n, path, width, height):
     """The lecturer's trial at 1280x720: step 4's light direction D ("and with the light behind?") and

@@ -19,8 +19,8 @@ export const LESSON_FOLDER = "lesson/";
 // The materials' slide moves nowhere: it is shown over the view's left, beside the object (style.css).
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
   lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"], materials: [] };
-// What a step sets (to its own value or the default); it leaves the rest (the language, the text size,
-// the resolution, the tennis balls) as they were.
+// What a step sets (to its own value or the default: the tennis balls too, which step 1's words count);
+// it leaves the rest (the language, the text size, the resolution) as they were.
 const STEP_RESETS = keysWhere((s) => s.stepResets);
 
 // The lesson file and every step's scene, fetched and validated once (the steps then switch at
@@ -232,6 +232,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     cap.style.webkitLineClamp = "";
     $("#lesson-figure").classList.remove("fitted");
     for (const e of $("#lesson-reveals").children) { e.classList.remove("clamped"); e.style.webkitLineClamp = ""; }
+    $("#lesson-controls")?.classList.remove("hints-off");
     more.hidden = true;
     if (!step() || bar.hidden || !WIDE.matches) return;
     // the step's plot; the tennis figure once the step's parts are under way (step 1's questions and
@@ -263,10 +264,15 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
       e.classList.add("clamped");
       e.style.webkitLineClamp = "1";
     }
-    kept = first;
+    // Still past: the words under D give way (said at step 1, where D first shows, and kept in the
+    // drawer's control; step 5's two colours and D lay under the foot at 1280x720).
+    if (past() > 0 && own.some((e) => e.querySelector(".ctl-hint"))) $("#lesson-controls").classList.add("hints-off");
+    // Then the plot drawn smaller, to half its height at most: for every own control where that is
+    // enough, else for the first.
     const drawing = plot && (plot.matches("svg") ? plot : plot.querySelector("svg"));
+    const h = drawing ? drawing.getBoundingClientRect().height : 0;
+    if (!(past() <= h / 2)) kept = first;
     if (drawing && past() > 0) {     // on the figure, not the drawing: a plot redrawn (a slider dragged) keeps it
-      const h = drawing.getBoundingClientRect().height;
       $("#lesson-figure").style.setProperty("--plot-most", `${Math.max(h / 2, h - past())}px`);
       $("#lesson-figure").classList.add("fitted");
     }
