@@ -332,6 +332,29 @@ def test_the_presenter_views_step_controls_and_clock_are_in_sight_at_a_laptops_w
     view.close()
 
 
+def test_a_step_opens_its_tennis_balls_as_the_lesson_has_them(open_page):
+    """Lecturer's trial (issue 18): back at step 1 (Home) after a walk, the tennis figure kept the
+    101.5° tilt dragged the first time, and the next part read "riceve 0/12" under a caption that
+    speaks of the balls received. A step opens its balls and their tilt as the lesson has them."""
+    page = open_page("#step=1&lang=it")
+    tilt, rays = page.locator("#tennis-tilt"), page.locator("#tennis-n")
+    start = (tilt.input_value(), rays.input_value())
+    b = tilt.bounding_box()                                   # dragged by the mouse, as in class
+    page.mouse.move(b["x"] + b["width"] * 0.3, b["y"] + b["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(b["x"] + b["width"] * 0.6, b["y"] + b["height"] / 2, steps=4)
+    page.mouse.up()
+    rays.press("ArrowLeft")                                   # and one ray fewer, by its key
+    assert (tilt.input_value(), rays.input_value()) != start
+    page.locator("#view").focus()
+    page.keyboard.press("End")
+    page.wait_for_function("window.lightingExplorer.step === 12")
+    page.keyboard.press("Home")
+    page.wait_for_function("window.lightingExplorer.step === 1")
+    assert (tilt.input_value(), rays.input_value()) == start
+    assert page.evaluate("[window.lightingExplorer.ui.tilt, window.lightingExplorer.ui.tennis]") == [30, 12]
+
+
 def test_the_light_direction_d_is_explained_where_it_first_appears(open_page):
     """Step 1's own control "direzione D" says what D is, in sight beside it (the lecture's L is the
     incident ray's direction towards the light, L = -D/|D|), in both languages (the `l` key)."""

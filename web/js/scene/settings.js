@@ -38,8 +38,8 @@ export const SETTINGS = [
     redraws: ["frame", "overlays"] },                     // "x,y": the pixel last clicked, null for none
   { key: "light", url: "light", format: "light", default: 0,
     redraws: ["frame", "overlays"], stepResets: true },   // the light the plots and the probe's vectors show
-  { key: "tennis", url: "tennis", format: "integer", range: [4, 40], default: 12, redraws: [] },   // the tennis balls' rays
-  { key: "tilt", url: "tilt", format: "number", range: [0, 180], digits: 1, default: 30, redraws: [] },   // their patch's
+  { key: "tennis", url: "tennis", format: "integer", range: [4, 40], default: 12, redraws: [], stepResets: true },   // the tennis balls' rays
+  { key: "tilt", url: "tilt", format: "number", range: [0, 180], digits: 1, default: 30, redraws: [], stepResets: true },   // their patch's
   // tilt, θ in degrees: past 90° the patch is in its own shadow; a probed pixel sets it to its θ (panels/plots.js)
   { key: "pitfall", url: "pit", format: "choice", allowed: CONTRACT.pitfalls.map((p) => p.key), default: "",
     redraws: ["frame", "toolbar", "pitfall"], dropsProbe: true, stepResets: true },   // "" for none
