@@ -302,7 +302,7 @@ ROOM = """() => {
   html('panelLabel', '.panel-label'); html('status', '#status'); html('title', '#lesson-title');
   html('caption', '#lesson-caption'); html('equation', '#equation math'); html('plotTitle', '.plot-title');
   svgText('tick', '.tick-label'); svgText('legend', '.legend'); svgText('tennis', '#tennis-figure svg text');
-  html('tennisReadout', '#tennis-figure .tennis-readout');
+  html('tennisReadout', '#tennis-figure .tennis-readout'); html('probeNumbers', '#probe-values math');   // "Il pixel": step 7's P, N, V, k, I
   // the lecture's table of materials (step 8): its smallest text (a subscript too) and its worst contrast
   const table = document.querySelector('#material-slide');
   if (table && table.getClientRects().length) {
@@ -322,8 +322,8 @@ def room_reads(page):
 @pytest.fixture(scope="module")
 def room_sizes(browser):
     """What a room reads at 1280x720 and 1920x1080, normal and large text, at step 1 (the tennis
-    readout, the caption), step 5 (the four spheres' labels, the lobe's plot, the equation) and
-    step 8 (the lecture's table of materials), step 10 (the attenuation plot's ticks),
+    readout, the caption), step 5 (the four spheres' labels, the lobe's plot, the equation), step 7
+    (the probed pixel's numbers, "Il pixel") and step 8 (the lecture's table of materials), step 10 (the attenuation plot's ticks),
     Italian: one page per size, large text by its key, the steps by the clicker."""
     sizes = {}
     for width, height in [(1280, 720), (1920, 1080)]:
@@ -333,7 +333,7 @@ def room_sizes(browser):
                 page.locator("#view").focus()
                 page.keyboard.press("g")
             reads = room_reads(page)
-            for step in (5, 8, 10):                        # the clicker's way there, each step's parts first
+            for step in (5, 7, 8, 10):                     # the clicker's way there, each step's parts first
                 while hook(page, "step") != step:
                     clicker_next(page)
                 page.wait_for_timeout(100)
@@ -347,7 +347,8 @@ def room_sizes(browser):
     return sizes
 
 
-READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "tennisReadout", "materialTable"]
+READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "tennisReadout", "materialTable",
+        "probeNumbers"]
 
 
 def test_a_room_reads_16_px_at_1280x720_and_large_text_is_1_3_times_that(room_sizes):
