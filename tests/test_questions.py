@@ -608,3 +608,27 @@ def test_in_large_text_each_question_box_shows_whole(open_page):
                     if not (m["shown"] and m["scroll"] <= m["client"] + 1 and m["inside"]):
                         cut.append((size, n, f["question"], moment, m))
     assert cut == [], cut
+
+
+def test_an_answer_shows_its_fact_on_the_steps_scene_after_the_student_moved_the_light(open_page):
+    """Student's trial (phone): the light moved to the other side before the step's question, the
+    answer said "Al pixel ispezionato N·L = 0.85 < 0", a lit pixel named as the shadow's: its
+    explanation speaks of the step's scene. The answer is shown on the step's scene (its parts'
+    changes kept); the previous press gives the student's scene back."""
+    page = open_page("#step=1&lang=it")
+    slider = page.locator('#lesson-controls input[type=range][data-path="lights.0.direction.0"]')
+    slider.focus()
+    page.keyboard.press("End")                                  # D.x = 1: the light from the other side
+    moved = hook(page, "scene")["lights"][0]["direction"]
+    assert moved[0] == 1
+    page.locator("#view").focus()
+    page.keyboard.press("PageDown")                             # the question, then its answer
+    page.keyboard.press("PageDown")
+    page.wait_for_function("document.querySelector('#question-explain').textContent.includes('N·L =')")
+    text = page.locator("#question-explain").inner_text()
+    ndotl = float(re.search(r"N·L = (-?[\d.]+)", text).group(1))
+    assert ndotl < 0, text
+    assert hook(page, "scene")["lights"][0]["direction"] == lesson_scene("01-lambert.json")["lights"][0]["direction"]
+    page.keyboard.press("PageUp")                               # the answer hidden: the student's light again
+    page.wait_for_timeout(200)
+    assert hook(page, "scene")["lights"][0]["direction"] == moved

@@ -47,9 +47,23 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   const inLang = (w) => w[store.ui.lang] || w.en;   // a lesson's own words, by language
   const parts = () => (store.ui.step ? stepParts(lesson.steps[store.ui.step - 1]) : []);
 
-  // The view as a part shows it; what it was before, to hide the part again.
-  function apply(show = {}) {
+  // The scene the lesson has at this point of the step: its file's, with the scene changes of the
+  // parts shown so far (not what a student changed meanwhile).
+  function lessonScene() {
+    const scene = clone(lesson.steps[store.ui.step - 1].scene);
+    for (const d of done) {
+      for (const [path, value] of Object.entries((d.part.show && d.part.show.show && d.part.show.show.scene) || {})) {
+        const keys = path.split(".").map((k) => (/^\d+$/.test(k) ? Number(k) : k)), last = keys.pop();
+        keys.reduce((o, k) => o[k], scene)[last] = clone(value);
+      }
+    }
+    return scene;
+  }
+  // The view as a part shows it, on `base` where given (the lesson's scene, where the student changed
+  // it); what it was before, to hide the part again.
+  function apply(show = {}, base = null) {
     const before = { scene: clone(store.scene), ui: {}, probe: store.ui.probe };
+    if (base && JSON.stringify(base) !== JSON.stringify(store.scene)) store.restoreScene(base);
     for (const k of Object.keys(show.ui || {})) before.ui[k] = store.ui[k];
     for (const [path, value] of Object.entries(show.scene || {}))
       store.editScene(path.split(".").map((k) => (/^\d+$/.test(k) ? Number(k) : k)), clone(value));
@@ -176,7 +190,8 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
   // The answer: shown in the view, the right choice marked, the explanation with the probe's numbers;
   // picked: the student's choice (null where the clicker showed it).
   function answer(q, picked) {
-    const before = apply(q.show);
+    // an answer's numbers (a probed pixel) speak of the step's scene: shown on it, the student's back at the previous press
+    const before = apply(q.show, q.show && q.show.probe ? lessonScene() : null);
     freeze(false);
     [...choices.children].forEach((b, i) => {
       b.disabled = true;
