@@ -568,6 +568,28 @@ def material_rows():
 
 
 @pytest.mark.opens_page
+def test_step_8_opens_its_table_from_its_title_each_time(open_page):
+    """Lecturer's trial (issue 18): back at step 8 after a walk, its table stayed scrolled as it was
+    left (its title and the emerald row out of sight, a half row of numbers under the sticky head).
+    The step opens its table from the top each time; its material's row is still in sight."""
+    page = open_page("#step=8&lang=it")
+    slide = page.locator("#material-slide")
+    b = slide.bounding_box()
+    page.mouse.move(b["x"] + b["width"] / 2, b["y"] + b["height"] / 2)
+    page.mouse.wheel(0, 2000)                               # the table scrolled to its end
+    page.wait_for_function("document.querySelector('#material-slide').scrollTop > 0")
+    page.locator("#view").focus()
+    page.keyboard.press("End")
+    page.wait_for_function("window.lightingExplorer.step === 12")
+    for key in ("8", "Enter"):                              # back by the step's number
+        page.keyboard.press(key)
+    page.wait_for_function("window.lightingExplorer.step === 8")
+    page.wait_for_timeout(300)
+    assert page.evaluate("document.querySelector('#material-slide').scrollTop") == 0
+    title = page.locator("#material-slide caption").bounding_box()
+    assert title["y"] >= slide.bounding_box()["y"]
+
+
 def test_step_8_shows_the_lectures_table_with_its_numbers(page):
     """Step 8 named the twelve materials but never showed the slide's numbers, and the slide's
     transcription errors were explained only in a data file. The step shows the table as the

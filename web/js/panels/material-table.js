@@ -48,12 +48,15 @@ export function createMaterialTable({ store, box }) {
     mark();
   }
 
-  // The row of the material in use marked, and scrolled into the table's sight (its own scroll only).
+  // The row of the material in use marked, and scrolled into the table's sight (its own scroll only);
+  // a step opened (anew) shows it from its title, not as the last visit left it scrolled.
+  let opened = true;
   function mark() {
     for (const row of box.querySelectorAll("tbody tr")) {
       row.setAttribute("aria-current", String(row.dataset.material === store.scene.material.preset));
     }
     requestAnimationFrame(() => {
+      if (opened && box.clientHeight) { opened = false; box.scrollTop = 0; }
       const row = box.querySelector("tr[aria-current=true]");
       if (!row || !box.clientHeight) return;
       const b = box.getBoundingClientRect(), r = row.getBoundingClientRect(), head = box.querySelector("thead").getBoundingClientRect().height;
@@ -63,6 +66,8 @@ export function createMaterialTable({ store, box }) {
   }
 
   store.subscribe(["lang"], show);
+  // (set as the step changes, while the table is still laid out: a table hidden keeps its scroll)
+  store.subscribe(["step"], () => { opened = true; box.scrollTop = 0; });
   store.subscribe(["scene", "step"], mark);
   show();
 }
