@@ -93,9 +93,11 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
 
   // Where the box goes. Narrow (a phone, a tablet upright: the step's card a sheet under the view)
   // a sheet of its own over the card, under its nav (previous, next stay in reach), its own scroll:
-  // the whole view in sight. Wider, over the view: of its places (the foot, the top, a half of
-  // either, a column at a side) the first off the pixel the question asks about (its answer's probe) and the probe's
-  // arrows, covering the least of the lit picture (a small copy of the view, read back).
+  // the whole view in sight. Wider, over the view: where the view has room for it off its objects
+  // (its pixels read back), the arrows, the answer's pixel and a figure over the view (placeFree);
+  // else of its places (the foot, the top, a half of either, a column at a side) the first off the
+  // pixel the question asks about (its answer's probe) and the probe's arrows, covering the least of
+  // the objects (a small copy of the view, read back).
   const PLACES = ["", "top", "right", "left", "top right", "top left", "column left", "column right"];
   const LARGER = ["tall", "tall top", "column wide left", "column wide right"];   // only where none of those holds the words whole (large text)
   const SHAPES = ["top", "right", "left", "column", "tall", "wide"];
@@ -112,13 +114,77 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       let lit = 0;
       for (let y = 0; y < h; y += 1) for (let x = 0; x < w; x += 1) {
         const cx = v.left + (x + 0.5) * v.width / w, cy = v.top + (y + 0.5) * v.height / h, i = 4 * (y * w + x);
-        if (cx >= b.left && cx <= b.right && cy >= b.top && cy <= b.bottom && px[i] + px[i + 1] + px[i + 2] > 90) lit += 1;
+        if (cx >= b.left && cx <= b.right && cy >= b.top && cy <= b.bottom && px[i + 3] > 0) lit += 1;
       }
       return lit;
     };
   }
+  // The view's objects (its pixels with alpha > 0: gl/renderer.js clears to alpha 0) and the marks
+  // (arrows, the answer's pixel, a figure over the view) as cells of CELL CSS px, 1 where taken;
+  // sum(x0, y0, x1, y1): the cells taken in a rectangle, from their summed-area table.
+  const CELL = 8;
+  function taken(v, marks) {
+    const gw = Math.max(1, Math.ceil(v.width / CELL)), gh = Math.max(1, Math.ceil(v.height / CELL));
+    const grid = new Uint8Array(gw * gh);
+    const cw = (sample.width = canvas.width), ch = (sample.height = canvas.height);
+    const g = sample.getContext("2d", { willReadFrequently: true });
+    g.clearRect(0, 0, cw, ch);
+    g.drawImage(canvas, 0, 0);
+    const px = g.getImageData(0, 0, cw, ch).data, sx = v.width / cw / CELL, sy = v.height / ch / CELL;
+    for (let y = 0; y < ch; y += 1) {
+      const row = Math.min(gh - 1, Math.floor(y * sy)) * gw;
+      for (let x = 0; x < cw; x += 1) if (px[4 * (y * cw + x) + 3] > 0) grid[row + Math.min(gw - 1, Math.floor(x * sx))] = 1;
+    }
+    for (const m of marks) {
+      const x0 = Math.max(0, Math.floor((m.left - v.left) / CELL)), x1 = Math.min(gw - 1, Math.floor((m.right - v.left) / CELL));
+      const y0 = Math.max(0, Math.floor((m.top - v.top) / CELL)), y1 = Math.min(gh - 1, Math.floor((m.bottom - v.top) / CELL));
+      for (let y = y0; y <= y1; y += 1) for (let x = x0; x <= x1; x += 1) grid[y * gw + x] = 1;
+    }
+    const S = new Uint32Array((gw + 1) * (gh + 1)), W = gw + 1;
+    for (let y = 0; y < gh; y += 1) for (let x = 0; x < gw; x += 1)
+      S[(y + 1) * W + x + 1] = grid[y * gw + x] + S[y * W + x + 1] + S[(y + 1) * W + x] - S[y * W + x];
+    return { gw, gh, sum: (x0, y0, x1, y1) => S[y1 * W + x1] - S[y0 * W + x1] - S[y1 * W + x0] + S[y0 * W + x0] };
+  }
+  // A place for a box of w x h CSS px in the view, a cell clear of every object all round, nearest a
+  // corner: {left, top} in the view's px, or null where the view has none.
+  function freeSpot(v, t, w, h) {
+    const bw = Math.ceil(w / CELL) + 2, bh = Math.ceil(h / CELL) + 2;
+    let best = null;
+    for (let y = 0; y + bh <= t.gh; y += 1) for (let x = 0; x + bw <= t.gw; x += 1) {
+      if (t.sum(x, y, x + bw, y + bh)) continue;
+      const score = Math.min(x, t.gw - x - bw) + Math.min(y, t.gh - y - bh);
+      if (!best || score < best.score) best = { score, x, y };
+    }
+    return best && { left: Math.max(0, Math.min(v.width - w, (best.x + 1) * CELL)), top: Math.max(0, Math.min(v.height - h, (best.y + 1) * CELL)) };
+  }
+  const WIDTHS = [15, 16.5, 18, 20, 22, 25, 28];    // the box's widths tried, in rem: the narrowest that has room wins
+  function putAt(x, y, w) {
+    box.classList.add("at");
+    box.style.setProperty("--question-x", `${Math.round(x)}px`);
+    box.style.setProperty("--question-y", `${Math.round(y)}px`);
+    box.style.setProperty("--question-w", `${Math.round(w)}px`);
+  }
+  // Off the objects where the view has the room, the box's words at their size and whole (true), else false.
+  function placeFree(v, marks) {
+    const t = taken(v, marks), rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || 16;
+    const origin = wrap.getBoundingClientRect();
+    const widths = WIDTHS.map((r) => r * rem).filter((x) => x <= v.width - 2 * CELL);
+    for (const w of widths) {
+      putAt(0, 0, w);
+      const spot = freeSpot(v, t, w, box.offsetHeight);
+      if (spot) { putAt(v.left - origin.left + spot.left, v.top - origin.top + spot.top, w); return true; }
+    }
+    box.classList.remove("at");
+    return false;
+  }
+  let again = 0;
   function place() {
-    box.classList.remove(...SHAPES);
+    placeNow();
+    // once more after the view is drawn again (an answer changes the scene: the objects move)
+    if (!again) again = requestAnimationFrame(() => { again = requestAnimationFrame(() => { again = 0; placeNow(); }); });
+  }
+  function placeNow() {
+    box.classList.remove(...SHAPES, "at");
     box.style.removeProperty("--question-top");
     box.style.removeProperty("--question-scale");
     if (box.hidden) return;
@@ -135,10 +201,12 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
     if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
     // a figure the step shows over the view (the lecture's table of materials): kept in sight too
     const figures = [...wrap.querySelectorAll(".material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
+    if (placeFree(v, [...marks, ...figures])) { if (follow) toAnswer(); return; }
+    // no room off the objects: of the places below, the one over the least of them
     const lit = litUnder();
     const put = (where) => { box.classList.remove(...SHAPES); if (where) box.classList.add(...where.split(" ")); };
     let best = null;
-    // the words whole first (nothing scrolls inside the box), then off the marks, off the figure, over the least light
+    // the words whole first (nothing scrolls inside the box), then off the marks, off the figure, over the least of the objects
     search: for (const scale of SCALES) {
       if (scale !== 1) box.style.setProperty("--question-scale", String(scale));
       for (const places of [PLACES, LARGER]) {
