@@ -44,6 +44,14 @@ def tablet(browser):
     yield from touched(browser, TABLET, "#step=5&lang=it")
 
 
+def finger(page):
+    """touch(kind, points): one finger's CDP touch event ("touchStart", "touchMove", "touchEnd") at
+    the points [(x, y)] in CSS px (none for touchEnd)."""
+    cdp = page.context.new_cdp_session(page)
+    return lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
+        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+
+
 def box(page, selector):
     return page.locator(selector).bounding_box()
 
@@ -130,9 +138,7 @@ def test_on_a_phone_a_swipe_that_starts_on_a_slider_scrolls_and_moves_no_value(p
     landed on (the light's D.x from -1 to 0.53), and the scene changed unnoticed. A vertical swipe
     scrolls; a slider moves under a sideways drag."""
     page = phone
-    cdp = page.context.new_cdp_session(page)
-    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
-        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    touch = finger(page)
     page.evaluate("location.hash = '#step=1&lang=it'")
     page.wait_for_function("window.lightingExplorer.step === 1")
     slider = page.locator("#lesson-controls input[type=range]").first
@@ -178,9 +184,7 @@ def test_on_a_phone_a_sideways_drag_on_a_slider_leaves_its_numbers_rounded_to_it
     dragged sideways by touch (CDP touch events): each number box of the card has no more decimals
     than its field's step (the contract's; a colour's channels the intensity slider's)."""
     page = phone
-    cdp = page.context.new_cdp_session(page)
-    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
-        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    touch = finger(page)
     for step in (3, 4, 6, 10):
         page.evaluate(f"location.hash = '#step={step}&lang=it'")
         page.wait_for_function(f"window.lightingExplorer.step === {step}")
@@ -215,9 +219,7 @@ def test_on_a_phone_a_finger_dragging_a_lights_handle_leaves_its_numbers_at_thei
     at -1. The handle's numbers are its sliders' (the contract's step), a directional light's D a unit
     vector within its sliders' range."""
     page = phone
-    cdp = page.context.new_cdp_session(page)
-    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
-        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    touch = finger(page)
     page.evaluate(f"location.hash = '#step={step}&lang=it'")
     page.wait_for_function(f"window.lightingExplorer.step === {step}")
     page.evaluate("window.scrollTo(0, 0)")
@@ -281,9 +283,7 @@ def test_on_a_phone_in_the_lesson_no_panel_stays_under_the_sheet(phone, step):
     the column's last panel ends above the sheet; and every visible panel can be brought where
     what lies at its centre is itself, not the sheet."""
     page = phone
-    cdp = page.context.new_cdp_session(page)
-    touch = lambda kind, pts: cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": [
-        {"x": x, "y": y, "id": 0, "radiusX": 4, "radiusY": 4, "force": 1} for x, y in pts]})
+    touch = finger(page)
     page.evaluate(f"location.hash = '#step={step}&lang=it'")
     page.wait_for_function(f"window.lightingExplorer.step === {step}")
     page.evaluate("window.scrollTo(0, 0)")
