@@ -29,15 +29,16 @@ const PAYS = 0.15;   // a smaller picture must save at least this share of the f
 // part (the page's commands, the GPU process's own work, the stretch over the canvas) and a part that
 // grows with the pixels, a + b·scale², the two fitted from the two sizes: where the smaller picture
 // saves under PAYS of the frame (software WebGL, where the fixed part is most of it), drawing it
-// smaller only blurs the view, and the full resolution stays; else the scale whose frame fits the
-// budget (the smallest where the fixed part alone is over it).
+// smaller only blurs the view, and the full resolution stays; so too where the fixed part alone is
+// over the budget (no scale meets it); else the scale whose frame fits the budget.
 export function chooseScale(full, reduced, budget = FRAME_BUDGET_MS) {
   if (!(full > budget)) return 1;
   if (!reduced) return scaleFor(full, 1, budget);                     // a first try, from pixels alone
   const saved = full - reduced.ms, s2 = reduced.scale * reduced.scale;
   if (!(saved >= PAYS * full) || s2 >= 1) return 1;
   const perPixels = saved / (1 - s2), fixed = full - perPixels;
-  return fixed >= budget ? MIN_SCALE : quantized(Math.sqrt((budget - fixed) / perPixels));
+  // where the fixed part alone is over the budget no scale meets it: the full picture stays
+  return fixed >= budget ? 1 : quantized(Math.sqrt((budget - fixed) / perPixels));
 }
 
 const KEEP = 5;        // samples kept at the full resolution and at the smaller one tried last
