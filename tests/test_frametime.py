@@ -124,10 +124,11 @@ def test_the_panels_beside_the_view_follow_the_animation_paced_and_catch_up_when
     page.locator("#view").focus()
     page.keyboard.press("p")                       # the light turns about the object
     page.wait_for_function("window.probeShown.length >= 4", timeout=60000)   # the numbers follow it
+    times = page.evaluate("window.probeShown.slice()")   # while it plays (not the catch-up at the stop)
     page.keyboard.press("p")                       # and stops
-    shown, canvas = page.evaluate(PROBE_AGAINST_CANVAS)
-    assert shown == canvas                         # at once the numbers are the pixel's as it stopped
-    times = page.evaluate("window.probeShown")
+    # the numbers are the pixel's as it stopped, the frame it was drawing done (on a busy machine the
+    # frame under way when the key came is drawn after it)
+    page.wait_for_function(f"(() => {{ const [a, b] = ({PROBE_AGAINST_CANVAS})(); return a.every((v, i) => v === b[i]); }})()", timeout=5000)
     gaps = [b - a for a, b in zip(times, times[1:])]
     assert min(gaps) >= pace_ms() - 1, gaps        # ten times a second at most: the frames go to the view
 

@@ -386,11 +386,12 @@ def test_handles_stay_inside_the_view_and_a_click_on_one_probes(browser, page):
     for axis, v in enumerate([0.2, 0.1, 3.0]):                     # the handle over the sphere
         set_number(page, f"lights.0.position.{axis}", v)
     close_drawer(page)
-    handle = page.locator('.gizmo[data-light="0"][data-role="main"]').bounding_box()
+    main = page.locator('.gizmo[data-light="0"][data-role="main"]')
+    main.wait_for(state="visible")                                       # drawn anew after the edits (a busy machine: a frame later)
+    handle = main.bounding_box()
     before = state(page)["lights"][0]["position"]
     page.mouse.click(handle["x"] + handle["width"] / 2, handle["y"] + handle["height"] / 2)
-    page.wait_for_timeout(100)
-    assert page.evaluate("window.lightingExplorer.probe") is not None     # the click probed
+    page.wait_for_function("window.lightingExplorer.probe !== null", timeout=10000)   # the click probed (a busy machine: not within 100 ms)
     assert page.locator(".vector-label").count() >= 3
     assert state(page)["lights"][0]["position"] == before                 # and moved nothing
     page.keyboard.press("k")                                               # the switch hides them

@@ -117,7 +117,10 @@ export class Controls {
   directionHint(path) {
     if (path.filter((p) => typeof p === "string").join(".") !== "lights.direction") return null;
     const hint = el("p", { class: "ctl-hint" });
-    const words = () => { hint.textContent = say(this.lang, getAt(this.scene, path.slice(0, -1)).type === "spot" ? "directionHintSpot" : "directionHint"); };
+    const words = () => {
+      const spot = getAt(this.scene, path.slice(0, -1)).type === "spot";
+      hint.textContent = spot ? say(this.lang, "directionHintSpot") : say(this.lang, "directionHint");
+    };
     words();
     this.syncers.push(words);
     return hint;

@@ -67,7 +67,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   // While something moves, a lower resolution that keeps the frame in its budget (view/adaptive.js);
   // not while a probe is kept (its numbers and its pixel are the full picture's) or where `adapt` is off.
   const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe,
-    onRest: () => { store.catchUp(); if (last.reduced) request(); } });
+    onRest: () => { if (!store.ui.playing) store.catchUp(); if (last.reduced) request(); } });   // (a frame slower than REST_MS while the animation plays is no rest: the panels stay paced)
   // During a drag or the animation the panels beside the view follow at most every PACE_MS (store.js),
   // where `adapt` is on; they catch up when the pointer lets go or the animation stops.
   store.paceWhile(() => store.ui.adapt && (store.ui.playing || adaptive.dragging));
