@@ -160,6 +160,15 @@ def test_a_bare_step_link_opens_the_step_as_pagedown_does(open_page):
     assert json.loads(page.evaluate(ARRIVAL)) == arrived
 
 
+def open_presenter(page, n):
+    """The presenter's window, opened by its button, once it shows step n."""
+    with page.context.expect_page() as opened:
+        page.click("#presenter-open")
+    view = opened.value
+    view.wait_for_function(f"document.querySelector('#now-title').textContent.startsWith('{n}.')", timeout=10000)
+    return view
+
+
 def test_the_presenter_view_shows_the_notes_and_follows_the_main_window_both_ways(open_page):
     """The presenter's button opens a second window with the step shown, the next one, its notes and a
     clock; PageDown in the main window moves it, PageDown and PageUp in it move the main window."""
@@ -227,10 +236,7 @@ def test_the_presenter_view_counts_the_parts_as_the_main_window_shows_their_text
     Its counter says what the main window's button says; it lists the parts revealed (their text) and
     the one that comes next; "b" in the main window shows "schermo nero" there, any key takes it away."""
     page = open_page("#step=4&lang=it")
-    with page.context.expect_page() as opened:
-        page.click("#presenter-open")
-    view = opened.value
-    view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('4.')", timeout=10000)
+    view = open_presenter(page, 4)
     page.bring_to_front()
     page.locator("body").click(position={"x": 5, "y": 5})
     same = "document.querySelector('#now-parts').textContent === {}"
@@ -275,10 +281,7 @@ def test_the_clicker_blacks_the_screen_from_the_presenters_window_too(open_page)
     step. "b" (or ".") in the presenter's window blacks the main window, as there; the next key takes
     the black away and does nothing else (the step stays)."""
     page = open_page("#step=8&lang=it")
-    with page.context.expect_page() as opened:
-        page.click("#presenter-open")
-    view = opened.value
-    view.wait_for_function("document.querySelector('#now-title').textContent.startsWith('8.')", timeout=10000)
+    view = open_presenter(page, 8)
     view.bring_to_front()
     for key in ("b", "."):
         view.keyboard.press(key)
