@@ -231,6 +231,23 @@ def test_the_seed_in_a_link_gives_the_same_exercise_in_a_fresh_page(compute_page
         assert scene_again["lights"] == scene["lights"] and scene_again["material"] == scene["material"]
 
 
+def test_the_pixel_is_one_the_probe_finds_on_the_sphere(browser):
+    """Try 34 of seed 190564 picked a pixel at the sphere's outline (N·L < 0, as one try in three
+    asks) inside the round sphere but outside its triangles: the probe found no surface and the
+    student read "no pixel of the sphere found" over a drawn sphere. A pixel is taken only where
+    the probe finds the sphere."""
+    page = open_at(browser.page, "lang=it&ex=compute&seed=190564&try=33")
+    page.wait_for_function("window.lightingExplorer.exercises.compute.exercise !== null")
+    page.focus("#compute-new")
+    page.keyboard.press("Enter")
+    page.wait_for_function("window.lightingExplorer.ui.try === 34")
+    ex = hook(page, "exercises.compute.exercise")
+    assert ex is not None, page.locator("#exercise-compute").text_content()
+    assert ex["try"] == 34
+    assert hook(page, "probe")["N"] is not None
+    assert WORDS["it"]["compute.noPixel"] not in page.locator("#exercise-compute").text_content()
+
+
 def test_a_new_pixel_keeps_the_lecturers_seed_and_the_match_score(compute_page, browser):
     """The lecturer's link gives a seed: compute's "new pixel" goes to the next try of that seed,
     and never draws another seed, which would take the match exercise's targets and score with it."""

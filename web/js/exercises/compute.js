@@ -157,19 +157,20 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     // one try in three at a pixel where the light is behind the surface (N·L < 0), as an exam asks
     // too; the sphere's own N·L at a pixel (its ray hits the unit sphere at P, N = P) picks it
     const behind = r.next() < 1 / 3;
+    // the probe's numbers at p, or null where it finds no surface: the round sphere's outline
+    // lies just outside its triangles', so a pixel there is hit by the ray and not by the mesh
+    const probed = (p) => { probe.probeAt(p[0], p[1]); return store.probe && store.probe.values.lights.length ? store.probe.values : null; };
     let found = null, pixel = null, first = null;
-    for (let k = 0; k < 60; k++) {
+    for (let k = 0; k < 60 && !pixel; k++) {
       const p = [r.integer(0, w - 1), r.integer(0, h - 1)];
       const NL = sphereNdotL(scene, p, w, h);
-      if (NL === null) continue;
-      first = first || p;
-      if (behind ? NL < -0.15 : NL > 0.15) { pixel = p; break; }
+      if (NL === null || !(behind ? NL < -0.15 : NL > 0.15) && first) continue;
+      const values = probed(p);
+      if (!values) continue;
+      if (!first) first = { p, values };
+      if (behind ? NL < -0.15 : NL > 0.15) { pixel = p; found = values; }
     }
-    pixel = pixel || first;
-    if (pixel) {
-      probe.probeAt(pixel[0], pixel[1]);
-      found = store.probe && store.probe.values.lights.length ? store.probe.values : null;
-    }
+    if (!pixel && first) { pixel = first.p; found = probed(pixel); }   // the probe shows the pixel taken
     if (!found) { ex = null; return; }
     const light = found.lights[0];
     const shown = { N: found.N.map(round3), L: light.L.map(round3), V: found.V.map(round3) };
