@@ -95,11 +95,13 @@ def test_a_drag_draws_at_a_lower_resolution_and_the_full_one_comes_back_at_rest(
     assert page.evaluate(RESTED_AGAINST_STILL) == 0
 
 
-# Each replacement of the probe's numbers (#probe-values, panels/probe.js) while it is watched: its time.
+# Each replacement of the probe's numbers (#probe-values, panels/probe.js) while it is watched: its
+# time, taken as the panel puts its new numbers in (a mutation observer hears them later, after
+# whatever else the same task does, and that wait differs from one update to the next).
 WATCH_PROBE_NUMBERS = """() => {
   window.probeShown = [];
-  new MutationObserver(() => window.probeShown.push(performance.now()))
-    .observe(document.querySelector('#probe-values'), { childList: true });
+  const box = document.querySelector('#probe-values');
+  box.replaceChildren = function (...nodes) { window.probeShown.push(performance.now()); return Element.prototype.replaceChildren.apply(this, nodes); };
 }"""
 
 # The probed pixel's 8-bit colour as the probe tells it, and the canvas's own pixel there, as drawn now.

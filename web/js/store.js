@@ -11,7 +11,7 @@ import { DEFAULT_UI, SETTING, keysWhere } from "./scene/settings.js";
 // Settings whose change makes the probed pixel meaningless (scene/settings.js dropsProbe); any other
 // change keeps the probe at its pixel, where panels/probe.js looks again.
 const DROPS_PROBE = new Set(keysWhere((s) => s.dropsProbe));
-export const PACE_MS = 100;   // a paced subscriber's least interval while something moves (subscribe)
+export const PACE_MS = 100;   // while something moves, a paced subscriber waits this long after its last update (subscribe)
 
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
@@ -40,8 +40,8 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     if (!s.waiting.size) return;
     const topics = s.waiting;
     s.waiting = new Set();
-    s.last = performance.now();
     try { s.fn(topics); } catch (e) { onError(e); }
+    s.last = performance.now();   // the next one PACE_MS after this one is done: its own time never eats into the wait
   }
 
   function note(...topics) {
