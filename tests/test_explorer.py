@@ -469,6 +469,28 @@ def test_the_plots_show_only_what_the_light_has(page):
         assert note("attenuation").count() == 1 - att and note("spot").count() == 1 - spot, kind
     assert "direzionale" in note("attenuation").inner_text() and "spot" in note("spot").inner_text()
 
+
+def test_the_plots_are_redrawn_only_when_what_they_show_changes(page):
+    """While the animation turns the default directional light nothing the plots show changes (no
+    distance, no cone, the same lobe), yet they were built anew ten times a second: each a repaint of
+    the side column that a software renderer's frames wait for. What they show changed, they follow."""
+    assert state(page)["lights"][0]["type"] == "directional"
+    page.evaluate("""() => { window.plotsBuilt = 0;
+      new MutationObserver(() => window.plotsBuilt++).observe(document.querySelector('#plots-figures'), { childList: true }); }""")
+    page.locator("#view").focus()
+    page.keyboard.press("p")                              # the light turns about the object
+    page.wait_for_function("window.lightingExplorer.scene.lights[0].direction.join() !== "
+                           f"{json.dumps(','.join(map(str, state(page)['lights'][0]['direction'])))}")
+    page.wait_for_timeout(1200)                           # a dozen paced updates of the panels
+    page.keyboard.press("p")
+    page.wait_for_timeout(300)                            # the catch-up at the stop
+    assert page.evaluate("window.plotsBuilt") == 0
+    lobe = page.locator("#plots-figures [data-plot=lobe] path.series.main").get_attribute("d")
+    open_all_groups(page)
+    set_number(page, "material.shininess", 50)
+    page.wait_for_function("window.plotsBuilt > 0")
+    assert page.locator("#plots-figures [data-plot=lobe] path.series.main").get_attribute("d") != lobe
+
 @pytest.mark.parametrize("rays, tilt", [(12, 0), (12, 60), (20, 45), (40, 80)])
 def test_tennis_balls_follow_the_cosine_law(browser, kept_page, rays, tilt):
     page = kept_page()                       # one page for the run: each case sets both inputs it reads

@@ -39,22 +39,30 @@ export function createPlotsPanel({ store, lightSelect, figures, tennisBox, raysI
     lightSelect.value = String(store.ui.light);
   }
 
+  let plotsShown = "";   // what the figures shown were drawn from (below): they are built again only when it changes
   function showPlots() {
     const words = wordsIn(store.ui.lang);
     const lights = store.scene.lights;
     const light = lights[Math.min(store.ui.light, lights.length - 1)];
-    figures.replaceChildren();
-    const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
     // the probed pixel's d (its distance from the light) and its angle from a spot's axis
     const probed = store.probe && store.probe.readout.lights[store.ui.light];   // panels/probe-readout.js
     const angle = probed && light && light.type === "spot" ? probed.angle : null;
+    // the shininess row draws its own four n: the plot draws their four lobes
+    const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
+    // Everything the figures read: a light turned by the animation changes none of it (a directional
+    // light's plots have no distance and no cone), and a software renderer's frames would wait for the
+    // side column repainted ten times a second for the same figures.
+    const from = JSON.stringify([store.ui.lang, light && [light.type, light.attenuation, light.cutoff, light.exponent],
+      light && light.type !== "directional" && distancesOf(light), probed && [probed.d, angle, store.probe.readout.n, probed.dot], ns]);
+    if (from === plotsShown) return;
+    plotsShown = from;
+    figures.replaceChildren();
+    const shown = (fig, name) => { fig.dataset.plot = name; return fig; };   // the lesson shows one by name
     // only what the light has: a directional light no attenuation (no distance) and no cone, a point light no cone
     const note = (text) => { const p = document.createElement("p"); p.className = "plot-note"; p.textContent = text; return p; };
     if (light) figures.append(light.type === "directional" ? shown(note(words("plotNoAttenuation")), "attenuation")
       : shown(attenuationPlot(light, words, distancesOf(light), INVERSE_SQUARE.attenuation, probed ? probed.d : null), "attenuation"),
     light.type === "spot" ? shown(spotPlot(light, words, angle), "spot") : shown(note(words("plotNoSpot")), "spot"));
-    // the shininess row draws its own four n: the plot draws their four lobes
-    const ns = store.ui.view === "shininess" ? CONTRACT.shininess_row : [store.scene.material.shininess];
     figures.append(shown(lobePlot(ns, words, probed && { n: store.probe.readout.n, dot: probed.dot }), "lobe"));
   }
 
