@@ -26,11 +26,12 @@ def pixels(page):
 
 
 def click_pixel(page, x, y, until=None, settle_ms=0):
-    """A real click on pixel (x, y) of the canvas's drawing buffer; the probe's numbers after it
-    (None where the click found no surface). until: a condition to wait for first (JavaScript);
-    settle_ms: then a wait for what follows the store's change (the overlays, the diagram)."""
+    """A real click on pixel (x, y) of the view (its full picture's pixels, whatever the drawing buffer
+    while something moves); the probe's numbers after it (None where the click found no surface).
+    until: a condition to wait for first (JavaScript); settle_ms: then a wait for what follows the
+    store's change (the overlays, the diagram)."""
     box = page.locator("#view").bounding_box()
-    w, h = page.evaluate("[document.getElementById('view').width, document.getElementById('view').height]")
+    w, h = hook(page, "viewSize")
     page.mouse.click(box["x"] + (x + 0.5) * box["width"] / w, box["y"] + (y + 0.5) * box["height"] / h)
     if until:
         page.wait_for_function(until)

@@ -6,7 +6,7 @@ comparison failed here, so it is no test; tests/test_bench.py checks the bench r
 import re
 
 from conftest import drawer
-from helpers import explorer_document
+from helpers import click_pixel, explorer_document, hook
 from reference.paths import WEB
 
 
@@ -117,6 +117,22 @@ def pace_ms():
     return int(re.search(r"export const PACE_MS = (\d+);", (WEB / "js" / "store.js").read_text()).group(1))
 
 
+def test_a_click_just_after_a_drag_probes_the_pixel_under_the_pointer(open_page):
+    """While something moves the canvas's drawing buffer is smaller (the browser stretches it over the
+    view): a click within REST_MS of a drag, on that smaller buffer, still probes the pixel under the
+    pointer in the full picture's pixels, as the probe and the link count them."""
+    page = open_page("?scene=scenes/several-lights.json", 1920, 1080)
+    page.evaluate("""() => { window.downAt = null; document.querySelector('#view').addEventListener('pointerdown',
+      (e) => { window.downAt = [e.target.width, window.lightingExplorer.viewSize[0]]; }, { capture: true }); }""")
+    w, h = hook(page, "viewSize")
+    target = (w // 2, h // 2)
+    orbit_drag(page, dx=30, steps=3)
+    click_pixel(page, *target, until="window.lightingExplorer.ui.probe !== ''")
+    buffer_w, view_w = page.evaluate("window.downAt")
+    assert buffer_w < view_w, "the click came on a full frame: nothing of the smaller buffer tried"
+    assert hook(page, "ui.probe") == f"{target[0]},{target[1]}"
+
+
 def test_the_panels_beside_the_view_follow_the_animation_paced_and_catch_up_when_it_stops(open_page):
     page = open_page("#lang=it")
     box = page.locator("#view").bounding_box()
@@ -151,6 +167,41 @@ FED_COSTS = """async ([fixed, perPixels, frames]) => {
   }
   return { scales, budget: a.FRAME_BUDGET_MS };
 }"""
+
+
+# As FED_COSTS, with each frame's interval to the next also fed, as the frame does (view/frame.js):
+# `gap(scale)` = fixed + perPixels·scale² ms, while the GPU timer says the frame is pixel-bound.
+FED_GAPS = """async ([fixed, perPixels, frames]) => {
+  const a = await import('./js/view/adaptive.js');
+  const adaptive = a.createAdaptive({ enabled: () => true, onRest: () => {} });
+  const scales = [];
+  for (let i = 0; i < 6; i++) adaptive.learn(60, 1);                  // the GPU timer: 60 ms at full size
+  for (let i = 0; i < frames; i++) {
+    adaptive.moved(true);
+    const k = adaptive.scale;
+    scales.push(k);
+    adaptive.learn(60 * k * k, k);                                    // pixel-bound, as the timer sees it
+    adaptive.gap(fixed + perPixels * k * k, k);                       // what the frames really take
+  }
+  return { scales };
+}"""
+
+
+def test_a_smaller_picture_whose_frames_come_no_sooner_is_not_kept(browser):
+    """The GPU timer of software WebGL sees the frame's commands shrink with the pixels, not the
+    browser's compositing and raster that the next frame waits for: at 1280x720 here the reduced
+    animation drew 23.7 frames a second against 28.7 at full size. Frames 50 ms apart whatever
+    their size: the smaller size is tried, the full one measured, and the full picture kept."""
+    got = explorer_document(browser).evaluate(FED_GAPS, [50.0, 0.0, 16])
+    assert min(got["scales"]) < 1                     # it tried
+    assert got["scales"][-5:] == [1] * 5, got         # no sooner: the full picture
+
+
+def test_a_smaller_picture_whose_frames_come_sooner_is_kept(browser):
+    """Frames whose intervals shrink with their pixels (a GPU-bound machine): the smaller size stays,
+    after a few full frames measured to compare."""
+    got = explorer_document(browser).evaluate(FED_GAPS, [5.0, 60.0, 16])
+    assert got["scales"][-5:] == [got["scales"][-1]] * 5 and got["scales"][-1] < 1, got
 
 
 def test_a_smaller_picture_that_saves_no_time_is_not_kept(browser):

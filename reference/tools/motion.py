@@ -19,14 +19,16 @@ ROUNDS = 3                 # each motion on and off this many times, the order a
                            # warm-up and the machine's drift fall on both sides); the median round kept
 
 # Each drawn frame's time and, where it was drawn smaller, its size: the renderer's draw() wrapped
-# (one panel per frame on the default page; the renderer's `into` is the smaller picture, else null).
+# (one panel per frame on the default page; the canvas's drawing buffer is the smaller picture, under
+# the view's own size).
 WATCH = """() => {
   const r = window.lightingExplorer.renderer;
   window.motionFrames = [];
   if (!r.motionDraw) {
     r.motionDraw = r.draw;
     r.draw = function (...args) {
-      window.motionFrames.push([performance.now(), this.into ? `${this.into.w}x${this.into.h}` : '']);
+      const [w, h] = window.lightingExplorer.viewSize, c = this.canvas;
+      window.motionFrames.push([performance.now(), c.width < w || c.height < h ? `${c.width}x${c.height}` : '']);
       return this.motionDraw(...args);
     };
   }

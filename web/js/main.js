@@ -122,7 +122,7 @@ async function start() {
     }
     return sphere.value;
   };
-  setupOrbit({ canvas, store, onClick: probe.probeAt, sphere: objectSphere });
+  setupOrbit({ canvas, store, onClick: probe.probeAt, sphere: objectSphere, size: () => frame.size });
   const plots = createPlotsPanel({ store, lightSelect: $("#plot-light"), figures: $("#plots-figures"),
     tennisBox: $("#tennis-figure"), raysInput: $("#tennis-n"), tiltInput: $("#tennis-tilt"),
     objectMesh: () => { if (meshes.large(store.scene)) return null; meshes.ensure(frame.renderer, store.scene); return meshes.get(meshes.keyOf(store.scene)); } });

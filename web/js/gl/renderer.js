@@ -81,39 +81,9 @@ export class Renderer {
   // Use `prog` and set its uniforms from `values`; returns the names the program has but values lacks.
   setUniforms(prog, values) { return setUniforms(this.gl, prog, values); }
 
-  // Draw into an offscreen picture of size = [w, h] pixels until present() (a frame while something
-  // moves, at a lower resolution: view/adaptive.js); its framebuffer is kept while its size is.
-  drawInto(size) {
-    const gl = this.gl;
-    let t = this.small;
-    if (!t || t.w !== size[0] || t.h !== size[1]) {
-      if (t) { gl.deleteFramebuffer(t.fbo); gl.deleteRenderbuffer(t.colour); gl.deleteRenderbuffer(t.depth); }
-      t = this.small = { w: size[0], h: size[1], fbo: gl.createFramebuffer(), colour: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
-      gl.bindRenderbuffer(gl.RENDERBUFFER, t.colour);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, t.w, t.h);
-      gl.bindRenderbuffer(gl.RENDERBUFFER, t.depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, t.w, t.h);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, t.colour);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, t.depth);
-    }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
-    this.into = t;
-  }
-
-  // The offscreen picture stretched over the whole canvas (bilinear), and the canvas drawn into again.
-  present() {
-    const gl = this.gl, t = this.into;
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.fbo);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
-    gl.blitFramebuffer(0, 0, t.w, t.h, 0, 0, this.canvas.width, this.canvas.height, gl.COLOR_BUFFER_BIT, gl.LINEAR);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    this.into = null;
-  }
-
-  // The size of what is drawn into: the offscreen picture, else the canvas.
-  get targetWidth() { return this.into ? this.into.w : this.canvas.width; }
-  get targetHeight() { return this.into ? this.into.h : this.canvas.height; }
+  // The size drawn into: the canvas's drawing buffer (smaller while something moves: view/frame.js).
+  get targetWidth() { return this.canvas.width; }
+  get targetHeight() { return this.canvas.height; }
 
   resize(width, height) {
     if (this.canvas.width !== width) this.canvas.width = width;

@@ -1,7 +1,8 @@
 // view/adaptive.js: the resolution while something moves. While the user drags (the camera, a light,
 // the divider), turns the wheel, pinches, moves a slider or the animation plays, the frame draws at
 // a scale of the canvas whose frame fits the budget (FRAME_BUDGET_MS, from the GPU timer's samples:
-// gl/frame-time.js), and REST_MS after the last movement at full resolution again; during a drag or
+// gl/frame-time.js) and whose frames come sooner than the full picture's (their intervals, which the
+// GPU timer does not see), and REST_MS after the last movement at full resolution again; during a drag or
 // the animation the panels beside the view follow at most every store.js PACE_MS. A still picture,
 // the probe, the goldens and a saved image are always drawn at full resolution (view/frame.js).
 
@@ -42,6 +43,7 @@ export function chooseScale(full, reduced, budget = FRAME_BUDGET_MS) {
 }
 
 const KEEP = 5;        // samples kept at the full resolution and at the smaller one tried last
+const GAPS = 3;        // intervals between frames at each size, within one movement, before they are compared
 const TRIED = 3;       // samples of a smaller size before it is judged (its first frame also makes its framebuffer)
 const AGAIN = 1.5;     // the smaller size is tried again once the full frame costs this much more than when it was
 
@@ -51,8 +53,20 @@ export function createAdaptive({ enabled, onRest }) {
   let timer = 0, scale = 1, known = false, dragged = -Infinity;
   // the samples: at full resolution, and at the smaller scale tried last (with the full frame's time then)
   let full = [], small = [], smallScale = 0, fullThen = 0;
+  // the intervals between frames of this movement, at full resolution and at the smaller sizes
+  let fullGaps = [], smallGaps = [];
+  // The GPU timer sees the frame's own commands, not what the browser does with the picture after
+  // (software WebGL composites and rasters the page on the same CPU): the frames' intervals do. A
+  // smaller picture is kept only where its frames come at least PAYS sooner than the full one's;
+  // once its intervals are known, the full picture's are measured for a few frames to compare.
+  function judged(k) {
+    if (k >= 1 || smallGaps.length < GAPS) return k;
+    if (fullGaps.length < GAPS) return 1;                                   // the full picture's intervals, to compare
+    return median(smallGaps) <= (1 - PAYS) * median(fullGaps) ? k : 1;
+  }
   // continuous: a drag or the wheel (a stream of moves), not one step of a slider or a key
   function moved(continuous = false) {
+    if (!timer) { fullGaps = []; smallGaps = []; }                          // a new movement: its own intervals
     clearTimeout(timer);
     if (continuous) dragged = performance.now();
     timer = setTimeout(() => { timer = 0; onRest(); }, REST_MS);
@@ -63,7 +77,12 @@ export function createAdaptive({ enabled, onRest }) {
     get dragging() { return timer !== 0 && performance.now() - dragged <= REST_MS; },   // a drag or the wheel, REST_MS ago or less
     released() { dragged = -Infinity; },   // the pointer let go: what follows is no longer the drag
     // The scale to draw at now: 1 at rest.
-    get scale() { return timer && enabled() ? (known ? scale : 0.5) : 1; },
+    get scale() { return timer && enabled() ? judged(known ? scale : 0.5) : 1; },
+    // The interval (ms) from a frame drawn while moving to the next one, and the first one's scale.
+    gap(ms, drawnScale) {
+      if (drawnScale >= 1) fullGaps = fullGaps.concat(ms).slice(-KEEP);
+      else if (drawnScale > 0) smallGaps = smallGaps.concat(ms).slice(-KEEP);
+    },
     // A frame of `ms` (the timer's sample) drawn at `drawnScale` (undefined: not known, not learnt).
     learn(ms, drawnScale) {
       if (!(drawnScale > 0)) return;

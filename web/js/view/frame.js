@@ -13,6 +13,7 @@ import { embedded } from "../ui/embed.js";
 
 // The store's topics that change the picture.
 const DRAWN = ["scene", "frozen", "target", ...redrawnBy("frame")];
+const GAP_MS = 250;   // a longer interval between two frames while something moves is a pause, not a frame's cost
 
 // The #defines a panel is drawn with: the scene's, specialized (gl/uniforms.js), and the pitfall's
 // where the panel draws it (view/views.js panels).
@@ -62,8 +63,10 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   let timer = null;                // made with the first frame (createFrameTimer asks the GPU process)
   let lost = false, pending = false, restored = 0;
   const drawnListeners = [];
-  const last = { panels: [], uniforms: undefined, reduced: null };   // reduced: the last frame's {w, h} where it was drawn smaller
+  // reduced: the last frame's {w, h} where it was drawn smaller; moving: its {at, scale} where it was drawn while something moved
+  const last = { panels: [], uniforms: undefined, reduced: null, moving: null };
   let name = null;
+  let size = [canvas.width, canvas.height];   // the canvas in the view's pixels (the layout's), whatever the buffer drawn while moving
   // While something moves, a lower resolution that keeps the frame in its budget (view/adaptive.js);
   // not while a probe is kept (its numbers and its pixel are the full picture's) or where `adapt` is off.
   const adaptive = createAdaptive({ enabled: () => store.ui.adapt && !store.ui.probe,
@@ -88,7 +91,11 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     const others = besideW ? 0 : [...stage.children].filter((e) => e !== wrap).reduce((h, e) => h + e.getBoundingClientRect().height, 0);
     const roomH = fills ? box.height - others : Math.min(box.width * 0.75, window.innerHeight * 0.6);
     const layout = canvasLayout(store.ui, store.scene, box.width - besideW, roomH, window.devicePixelRatio);
-    renderer.resize(layout.w, layout.h);
+    // the drawing buffer keeps the smaller picture of a frame drawn while moving (resizing clears it)
+    // until the next frame; the canvas's size in the view's pixels stays the layout's (size below)
+    const smaller = last.reduced && last.reduced.of[0] === layout.w && last.reduced.of[1] === layout.h;
+    if (!smaller) { renderer.resize(layout.w, layout.h); last.reduced = null; }
+    size = [layout.w, layout.h];
     canvas.style.width = `${layout.css[0]}px`;
     canvas.style.height = `${layout.css[1]}px`;
     canvas.parentElement.style.width = `${layout.css[0]}px`;
@@ -99,8 +106,9 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     return layout;
   }
 
-  // A frame at full resolution; with `reducible`, at the adaptive scale while something moves, into
-  // a smaller picture stretched over the canvas (the panels' places stay the full canvas's).
+  // A frame at full resolution; with `reducible`, at the adaptive scale while something moves: the
+  // canvas's drawing buffer made smaller and stretched by the page over the same place (the GPU
+  // draws and the browser composites fewer pixels; the panels' places stay the full canvas's).
   function drawNow(reducible = false) {
     pending = false;
     if (lost) return;
@@ -112,24 +120,24 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     timer = timer || createFrameTimer(renderer.gl, (ms, measured) => adaptive.learn(ms, measured));
     const drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
     timer.begin(drawnScale);          // the sample, when it comes, is of this frame's scale
-    if (k < 1) renderer.drawInto([dw, dh]);
-    try {
-      // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
-      const whole = drawn.length === 1 && drawn[0].scissor.every((v, i) => v === [0, 0, dw, dh][i]);
-      if (!whole) renderer.clear(store.scene.image.background);
-      for (const p of drawn) {
-        const key = meshes.ensure(renderer, p.scene);
-        const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
-        if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
-        if (list.length === 1) last.uniforms = values;
-      }
-    } finally {
-      if (k < 1) renderer.present();     // the canvas drawn into again, whatever failed
+    // the interval from the last frame while it moves: what that frame really cost (view/adaptive.js)
+    const now = performance.now();
+    if (adaptive.moving && last.moving && now - last.moving.at < GAP_MS) adaptive.gap(now - last.moving.at, last.moving.scale);
+    last.moving = adaptive.moving ? { at: now, scale: drawnScale } : null;
+    renderer.resize(dw, dh);
+    last.reduced = k < 1 ? { w: dw, h: dh, of: [w, h] } : null;
+    // Clear once: one panel over the whole canvas clears its own rectangle as it draws.
+    const whole = drawn.length === 1 && drawn[0].scissor.every((v, i) => v === [0, 0, dw, dh][i]);
+    if (!whole) renderer.clear(store.scene.image.background);
+    for (const p of drawn) {
+      const key = meshes.ensure(renderer, p.scene);
+      const values = renderer.draw(p.scene, key, p.rect, { defines: panelDefines(p), background: p.scene.image.background, scissor: p.scissor });
+      if (store.ui.wire) renderer.drawWire(p.scene, key, p.rect, { scissor: p.scissor });
+      if (list.length === 1) last.uniforms = values;
     }
     timer.end();
     last.panels = list;
-    last.reduced = k < 1 ? { w: dw, h: dh } : null;
-    const stats = { ...timer.reading, panels: list.length, w, h, reduced: last.reduced };
+    const stats = { ...timer.reading, panels: list.length, w, h, reduced: last.reduced && { w: dw, h: dh } };
     for (const fn of drawnListeners) fn(stats);
   }
 
@@ -200,7 +208,8 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
-    get frameTime() { return timer && { ...timer.reading, panels: last.panels.length, reduced: last.reduced }; },
+    get frameTime() { return timer && { ...timer.reading, panels: last.panels.length, reduced: last.reduced && { w: last.reduced.w, h: last.reduced.h } }; },
+    get size() { return size; },              // [w, h]: the canvas in the view's pixels, where a pointer's pixel is counted
     get renderer() { return renderer; },
     get panels() { return last.panels; },     // the panels of the last frame, as drawn
     get uniforms() { return last.uniforms; }, // the uniforms of the last single-panel frame

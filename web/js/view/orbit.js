@@ -85,12 +85,12 @@ function scrolls(element) {
   return false;
 }
 
-// onClick(px, py): a click at that pixel of the canvas's drawing buffer; sphere(): the object's
-// bounding sphere now.
-export function setupOrbit({ canvas, store, onClick, sphere }) {
+// onClick(px, py): a click at that pixel of the view (size(): its [w, h] in pixels, the full
+// picture's even while a smaller one is drawn: view/frame.js); sphere(): the object's bounding sphere now.
+export function setupOrbit({ canvas, store, onClick, sphere, size }) {
   const click = (ev) => {
-    const [u, v] = placeIn(canvas, ev);
-    onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
+    const [u, v] = placeIn(canvas, ev), [w, h] = size();
+    onClick(Math.floor(u * w), Math.floor(v * h));
   };
   setupTouch(canvas, {
     orbit: (dx, dy) => orbit(store, -dx * RADIANS_PER_PIXEL, dy * RADIANS_PER_PIXEL, 1, sphere),

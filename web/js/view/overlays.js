@@ -316,7 +316,8 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       if (!moved && Math.hypot(ev.clientX - e.clientX, ev.clientY - e.clientY) < CLICK_SLOP) return;
       moved = true;
       const [u, v] = placeIn(canvas, ev);
-      const px = Math.min(x0 + cw, Math.max(x0, u * canvas.width)), py = Math.min(y0 + ch, Math.max(y0, v * canvas.height));
+      const [w, h] = frame.size;   // the view's pixels, whatever the buffer drawn while it moves
+      const px = Math.min(x0 + cw, Math.max(x0, u * w)), py = Math.min(y0 + ch, Math.max(y0, v * h));
       const nx = ((px - rect[0]) / rect[2]) * 2 - 1, ny = 1 - ((py - rect[1]) / rect[3]) * 2;
       const near = projectPoint(inv, [nx, ny, -1]).ndc, far = projectPoint(inv, [nx, ny, 1]).ndc;
       const light = store.scene.lights[i];
@@ -334,7 +335,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
       held = null;
       if (moved || cancelled) { place(); return; }
       const [u, v] = placeIn(canvas, ev);     // a click: the handle does not hide the surface
-      if (u >= 0 && u < 1 && v >= 0 && v < 1) onClick(Math.floor(u * canvas.width), Math.floor(v * canvas.height));
+      if (u >= 0 && u < 1 && v >= 0 && v < 1) onClick(Math.floor(u * frame.size[0]), Math.floor(v * frame.size[1]));
     }, e.pointerId);
   }
 
