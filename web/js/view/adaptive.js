@@ -43,7 +43,7 @@ export function chooseScale(full, reduced, budget = FRAME_BUDGET_MS) {
 }
 
 const KEEP = 5;        // samples kept at the full resolution and at the smaller one tried last
-const GAPS = 3;        // intervals between frames at each size, within one movement, before they are compared
+const GAPS = 3;        // intervals between frames at each size before they are compared
 const TRIED = 3;       // samples of a smaller size before it is judged (its first frame also makes its framebuffer)
 const AGAIN = 1.5;     // the smaller size is tried again once the full frame costs this much more than when it was
 
@@ -53,7 +53,8 @@ export function createAdaptive({ enabled, onRest }) {
   let timer = 0, scale = 1, known = false, dragged = -Infinity;
   // the samples: at full resolution, and at the smaller scale tried last (with the full frame's time then)
   let full = [], small = [], smallScale = 0, fullThen = 0;
-  // the intervals between frames of this movement, at full resolution and at the smaller sizes
+  // the intervals between frames while something moves, at full resolution and at the smaller sizes
+  // (kept from one movement to the next: each try of a smaller buffer costs the frames that resize it)
   let fullGaps = [], smallGaps = [];
   // The GPU timer sees the frame's own commands, not what the browser does with the picture after
   // (software WebGL composites and rasters the page on the same CPU): the frames' intervals do. A
@@ -66,7 +67,6 @@ export function createAdaptive({ enabled, onRest }) {
   }
   // continuous: a drag or the wheel (a stream of moves), not one step of a slider or a key
   function moved(continuous = false) {
-    if (!timer) { fullGaps = []; smallGaps = []; }                          // a new movement: its own intervals
     clearTimeout(timer);
     if (continuous) dragged = performance.now();
     timer = setTimeout(() => { timer = 0; onRest(); }, REST_MS);
@@ -94,7 +94,7 @@ export function createAdaptive({ enabled, onRest }) {
         fullThen = full.length ? median(full) : 0;
       }
       const fullMs = full.length ? median(full) : null;
-      if (small.length && fullMs !== null && fullThen && fullMs > AGAIN * fullThen) { small = []; smallScale = 0; }   // the scene grew: try again
+      if (small.length && fullMs !== null && fullThen && fullMs > AGAIN * fullThen) { small = []; smallScale = 0; fullGaps = []; smallGaps = []; }   // the scene grew: try again
       if (fullMs === null) scale = scaleFor(ms, drawnScale);
       else if (small.length && small.length < TRIED) scale = smallScale;        // the size tried, until it is known
       else scale = chooseScale(fullMs, small.length ? { scale: smallScale, ms: median(small) } : null);
