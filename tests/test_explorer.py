@@ -491,6 +491,22 @@ def test_the_plots_are_redrawn_only_when_what_they_show_changes(page):
     page.wait_for_function("window.plotsBuilt > 0")
     assert page.locator("#plots-figures [data-plot=lobe] path.series.main").get_attribute("d") != lobe
 
+
+def test_the_status_line_is_written_only_when_its_words_change(page):
+    """The animation's turning light changes the scene at every frame and the status line's words
+    not at all (the shape, the shading, the lights' types): it was written anew ten times a second,
+    each a repaint over the view."""
+    page.evaluate("""() => { window.statusWritten = 0;
+      new MutationObserver(() => window.statusWritten++).observe(document.querySelector('#status'), { childList: true, characterData: true, subtree: true }); }""")
+    words = page.locator("#status").text_content()
+    page.locator("#view").focus()
+    page.keyboard.press("p")
+    page.wait_for_timeout(1200)
+    page.keyboard.press("p")
+    page.wait_for_timeout(300)
+    assert page.locator("#status").text_content() == words
+    assert page.evaluate("window.statusWritten") == 0
+
 @pytest.mark.parametrize("rays, tilt", [(12, 0), (12, 60), (20, 45), (40, 80)])
 def test_tennis_balls_follow_the_cosine_law(browser, kept_page, rays, tilt):
     page = kept_page()                       # one page for the run: each case sets both inputs it reads

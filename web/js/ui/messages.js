@@ -62,7 +62,7 @@ export function reportProblems(problems) {
 
 export function setStatus(text, isError = false) {
   const s = document.querySelector("#status");
-  s.textContent = text;
+  if (s.textContent !== text) s.textContent = text;   // the same words (a light turning): nothing to repaint over the view
   s.classList.toggle("error", isError);
 }
 
