@@ -626,7 +626,9 @@ def test_an_answer_shows_its_fact_on_the_steps_scene_after_the_student_moved_the
     page.keyboard.press("PageDown")
     page.wait_for_function("document.querySelector('#question-explain').textContent.includes('N·L =')")
     text = page.locator("#question-explain").inner_text()
-    ndotl = float(re.search(r"N·L = (-?[\d.]+)", text).group(1))
+    m = re.search(r"N·L = (-?[\d.]+)", text)
+    assert m, text
+    ndotl = float(m.group(1))
     assert ndotl < 0, text
     assert hook(page, "scene")["lights"][0]["direction"] == lesson_scene("01-lambert.json")["lights"][0]["direction"]
     page.keyboard.press("PageUp")                               # the answer hidden: the student's light again

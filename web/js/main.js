@@ -160,7 +160,7 @@ async function start() {
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
-  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, canvas, history });
+  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, probeShare: probe.probeShare, canvas, history });
   setupLessonMaker({ store, lesson: lessonBar, box: $("#lesson-maker") });
   const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
   const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open"), blackout });
@@ -183,7 +183,7 @@ async function start() {
   frame.drawNow();
   if (/^\d+,\d+$/.test(opening.probe || "")) {
     const [x, y] = opening.probe.split(",").map(Number);
-    if (x < canvas.width && y < canvas.height) probe.probeAt(x, y);
+    if (x < frame.size[0] && y < frame.size[1]) probe.probeAt(x, y);
   } else if (opening.bareStep) lessonBar.probeStep();     // #step=7 as PageDown arrives there: its pixel probed
   showStatus();
   markFirstFrame(frame.renderer.gl);

@@ -122,9 +122,9 @@ export function taughtAt(lesson, n) {
 }
 
 // The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
-// probeAt(x, y): the probe (panels/probe.js); canvas: the view; history: undo and redo
+// probeAt(x, y), probeShare(u, v): the probe (panels/probe.js); canvas: the view; history: undo and redo
 // (scene/history.js), which a step begins afresh.
-export function setupLesson({ store, lesson, probeAt, canvas, history }) {
+export function setupLesson({ store, lesson, probeAt, probeShare, canvas, history }) {
   const $ = (sel) => document.querySelector(sel);
   const bar = $("#lesson"), count = lesson.steps.length;
   let left = null;          // the step the lesson was left at: the clicker and the drawer's button resume there
@@ -146,7 +146,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
   // The step's own pixel probed, if it has one (a step arrived at, or opened by a bare #step=N link).
   function probeStep() {
     const probe = step() && lesson.steps[step() - 1].probe;
-    if (probe) probeAt(Math.floor(probe[0] * canvas.width), Math.floor(probe[1] * canvas.height));
+    if (probe) probeShare(probe[0], probe[1]);
   }
 
   // The step's figures beside its caption, their headings in the side column hidden (nothing
@@ -168,7 +168,7 @@ export function setupLesson({ store, lesson, probeAt, canvas, history }) {
     $(".side").scrollTop = 0;      // the step's title, caption and figure in sight
   }
   const step = () => store.ui.step;
-  const questions = createQuestions({ store, lesson, probeAt, canvas, goTo: (n) => goTo(n) });
+  const questions = createQuestions({ store, lesson, probeAt, probeShare, canvas, goTo: (n) => goTo(n) });
 
   // The controls a step puts first ("In questo passo"): moved out of the drawer's panel into the
   // step's card, under its figure, in the step's order: beside what they change, the drawer closed.

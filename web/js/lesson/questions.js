@@ -34,8 +34,8 @@ function probeNumbers(probe) {
 }
 const filled = (text, numbers) => text.replace(/\{(\w+)\}/g, (all, k) => (k in numbers ? numbers[k] : all));
 
-// store, lesson ({steps}), probeAt(x, y), canvas: the view; goTo(n): a step of the lesson.
-export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
+// store, lesson ({steps}), probeAt(x, y) and probeShare(u, v) (panels/probe.js), canvas: the view; goTo(n): a step of the lesson.
+export function createQuestions({ store, lesson, probeAt, probeShare, canvas, goTo }) {
   const $ = (sel) => document.querySelector(sel);
   const box = $("#question"), choices = $("#question-choices"), verdict = $("#question-verdict"), explain = $("#question-explain");
   const reveals = $("#lesson-reveals"), summary = $("#summary");
@@ -69,7 +69,7 @@ export function createQuestions({ store, lesson, probeAt, canvas, goTo }) {
       store.editScene(path.split(".").map((k) => (/^\d+$/.test(k) ? Number(k) : k)), clone(value));
     if (show.ui) store.set(show.ui);
     store.flush();
-    if (show.probe) probeAt(Math.floor(show.probe[0] * canvas.width), Math.floor(show.probe[1] * canvas.height));
+    if (show.probe) probeShare(show.probe[0], show.probe[1]);
     return before;
   }
   function unapply(before) {

@@ -83,8 +83,17 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   showValues();
   showEquation();
 
+  // The pixel at a share [u, v] of the view (0..1 across, down), as a lesson step names it: counted
+  // in the view's pixels at full resolution (the drawing buffer is smaller while something moves).
+  function probeShare(u, v) {
+    frame.flush({ full: true });
+    const [w, h] = frame.size;
+    probeAt(Math.floor(u * w), Math.floor(v * h));
+  }
+
   return {
     probeAt,
+    probeShare,
     // What the probe found, for the test hook: the shader's numbers, the 8-bit colour, the sum, the readout.
     get found() {
       const p = store.probe;
