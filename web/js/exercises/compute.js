@@ -164,11 +164,12 @@ export function createCompute({ store, frame, probe, canvas, box }) {
     for (let k = 0; k < 60 && !pixel; k++) {
       const p = [r.integer(0, w - 1), r.integer(0, h - 1)];
       const NL = sphereNdotL(scene, p, w, h);
-      if (NL === null || !(behind ? NL < -0.15 : NL > 0.15) && first) continue;
+      const wanted = NL !== null && (behind ? NL < -0.15 : NL > 0.15);
+      if (NL === null || (!wanted && first)) continue;
       const values = probed(p);
       if (!values) continue;
       if (!first) first = { p, values };
-      if (behind ? NL < -0.15 : NL > 0.15) { pixel = p; found = values; }
+      if (wanted) { pixel = p; found = values; }
     }
     if (!pixel && first) { pixel = first.p; found = probed(pixel); }   // the probe shows the pixel taken
     if (!found) { ex = null; return; }
