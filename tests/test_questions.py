@@ -637,11 +637,11 @@ def test_an_answer_shows_its_fact_on_the_steps_scene_after_the_student_moved_the
 
 
 # How many of the view's object pixels the box covers (the canvas's pixels with alpha > 0: the
-# renderer clears the background to alpha 0) left of `share` of the view's width, as drawn now.
-BOX_OVER_OBJECTS = """(share = 1) => {
+# renderer clears the background to alpha 0), as drawn now.
+BOX_OVER_OBJECTS = """() => {
   const c = document.querySelector('#view'), v = c.getBoundingClientRect(), b = document.querySelector('#question').getBoundingClientRect();
   const p = window.lightingExplorer.renderer.readPixels(), kx = p.width / v.width, ky = p.height / v.height;
-  const x0 = Math.max(0, Math.floor((b.left - v.left) * kx)), x1 = Math.min(Math.floor(share * p.width), Math.ceil((b.right - v.left) * kx));
+  const x0 = Math.max(0, Math.floor((b.left - v.left) * kx)), x1 = Math.min(p.width, Math.ceil((b.right - v.left) * kx));
   const y0 = Math.max(0, Math.floor((b.top - v.top) * ky)), y1 = Math.min(p.height, Math.ceil((b.bottom - v.top) * ky));
   let over = 0;
   for (let y = y0; y < y1; y++) for (let x = x0; x < x1; x++) over += p.data[4 * (y * p.width + x) + 3] > 0;
@@ -649,22 +649,34 @@ BOX_OVER_OBJECTS = """(share = 1) => {
 }"""
 
 
-@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080)])
-def test_the_question_box_sits_where_the_view_has_room_off_its_objects(open_page, width, height):
-    """Lecturer's trial (issue 18): at step 7 the question box covered the ambient and emission
-    panels, two of the four terms the step is about (dark: the old rule counted bright pixels),
-    while the sixth cell of the view stood empty. Where the view has room for the whole box off its
-    objects, the box goes there: step 1's questions and step 7's asked cover no pixel of an object;
-    step 7's longer answer, with no such room at 1280x720, leaves the left column's terms alone."""
+# How far the panels' bounding box is off the canvas's centre, across and down, in the canvas's
+# pixels: 0 where the whole canvas holds them (no side set aside for a box).
+PANELS_OFF_CENTRE = """() => { const p = window.lightingExplorer.panels, [w, h] = window.lightingExplorer.viewSize;
+  const span = (i) => [Math.min(...p.map((q) => q.rect[i])), Math.max(...p.map((q) => q.rect[i] + q.rect[i + 2]))];
+  const [[x0, x1], [y0, y1]] = [span(0), span(1)];
+  return [Math.abs(x0 - (w - x1)), Math.abs(y0 - (h - y1))]; }"""
+
+
+@pytest.mark.parametrize("width, height", [(1280, 720), (1024, 768)])
+def test_every_question_box_sits_off_the_objects(open_page, width, height):
+    """Lecturer's trial (issue 18): the question box covered what the question asks about: at step
+    7 the ambient and emission panels, at step 5 the spheres of n = 1 and n = 10 and their labels,
+    at step 8 the sphere whose reflection it asks about, at 9 and 11 the far plane and the light's
+    handle. Every question and every answer of the lesson covers no pixel of an object: where the
+    view has no room off them, a side of it is set aside for the box (the objects drawn beside it),
+    and given back once the box is gone."""
     page = open_page("#step=1&lang=it", width, height)
     page.locator("#view").focus()
-    for n, presses in ((1, 2), (7, 4)):
-        if n != 1:
-            while hook(page, "step") != n:
-                page.keyboard.press("PageDown")
-        for k in range(presses):
-            page.keyboard.press("PageDown")
-            page.wait_for_timeout(300)                       # the box placed again once the view is drawn
-            if page.locator("#question").is_visible():
-                answered_7 = n == 7 and k % 2 == 1
-                assert page.evaluate(BOX_OVER_OBJECTS, 1 / 3 if answered_7 else 1) == 0, (n, k)
+    seen = 0
+    while True:
+        step = hook(page, "step")
+        page.wait_for_timeout(300)                       # the box placed again once the view is drawn
+        if page.locator("#question").is_visible():
+            seen += 1
+            assert page.evaluate(BOX_OVER_OBJECTS) == 0, (step, page.evaluate("document.querySelector('#question').dataset.state"))
+        else:
+            assert max(page.evaluate(PANELS_OFF_CENTRE)) <= 3, step      # the whole view the objects' again
+        if step == len(STEPS) and page.locator("#lesson-part").is_disabled():
+            break
+        page.keyboard.press("PageDown")
+    assert seen == 2 * sum(len(s.get("questions", [])) for s in STEPS)

@@ -2,7 +2,7 @@
 // page's settings (ui), and what the view derives from them (the frozen scene of a before | after
 // split, the probed pixel). Every change goes through here. Subscribers hear of it once per task,
 // with the set of topics that changed: "scene" and "scene.<key>" (e.g. "scene.lights") for the
-// scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen", "target".
+// scene, "scene:new" when it is replaced, each ui key ("view", "lang", ...), "probe", "frozen", "target", "aside".
 import { clone, setAt } from "./core/values.js";
 import { CONTRACT } from "./scene/contract.js";
 import { aimLight, showShape } from "./scene/shape-view.js";
@@ -16,7 +16,7 @@ export const PACE_MS = 100;   // while something moves, a paced subscriber waits
 // ctx: {params, materials} (scene/scene.js loadContext); onError(e): a subscriber failed.
 export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(e)) {
   const state = { scene, ui: { ...DEFAULT_UI, ...ui }, initialCamera: clone(scene.camera), opened: clone(scene),
-    frozen: null, probe: null, target: null };
+    frozen: null, probe: null, target: null, aside: null };
   const subscribers = [];
   const watchers = [];   // fn(path) before each change of the scene (path null: the whole scene; scene/history.js)
   const beforeChange = (path) => { for (const fn of watchers) fn(path); };
@@ -82,6 +82,7 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     get frozen() { return state.frozen; },
     get probe() { return state.probe; },
     get target() { return state.target; },      // the match exercise's hidden scene, drawn beside (exercises/match.js)
+    get aside() { return state.aside; },        // the view's side set aside for the question box (view/views.js panels), or null
     get initialCamera() { return state.initialCamera; },
     get opened() { return state.opened; },      // the scene as it was opened ("reset scene")
 
@@ -151,6 +152,13 @@ export function createStore(ctx, scene, ui = {}, onError = (e) => console.error(
     setTarget(scene) {
       state.target = scene;
       note("target");
+    },
+
+    // A side of the view set aside for a box over it ({side, share}: lesson/questions.js), or null.
+    setAside(aside) {
+      if (JSON.stringify(aside) === JSON.stringify(state.aside)) return;
+      state.aside = aside;
+      note("aside");
     },
 
     // The probe at pixel [x, y]: result {panel, scene, values, pixel8, readout (panels/probe-readout.js)},

@@ -62,7 +62,7 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
   // The view as a part shows it, on `base` where given (the lesson's scene, where the student changed
   // it); what it was before, to hide the part again.
   function apply(show = {}, base = null) {
-    const before = { scene: clone(store.scene), ui: {}, probe: store.ui.probe };
+    const before = { scene: clone(store.scene), ui: {}, probe: store.ui.probe, aside: store.aside };
     if (base && JSON.stringify(base) !== JSON.stringify(store.scene)) store.restoreScene(base);
     for (const k of Object.keys(show.ui || {})) before.ui[k] = store.ui[k];
     for (const [path, value] of Object.entries(show.scene || {}))
@@ -72,9 +72,11 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
     if (show.probe) probeShare(show.probe[0], show.probe[1]);
     return before;
   }
+  // (its probe's pixel counted in the view as it was then: the side set aside for the box then)
   function unapply(before) {
     store.restoreScene(before.scene);
     store.set(before.ui);
+    store.setAside(before.aside);
     store.flush();
     if (before.probe) { const [x, y] = before.probe.split(",").map(Number); probeAt(x, y); } else store.clearProbe();
   }
@@ -85,9 +87,9 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
     if (!answered.length) return null;
     const ui = {};
     for (const d of answered) for (const [k, v] of Object.entries(d.before.ui)) if (!(k in ui)) ui[k] = v;
-    const now = { scene: clone(store.scene), ui: {}, probe: store.ui.probe };
+    const now = { scene: clone(store.scene), ui: {}, probe: store.ui.probe, aside: store.aside };
     for (const k of Object.keys(ui)) now.ui[k] = store.ui[k];
-    unapply({ scene: clone(answered[0].before.scene), ui, probe: answered[0].before.probe });
+    unapply({ scene: clone(answered[0].before.scene), ui, probe: answered[0].before.probe, aside: answered[0].before.aside });
     return now;
   }
 
@@ -177,16 +179,50 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
     box.classList.remove("at");
     return false;
   }
+  // No room off the objects: a side of the view set aside for the box (view/views.js: the panels
+  // drawn in the rest). Wider than high, a column at the left, as narrow as holds the words whole
+  // (the objects the same size, moved right); else a band at the foot as high as the words (the
+  // objects smaller, above it); at most ASIDE_MAX of the view (a higher band: the box over its foot). The box there now, and off the
+  // objects again once they are drawn (place's second look). True where a side was set aside.
+  const ASIDE_MAX = 0.5;
+  const aside = (a) => { const was = store.aside; store.setAside(a); if (store.aside !== was) lookAgain(); };
+  function setAside(v) {
+    const origin = wrap.getBoundingClientRect(), x = v.left - origin.left + CELL, y = v.top - origin.top + CELL;
+    if (v.width < 1.2 * v.height) {
+      putAt(x, y, v.width - 2 * CELL);
+      const share = (box.offsetHeight + 2 * CELL) / v.height;     // (taller than ASIDE_MAX: over the least of the objects)
+      if (share > 1.5 * ASIDE_MAX) { box.classList.remove("at"); return false; }
+      const was = store.aside && store.aside.side === "bottom" ? store.aside.share : 0;
+      aside({ side: "bottom", share: Math.max(was, Math.min(share, ASIDE_MAX)) });
+      putAt(x, v.bottom - origin.top - CELL - box.offsetHeight, v.width - 2 * CELL);
+      return true;
+    }
+    const rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || 16;
+    const now = store.aside && store.aside.side === "left" ? store.aside.share * v.width - 2 * CELL : 0;
+    for (const w of WIDTHS.map((r) => r * rem).filter((c) => c > now && c + 2 * CELL <= ASIDE_MAX * v.width)) {
+      putAt(x, y, w);
+      if (box.offsetHeight > v.height - 2 * CELL) continue;
+      aside({ side: "left", share: (w + 2 * CELL) / v.width });
+      return true;
+    }
+    box.classList.remove("at");
+    return false;
+  }
   let again = 0;
   function place() {
     placeNow();
-    // once more after the view is drawn again (an answer changes the scene: the objects move)
+    lookAgain();
+  }
+  // once more after the view is drawn again (an answer changes the scene, an aside the panels: the objects move)
+  function lookAgain() {
     if (!again) again = requestAnimationFrame(() => { again = requestAnimationFrame(() => { again = 0; placeNow(); }); });
   }
   function placeNow() {
     box.classList.remove(...SHAPES, "at");
     box.style.removeProperty("--question-top");
     box.style.removeProperty("--question-scale");
+    const wide = !box.hidden && !narrow.matches && !document.documentElement.classList.contains("embed");
+    if (!wide) store.setAside(null);      // the whole view the objects' again
     if (box.hidden) return;
     if (document.documentElement.classList.contains("embed")) { if (follow) toAnswer(); return; }   // ?embed: its frame's own place (layout.css)
     if (narrow.matches) {
@@ -196,12 +232,18 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
       return;
     }
     const v = canvas.getBoundingClientRect();
-    const marks = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
+    const marks = [...wrap.querySelectorAll("svg.vector-arrows g, .overlay .gizmo")].map((g) => g.getBoundingClientRect());
+    const arrows = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
+    if (arrows.length) {     // the probe's figure as a whole: the box never between its arrows
+      marks.push({ left: Math.min(...arrows.map((a) => a.left)), top: Math.min(...arrows.map((a) => a.top)),
+        right: Math.max(...arrows.map((a) => a.right)), bottom: Math.max(...arrows.map((a) => a.bottom)) });
+    }
     const at = asked && asked.show && asked.show.probe;
     if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
     // a figure the step shows over the view (the lecture's table of materials): kept in sight too
     const figures = [...wrap.querySelectorAll(".material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
     if (placeFree(v, [...marks, ...figures])) { if (follow) toAnswer(); return; }
+    if (setAside(v)) return;
     // no room off the objects: of the places below, the one over the least of them
     const lit = litUnder();
     const put = (where) => { box.classList.remove(...SHAPES); if (where) box.classList.add(...where.split(" ")); };
@@ -313,7 +355,7 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
     else if (part.answer) { before = answer(part.answer, null); shown[`${store.ui.step}:${part.answer.id}`] = true; }
     let closed = null;     // the answer a part shown closes (its explanation spoke of the view before the part)
     if (!part.ask && !part.answer) {
-      if (open && !box.hidden) { closed = open; box.hidden = true; open = null; freeze(false); }
+      if (open && !box.hidden) { closed = open; box.hidden = true; open = null; freeze(false); store.setAside(null); }
       before = apply(part.show.show);
       if (part.show.text) { const p = document.createElement("p"); p.textContent = inLang(part.show.text); reveals.append(p); }
     }
@@ -325,7 +367,7 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
   function previous() {
     const last = done.pop();
     if (!last) return false;
-    if (last.part.ask) { box.hidden = true; open = null; freeze(false); if (last.before) unapply(last.before); }
+    if (last.part.ask) { box.hidden = true; open = null; freeze(false); if (last.before) unapply(last.before); store.setAside(null); }
     else {
       unapply(last.before);
       if (last.part.answer) { if (last.part.answer.reveal) reveals.lastChild.remove(); ask(last.part.answer); }
@@ -341,6 +383,7 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
     done = [];
     open = null;
     box.hidden = true;
+    store.setAside(null);
     freeze(false);
     box.dataset.state = "";
     reveals.replaceChildren();

@@ -8,7 +8,7 @@
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { probeReadout } from "./probe-readout.js";
-import { panelAt, pixelOf } from "../view/views.js";
+import { panelAt, pixelBeside, pixelOf } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
 
 // What changes the picture under a kept pixel: the probe looks there again.
@@ -17,7 +17,8 @@ const LOOKS_AGAIN = ["scene", "frozen", ...redrawnBy("frame")].filter((t) => t !
 // taught(): the parts of the equation the lesson has taught by its step, null outside the lesson
 // (lesson/lesson.js taughtAt): the equation shown is then the lesson's so far.
 export function createProbePanel({ store, frame, meshes, valuesBox, equationBox, taught = () => null }) {
-  let size = null;        // the canvas's size at the probe: another size, another pixel
+  let drawnAs = null;     // the canvas's size and the side set aside for a box at the probe: another, another pixel
+  const layoutOf = (w, h) => `${w}x${h} ${JSON.stringify(store.aside)}`;
   let left = false;       // the kept pixel was on the object and is no longer
 
   // Probe pixel (px, py) of the canvas, in the panel that holds it.
@@ -34,7 +35,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     const pixels = renderer.readPixels();
     const k = 4 * (py * pixels.width + px);
     const pixel8 = [pixels.data[k], pixels.data[k + 1], pixels.data[k + 2]];
-    size = [pixels.width, pixels.height];
+    drawnAs = layoutOf(pixels.width, pixels.height);
     left = false;
     store.setProbe([px, py], values ? { panel: index, scene: panel.scene, values, pixel8, readout: probeReadout(values, panel.scene) } : null);
   }
@@ -53,9 +54,9 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     if (store.ui.probe && !queued) { queued = true; queueMicrotask(lookAgain); }
   }, { paced: true });
   frame.afterDraw(({ w, h }) => {
-    if (!store.ui.probe || !size || (w === size[0] && h === size[1])) return;
+    if (!store.ui.probe || !drawnAs || layoutOf(w, h) === drawnAs) return;
     const probe = store.probe, pixel = probe && pixelOf(probe.values.P, frame.panels, probe.panel);
-    size = [w, h];
+    drawnAs = layoutOf(w, h);
     if (pixel) store.setProbe(pixel, probe); else store.clearProbe();   // no point kept, or out of its panel: no pixel
   });
 
@@ -85,10 +86,12 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
 
   // The pixel at a share [u, v] of the view (0..1 across, down), as a lesson step names it: counted
   // in the view's pixels at full resolution (the drawing buffer is smaller while something moves).
+  // Beside a side set aside for the question's box (view/views.js), the same point of the same panel.
   function probeShare(u, v) {
     frame.flush({ full: true });
-    const [w, h] = frame.size;
-    probeAt(Math.floor(u * w), Math.floor(v * h));
+    const [w, h] = frame.size, pixel = [Math.floor(u * w), Math.floor(v * h)];
+    const moved = store.aside && pixelBeside(frame.wholePanels(), frame.panels, ...pixel);
+    probeAt(...(moved || pixel));
   }
 
   return {

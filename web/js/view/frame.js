@@ -12,7 +12,7 @@ import { createAdaptive, watchMovement } from "./adaptive.js";
 import { embedded } from "../ui/embed.js";
 
 // The store's topics that change the picture.
-const DRAWN = ["scene", "frozen", "target", ...redrawnBy("frame")];
+const DRAWN = ["scene", "frozen", "target", "aside", ...redrawnBy("frame")];
 const GAP_MS = 250;   // a longer interval between two frames while something moves is a pause, not a frame's cost
 
 // The #defines a panel is drawn with: the scene's, specialized (gl/uniforms.js), and the pitfall's
@@ -113,10 +113,10 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     pending = false;
     if (lost) return;
     const { w, h } = applyLayout();
-    const list = panels(store, w, h, wordsIn(store.ui.lang));
+    const list = panels(store, w, h, wordsIn(store.ui.lang), store.aside);
     const k = reducible ? adaptive.scale : 1;
     const [dw, dh] = k < 1 ? [Math.max(1, Math.round(w * k)), Math.max(1, Math.round(h * k))] : [w, h];
-    const drawn = k < 1 ? panels(store, dw, dh, wordsIn(store.ui.lang)) : list;
+    const drawn = k < 1 ? panels(store, dw, dh, wordsIn(store.ui.lang), store.aside) : list;
     timer = timer || createFrameTimer(renderer.gl, (ms, measured) => adaptive.learn(ms, measured));
     const drawnScale = k < 1 ? Math.sqrt((dw * dh) / (w * h)) : 1;
     timer.begin(drawnScale);          // the sample, when it comes, is of this frame's scale
@@ -189,13 +189,19 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     request();
   });
 
+  // The panels of the canvas as it is, with no side set aside (the view's pixels).
+  const wholePanels = () => panels(store, size[0], size[1], wordsIn(store.ui.lang));
+
   // The view as a fresh page lays it out, where the open drawer narrows it (on a wide page a column of
-  // its own, layout.css): {w, h, panels} in the canvas of the room with the drawer closed (its column
-  // and one gap given back to the view, the height as now); null where the drawer narrows nothing.
-  // A link names it.
+  // its own, layout.css) or a question's box has a side of it set aside: {w, h, panels} in the canvas
+  // of the room with the drawer closed (its column and one gap given back to the view, the height as
+  // now), the whole canvas's panels; null where neither changes anything. A link names it.
   function linkView() {
     const drawer = canvas.ownerDocument.querySelector(".layout > .drawer.open");
-    if (!drawer || getComputedStyle(drawer).position === "fixed") return null;
+    if (!drawer || getComputedStyle(drawer).position === "fixed") {
+      if (!store.aside) return null;
+      return { w: size[0], h: size[1], panels: wholePanels() };
+    }
     const stage = canvas.closest(".stage");
     const roomW = stage.getBoundingClientRect().width - besideWidth(stage, canvas.parentElement), roomH = parseFloat(canvas.style.height);
     const gap = parseFloat(getComputedStyle(drawer.parentElement).columnGap) || 0;
@@ -204,7 +210,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
   }
 
   return {
-    request, drawNow, drawAt, flush, applyLayout, linkView,
+    request, drawNow, drawAt, flush, applyLayout, linkView, wholePanels,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)

@@ -25,7 +25,7 @@ const POSITION_STEP = toStep(fieldAt(PARAMS.scene.fields, "lights.position").ste
 const DIRECTION_STEP = toStep(fieldAt(PARAMS.scene.fields, "lights.direction").step);
 
 // The store's topics the overlays show.
-const SHOWN = ["scene", "frozen", "target", ...redrawnBy("overlays")];
+const SHOWN = ["scene", "frozen", "target", "aside", ...redrawnBy("overlays")];
 const HANDLE_REACH = 0.85;     // a directional light's sphere fills this much of the panel's shorter half
 const AIM_LENGTH = 0.8;        // a spot's aim handle: this far from the light, along its direction
 const SVG_NS = "http://www.w3.org/2000/svg";
@@ -139,7 +139,7 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     const box = canvas.getBoundingClientRect();
     const sx = box.width / w, sy = box.height / h;
     const words = wordsIn(store.ui.lang);
-    const list = panels(store, w, h, words);
+    const list = panels(store, w, h, words, store.aside);
     overlay.replaceChildren();
     marks = { sx, sy, labels: [], arrows: [] };
     for (const p of list) {
@@ -161,8 +161,10 @@ export function createOverlays({ store, frame, canvas, overlay, divider, onClick
     }
     // The match's target shows its picture alone: no guides, vectors or handles of its hidden light
     // (they would give the answer away); the guides go over the student's half, clipped to it.
-    const guided = store.target ? list.find((p) => !p.secret) : (store.ui.view === "single" || wipe) && { scene: store.scene, rect: [0, 0, w, h] };
-    if (guided && store.ui.guides) showGuides(guided, sx, sy, Boolean(store.target));
+    // (the view's one panel: beside a box's aside, smaller, and clipped to it)
+    const guided = store.target ? list.find((p) => !p.secret)
+      : (store.ui.view === "single" || wipe) && { scene: { ...store.scene, camera: list[0].scene.camera }, rect: list[0].rect };
+    if (guided && store.ui.guides) showGuides(guided, sx, sy, Boolean(store.target || store.aside));
     // the names placed so far (the panels' labels, then each set's vectors'): a set's names avoid them
     const view = overlay.getBoundingClientRect();
     const taken = [...overlay.querySelectorAll(".panel-label")].map((e) => e.getBoundingClientRect())

@@ -33,8 +33,39 @@ function variant(scene, change) { const s = clone(scene); change(s); return s; }
 
 // The panels of the view in a w x h canvas: [{scene, rect, scissor, label, defines}], rect and
 // scissor [x, y, w, h] in pixels from the top left; `words` the page's words (ui/i18n.js); defines:
-// the pitfall's (contract.pitfalls) where the panel draws it.
-export function panels(state, w, h, words) {
+// the pitfall's (contract.pitfalls) where the panel draws it. aside: {side, share} where a box over
+// the view (the lesson's question, lesson/questions.js) needs a column or a band of the canvas set
+// aside, off the objects: the panels are laid out in the rest, each showing what it shows in the
+// whole canvas, smaller (a narrower panel's field of view widened, as the match's halves do), so
+// nothing is cut off and a pixel named by its share of the view is found again (pixelBeside);
+// null: the whole canvas.
+export function panels(state, w, h, words, aside = null) {
+  if (!aside) return panelsIn(state, w, h, words);
+  const whole = panelsIn(state, w, h, words), [x, y, rw, rh] = besideAside(aside, w, h);
+  const moved = ([a, b, c, d]) => [a + x, b + y, c, d];
+  return panelsIn(state, rw, rh, words).map((p, k) => {
+    const [, , w0, h0] = whole[k].rect, [, , w1, h1] = p.rect;
+    return { ...p, scene: widened(p.scene, (w0 / h0) / (w1 / h1)), rect: moved(p.rect), scissor: moved(p.scissor) };
+  });
+}
+// The canvas's rectangle [x, y, w, h] the panels keep beside an aside {side: "left" | "right" | "top" | "bottom", share}.
+function besideAside({ side, share }, w, h) {
+  const across = side === "left" || side === "right", cut = Math.round(share * (across ? w : h));
+  if (across) return [side === "left" ? cut : 0, 0, w - cut, h];
+  return [0, side === "top" ? cut : 0, w, h - cut];
+}
+// Pixel [px, py] of the canvas laid out whole (`whole`, as a lesson names a pixel by its share of
+// the view): where the same panel draws the same point beside an aside (`beside`), the offset from
+// the panel's centre scaled as the panel's picture is, by the smaller of its sizes' ratios; null
+// where it falls in no panel.
+export function pixelBeside(whole, beside, px, py) {
+  const k = panelAt(whole, px, py);
+  if (k < 0 || !beside[k]) return null;
+  const [x0, y0, w0, h0] = whole[k].rect, [x1, y1, w1, h1] = beside[k].rect, s = Math.min(w1 / w0, h1 / h0);
+  return [Math.floor(x1 + w1 / 2 + (px - x0 - w0 / 2) * s), Math.floor(y1 + h1 / 2 + (py - y0 - h0 / 2) * s)];
+}
+
+function panelsIn(state, w, h, words) {
   const { ui } = state;
   if (state.target) return matchPanels(state.scene, state.target, w, h, words);
   if (ui.view === "split") return splitPanels(state.scene, ui, state.frozen, w, h, words);
@@ -149,11 +180,13 @@ function matchPanels(s, target, w, h, words) {
     { scene: wholeInHalf(target, w, half), rect: b, scissor: b, label: words("match.target"), defines: [], still: true, secret: true }];
 }
 
-// A half as wide as the view shows what the whole view shows, smaller: its vertical field of view
-// widened until its width spans the full view's, tan(fov'/2) = tan(fov/2) * fullAspect / halfAspect.
-function wholeInHalf(scene, fullW, halfW) {
-  const widen = fullW / halfW;                      // fullAspect / halfAspect (the same height)
-  if (!(widen > 1)) return scene;
+// A half as wide as the view shows what the whole view shows, smaller (widened, the same height).
+const wholeInHalf = (scene, fullW, halfW) => widened(scene, fullW / halfW);
+// A panel narrower than the one it stands for (widen: that one's aspect / its own, > 1) shows what
+// that one shows, smaller: its vertical field of view widened until its width spans the other's,
+// tan(fov'/2) = tan(fov/2) * widen.
+function widened(scene, widen) {
+  if (!(widen > 1.0001)) return scene;
   const t = Math.tan((scene.camera.fov_y * Math.PI) / 360) * widen;
   return variant(scene, (v) => { v.camera.fov_y = (360 / Math.PI) * Math.atan(t); });
 }
