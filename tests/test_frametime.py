@@ -120,14 +120,25 @@ def pace_ms():
 def test_a_click_just_after_a_drag_probes_the_pixel_under_the_pointer(open_page):
     """While something moves the canvas's drawing buffer is smaller (the browser stretches it over the
     view): a click within REST_MS of a drag, on that smaller buffer, still probes the pixel under the
-    pointer in the full picture's pixels, as the probe and the link count them."""
-    page = open_page("?scene=scenes/several-lights.json", 1920, 1080)
+    pointer in the full picture's pixels, as the probe and the link count them. Four lights over a
+    full-HD view (res=fit: a scene link alone opens at the scene's 256 x 256, cheap, drawn at full
+    size). Which size a moving frame has is the adaptive rule's choice from the GPU timer and the
+    frames' intervals, and on a busy machine they may say the smaller picture does not pay: here
+    the rule is replaced by "half the size while moving" (its own choices are tested with FED_GAPS
+    and FED_COSTS below), the frames, the pointer and the probe the page's own. The user's movement goes
+    on from the drag to the click, as the page hears it (moves with a button down, every 20 ms), for
+    a busy machine delays Playwright's steps past REST_MS."""
+    page = open_page("?scene=scenes/several-lights.json#res=fit", 1920, 1080)
     page.evaluate("""() => { window.downAt = null; document.querySelector('#view').addEventListener('pointerdown',
       (e) => { window.downAt = [e.target.width, window.lightingExplorer.viewSize[0]]; }, { capture: true }); }""")
+    page.evaluate("""() => { const a = window.lightingExplorer.adaptive;
+      Object.defineProperty(a, 'scale', { get: () => (a.moving ? 0.5 : 1) }); }""")
     w, h = hook(page, "viewSize")
     target = (w // 2, h // 2)
+    page.evaluate("() => { window.stillMoving = setInterval(() => window.dispatchEvent(new PointerEvent('pointermove', { buttons: 1 })), 20); }")
     orbit_drag(page, dx=30, steps=3)
-    click_pixel(page, *target, until="window.lightingExplorer.ui.probe !== ''")
+    click_pixel(page, *target, until="window.lightingExplorer.ui.probe")
+    page.evaluate("clearInterval(window.stillMoving)")
     buffer_w, view_w = page.evaluate("window.downAt")
     assert buffer_w < view_w, "the click came on a full frame: nothing of the smaller buffer tried"
     assert hook(page, "ui.probe") == f"{target[0]},{target[1]}"

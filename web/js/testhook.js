@@ -37,7 +37,8 @@ export function exposeHook(rooms = null, ready = false) {
       mesh: () => meshes.get(meshes.keyOf(store.scene)),
       meshes: () => () => meshes.all(),
       readPixels: () => () => readPixels(frame),
-      viewSize: () => frame.size,   // [w, h]: the view's pixels (the drawing buffer is smaller while something moves)
+      viewSize: () => frame.size,
+      adaptive: () => frame.adaptive,   // the adaptive resolution's rule (view/adaptive.js): a test tells it the frames' intervals   // [w, h]: the view's pixels (the drawing buffer is smaller while something moves)
       panels: () => frame.panels.map((p) => ({ rect: p.rect, label: p.label })),   // the last frame's, in the canvas's pixels
       draw: () => () => frame.drawNow(),
       measure: () => () => speed.runMeasure(),

@@ -213,6 +213,7 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     request, drawNow, drawAt, flush, applyLayout, linkView, wholePanels,
     get rendererName() { return name || (name = rendererName(renderer.gl)); },
     get moving() { return adaptive.moving; },   // something moves (view/adaptive.js): the URL waits
+    get adaptive() { return adaptive; },      // the adaptive resolution's rule (view/adaptive.js)
     afterDraw(fn) { drawnListeners.push(fn); },   // fn({ms, method, fps, samples, panels}) after each frame (gl/frame-time.js)
     get frameTime() { return timer && { ...timer.reading, panels: last.panels.length, reduced: last.reduced && { w: last.reduced.w, h: last.reduced.h } }; },
     get size() { return size; },              // [w, h]: the canvas in the view's pixels, where a pointer's pixel is counted
