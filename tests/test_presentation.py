@@ -382,14 +382,23 @@ STEP_8 = """() => {
 }"""
 
 
-@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080)])
+@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080), (1024, 768)])
 def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_panel(browser, width, height):
     """Step 8 showed the lecture's table of materials at 11 px over the view's left: at a size a room
     reads it does not fit there. The view splits: the table a column beside the object, never over
-    it, on screen whole across (its rows scroll), the row of the material in use marked and in sight
-    (after a pick from the step's menu too), the object filling at least 60 % of its panel."""
+    it, on screen whole across (its rows scroll; at 1024x768 its column of n was cut off), the row
+    of the material in use marked and in sight (after a pick from the step's menu too), the object
+    filling at least 60 % of its panel. Reached from step 7 by the card's "next" (the table is
+    measured once it shows, not only when the page opens at it)."""
     browser.console_errors.clear()
-    page = open_page(browser, width, height, "#step=8&lang=it")
+    page = open_page(browser, width, height, "#step=7&lang=it")
+    for _ in range(8):                       # its parts first, then the next step
+        if hook(page, "step") == 8:
+            break
+        page.locator("#lesson-next").click()
+        page.wait_for_timeout(150)
+    assert hook(page, "step") == 8
+    page.wait_for_timeout(200)
     for preset in (None, "Chrome", "Emerald"):
         if preset:
             page.locator('#lesson-controls select[data-path="material.preset"]').select_option(preset)

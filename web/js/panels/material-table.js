@@ -45,6 +45,7 @@ export function createMaterialTable({ store, box }) {
     const note = cell("p", words("materialTableNote"));
     note.className = "note material-slide-note";
     box.replaceChildren(table, note);
+    fit();
     mark();
   }
 
@@ -64,6 +65,15 @@ export function createMaterialTable({ store, box }) {
       else if (r.bottom > b.top + box.clientHeight) box.scrollTop += r.bottom - b.top - box.clientHeight;
     });
   }
+
+  // Its five columns where they fit across; else each material's name heads its row, over its
+  // numbers (class "stacked", style.css), so nothing is cut (large text, a 1024-px projector).
+  function fit() {
+    box.classList.remove("stacked");
+    if (box.clientWidth) box.classList.toggle("stacked", box.scrollWidth > box.clientWidth + 1);
+  }
+  let fitting = 0;
+  new ResizeObserver(() => { fitting = fitting || requestAnimationFrame(() => { fitting = 0; fit(); }); }).observe(box);
 
   store.subscribe(["lang"], show);
   // (set as the step changes, while the table is still laid out: a table hidden keeps its scroll)
