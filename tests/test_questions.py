@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from helpers import hook, pixels, set_number, state
+from helpers import click_pixel, hook, pixels, set_number, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT
 from reference.scene import load_scene
 
@@ -497,8 +497,8 @@ def test_an_answers_numbers_never_show_their_placeholders(open_page):
     assert not UNFILLED.search(text), text
     if hook(page, "probe") is None:
         assert WORDS["it"]["questionProbeAgain"] in text, text
-        view = page.locator("#view").bounding_box()
-        page.mouse.click(view["x"] + view["width"] * 0.75, view["y"] + view["height"] * 0.45)
+        x, y, w, h = hook(page, "panels")[1]["rect"]          # the right half, where it is drawn (beside the box's aside)
+        click_pixel(page, x + w // 2, y + int(h * 0.45))
         text = page.locator("#question-explain").inner_text()
         assert hook(page, "probe") is not None and "?" not in text and WORDS["it"]["questionProbeAgain"] not in text, text
 
