@@ -16,7 +16,7 @@ import { checkStep, error as mistake, formatLessonError } from "./lesson-check.j
 export const LESSON_FOLDER = "lesson/";
 // The figures a step shows beside its caption (moved there from their panels, and back after).
 // The plots move as their live box; the step's own plot alone is shown (style.css, by data-plot).
-// The materials' slide moves nowhere: it is shown over the view's left, beside the object (style.css).
+// The materials' slide moves nowhere: it is shown in a column of its own beside the view (style.css).
 const PANELS = { tennis: [".tennis-controls", "#tennis-figure"], attenuation: ["#plots-figures"], spot: ["#plots-figures"],
   lobe: ["#plots-figures"], equation: ["#equation"], probe: ["#equation", "#probe-values"], materials: [] };
 // What a step sets (to its own value or the default: the tennis balls too, which step 1's words count);

@@ -96,7 +96,8 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
   // Where the box goes. Narrow (a phone, a tablet upright: the step's card a sheet under the view)
   // a sheet of its own over the card, under its nav (previous, next stay in reach), its own scroll:
   // the whole view in sight. Wider, over the view: where the view has room for it off its objects
-  // (its pixels read back), the arrows, the answer's pixel and a figure over the view (placeFree);
+  // (its pixels read back), the arrows, the light's handles, the answer's pixel and a figure over the
+  // view (placeFree); else in a side of the view set aside for it, the objects drawn beside (setAside);
   // else of its places (the foot, the top, a half of either, a column at a side) the first off the
   // pixel the question asks about (its answer's probe) and the probe's arrows, covering the least of
   // the objects (a small copy of the view, read back).
