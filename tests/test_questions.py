@@ -27,6 +27,7 @@ CHECKS = {
     (5, "smaller"): lambda p: p["readout"]["lights"][0]["dot"] > 0.95 and p["lights"][0]["specular"] < 0.5,
     (5, "peak"): lambda p: p["readout"]["lights"][0]["dot"] >= 0.9995 and p["lights"][0]["specular"] > 0.95,   # "about 1"
     (6, "larger"): lambda p: p["readout"]["lights"][0]["dot"] < 0.98 and p["lights"][0]["specular"] > 0.3,   # the wider spot's rim
+    (7, "material"): lambda p: p["pixel8"][1] > max(p["pixel8"][0], p["pixel8"][2]),   # the sum, green with k_d green (not the emission panel)
     (8, "metal"): lambda p: p["lights"][0]["specular"] > 0.5 and p["pixel8"][0] - p["pixel8"][2] >= 30,   # the metal's colour, not white
     (9, "far"): lambda p: p["lights"][0]["att"] == 1 and p["lights"][0]["NdotL"] < 0.8,
     (10, "c3"): lambda p: p["lights"][0]["att"] < 0.5,
@@ -306,11 +307,15 @@ OVERLAPS = """() => { const e = [...document.querySelectorAll('#lesson-figure #e
 APART = f"() => {{ const m = ({MARKER})(), b = ({BOX})(); return m !== null && (b[2] <= m[0] || m[2] <= b[0] || b[3] <= m[1] || m[3] <= b[1]); }}"
 
 
-def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page):
+@pytest.mark.parametrize("width, height", [(1280, 720), (1024, 768)])
+def test_each_question_starts_from_its_step_and_its_answer_shows_it(open_page, width, height):
     """Walked by the clicker alone: each question opens on its own step's scene (an answer's terms
     switched off do not carry into the next question), the card does not say its answer while it
-    is open, and its answer's probe shows what the explanation says, the box off the probe's arrows."""
-    page = open_page("#step=1&lang=it")
+    is open, and its answer's probe shows what the explanation says, the box off the probe's arrows.
+    At 1024x768 too: step 1's pixel "behind the light" read N·L = 0.01 (the lesson's pixels are
+    shares of the view at 1280x720, and the view's shape moved them), and step 7's answer probed the
+    emission panel once a side was set aside for its box."""
+    page = open_page("#step=1&lang=it", width, height)
     page.locator("body").click(position={"x": 5, "y": 5})
     card = lambda: page.locator("#lesson-caption").inner_text() + " " + page.locator("#lesson-reveals").inner_text()
     for n, step in enumerate(STEPS, 1):

@@ -8,10 +8,13 @@
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { probeReadout } from "./probe-readout.js";
-import { panelAt, pixelBeside, pixelOf } from "../view/views.js";
+import { panelAt, pixelOf, samePixel } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
 
 // What changes the picture under a kept pixel: the probe looks there again.
+// The view in a 1280x720 window, [w, h] in its pixels: where a lesson's pixels, shares of the view,
+// are chosen (docs/lesson-format.md); at another size the probe looks at the same point (probeShare).
+export const LESSON_VIEW = [980, 674];
 const LOOKS_AGAIN = ["scene", "frozen", ...redrawnBy("frame")].filter((t) => t !== "probe");
 
 // taught(): the parts of the equation the lesson has taught by its step, null outside the lesson
@@ -42,11 +45,15 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
 
   // The kept pixel probed again, once the change's task is done (the canvas then as the store is).
   let queued = false;
+  // (where the panels moved meanwhile, a side set aside or given back: the kept point's pixel now)
   function lookAgain() {
     queued = false;
     if (!store.ui.probe) return;
-    const [x, y] = store.ui.probe.split(",").map(Number);
-    const was = store.probe !== null;
+    frame.flush({ full: true });
+    let [x, y] = store.ui.probe.split(",").map(Number);
+    const was = store.probe !== null, [w, h] = frame.size;
+    const moved = was && drawnAs !== layoutOf(w, h) && pixelOf(store.probe.values.P, frame.panels, store.probe.panel);
+    if (moved) [x, y] = moved;
     probeAt(x, y);
     left = was && store.probe === null;
   }
@@ -84,14 +91,19 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   showValues();
   showEquation();
 
-  // The pixel at a share [u, v] of the view (0..1 across, down), as a lesson step names it: counted
-  // in the view's pixels at full resolution (the drawing buffer is smaller while something moves).
-  // Beside a side set aside for the question's box (view/views.js), the same point of the same panel.
+  // The pixel at a share [u, v] of the view (0..1 across, down), as a lesson step names it: a share
+  // of the view as a 1280x720 window has it (LESSON_VIEW, where the lesson's pixels are chosen), so
+  // that the same point of the same panel's object is probed whatever the window's shape (at
+  // 1024x768 step 1's pixel "behind the light" fell on the lit side); counted in the view's pixels
+  // at full resolution (the drawing buffer is smaller while something moves); beside a side set
+  // aside for the question's box (view/views.js), the same point again. The plain share where the
+  // point is not in sight at this size.
   function probeShare(u, v) {
     frame.flush({ full: true });
-    const [w, h] = frame.size, pixel = [Math.floor(u * w), Math.floor(v * h)];
-    const moved = store.aside && pixelBeside(frame.wholePanels(), frame.panels, ...pixel);
-    probeAt(...(moved || pixel));
+    const [w, h] = frame.size, [W, H] = LESSON_VIEW, plain = [Math.floor(u * w), Math.floor(v * h)];
+    const whole = frame.wholePanels();
+    const pixel = samePixel(frame.wholePanels(W, H), whole, Math.floor(u * W), Math.floor(v * H)) || plain;
+    probeAt(...((store.aside && samePixel(whole, frame.panels, ...pixel, true)) || pixel));
   }
 
   return {

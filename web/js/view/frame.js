@@ -189,8 +189,8 @@ export function createFrame({ canvas, files, store, meshes, onError, onLost, onR
     request();
   });
 
-  // The panels of the canvas as it is, with no side set aside (the view's pixels).
-  const wholePanels = () => panels(store, size[0], size[1], wordsIn(store.ui.lang));
+  // The panels of a w x h canvas with no side set aside (default: the canvas as it is, the view's pixels).
+  const wholePanels = (w = size[0], h = size[1]) => panels(store, w, h, wordsIn(store.ui.lang));
 
   // The view as a fresh page lays it out, where the open drawer narrows it (on a wide page a column of
   // its own, layout.css) or a question's box has a side of it set aside: {w, h, panels} in the canvas

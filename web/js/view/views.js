@@ -37,7 +37,7 @@ function variant(scene, change) { const s = clone(scene); change(s); return s; }
 // the view (the lesson's question, lesson/questions.js) needs a column or a band of the canvas set
 // aside, off the objects: the panels are laid out in the rest, each showing what it shows in the
 // whole canvas, smaller (a narrower panel's field of view widened, as the match's halves do), so
-// nothing is cut off and a pixel named by its share of the view is found again (pixelBeside);
+// nothing is cut off and a pixel named by its share of the view is found again (samePixel);
 // null: the whole canvas.
 export function panels(state, w, h, words, aside = null) {
   if (!aside) return panelsIn(state, w, h, words);
@@ -54,15 +54,17 @@ function besideAside({ side, share }, w, h) {
   if (across) return [side === "left" ? cut : 0, 0, w - cut, h];
   return [0, side === "top" ? cut : 0, w, h - cut];
 }
-// Pixel [px, py] of the canvas laid out whole (`whole`, as a lesson names a pixel by its share of
-// the view): where the same panel draws the same point beside an aside (`beside`), the offset from
-// the panel's centre scaled as the panel's picture is, by the smaller of its sizes' ratios; null
-// where it falls in no panel.
-export function pixelBeside(whole, beside, px, py) {
-  const k = panelAt(whole, px, py);
-  if (k < 0 || !beside[k]) return null;
-  const [x0, y0, w0, h0] = whole[k].rect, [x1, y1, w1, h1] = beside[k].rect, s = Math.min(w1 / w0, h1 / h0);
-  return [Math.floor(x1 + w1 / 2 + (px - x0 - w0 / 2) * s), Math.floor(y1 + h1 / 2 + (py - y0 - h0 / 2) * s)];
+// Pixel [px, py] of layout `from` where layout `to` draws the same point of the same panel's
+// picture: the offset from the panel's centre scaled as its picture is, by the panels' heights (a
+// camera keeps its vertical field of view), or where `to`'s panels are widened to show what
+// `from`'s show (beside an aside) by the smaller ratio of their sizes; null where it falls in no
+// panel of `from`, or outside its panel in `to`.
+export function samePixel(from, to, px, py, widened = false) {
+  const k = panelAt(from, px, py);
+  if (k < 0 || !to[k]) return null;
+  const [x0, y0, w0, h0] = from[k].rect, [x1, y1, w1, h1] = to[k].rect, s = widened ? Math.min(w1 / w0, h1 / h0) : h1 / h0;
+  const pixel = [Math.floor(x1 + w1 / 2 + (px - x0 - w0 / 2) * s), Math.floor(y1 + h1 / 2 + (py - y0 - h0 / 2) * s)];
+  return panelAt(to, ...pixel) === k ? pixel : null;
 }
 
 function panelsIn(state, w, h, words) {
