@@ -233,16 +233,16 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
       return;
     }
     const v = canvas.getBoundingClientRect();
-    const marks = [...wrap.querySelectorAll("svg.vector-arrows g, .overlay .gizmo")].map((g) => g.getBoundingClientRect());
-    const arrows = [...wrap.querySelectorAll("svg.vector-arrows g")].map((g) => g.getBoundingClientRect());
-    if (arrows.length) {     // the probe's figure as a whole: the box never between its arrows
+    const rects = (sel) => [...wrap.querySelectorAll(sel)].map((e) => e.getBoundingClientRect());
+    const marks = rects(".overlay .gizmo"), arrows = rects("svg.vector-arrows g");
+    if (arrows.length) {     // the probe's figure as a whole (its arrows and what lies between them)
       marks.push({ left: Math.min(...arrows.map((a) => a.left)), top: Math.min(...arrows.map((a) => a.top)),
         right: Math.max(...arrows.map((a) => a.right)), bottom: Math.max(...arrows.map((a) => a.bottom)) });
     }
     const at = asked && asked.show && asked.show.probe;
     if (at) { const x = v.left + at[0] * v.width, y = v.top + at[1] * v.height; marks.push({ left: x - 12, top: y - 12, right: x + 12, bottom: y + 12 }); }
     // a figure the step shows over the view (the lecture's table of materials): kept in sight too
-    const figures = [...wrap.querySelectorAll(".material-slide")].map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0);
+    const figures = rects(".material-slide").filter((r) => r.width > 0);
     if (placeFree(v, [...marks, ...figures])) { if (follow) toAnswer(); return; }
     if (setAside(v)) return;
     // no room off the objects: of the places below, the one over the least of them

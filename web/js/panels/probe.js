@@ -11,10 +11,10 @@ import { probeReadout } from "./probe-readout.js";
 import { panelAt, pixelOf, samePixel } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
 
-// What changes the picture under a kept pixel: the probe looks there again.
 // The view in a 1280x720 window, [w, h] in its pixels: where a lesson's pixels, shares of the view,
 // are chosen (docs/lesson-format.md); at another size the probe looks at the same point (probeShare).
 export const LESSON_VIEW = [980, 674];
+// What changes the picture under a kept pixel: the probe looks there again.
 const LOOKS_AGAIN = ["scene", "frozen", ...redrawnBy("frame")].filter((t) => t !== "probe");
 
 // taught(): the parts of the equation the lesson has taught by its step, null outside the lesson
@@ -43,6 +43,9 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     store.setProbe([px, py], values ? { panel: index, scene: panel.scene, values, pixel8, readout: probeReadout(values, panel.scene) } : null);
   }
 
+  // The kept point's pixel in the panels as drawn now (null: no point kept, or out of its panel).
+  const pixelNow = () => store.probe && pixelOf(store.probe.values.P, frame.panels, store.probe.panel);
+
   // The kept pixel probed again, once the change's task is done (the canvas then as the store is).
   let queued = false;
   // (where the panels moved meanwhile, a side set aside or given back: the kept point's pixel now)
@@ -51,8 +54,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
     if (!store.ui.probe) return;
     frame.flush({ full: true });
     let [x, y] = store.ui.probe.split(",").map(Number);
-    const was = store.probe !== null, [w, h] = frame.size;
-    const moved = was && drawnAs !== layoutOf(w, h) && pixelOf(store.probe.values.P, frame.panels, store.probe.panel);
+    const was = store.probe !== null, moved = was && layoutOf(...frame.size) !== drawnAs && pixelNow();
     if (moved) [x, y] = moved;
     probeAt(x, y);
     left = was && store.probe === null;
@@ -62,7 +64,7 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   }, { paced: true });
   frame.afterDraw(({ w, h }) => {
     if (!store.ui.probe || !drawnAs || layoutOf(w, h) === drawnAs) return;
-    const probe = store.probe, pixel = probe && pixelOf(probe.values.P, frame.panels, probe.panel);
+    const probe = store.probe, pixel = pixelNow();
     drawnAs = layoutOf(w, h);
     if (pixel) store.setProbe(pixel, probe); else store.clearProbe();   // no point kept, or out of its panel: no pixel
   });
