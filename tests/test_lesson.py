@@ -480,6 +480,25 @@ def test_leaving_the_lesson_keeps_the_step_for_the_clicker_and_the_button(page):
     assert page.evaluate("window.lightingExplorer.step") == 5
 
 
+@pytest.mark.opens_page
+def test_the_clicker_opens_the_lesson_from_a_link_that_never_showed_it(page):
+    """Lecturer's trial: a link with the language alone (#lang=it) opens the free explorer, where
+    PageDown did nothing and said nothing; the clicker is the lecturer's only control. Outside a
+    lesson never shown, the clicker (and Home, End) opens it at its first step; coming in is an undo
+    step, as from a left lesson: Ctrl+Z gives the explorer's scene back."""
+    open_at(page, "lang=it")
+    assert page.evaluate("window.lightingExplorer.step") is None and page.locator("#lesson").is_hidden()
+    free = state(page)
+    page.locator("#view").focus()
+    page.keyboard.press("PageDown")
+    assert page.evaluate("window.lightingExplorer.step") == 1 and page.locator("#lesson").is_visible()
+    assert page.locator("#lesson-title").inner_text().startswith("1. ")
+    page.keyboard.press("Control+z")                     # the explorer's scene back, outside the lesson
+    assert page.evaluate("window.lightingExplorer.step") is None and state(page) == free
+    page.keyboard.press("End")                           # the lesson left at step 1: the clicker's End goes to the last
+    assert page.evaluate("window.lightingExplorer.step") == len(json.loads((WEB / "lesson" / "lesson.json").read_text())["steps"])
+
+
 def test_an_imported_scene_a_mesh_or_a_scene_link_leaves_the_lesson_and_undo_brings_it_back(page, tmp_path):
     """An imported scene kept step 1's card (its title, the tennis balls); PageDown then PageUp
     destroyed it and Ctrl+Z did not bring it back. Importing, opening a mesh and a scene link leave

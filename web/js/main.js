@@ -174,7 +174,7 @@ async function start() {
       overviewNext: lessonBar.overviewNext, overviewPrevious: lessonBar.overviewPrevious, overviewOpen: lessonBar.overviewOpen },
     states: { black: () => blackout.shown, shaderSource: () => shaderSource.shown, drawer: (e) => drawer.holds(e.target), lesson: () => lessonBar.shown, overview: () => lessonBar.overviewShown,
       summary: () => lessonBar.questions.summaryShown,
-      lessonOrLeft: () => lessonBar.shown || Boolean(lessonBar.left), outsideLesson: () => !lessonBar.shown },
+      lessonHere: () => lessonBar.steps.length > 0, outsideLesson: () => !lessonBar.shown },
   });
   const showStatus = () => setStatus(statusText(store.scene, store.ui.lang, store.ui, store.ctx.materials));
   store.subscribe(["scene", "lang", "view", "compare"], showStatus, { paced: true });

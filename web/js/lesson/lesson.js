@@ -379,8 +379,9 @@ export function setupLesson({ store, lesson, probeAt, probeShare, canvas, histor
   showFigures();
   putControlsFirst();
   refit();
-  // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left.
-  const move = (by) => goTo(step() ? step() + by : left);
+  // The keys' next and previous (ui/keys.js): a step on, or outside the lesson back where it was left
+  // (never shown yet: its first step, as the lesson's button).
+  const move = (by) => goTo(step() ? step() + by : left || 1);
   // The clicker's next and previous (ui/keys.js): the step's parts first (lesson/questions.js), then
   // the next step; past the last step's last part, the summary of the questions.
   const nextPart = () => {

@@ -93,7 +93,7 @@ setupKeys({
     nextPart: () => go({ by: 1, parts: true }), previousPart: () => go({ by: -1, parts: true }), firstStep: () => go({ go: 1 }),
     lastStep: () => go({ go: shown.steps.length }), jumpToStep: (n) => go({ go: n }),
     blackout: () => go({ black: true }), unblack: () => go({ black: false }) },
-  states: { black: () => Boolean(shown.black), lesson: () => true, lessonOrLeft: () => true },
+  states: { black: () => Boolean(shown.black), lesson: () => true, lessonHere: () => true },
 });
 show();
 tick();

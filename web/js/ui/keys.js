@@ -7,7 +7,7 @@
 //   words    the help's words (a key of the word files, i18n/<lang>.json); `label` words instead of the keys
 //   when     where it applies: "page" (the page, the screen not black), "black" (the screen
 //            black: then only that row acts), "drawer" (the focus in the controls' drawer),
-//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "summary" (the questions' summary open), "lessonOrLeft" (a step shown, or a lesson left),
+//            "shaderSource" (the shader's source open), "lesson" (a lesson step shown), "overview" (the lesson's overview open), "summary" (the questions' summary open), "lessonHere" (the page has a lesson: a step shown, or the lesson left or not yet opened),
 //            "outsideLesson" (no lesson step shown: there the digits are a step's number),
 //            "number" (digits typed just before it, outside a text box: the action gets their number, as Reveal.js's);
 //            while the overview is open only its own rows ("overview", and its key o) act, as in a dialog
@@ -57,24 +57,25 @@ export const KEYS = [
   { keys: ["p"], action: "animate", words: "keyAnimate", when: "page", box: "typed" },
   // b and "." are what a clicker's "black screen" button sends
   { keys: ["b", "."], action: "blackout", words: "keyBlackout", when: "page", box: "typed" },
-  // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at. In a
+  // A clicker's keys work everywhere; outside the lesson they go back to the step it was left at (a
+  // link that never showed it: its first step, as the lesson's button). In a
   // step they first show its parts in order (a question, its answer: lesson/questions.js), then move on;
   // back, they hide them again.
-  { keys: ["PageDown", "PageUp"], action: ["nextPart", "previousPart"], words: "keyClicker", when: "lessonOrLeft", box: "works" },
+  { keys: ["PageDown", "PageUp"], action: ["nextPart", "previousPart"], words: "keyClicker", when: "lessonHere", box: "works" },
   // the arrows as the clicker (as Reveal.js's): a step's parts first, then the next step
   { keys: ["ArrowRight", "ArrowLeft"], action: ["nextPart", "previousPart"], words: "keyArrows", when: "lesson", box: "control" },
   // Home and End: the lesson's first and last step (in a slider or a menu its own ends)
-  { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonOrLeft", box: "control" },
+  { keys: ["Home", "End"], action: ["firstStep", "lastStep"], words: "keyFirstLast", when: "lessonHere", box: "control" },
   // a step's number typed, then Enter: that step (in a lesson the digits choose no view on the way)
   { keys: ["Enter"], label: "keyJumpLabel", action: "jumpToStep", words: "keyJump", when: "number", box: "typed" },
   // the overview (as Reveal.js's o): the steps' titles, one to pick; Esc closes it
-  { keys: ["o"], action: "overview", words: "keyOverview", when: "lessonOrLeft", box: "typed" },
+  { keys: ["o"], action: "overview", words: "keyOverview", when: "lessonHere", box: "typed" },
   // in the overview (as Reveal.js's): the clicker's keys and the arrows move its selection, Enter opens it
   { keys: ["PageDown", "PageUp"], action: ["overviewNext", "overviewPrevious"], words: "keyOverviewClicker", when: "overview", box: "works" },
   { keys: ["ArrowDown", "ArrowUp", "ArrowRight", "ArrowLeft"], action: ["overviewNext", "overviewPrevious", "overviewNext", "overviewPrevious"], words: "keyOverviewArrows", when: "overview", box: "works" },
   { keys: ["Enter"], action: "overviewOpen", words: "keyOverviewOpen", when: "overview", box: "works" },
   // the presenter's window: this step, the next, its notes and a clock (lesson/presenter.js)
-  { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonOrLeft", box: "typed" },
+  { keys: ["t"], action: "presenter", words: "keyPresenter", when: "lessonHere", box: "typed" },
   { keys: [], label: "keyClickLabel", words: "keyClickProbe" },
   // the gestures of a touch screen (view/orbit.js, view/overlays.js): first in its help
   { keys: [], label: "gestureOneFinger", words: "gestureOrbit", touch: true },
