@@ -931,6 +931,8 @@ def test_the_equation_builds_up_as_the_lecture_teaches_it(page):
         assert (shown["sums"] > 0) == summed, (n, shown)
         if n == 7:                                        # I_ga's first step: said to be OpenGL's
             assert len(shown["notes"]) == 1 and "OpenGL" in shown["notes"][0], shown
+            # the step's scene has an I_ga (0.2): "la lezione non la usa" had the lecturer say it was unused
+            assert any(state(page)["global_ambient"]) and "ogni pixel" in shown["notes"][0] and "non la usa" not in shown["notes"][0], shown
             assert page.locator("#equation .note").is_visible()
         else:
             assert shown["notes"] == [], (n, shown)
