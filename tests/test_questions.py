@@ -662,20 +662,42 @@ PANELS_OFF_CENTRE = """() => { const p = window.lightingExplorer.panels, [w, h] 
   return [Math.abs(x0 - (w - x1)), Math.abs(y0 - (h - y1))]; }"""
 
 
-@pytest.mark.parametrize("width, height", [(1280, 720), (1024, 768)])
-def test_every_question_box_sits_off_the_objects(open_page, width, height):
+# Where the box and the panels are: once it is the same two looks 200 ms apart, the placing is done
+# (a side set aside draws the objects anew, and the box looks again: two frames, more in large text).
+PLACED = """() => { const b = document.querySelector('#question').getBoundingClientRect();
+  return JSON.stringify([b.left, b.top, b.width, b.height, window.lightingExplorer.panels.map((p) => p.rect)]); }"""
+
+
+def settled(page, tries=15):
+    was = None
+    for _ in range(tries):
+        page.wait_for_timeout(200)
+        now = page.evaluate(PLACED)
+        if now == was:
+            return
+        was = now
+    raise AssertionError("the question box still moving after 3 s")
+
+
+@pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1024, 768, False), (1280, 720, True)])
+def test_every_question_box_sits_off_the_objects(open_page, width, height, large):
     """Lecturer's trial (issue 18): the question box covered what the question asks about: at step
     7 the ambient and emission panels, at step 5 the spheres of n = 1 and n = 10 and their labels,
     at step 8 the sphere whose reflection it asks about, at 9 and 11 the far plane and the light's
     handle. Every question and every answer of the lesson covers no pixel of an object: where the
     view has no room off them, a side of it is set aside for the box (the objects drawn beside it),
-    and given back once the box is gone."""
+    and given back once the box is gone. In large text too (a later trial: the box, too tall for a
+    column at the left, lay over the view's whole foot, over half of step 1's sphere, step 8's brass
+    sphere and step 12's two spheres)."""
     page = open_page("#step=1&lang=it", width, height)
     page.locator("#view").focus()
+    if large:
+        page.keyboard.press("g")
+        assert hook(page, "ui")["large"]
     seen = 0
     while True:
         step = hook(page, "step")
-        page.wait_for_timeout(300)                       # the box placed again once the view is drawn
+        settled(page)                                    # the box placed again once the view is drawn
         if page.locator("#question").is_visible():
             seen += 1
             assert page.evaluate(BOX_OVER_OBJECTS) == 0, (step, page.evaluate("document.querySelector('#question').dataset.state"))

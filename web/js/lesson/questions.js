@@ -182,25 +182,30 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
   }
   // No room off the objects: a side of the view set aside for the box (view/views.js: the panels
   // drawn in the rest). Wider than high, a column at the left, as narrow as holds the words whole
-  // (the objects the same size, moved right); else a band at the foot as high as the words (the
-  // objects smaller, above it); at most ASIDE_MAX of the view (a higher band: the box over its foot). The box there now, and off the
+  // (the objects the same size, moved right); else (higher than wide, or no column of at most
+  // ASIDE_MAX holds them: large text) a band at the foot as high as the words (the objects smaller,
+  // above it), up to BAND_MAX of the view (higher: the box over the least of the objects). The box there now, and off the
   // objects again once they are drawn (place's second look). True where a side was set aside.
-  const ASIDE_MAX = 0.5;
+  const ASIDE_MAX = 0.5, BAND_MAX = 0.75;   // (a band at BAND_MAX: step 8's sphere beside its table, large text, the answer open)
   const aside = (a) => { const was = store.aside; store.setAside(a); if (store.aside !== was) lookAgain(); };
-  function setAside(v) {
+  const setAside = (v) => (v.width >= 1.2 * v.height && asideLeft(v)) || asideBottom(v);
+  function asideBottom(v) {
+    const origin = wrap.getBoundingClientRect(), x = v.left - origin.left + CELL;
+    putAt(x, v.top - origin.top + CELL, v.width - 2 * CELL);
+    const share = (box.offsetHeight + 2 * CELL) / v.height;
+    if (share > BAND_MAX) { box.classList.remove("at"); return false; }
+    const was = store.aside && store.aside.side === "bottom" ? store.aside.share : 0;
+    aside({ side: "bottom", share: Math.max(was, share) });
+    putAt(x, v.bottom - origin.top - CELL - box.offsetHeight, v.width - 2 * CELL);
+    return true;
+  }
+  function asideLeft(v) {
     const origin = wrap.getBoundingClientRect(), x = v.left - origin.left + CELL, y = v.top - origin.top + CELL;
-    if (v.width < 1.2 * v.height) {
-      putAt(x, y, v.width - 2 * CELL);
-      const share = (box.offsetHeight + 2 * CELL) / v.height;     // (taller than ASIDE_MAX: over the least of the objects)
-      if (share > 1.5 * ASIDE_MAX) { box.classList.remove("at"); return false; }
-      const was = store.aside && store.aside.side === "bottom" ? store.aside.share : 0;
-      aside({ side: "bottom", share: Math.max(was, Math.min(share, ASIDE_MAX)) });
-      putAt(x, v.bottom - origin.top - CELL - box.offsetHeight, v.width - 2 * CELL);
-      return true;
-    }
     const rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || 16;
+    // never narrower than the column set aside now (the box's words moved it once: they stay), its
+    // own width first (each look took the next wider one, and past ASIDE_MAX the band, then the narrowest again)
     const now = store.aside && store.aside.side === "left" ? store.aside.share * v.width - 2 * CELL : 0;
-    for (const w of WIDTHS.map((r) => r * rem).filter((c) => c > now && c + 2 * CELL <= ASIDE_MAX * v.width)) {
+    for (const w of WIDTHS.map((r) => r * rem).filter((c) => c >= now - 0.5 && c + 2 * CELL <= ASIDE_MAX * v.width)) {
       putAt(x, y, w);
       if (box.offsetHeight > v.height - 2 * CELL) continue;
       aside({ side: "left", share: (w + 2 * CELL) / v.width });
