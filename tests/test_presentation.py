@@ -376,14 +376,20 @@ STEP_8 = """() => {
   const box = document.querySelector('#material-slide'), view = r(document.querySelector('#view'));
   const row = box.querySelector('tr[aria-current=true]'), t = r(box);
   const shown = row && ((b) => b.top >= t.top - 1 && b.bottom <= t.bottom + 1 && b.left >= t.left - 1 && b.right <= t.right + 1)(r(row));
-  return { table: [t.left, t.top, t.right, t.bottom], view: [view.left, view.top, view.right, view.bottom],
+  // the column heads on top of the rows scrolled under them: every point of the band from the box's
+  // inner top to the heads' foot is the heads' (a later trial: rows showed above and through them, and
+  // in large text the heads scrolled away with the rows)
+  const head = box.querySelector('thead'), inner = t.top + box.clientTop, hb = { bottom: Math.max(...[...head.querySelectorAll('th')].map((c) => r(c).bottom)) };
+  const heads = box.scrollTop > 0 ? [0.1, 0.3, 0.5, 0.7, 0.9].flatMap((fx) => [inner + 1, (inner + hb.bottom) / 2, hb.bottom - 2].map((y) =>
+    head.contains(document.elementFromPoint(t.left + fx * box.clientWidth, y)))) : [];
+  return { table: [t.left, t.top, t.right, t.bottom], view: [view.left, view.top, view.right, view.bottom], heads, scrolled: box.scrollTop,
     row: row && row.dataset.material, rowInSight: shown, across: box.scrollWidth <= box.clientWidth,
     onTop: row && box.contains(document.elementFromPoint((r(row).left + r(row).right) / 2, (r(row).top + r(row).bottom) / 2)) };
 }"""
 
 
-@pytest.mark.parametrize("width, height", [(1280, 720), (1920, 1080), (1024, 768)])
-def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_panel(browser, width, height):
+@pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1920, 1080, False), (1024, 768, False), (1280, 720, True)])
+def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_panel(browser, width, height, large):
     """Step 8 showed the lecture's table of materials at 11 px over the view's left: at a size a room
     reads it does not fit there. The view splits: the table a column beside the object, never over
     it, on screen whole across (its rows scroll; at 1024x768 its column of n was cut off), the row
@@ -392,6 +398,9 @@ def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_pane
     measured once it shows, not only when the page opens at it)."""
     browser.console_errors.clear()
     page = open_page(browser, width, height, "#step=7&lang=it")
+    if large:                                # the lecturer's large text (its key): the table stacked
+        page.locator("#view").focus()
+        page.keyboard.press("g")
     for _ in range(8):                       # its parts first, then the next step
         if hook(page, "step") == 8:
             break
@@ -408,6 +417,7 @@ def test_step_8s_table_sits_beside_the_object_which_fills_60_percent_of_its_pane
         assert tr <= vl or vr <= tl, m                                 # beside the view, not over it
         assert tl >= 0 and tr <= width and tt >= 0 and tb <= height and m["across"], m
         assert m["row"] == state(page)["material"]["preset"] and m["rowInSight"] and m["onTop"], (preset, m)
+        assert all(m["heads"]), (preset, m)
         shares = object_shares(page)
         assert shares and all(s >= 0.6 for _, s in shares), (preset, shares)
     assert browser.console_errors == []
