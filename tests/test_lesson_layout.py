@@ -718,3 +718,29 @@ def test_a_steps_controls_the_lecturer_answers_with_are_in_sight_at_each_part(br
         page.keyboard.press("PageDown")
         if page.evaluate("window.lightingExplorer.step") != n:
             break
+
+
+# The step's card on a phone: previous and next stay in reach over the sheet as it scrolls, and
+# nothing scrolled under them shows through or above them.
+NAV_COVERS = """() => {
+  const sheet = document.querySelector('#lesson'), nav = sheet.querySelector('.lesson-nav');
+  const s = sheet.getBoundingClientRect(), n = nav.getBoundingClientRect(), top = s.top + sheet.clientTop;
+  const points = [0.05, 0.3, 0.5, 0.7, 0.95].flatMap((fx) => [top + 1, (top + n.bottom) / 2, n.bottom - 1].map((y) => [s.left + fx * s.width, y]));
+  return { scrolled: sheet.scrollTop, navTop: n.top - top, missed: points.filter(([x, y]) => !nav.contains(document.elementFromPoint(x, y))) };
+}"""
+
+
+@pytest.mark.opens_page
+def test_on_a_phone_the_cards_nav_covers_what_scrolls_under_it(open_page):
+    """A student's trial on a phone (390x844): once the step's card (the sheet under the view) was
+    scrolled, its x and z sliders showed above "previous" and between the nav's rows and the
+    card's controls. The nav sticks to the sheet's inner top and every point from there to its
+    foot is the nav's."""
+    page = open_page("#step=1&lang=en", 390, 844)
+    sheet = page.locator("#lesson").bounding_box()
+    page.mouse.move(sheet["x"] + sheet["width"] / 2, sheet["y"] + sheet["height"] * 0.7)
+    page.mouse.wheel(0, 120)                           # the sheet scrolled a little, its sliders under the nav
+    page.wait_for_function("document.querySelector('#lesson').scrollTop > 0")
+    page.wait_for_timeout(100)
+    seen = page.evaluate(NAV_COVERS)
+    assert seen["navTop"] <= 0.5 and seen["missed"] == [], seen
