@@ -943,6 +943,27 @@ def test_the_equation_builds_up_as_the_lecture_teaches_it(page):
     assert set(shown["subs"]) == TOTAL | {"att_i", "spot_i"} and shown["words"] == [] and shown["notes"] == [], shown
 
 
+# The specular factors the equation writes, in its order: "(R·V)^n", "(N·H)^n".
+FACTORS = """() => [...document.querySelectorAll('#equation msup')].map((e) => e.children[0].textContent.replace(/[()]/g, '') + '^' + e.children[1].textContent)
+  .filter((f) => /^(R·V|N·H)\\^/.test(f))"""
+
+
+@pytest.mark.opens_page
+def test_step_6s_equation_writes_both_models_it_compares(page):
+    """A trial: step 6 draws Phong (left) beside Blinn-Phong (right), and its equation wrote only
+    the scene's (N·H)^n. Where a split draws the two models and no half is probed, the specular
+    factor is both, in the halves' order; a probe on a half writes that half's alone."""
+    open_at(page, "step=5&lang=it")
+    clicker_next(page)
+    assert hook(page, "step") == 6 and hook(page, "ui")["compare"] == "phong-blinn"
+    assert page.evaluate(FACTORS) == ["R·V^n", "N·H^n"]
+    assert "(R·V)n|(N·H)n" in page.locator("#equation").text_content().replace(" ", "")
+    w, h = hook(page, "viewSize")
+    click_pixel(page, w * 0.75, h * 0.5)                               # the right half's sphere: Blinn-Phong's
+    assert hook(page, "probe") is not None
+    page.wait_for_function(f"({FACTORS})().join() === 'N·H^n'")
+
+
 def test_step_3_is_the_lecture_s_without_and_with_side_by_side(page):
     """The lecture's slide is "senza | con" side by side; the step showed one view and a key. The
     step opens split, ambient off on the left, on on the right, each half says which, and the

@@ -52,10 +52,12 @@ function termOf(terms) {
     return r;
   };
 }
-const specularFactor = (model) => (model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n")));
+// (R·V)^n for Phong, (N·H)^n for Blinn-Phong; two models (a split's halves, left | right): both, in that order
+const oneFactor = (model) => (model === "phong" ? sup(paren(mi("R"), mo("·"), mi("V")), mi("n")) : sup(paren(mi("N"), mo("·"), mi("H")), mi("n")));
+const specularFactor = (model) => (Array.isArray(model) ? row(oneFactor(model[0]), mo("|"), oneFactor(model[1])) : oneFactor(model));
 const diffuseTerm = (term) => term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")));
 
-// The general equation, as the scene's specular model writes it; a term switched off in `terms`
+// The general equation, as the scene's specular model writes it (or the two a split draws, [left, right]); a term switched off in `terms`
 // (scene.terms) is dimmed and struck through (class "term-off"), each term marked data-term.
 export function generalEquation(model, terms = {}) {
   const term = termOf(terms);

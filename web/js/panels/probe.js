@@ -8,7 +8,7 @@
 import { wordsIn } from "../ui/i18n.js";
 import { generalEquation, lessonEquation, probeEquation, probeSum } from "./equation.js";
 import { probeReadout } from "./probe-readout.js";
-import { panelAt, pixelOf, samePixel } from "../view/views.js";
+import { comparedSetting, panelAt, pixelOf, samePixel } from "../view/views.js";
 import { redrawnBy } from "../scene/settings.js";
 
 // The view in a 1280x720 window, [w, h] in its pixels: where a lesson's pixels, shares of the view,
@@ -82,14 +82,16 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   }
 
   // the lesson's equation so far (or the whole one outside it), of the probed half's own model
-  // where a split draws two (Phong | Blinn-Phong)
+  // where a split draws two (Phong | Blinn-Phong), and with no half probed of both, as the halves are
   const showEquation = () => {
-    const lesson = taught(), { specular_model: model, terms } = store.probe ? store.probe.scene : store.scene;
+    const lesson = taught(), { specular_model: own, terms } = store.probe ? store.probe.scene : store.scene;
+    const apart = store.ui.view === "split" && comparedSetting(store.ui.compare);
+    const model = !store.probe && apart && apart.key === "specular_model" ? apart.values : own;
     equationBox.replaceChildren(...(lesson ? lessonEquation(model, terms, lesson, wordsIn(store.ui.lang)) : [generalEquation(model, terms)]));
   };
 
   store.subscribe(["probe", "lang"], showValues, { paced: true });
-  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe"], showEquation, { paced: true });
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe", "view", "compare"], showEquation, { paced: true });
   showValues();
   showEquation();
 
