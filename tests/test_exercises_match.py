@@ -101,6 +101,11 @@ def test_one_step_off_gives_the_distance_and_no_match(game, level):
     x, y = last["pixel"]
     w = game.evaluate("document.getElementById('view').width")
     assert abs(a["x"] + a["width"] / 2 - view["x"] - (x + 0.5) * view["width"] / w) < 2
+    # a ring round the pixel, not over it: a phone's trial found the 18-px ring over the highlight the
+    # student compares; what lies within 10 CSS px of the pixel shows through the ring's hole
+    ring = game.evaluate("(() => { const s = getComputedStyle(document.querySelector('.match-mark')); "
+                         "return [parseFloat(s.width), parseFloat(s.borderTopWidth), s.backgroundColor]; })()")
+    assert ring[0] / 2 - ring[1] >= 10 and ring[2] in ("rgba(0, 0, 0, 0)", "transparent"), ring
 
 
 def test_the_target_cannot_be_probed(game):
