@@ -943,9 +943,9 @@ def test_the_equation_builds_up_as_the_lecture_teaches_it(page):
     assert set(shown["subs"]) == TOTAL | {"att_i", "spot_i"} and shown["words"] == [] and shown["notes"] == [], shown
 
 
-# The specular factors the equation writes, in its order: "(R·V)^n", "(N·H)^n".
-FACTORS = """() => [...document.querySelectorAll('#equation msup')].map((e) => e.children[0].textContent.replace(/[()]/g, '') + '^' + e.children[1].textContent)
-  .filter((f) => /^(R·V|N·H)\\^/.test(f))"""
+# The specular factors the equation writes, in its order: "R·V^n" for (R·V)^n, "R·V|N·H^n" for (R·V | N·H)^n.
+FACTORS = """() => [...document.querySelectorAll('#equation msup')].map((e) => e.children[0].textContent.replace(/[()\\s]/g, '') + '^' + e.children[1].textContent)
+  .filter((f) => /^(R·V|N·H)/.test(f))"""
 
 
 @pytest.mark.opens_page
@@ -956,8 +956,7 @@ def test_step_6s_equation_writes_both_models_it_compares(page):
     open_at(page, "step=5&lang=it")
     clicker_next(page)
     assert hook(page, "step") == 6 and hook(page, "ui")["compare"] == "phong-blinn"
-    assert page.evaluate(FACTORS) == ["R·V^n", "N·H^n"]
-    assert "(R·V)n|(N·H)n" in page.locator("#equation").text_content().replace(" ", "")
+    assert page.evaluate(FACTORS) == ["R·V|N·H^n"]                      # (R·V | N·H)^n: Phong's | Blinn-Phong's
     w, h = hook(page, "viewSize")
     click_pixel(page, w * 0.75, h * 0.5)                               # the right half's sphere: Blinn-Phong's
     assert hook(page, "probe") is not None

@@ -303,6 +303,7 @@ ROOM = """() => {
   html('caption', '#lesson-caption'); html('equation', '#equation math'); html('plotTitle', '.plot-title');
   svgText('tick', '.tick-label'); svgText('legend', '.legend'); svgText('tennis', '#tennis-figure svg text');
   html('tennisReadout', '#tennis-figure .tennis-readout'); html('probeNumbers', '#probe-values math');   // "Il pixel": step 7's P, N, V, k, I
+  html('controlLabel', '#lesson-controls .ctl label');   // a step's own control the lecturer moves, named (a trial: 14.4 px)
   // the lecture's table of materials (step 8): its smallest text (a subscript too) and its worst contrast
   const table = document.querySelector('#material-slide');
   if (table && table.getClientRects().length) {
@@ -348,7 +349,7 @@ def room_sizes(browser):
 
 
 READ = ["panelLabel", "status", "title", "caption", "equation", "plotTitle", "tick", "legend", "tennis", "tennisReadout", "materialTable",
-        "probeNumbers"]
+        "probeNumbers", "controlLabel"]
 
 
 def test_a_room_reads_16_px_at_1280x720_and_large_text_is_1_3_times_that(room_sizes):
