@@ -558,11 +558,12 @@ def test_a_light_turned_directional_still_lights_the_plane_and_stays_in_the_step
 def test_step_6_is_blinn_phong_in_its_equation_and_its_controls_all_act(page):
     """Step 6 is titled Blinn-Phong while its scene was Phong (the equation said (R·V)^n), and it
     offered the specular model's menu, which a Phong | Blinn-Phong split ignores; step 12 offered
-    the shading's beside vertex | fragment. Each step's controls change its picture."""
+    the shading's beside vertex | fragment. Each step's controls change its picture. (Its equation
+    writes the two models its halves draw, Phong's R·V only beside Blinn-Phong's N·H: a later trial.)"""
     open_at(page, "step=6")
     assert state(page)["specular_model"] == "blinn-phong"
     equation = page.locator("#equation").inner_text()
-    assert "\N{MATHEMATICAL ITALIC CAPITAL H}" in equation and "\N{MATHEMATICAL ITALIC CAPITAL R}" not in equation
+    assert "\N{MATHEMATICAL ITALIC CAPITAL H}" in equation and page.evaluate(FACTORS) == ["R·V|N·H^n"]
     lesson = json.loads((WEB / "lesson" / "lesson.json").read_text(encoding="utf-8"))
     for n, s in enumerate(lesson["steps"], 1):
         forced = {"vertex-fragment": "shading", "flat-vertex": "shading", "flat-fragment": "shading",

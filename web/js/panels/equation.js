@@ -55,7 +55,9 @@ function termOf(terms) {
 // (R·V)^n for Phong, (N·H)^n for Blinn-Phong; two models (a split's halves, left | right): both, in
 // that order, under one n, (R·V | N·H)^n (short enough for the card's column in large text)
 const dotOf = (model) => (model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")]);
-const specularFactor = (model) => sup(paren(...(Array.isArray(model) ? [...dotOf(model[0]), mo("|"), ...dotOf(model[1])] : dotOf(model))), mi("n"));
+const flat = (s) => { const b = mo(s); b.setAttribute("stretchy", "false"); return b; };   // its glyph's height, not the row's: "|" is tall
+const specularFactor = (model) => sup(Array.isArray(model) ? row(flat("("), ...dotOf(model[0]), flat("|"), ...dotOf(model[1]), flat(")"))
+  : paren(...dotOf(model)), mi("n"));
 const diffuseTerm = (term) => term("diffuse", sub("I", "d"), sub("k", "d"), mi("max"), paren(mi("N"), mo("·"), mi("L"), mo(","), mn("0")));
 
 // The general equation, as the scene's specular model writes it (or the two a split draws, [left, right]); a term switched off in `terms`
