@@ -91,7 +91,8 @@ export function createProbePanel({ store, frame, meshes, valuesBox, equationBox,
   };
 
   store.subscribe(["probe", "lang"], showValues, { paced: true });
-  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe", "view", "compare"], showEquation, { paced: true });
+  store.subscribe(["scene.specular_model", "scene.terms", "step", "lang", "probe"], showEquation, { paced: true });
+  store.subscribe(["view", "compare"], showEquation, { paced: true });     // the models a split's halves draw
   showValues();
   showEquation();
 
