@@ -127,7 +127,7 @@ export function probeEquation(probe, scene, words, pixel8, readout = probeReadou
   probe.lights.forEach((l, i) => {
     const k = String(i + 1);
     // a fresh copy at each use: a DOM node stands in one place only
-    const dotName = () => (scene.specular_model === "phong" ? [mi("R"), mo("·"), mi("V")] : [mi("N"), mo("·"), mi("H")]);
+    const dotName = () => dotOf(scene.specular_model);
     const dotValue = scene.specular_model === "phong" ? l.RdotV : l.NdotH;
     line(m("msub", mi("L"), mn(k)), mo("="), vec(l.L), mo(","), mi("N"), mo("·"), mi("L"), mo("="), mn(num(l.NdotL)), mo(","),
       ...(scene.specular_model === "phong" ? [mi("R"), mo("="), vec(l.R)] : [mi("H"), mo("="), vec(l.H)]),
