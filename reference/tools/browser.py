@@ -10,8 +10,11 @@ import numpy as np
 from .server import BackgroundServer
 
 CHROMIUM = "/usr/bin/chromium"
+# WebGL2 in SwiftShader and the page composited in software: what Chromium does on a machine without
+# a GPU, where a student's laptop often is. Compositing the page in SwiftShader as well cost the GPU
+# process seven times the processor time of software compositing (a lesson walked at 1920x1080).
 CHROMIUM_ARGS = ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                 "--no-sandbox", "--disable-background-networking", "--disable-component-update",
+                 "--disable-gpu-compositing", "--no-sandbox", "--disable-background-networking", "--disable-component-update",
                  "--disable-sync", "--no-first-run", "--disable-quic"]
 
 
