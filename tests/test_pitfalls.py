@@ -58,10 +58,12 @@ def test_each_pitfall_opens_its_scene_split_and_measured_in_both_languages(brows
         raw = json.loads((WEB / "pitfalls" / f"{key}.json").read_text(encoding="utf-8"))
         assert page.evaluate("window.lightingExplorer.scene.mesh.shape") == raw["mesh"]["shape"]
         assert page.locator(".panel-label").all_text_contents() == [f"con l'errore tipico: {spec['label']['it']}", "corretto"]
-        # The drawer closed (its column narrowed the view): the page measures the view's new size again.
+        # The drawer closed (its column narrowed the view): the page measures the view's new size again,
+        # once the wider view is drawn (until then the panel's rect is still the narrow one measured).
+        narrow = page.evaluate("String(window.lightingExplorer.panels[0].rect)")
         page.keyboard.press("Escape")
         page.wait_for_function(f"""() => {{ const r = window.lightingExplorer.panels[0].rect;
-            return document.querySelector('{LINE}').dataset.total == r[2] * r[3]; }}""", timeout=30000)
+            return String(r) !== '{narrow}' && document.querySelector('{LINE}').dataset.total == r[2] * r[3]; }}""", timeout=30000)
         it = page.locator(LINE).text_content()
         assert it.startswith(spec["explain"]["it"] + " Su questo dispositivo "), it   # what and why, then the figures
         _, _, diff = halves(browser)
