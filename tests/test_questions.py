@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from helpers import click_pixel, hook, pixels, set_number, state
+from helpers import after_frames, click_pixel, hook, pixels, set_number, state
 from reference.paths import LESSON, LESSON_FILE, OUTPUT
 from reference.scene import load_scene
 
@@ -606,7 +606,7 @@ def test_in_large_text_each_question_box_shows_whole(open_page):
                     continue
                 for moment in ("asked", "answered"):
                     page.keyboard.press("PageDown")
-                    page.wait_for_timeout(100)
+                    settled(page)                        # the box placed (and sized) for what it holds
                     m = page.locator("#question").evaluate("""(b) => { const r = b.getBoundingClientRect();
                         return { shown: b.checkVisibility(), scroll: b.scrollHeight, client: b.clientHeight,
                           inside: r.left >= 0 && r.top >= 0 && r.right <= innerWidth && r.bottom <= innerHeight }; }""")
@@ -662,21 +662,23 @@ PANELS_OFF_CENTRE = """() => { const p = window.lightingExplorer.panels, [w, h] 
   return [Math.abs(x0 - (w - x1)), Math.abs(y0 - (h - y1))]; }"""
 
 
-# Where the box and the panels are: once it is the same two looks 200 ms apart, the placing is done
-# (a side set aside draws the objects anew, and the box looks again: two frames, more in large text).
+# Where the box and the panels are, and whether something still moves (view/adaptive.js): once it is
+# the same two looks three frames apart at rest, the placing is done (lesson/questions.js places the
+# box two frames after a change; a side set aside draws the objects anew, and the box looks again).
 PLACED = """() => { const b = document.querySelector('#question').getBoundingClientRect();
-  return JSON.stringify([b.left, b.top, b.width, b.height, window.lightingExplorer.panels.map((p) => p.rect)]); }"""
+  return JSON.stringify([b.left, b.top, b.width, b.height, window.lightingExplorer.panels.map((p) => p.rect),
+                         window.lightingExplorer.adaptive.moving]); }"""
 
 
-def settled(page, tries=15):
+def settled(page, tries=90):
     was = None
     for _ in range(tries):
-        page.wait_for_timeout(200)
+        after_frames(page, 3)
         now = page.evaluate(PLACED)
-        if now == was:
+        if now == was and not json.loads(now)[-1]:
             return
         was = now
-    raise AssertionError("the question box still moving after 3 s")
+    raise AssertionError(f"the question box still moving after {tries * 3} frames")
 
 
 @pytest.mark.parametrize("width, height, large", [(1280, 720, False), (1024, 768, False), (1280, 720, True)])
