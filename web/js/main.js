@@ -160,7 +160,7 @@ async function start() {
   setupAnimationControls(store, { play: $("#play"), turn: $("#turn"), speed: $("#turn-speed"), speedValue: $("#turn-speed-value") });
   $("#reset-scene").addEventListener("click", () => store.restoreScene(clone(store.opened)));
   const blackout = setupBlackout();
-  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, probeShare: probe.probeShare, canvas, history });
+  const lessonBar = setupLesson({ store, lesson, probeAt: probe.probeAt, probeShare: probe.probeShare, canvas, renderer: () => frame.renderer, history });
   setupLessonMaker({ store, lesson: lessonBar, box: $("#lesson-maker") });
   const exercises = setupExercises({ store, frame, meshes, probe, history, canvas });
   const presenter = setupPresenter({ store, lesson: lessonBar, button: $("#presenter-open"), blackout });

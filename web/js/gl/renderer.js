@@ -26,6 +26,7 @@ export class Renderer {
     this.gl = gl;
     this.programs = new Map();
     this.meshes = new Map();
+    this.drawn = 0;     // one more at each change of the canvas's pixels: a picture read back is the canvas's while it holds
     // Nothing is asked of the GPU process here: its first answer waits until the context is made,
     // which the page spends building its panels instead (the getters below ask when first needed).
     // What the renderer does to shade each visible pixel once; switchable for the peer
@@ -86,6 +87,7 @@ export class Renderer {
   get targetHeight() { return this.canvas.height; }
 
   resize(width, height) {
+    if (this.canvas.width !== width || this.canvas.height !== height) this.drawn += 1;   // (a new size clears it)
     if (this.canvas.width !== width) this.canvas.width = width;
     if (this.canvas.height !== height) this.canvas.height = height;
   }
@@ -93,6 +95,7 @@ export class Renderer {
   // Clear the whole canvas to a background colour (alpha 0: "no surface here").
   clear(background) {
     const gl = this.gl;
+    this.drawn += 1;
     gl.disable(gl.SCISSOR_TEST);
     gl.viewport(0, 0, this.targetWidth, this.targetHeight);
     gl.clearColor(background[0], background[1], background[2], 0.0);
@@ -108,6 +111,7 @@ export class Renderer {
   // With `scissor` = [x, y, w, h], only that part of the rectangle is cleared and drawn (split view).
   // Back faces are culled where gl/culling.js shows that no pixel can change.
   draw(scene, meshKey, rect, { defines = shaderDefines(scene, true), extra = {}, background = scene.image.background, scissor = rect } = {}) {
+    this.drawn += 1;
     const gl = this.gl;
     const [x, y, w, h] = rect;
     const glY = this.targetHeight - y - h;
@@ -144,6 +148,7 @@ export class Renderer {
   // The mesh's triangle edges (each once) over what draw() drew into rect, in one colour, where
   // the surface does not hide them (the wireframe overlay). Built once per mesh, on first use.
   drawWire(scene, meshKey, rect, { scissor = rect, colour = WIRE_COLOUR } = {}) {
+    this.drawn += 1;
     const gl = this.gl;
     const [x, y, w, h] = rect;
     const [cx, cy, cw, ch] = scissor;
@@ -265,12 +270,19 @@ export class Renderer {
     return { fbo, free: () => { gl.deleteFramebuffer(fbo); gl.deleteRenderbuffer(colour); gl.deleteRenderbuffer(depth); } };
   }
 
-  // RGBA bytes of the canvas, row 0 at the top (gl.readPixels gives the bottom row first).
-  readPixels() {
+  // RGBA bytes of the canvas as gl.readPixels gives them, the bottom row first (no copy turned over).
+  readCanvas() {
     const gl = this.gl;
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
-    const raw = new Uint8Array(w * h * 4);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    const data = new Uint8Array(w * h * 4);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    return { width: w, height: h, data };
+  }
+
+  // RGBA bytes of the canvas, row 0 at the top (gl.readPixels gives the bottom row first).
+  readPixels() {
+    const { width: w, height: h, data: raw } = this.readCanvas();
     const out = new Uint8Array(w * h * 4);
     for (let y = 0; y < h; y++) out.set(raw.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
     return { width: w, height: h, data: out };

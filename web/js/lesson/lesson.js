@@ -122,9 +122,10 @@ export function taughtAt(lesson, n) {
 }
 
 // The lesson's card (#lesson, atop the side column), its keys, and what each step opens.
-// probeAt(x, y), probeShare(u, v): the probe (panels/probe.js); canvas: the view; history: undo and redo
+// probeAt(x, y), probeShare(u, v): the probe (panels/probe.js); canvas: the view; renderer(): its renderer
+// (lesson/questions.js reads the objects' pixels back); history: undo and redo
 // (scene/history.js), which a step begins afresh.
-export function setupLesson({ store, lesson, probeAt, probeShare, canvas, history }) {
+export function setupLesson({ store, lesson, probeAt, probeShare, canvas, renderer, history }) {
   const $ = (sel) => document.querySelector(sel);
   const bar = $("#lesson"), count = lesson.steps.length;
   let left = null;          // the step the lesson was left at: the clicker and the drawer's button resume there
@@ -168,7 +169,7 @@ export function setupLesson({ store, lesson, probeAt, probeShare, canvas, histor
     $(".side").scrollTop = 0;      // the step's title, caption and figure in sight
   }
   const step = () => store.ui.step;
-  const questions = createQuestions({ store, lesson, probeAt, probeShare, canvas, goTo: (n) => goTo(n) });
+  const questions = createQuestions({ store, lesson, probeAt, probeShare, canvas, renderer, goTo: (n) => goTo(n) });
 
   // The controls a step puts first ("In questo passo"): moved out of the drawer's panel into the
   // step's card, under its figure, in the step's order: beside what they change, the drawer closed.

@@ -34,8 +34,9 @@ function probeNumbers(probe) {
 }
 const filled = (text, numbers) => text.replace(/\{(\w+)\}/g, (all, k) => (k in numbers ? numbers[k] : all));
 
-// store, lesson ({steps}), probeAt(x, y) and probeShare(u, v) (panels/probe.js), canvas: the view; goTo(n): a step of the lesson.
-export function createQuestions({ store, lesson, probeAt, probeShare, canvas, goTo }) {
+// store, lesson ({steps}), probeAt(x, y) and probeShare(u, v) (panels/probe.js), canvas: the view, renderer():
+// the renderer drawing it (gl/renderer.js; a new one after a lost context); goTo(n): a step of the lesson.
+export function createQuestions({ store, lesson, probeAt, probeShare, canvas, renderer, goTo }) {
   const $ = (sel) => document.querySelector(sel);
   const box = $("#question"), choices = $("#question-choices"), verdict = $("#question-verdict"), explain = $("#question-explain");
   const reveals = $("#lesson-reveals"), summary = $("#summary");
@@ -126,18 +127,23 @@ export function createQuestions({ store, lesson, probeAt, probeShare, canvas, go
   // (arrows, the answer's pixel, a figure over the view) as cells of CELL CSS px, 1 where taken;
   // sum(x0, y0, x1, y1): the cells taken in a rectangle, from their summed-area table.
   const CELL = 8;
+  let seen = null;          // the objects' cells of the last picture read back, kept while the canvas holds it
+  function objectCells(v, gw, gh) {
+    const r = renderer(), key = [r.drawn, canvas.width, canvas.height, v.width, v.height].join();
+    if (!seen || seen.renderer !== r || seen.key !== key) {
+      const { width: cw, height: ch, data: px } = r.readCanvas(), sx = v.width / cw / CELL, sy = v.height / ch / CELL;
+      const grid = new Uint8Array(gw * gh);
+      for (let y = 0; y < ch; y += 1) {
+        const row = Math.min(gh - 1, Math.floor((ch - 1 - y) * sy)) * gw;    // (read back from the bottom row)
+        for (let x = 0; x < cw; x += 1) if (px[4 * (y * cw + x) + 3] > 0) grid[row + Math.min(gw - 1, Math.floor(x * sx))] = 1;
+      }
+      seen = { renderer: r, key, grid };
+    }
+    return seen.grid.slice();
+  }
   function taken(v, marks) {
     const gw = Math.max(1, Math.ceil(v.width / CELL)), gh = Math.max(1, Math.ceil(v.height / CELL));
-    const grid = new Uint8Array(gw * gh);
-    const cw = (sample.width = canvas.width), ch = (sample.height = canvas.height);
-    const g = sample.getContext("2d", { willReadFrequently: true });
-    g.clearRect(0, 0, cw, ch);
-    g.drawImage(canvas, 0, 0);
-    const px = g.getImageData(0, 0, cw, ch).data, sx = v.width / cw / CELL, sy = v.height / ch / CELL;
-    for (let y = 0; y < ch; y += 1) {
-      const row = Math.min(gh - 1, Math.floor(y * sy)) * gw;
-      for (let x = 0; x < cw; x += 1) if (px[4 * (y * cw + x) + 3] > 0) grid[row + Math.min(gw - 1, Math.floor(x * sx))] = 1;
-    }
+    const grid = objectCells(v, gw, gh);
     for (const m of marks) {
       const x0 = Math.max(0, Math.floor((m.left - v.left) / CELL)), x1 = Math.min(gw - 1, Math.floor((m.right - v.left) / CELL));
       const y0 = Math.max(0, Math.floor((m.top - v.top) / CELL)), y1 = Math.min(gh - 1, Math.floor((m.bottom - v.top) / CELL));
